@@ -1,0 +1,1 @@
+"""Thrust allocation for the four azimuth thrusters of milliAmpere1."""

@@ -1,0 +1,1 @@
+"""World-fixed paths, LOS path following and DP station keeping."""

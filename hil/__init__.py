@@ -1,0 +1,1 @@
+"""Human in the loop and co-simulation: override blend, operator inputs, supervisory block, FMU master, CLI."""

@@ -1,0 +1,164 @@
+"""Candidate maneuvers as data: the contract between perception, selection and guidance.
+
+The JSON form (``candidates.json``) is::
+
+    {"image_size": [w, h], "d_min_px": 40, "station_keeping_id": 0,
+     "candidates": [{"id": 1, "endpoint_body_m": [x, y], "endpoint_px": [u, v],
+                     "polyline_body_m": [[x, y], ...], "polyline_px": [[u, v], ...],
+                     "min_clearance_px": 57.2}, ...],
+     "params": {...generation parameters...}}
+
+``polyline_px`` holds the projections of the visible part of
+``polyline_body_m`` (same sampling); ``first_visible`` is the index in
+``polyline_body_m`` of the first visible sample. Ids run 1..K in selection
+order; id 0 is station keeping and never appears in the list.
+"""
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from vessel_model.config import ConfigError
+
+__all__ = ["Candidate", "CandidateSet", "STATION_KEEPING_ID"]
+
+STATION_KEEPING_ID = 0
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """One straight maneuver from the bow anchor to an endpoint, in {b}.
+
+    Attributes
+    ----------
+    id : int
+        1..K in thinning order.
+    endpoint_body_m : ndarray, shape (2,)
+        Endpoint in {b} [m].
+    endpoint_px : ndarray, shape (2,)
+        Endpoint pixel (u, v).
+    polyline_body_m : ndarray, shape (N_l, 2)
+        All samples from the anchor to the endpoint in {b} [m].
+    polyline_px : ndarray, shape (M, 2)
+        Pixels of the visible samples ``polyline_body_m[first_visible:]``.
+    min_clearance_px : float
+        Smallest clearance D over the visible samples [px].
+    first_visible : int
+        Index of the first visible sample.
+    """
+
+    id: int
+    endpoint_body_m: np.ndarray
+    endpoint_px: np.ndarray
+    polyline_body_m: np.ndarray
+    polyline_px: np.ndarray
+    min_clearance_px: float
+    first_visible: int = 0
+
+    @property
+    def bearing_rad(self) -> float:
+        """Bearing of the endpoint from the anchor (first sample) in {b} [rad], positive to starboard."""
+        d = self.endpoint_body_m - self.polyline_body_m[0]
+        return float(np.arctan2(d[1], d[0]))
+
+    @property
+    def length_m(self) -> float:
+        return float(np.linalg.norm(self.endpoint_body_m - self.polyline_body_m[0]))
+
+    def to_dict(self) -> dict:
+        return {"id": int(self.id),
+                "endpoint_body_m": [float(v) for v in self.endpoint_body_m],
+                "endpoint_px": [float(v) for v in self.endpoint_px],
+                "polyline_body_m": np.round(self.polyline_body_m, 4).tolist(),
+                "polyline_px": np.round(self.polyline_px, 3).tolist(),
+                "min_clearance_px": round(float(self.min_clearance_px), 3),
+                "first_visible": int(self.first_visible)}
+
+    @classmethod
+    def from_dict(cls, d: dict, source="<memory>", index: int = 0) -> "Candidate":
+        key = f"candidates[{index}]"
+        try:
+            poly_b = np.asarray(d["polyline_body_m"], dtype=float).reshape(-1, 2)
+            poly_px = np.asarray(d["polyline_px"], dtype=float).reshape(-1, 2)
+            return cls(id=int(d["id"]),
+                       endpoint_body_m=np.asarray(d["endpoint_body_m"], dtype=float).reshape(2),
+                       endpoint_px=np.asarray(d["endpoint_px"], dtype=float).reshape(2),
+                       polyline_body_m=poly_b, polyline_px=poly_px,
+                       min_clearance_px=float(d["min_clearance_px"]),
+                       first_visible=int(d.get("first_visible", len(poly_b) - len(poly_px))))
+        except KeyError as exc:
+            raise ConfigError(source, f"{key}.{exc.args[0]}", "missing required field") from None
+        except (TypeError, ValueError) as exc:
+            raise ConfigError(source, key, f"malformed candidate: {exc}") from None
+
+
+@dataclass(frozen=True)
+class CandidateSet:
+    """The gated, thinned candidates of one frame (possibly empty: K = 0 means station keeping)."""
+
+    candidates: tuple
+    image_size: tuple
+    d_min_px: float = 40.0
+    params: dict = field(default_factory=dict)
+    station_keeping_id: int = STATION_KEEPING_ID
+
+    @property
+    def K(self) -> int:
+        return len(self.candidates)
+
+    @property
+    def ids(self) -> list:
+        return [c.id for c in self.candidates]
+
+    def __len__(self) -> int:
+        return len(self.candidates)
+
+    def __iter__(self):
+        return iter(self.candidates)
+
+    def get(self, cid: int) -> Candidate:
+        """The candidate with id ``cid`` (1..K); ``KeyError`` otherwise."""
+        for c in self.candidates:
+            if c.id == cid:
+                return c
+        raise KeyError(f"no candidate with id {cid} (ids are {self.ids})")
+
+    def to_dict(self) -> dict:
+        return {"image_size": [int(v) for v in self.image_size], "d_min_px": self.d_min_px,
+                "station_keeping_id": self.station_keeping_id,
+                "candidates": [c.to_dict() for c in self.candidates],
+                "params": self.params}
+
+    def to_json(self, path) -> None:
+        Path(path).write_text(json.dumps(self.to_dict(), indent=1))
+
+    @classmethod
+    def from_dict(cls, d: dict, source="<memory>") -> "CandidateSet":
+        if not isinstance(d, dict):
+            raise ConfigError(source, None, "expected a JSON object with 'candidates'")
+        for key in ("image_size", "candidates"):
+            if key not in d:
+                raise ConfigError(source, key, "missing required field")
+        if not isinstance(d["candidates"], list):
+            raise ConfigError(source, "candidates", "expected a list")
+        cands = tuple(Candidate.from_dict(c, source, i) for i, c in enumerate(d["candidates"]))
+        ids = [c.id for c in cands]
+        if sorted(ids) != list(range(1, len(ids) + 1)):
+            raise ConfigError(source, "candidates", f"expected ids 1..{len(ids)}, got {ids}")
+        return cls(candidates=cands, image_size=tuple(int(v) for v in d["image_size"]),
+                   d_min_px=float(d.get("d_min_px", 40.0)), params=dict(d.get("params", {})),
+                   station_keeping_id=int(d.get("station_keeping_id", 0)))
+
+    @classmethod
+    def from_json(cls, path) -> "CandidateSet":
+        path = Path(path)
+        if not path.is_file():
+            raise ConfigError(path, None, "file not found (expected candidates.json written by 'semantic-lookout candidates')")
+        try:
+            data = json.loads(path.read_text())
+        except json.JSONDecodeError as exc:
+            raise ConfigError(path, None, f"not valid JSON: {exc}") from None
+        return cls.from_dict(data, source=str(path))

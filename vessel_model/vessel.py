@@ -1,0 +1,179 @@
+"""The vessel: hull dynamics, thruster dynamics and the plant core.
+
+:class:`Vessel` is the hull alone (generalised force in, state out).
+:class:`Plant` is the block the closed loop and the FMUs step: thrust and
+azimuth commands in, state and achieved thrusts out.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .angles import wrap_angle
+from .config import as_array
+from .dynamics import actuator_step, hull_derivatives, hull_vector, rk4, thruster_wrench
+from .params import VesselParams, milliampere
+
+__all__ = ["Vessel", "Plant", "PlantState", "casadi_plant_step"]
+
+
+def _state(x) -> np.ndarray:
+    return as_array(x, "x", (6,))
+
+
+class Vessel:
+    """3-DOF hull model of one vessel.
+
+    Parameters
+    ----------
+    params : VesselParams, optional
+        Parameter set; the default is :func:`~vessel_model.milliampere`.
+    current : array_like, shape (2,), optional
+        Default water velocity in {n} [m/s] (north, east); zero if omitted.
+    """
+
+    def __init__(self, params: VesselParams | None = None, current=None):
+        self.params = params if params is not None else milliampere()
+        self.p = hull_vector(self.params.hull)
+        self._p = tuple(self.p.tolist())  # fast scalar access in the math path
+        self.current = np.zeros(2) if current is None else as_array(current, "current", (2,))
+        self._casadi = None
+
+    def derivatives(self, x, tau, current=None) -> np.ndarray:
+        """State derivative, shape (6,), for state ``x`` = [N, E, psi, u, v, r] and
+        generalised force ``tau`` = [X, Y, N] [N, N, N m]."""
+        vc = self.current if current is None else np.asarray(current, dtype=float)
+        return hull_derivatives(np.asarray(x, dtype=float), np.asarray(tau, dtype=float), vc, self._p)
+
+    def step(self, x, tau, dt, current=None) -> np.ndarray:
+        """One RK4 step of length ``dt`` [s] with ``tau`` held; psi wrapped to [-pi, pi)."""
+        vc = self.current if current is None else np.asarray(current, dtype=float)
+        x_next = rk4(hull_derivatives, np.asarray(x, dtype=float), dt,
+                     np.asarray(tau, dtype=float), vc, self._p)
+        x_next[2] = wrap_angle(x_next[2])
+        return x_next
+
+    def casadi_function(self):
+        """CasADi ``Function('f', [x(6), tau(3), current(2), p(22)], [x_dot(6)])``."""
+        if self._casadi is None:
+            import casadi as ca
+            x = ca.SX.sym("x", 6)
+            tau = ca.SX.sym("tau", 3)
+            vc = ca.SX.sym("current", 2)
+            p = ca.SX.sym("p", 22)
+            self._casadi = ca.Function("vessel_f", [x, tau, vc, p],
+                                       [hull_derivatives(x, tau, vc, p, ops=ca)],
+                                       ["x", "tau", "current", "p"], ["x_dot"])
+        return self._casadi
+
+    def linearize(self, x0, tau0, current=None):
+        """Jacobians (A, B) of the hull dynamics at (x0, tau0), shapes (6, 6) and (6, 3)."""
+        import casadi as ca
+        f = self.casadi_function()
+        x = ca.SX.sym("x", 6)
+        tau = ca.SX.sym("tau", 3)
+        vc = self.current if current is None else np.asarray(current, dtype=float)
+        expr = f(x, tau, vc, self.p)
+        jac = ca.Function("jac", [x, tau], [ca.jacobian(expr, x), ca.jacobian(expr, tau)])
+        A, B = jac(_state(x0), as_array(tau0, "tau0", (3,)))
+        return np.array(A), np.array(B)
+
+    def steady_surge_speed(self, X: float) -> float:
+        """Steady surge speed [m/s] under a pure surge force X [N] (solves X = d11(u) u)."""
+        h = self.params.hull
+        roots = np.roots([-h.Xuuu * np.sign(X), -h.Xuu * np.sign(X), -h.Xu, -abs(X)])
+        real = [r.real for r in roots if abs(r.imag) < 1e-9 and r.real >= 0]
+        return float(np.sign(X) * min(real))
+
+
+@dataclass
+class PlantState:
+    """Plant state: hull state ``x`` (6,), thrusts ``f`` (n,) [N], azimuths ``alpha`` (n,) [rad]."""
+
+    x: np.ndarray
+    f: np.ndarray
+    alpha: np.ndarray
+
+    def copy(self) -> "PlantState":
+        return PlantState(self.x.copy(), self.f.copy(), self.alpha.copy())
+
+
+class Plant:
+    """Hull + thrusters: the pure core behind the closed loop and the plant FMUs.
+
+    ``step(t, dt, inputs)`` takes ``inputs = {"f_cmd": (n,), "alpha_cmd": (n,)}``
+    and optionally ``"current": (2,)``. Per step: the actuators move first
+    (:func:`~vessel_model.dynamics.actuator_step`), then the hull is integrated
+    with RK4 over ``n_sub`` sub-steps holding the achieved wrench.
+    """
+
+    def __init__(self, params: VesselParams | None = None, x0=None, current=None,
+                 alpha0=None, n_sub: int = 1):
+        self.vessel = Vessel(params, current)
+        self.params = self.vessel.params
+        tp = self.params.thrusters
+        n = tp.n
+        self.n_sub = int(n_sub)
+        self.state = PlantState(
+            x=np.zeros(6) if x0 is None else _state(x0).copy(),
+            f=np.zeros(n),
+            alpha=np.zeros(n) if alpha0 is None else as_array(alpha0, "alpha0", (n,)).copy(),
+        )
+
+    def outputs(self) -> dict:
+        tp = self.params.thrusters
+        tau = thruster_wrench(self.state.f, self.state.alpha, tp.positions)
+        return {"x": self.state.x.copy(), "f": self.state.f.copy(),
+                "alpha": self.state.alpha.copy(), "tau": tau}
+
+    def step(self, t: float, dt: float, inputs: dict) -> dict:
+        """Advance the plant by ``dt`` [s]; returns :meth:`outputs` after the step."""
+        tp = self.params.thrusters
+        s = self.state
+        s.f, s.alpha = actuator_step(s.f, s.alpha, np.asarray(inputs["f_cmd"], dtype=float),
+                                     np.asarray(inputs["alpha_cmd"], dtype=float), dt,
+                                     tp.thrust_time_constant_s, tp.azimuth_rate_max_rad_s,
+                                     tp.thrust_curve_min_n, tp.thrust_curve_max_n)
+        tau = thruster_wrench(s.f, s.alpha, tp.positions)
+        current = inputs.get("current")
+        h = dt / self.n_sub
+        for _ in range(self.n_sub):
+            s.x = self.vessel.step(s.x, tau, h, current)
+        return self.outputs()
+
+
+def casadi_plant_step(params: VesselParams | None = None, n_sub: int = 1):
+    """CasADi ``Function`` of one :class:`Plant` step, for code generation.
+
+    Inputs: ``x`` (6), ``f`` (n), ``alpha`` (n), ``f_cmd`` (n), ``alpha_cmd`` (n),
+    ``current`` (2), ``p`` (22 hull parameters), ``dt`` (1).
+    Outputs: ``x_next`` (6), ``f_next`` (n), ``alpha_next`` (n).
+    The heading is wrapped with atan2, matching :func:`~vessel_model.angles.wrap_angle`
+    except exactly at +pi.
+    """
+    import casadi as ca
+
+    params = params if params is not None else milliampere()
+    tp = params.thrusters
+    n = tp.n
+    x = ca.SX.sym("x", 6)
+    f = ca.SX.sym("f", n)
+    alpha = ca.SX.sym("alpha", n)
+    f_cmd = ca.SX.sym("f_cmd", n)
+    a_cmd = ca.SX.sym("alpha_cmd", n)
+    vc = ca.SX.sym("current", 2)
+    p = ca.SX.sym("p", 22)
+    dt = ca.SX.sym("dt")
+    f1, a1 = actuator_step(f, alpha, f_cmd, a_cmd, dt, tp.thrust_time_constant_s,
+                           tp.azimuth_rate_max_rad_s, tp.thrust_curve_min_n,
+                           tp.thrust_curve_max_n, ops=ca)
+    tau = thruster_wrench(f1, a1, tp.positions, ops=ca)
+    xn = x
+    h = dt / n_sub
+    for _ in range(n_sub):
+        xn = rk4(lambda xx: hull_derivatives(xx, tau, vc, p, ops=ca), xn, h)
+    xn = ca.vertcat(xn[0], xn[1], ca.atan2(ca.sin(xn[2]), ca.cos(xn[2])), xn[3], xn[4], xn[5])
+    return ca.Function("plant_step", [x, f, alpha, f_cmd, a_cmd, vc, p, dt], [xn, f1, a1],
+                       ["x", "f", "alpha", "f_cmd", "alpha_cmd", "current", "p", "dt"],
+                       ["x_next", "f_next", "alpha_next"])
