@@ -25,7 +25,7 @@ import math
 import numpy as np
 
 __all__ = ["HULL_PARAM_NAMES", "hull_vector", "hull_derivatives", "thrust_matrix",
-           "thruster_wrench", "actuator_step", "rk4"]
+           "thruster_wrench", "actuator_step", "rk4", "rk4_scalar"]
 
 HULL_PARAM_NAMES = (
     "m11", "m22", "m23", "m32", "m33",
@@ -48,7 +48,7 @@ def _abs(ops, x):
 
 def _vec(ops, *items):
     if ops is math:
-        return np.array(items, dtype=float)
+        return tuple(items)
     if ops is np:
         return np.stack(np.broadcast_arrays(*items))
     return ops.vertcat(*items)
@@ -74,7 +74,8 @@ def hull_derivatives(x, tau, current, p, ops=math):
     Returns
     -------
     array, shape (6,)
-        [N_dot, E_dot, psi_dot, u_dot, v_dot, r_dot].
+        [N_dot, E_dot, psi_dot, u_dot, v_dot, r_dot] (a tuple of floats for
+        ``ops=math``, an ndarray for numpy, an SX/MX column for casadi).
     """
     (m11, m22, m23, m32, m33, Xu, Xuu, Xuuu, Yv, Yvv, Yvvv, Yr, Yrv, Yvr, Yrr,
      Nv, Nvv, Nrv, Nr, Nvr, Nrr, Nrrr) = [p[i] for i in range(22)]
@@ -156,6 +157,17 @@ def actuator_step(f, alpha, f_cmd, alpha_cmd, dt, time_constant, rate_max,
     step = ops.fmin(ops.fmax(err, -rate_max * dt), rate_max * dt)
     a_next = alpha + step
     return f + (fc - f) * k, ops.atan2(ops.sin(a_next), ops.cos(a_next))
+
+
+def rk4_scalar(fun, x, dt, *args):
+    """:func:`rk4` on tuples of Python floats (``fun`` returns a tuple): the fast path for one state."""
+    h2 = 0.5 * dt
+    k1 = fun(x, *args)
+    k2 = fun(tuple(a + h2 * b for a, b in zip(x, k1)), *args)
+    k3 = fun(tuple(a + h2 * b for a, b in zip(x, k2)), *args)
+    k4 = fun(tuple(a + dt * b for a, b in zip(x, k3)), *args)
+    h6 = dt / 6.0
+    return tuple(a + h6 * (b + 2.0 * c + 2.0 * d + e) for a, b, c, d, e in zip(x, k1, k2, k3, k4))
 
 
 def rk4(fun, x, dt, *args):

@@ -12,7 +12,7 @@ import numpy as np
 
 from .angles import wrap_angle
 from .config import as_array
-from .dynamics import actuator_step, hull_derivatives, hull_vector, rk4, thruster_wrench
+from .dynamics import actuator_step, hull_derivatives, hull_vector, rk4, rk4_scalar, thruster_wrench
 from .params import VesselParams, milliampere
 
 __all__ = ["Vessel", "Plant", "PlantState", "casadi_plant_step"]
@@ -43,14 +43,15 @@ class Vessel:
     def derivatives(self, x, tau, current=None) -> np.ndarray:
         """State derivative, shape (6,), for state ``x`` = [N, E, psi, u, v, r] and
         generalised force ``tau`` = [X, Y, N] [N, N, N m]."""
-        vc = self.current if current is None else np.asarray(current, dtype=float)
-        return hull_derivatives(np.asarray(x, dtype=float), np.asarray(tau, dtype=float), vc, self._p)
+        vc = self.current if current is None else current
+        return np.array(hull_derivatives(tuple(map(float, x)), tuple(map(float, tau)),
+                                         tuple(map(float, vc)), self._p))
 
     def step(self, x, tau, dt, current=None) -> np.ndarray:
         """One RK4 step of length ``dt`` [s] with ``tau`` held; psi wrapped to [-pi, pi)."""
-        vc = self.current if current is None else np.asarray(current, dtype=float)
-        x_next = rk4(hull_derivatives, np.asarray(x, dtype=float), dt,
-                     np.asarray(tau, dtype=float), vc, self._p)
+        vc = self.current if current is None else current
+        x_next = np.array(rk4_scalar(hull_derivatives, tuple(map(float, x)), float(dt),
+                                     tuple(map(float, tau)), tuple(map(float, vc)), self._p))
         x_next[2] = wrap_angle(x_next[2])
         return x_next
 
@@ -120,22 +121,22 @@ class Plant:
             f=np.zeros(n),
             alpha=np.zeros(n) if alpha0 is None else as_array(alpha0, "alpha0", (n,)).copy(),
         )
+        self._positions = tp.positions
+        self._act = (tp.thrust_time_constant_s, tp.azimuth_rate_max_rad_s,
+                     tp.thrust_curve_min_n, tp.thrust_curve_max_n)
+        self._tau = thruster_wrench(self.state.f, self.state.alpha, self._positions)
 
     def outputs(self) -> dict:
-        tp = self.params.thrusters
-        tau = thruster_wrench(self.state.f, self.state.alpha, tp.positions)
+        """Current outputs: ``x`` (6,), ``f`` (n,) [N], ``alpha`` (n,) [rad], ``tau`` (3,) achieved wrench."""
         return {"x": self.state.x.copy(), "f": self.state.f.copy(),
-                "alpha": self.state.alpha.copy(), "tau": tau}
+                "alpha": self.state.alpha.copy(), "tau": self._tau.copy()}
 
     def step(self, t: float, dt: float, inputs: dict) -> dict:
         """Advance the plant by ``dt`` [s]; returns :meth:`outputs` after the step."""
-        tp = self.params.thrusters
         s = self.state
         s.f, s.alpha = actuator_step(s.f, s.alpha, np.asarray(inputs["f_cmd"], dtype=float),
-                                     np.asarray(inputs["alpha_cmd"], dtype=float), dt,
-                                     tp.thrust_time_constant_s, tp.azimuth_rate_max_rad_s,
-                                     tp.thrust_curve_min_n, tp.thrust_curve_max_n)
-        tau = thruster_wrench(s.f, s.alpha, tp.positions)
+                                     np.asarray(inputs["alpha_cmd"], dtype=float), dt, *self._act)
+        tau = self._tau = thruster_wrench(s.f, s.alpha, self._positions)
         current = inputs.get("current")
         h = dt / self.n_sub
         for _ in range(self.n_sub):
