@@ -1,0 +1,204 @@
+"""The motion controller: one block that follows a path or holds a station.
+
+:class:`MotionController` is the pure core between navigation and thrust
+allocation. It owns an LOS follower with heading and surge-speed autopilots
+(mode :attr:`MotionMode.PATH_FOLLOWING`, allocated in ``"transit"`` mode) and a
+DP controller (mode :attr:`MotionMode.STATION_KEEPING`, allocated in ``"dp"``
+mode). It only ever sees the navigation *estimate* (eta_hat, nu_hat).
+
+Mode logic
+----------
+- ``set_path(path)`` starts path following on ``path`` (never modified);
+  the heading and speed references start from the current estimate.
+- ``set_station(point_n, heading)`` starts station keeping at a world point.
+- When the LOS follower reports the path finished (the last waypoint's
+  acceptance circle entered or the normal of the last leg end passed), the
+  controller switches by itself to station keeping at the **last waypoint**
+  with the **course of the last leg** as heading; the DP reference model
+  starts from the current estimate, so the vessel glides onto the point.
+- Before either is called, the first ``step`` holds station at the pose it
+  is given (a vessel without orders keeps its position).
+
+Heading in path following: LOS gives a desired course chi_d; with
+``crab_compensation`` the heading command is ``psi_d = chi_d - beta_hat``,
+with the estimated sideslip ``beta_hat = atan2(v_hat, u_hat)`` (limited to
+``crab_max_rad`` and used only above ``crab_min_speed_m_s``), so a current
+across the leg does not leave a standing cross-track error.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from enum import Enum
+
+import numpy as np
+
+from vessel_model import VesselParams, wrap_angle
+from vessel_model.config import as_array, as_float
+
+from .controllers import (DPController, DPDesign, HeadingController, LoopDesign, ReferenceDesign,
+                          SurgeSpeedController)
+from .los import LOSGuidance
+from .path import DEFAULT_ACCEPTANCE_RADIUS_M, DEFAULT_LOOKAHEAD_M, Path
+
+__all__ = ["MotionMode", "MotionDesign", "MotionController"]
+
+
+class MotionMode(Enum):
+    """What the motion controller is doing."""
+
+    PATH_FOLLOWING = "path_following"
+    STATION_KEEPING = "station_keeping"
+
+
+#: Allocation mode string per motion mode (the allocator's ``mode`` argument).
+ALLOC_MODE = {MotionMode.PATH_FOLLOWING: "transit", MotionMode.STATION_KEEPING: "dp"}
+
+
+@dataclass(frozen=True)
+class MotionDesign:
+    """Tuning of :class:`MotionController` (defaults documented in docs/guidance.md).
+
+    Attributes
+    ----------
+    lookahead_m, acceptance_radius_m : float
+        LOS lookahead Delta and acceptance radius R [m] (paper: 10 m, 7.5 m).
+    heading : LoopDesign
+        Heading loop (bandwidth [rad/s], damping).
+    heading_reference : ReferenceDesign
+        Heading reference model; ``rate_max`` is the turn-rate limit [rad/s].
+    surge : LoopDesign
+        Surge-speed loop.
+    speed_accel_max : float
+        Rate limit of the speed reference [m/s^2].
+    dp : DPDesign
+        Station-keeping controller.
+    crab_compensation : bool
+        Subtract the estimated sideslip from the LOS course.
+    crab_min_speed_m_s, crab_max_rad : float
+        Speed below which no sideslip is estimated [m/s]; sideslip limit [rad].
+    """
+
+    lookahead_m: float = DEFAULT_LOOKAHEAD_M
+    acceptance_radius_m: float = DEFAULT_ACCEPTANCE_RADIUS_M
+    heading: LoopDesign = LoopDesign(0.3)
+    heading_reference: ReferenceDesign = ReferenceDesign(0.5, 1.0, rate_max=math.radians(10.0),
+                                                        accel_max=math.radians(3.0))
+    surge: LoopDesign = LoopDesign(0.3)
+    speed_accel_max: float = 0.05
+    dp: DPDesign = field(default_factory=DPDesign)
+    crab_compensation: bool = True
+    crab_min_speed_m_s: float = 0.2
+    crab_max_rad: float = math.radians(20.0)
+
+
+class MotionController:
+    """Path following (LOS) and station keeping (DP) on the navigation estimate.
+
+    Parameters
+    ----------
+    params : VesselParams
+        Vessel parameters (all gains are derived from them).
+    dt : float
+        Control step [s].
+    design : MotionDesign, optional
+        Tuning; the defaults meet the targets of issue 2.
+
+    Notes
+    -----
+    ``step(t, dt, {"eta": eta_hat (3,), "nu": nu_hat (3,)})`` returns a dict with
+    ``tau`` (3,) [N, N, N m] in {b}, ``alloc_mode`` (``"transit"`` | ``"dp"``),
+    ``mode`` (:class:`MotionMode`), ``psi_d`` desired heading [rad] (LOS course
+    minus sideslip, or the DP set-point heading), ``psi_ref`` reference-model
+    heading [rad], ``U_d`` commanded speed [m/s] (0 in DP), ``cross_track_m``
+    [m] (NaN in DP), ``wp_index`` (waypoint approached; 0 without a path),
+    ``waypoints_reached``, ``finished`` (path done), ``station`` (3,) the DP
+    set-point [N, E, psi] (NaN while path following) and ``eta_ref`` (3,) the
+    reference pose (DP) [m, m, rad].
+    """
+
+    def __init__(self, params: VesselParams, dt: float = 0.05, design: MotionDesign | None = None):
+        self.params = params
+        self.dt = as_float(dt, "dt", positive=True)
+        self.design = design if design is not None else MotionDesign()
+        d = self.design
+        self.heading = HeadingController(params, d.heading, d.heading_reference)
+        self.speed = SurgeSpeedController(params, d.surge, accel_max=d.speed_accel_max)
+        self.dp = DPController(params, dt, d.dp)
+        self.mode: MotionMode | None = None
+        self.path: Path | None = None
+        self.los: LOSGuidance | None = None
+        self._reset_autopilots = False
+        self._last_los: dict | None = None
+
+    # --- orders -------------------------------------------------------------
+    def set_path(self, path: Path) -> None:
+        """Follow ``path`` (LOS) from now on."""
+        if not isinstance(path, Path):
+            raise TypeError(f"path: expected a guidance.Path, got {type(path).__name__}")
+        self.path = path
+        self.los = LOSGuidance(path, self.design.lookahead_m, self.design.acceptance_radius_m)
+        self.mode = MotionMode.PATH_FOLLOWING
+        self._reset_autopilots = True
+        self._last_los = None
+
+    def set_station(self, point_n, heading: float, eta=None, nu=None) -> None:
+        """Hold ``point_n`` (2,) [north, east] in {n} at ``heading`` [rad].
+
+        ``eta``/``nu`` (optional): current estimate, to start the DP
+        reference there at once; otherwise it starts at the next ``step``.
+        """
+        p = as_array(point_n, "point_n", (2,))
+        self.dp.set_setpoint(p, heading, eta, nu)
+        self.mode = MotionMode.STATION_KEEPING
+
+    # --- core -----------------------------------------------------------------
+    def step(self, t: float, dt: float, inputs: dict) -> dict:
+        """One control step on the estimate; see the class notes for the outputs."""
+        eta = inputs["eta"]
+        nu = inputs["nu"]
+        if self.mode is None:
+            self.set_station(eta[:2], float(eta[2]))
+        if self.mode is MotionMode.PATH_FOLLOWING:
+            out = self._follow(t, dt, eta, nu)
+            if out is not None:
+                return out
+            # Path finished: hold the last waypoint with the last leg's course.
+            self.set_station(self.path.end, float(self.path.leg_angles[-1]), eta, nu)
+        return self._hold(t, dt, eta, nu)
+
+    def _follow(self, t, dt, eta, nu):
+        d = self.design
+        psi, u, v, r = float(eta[2]), float(nu[0]), float(nu[1]), float(nu[2])
+        if self._reset_autopilots:
+            self.heading.reset(psi, r)
+            self.speed.reset(u)
+            self._reset_autopilots = False
+        g = self.los.step(t, dt, {"eta": eta})
+        self._last_los = g
+        if g["finished"]:
+            return None
+        beta = 0.0
+        if d.crab_compensation and u > d.crab_min_speed_m_s:
+            beta = min(max(math.atan2(v, u), -d.crab_max_rad), d.crab_max_rad)
+        psi_d = wrap_angle(g["psi_d"] - beta)
+        n_cmd, psi_r, _ = self.heading.step(psi_d, psi, r, dt)
+        x_cmd, _ = self.speed.step(g["U_d"], u, dt)
+        nan3 = np.full(3, np.nan)
+        return {"tau": np.array([x_cmd, 0.0, n_cmd]), "alloc_mode": "transit",
+                "mode": MotionMode.PATH_FOLLOWING, "psi_d": psi_d, "psi_ref": psi_r,
+                "U_d": g["U_d"], "cross_track_m": g["cross_track_m"], "wp_index": g["wp_index"],
+                "waypoints_reached": g["waypoints_reached"], "finished": False,
+                "station": nan3, "eta_ref": nan3}
+
+    def _hold(self, t, dt, eta, nu):
+        o = self.dp.step(t, dt, {"eta": eta, "nu": nu})
+        sp = self.dp.setpoint
+        g = self._last_los
+        return {"tau": o["tau"], "alloc_mode": "dp", "mode": MotionMode.STATION_KEEPING,
+                "psi_d": sp[2], "psi_ref": float(o["eta_ref"][2]), "U_d": 0.0,
+                "cross_track_m": math.nan,
+                "wp_index": 0 if g is None else g["wp_index"],
+                "waypoints_reached": 0 if g is None else g["waypoints_reached"],
+                "finished": bool(g is not None and g["finished"]),
+                "station": np.array(sp), "eta_ref": o["eta_ref"]}

@@ -1,0 +1,159 @@
+"""Tuning tools: linear models of the plant and the DP loop with python-control.
+
+The hull is linearised with CasADi (exact Jacobians of the one model in
+:mod:`vessel_model.dynamics`), turned into a python-control state-space
+model, and closed with the DP controller's PID gains per axis to report
+gain/phase margins, bandwidth and step responses.
+
+Model used for the DP loop (per body axis i, about rest, small heading
+error, so the rotation R(psi) is the identity):
+
+    plant      P_i(s) = 1 / (s (m_i s + d_i))     (position per force)
+               from the linearised M^-1 and D_L of the 3-DOF model, with
+               the first-order thruster lag 1 / (T s + 1) in series
+    controller C_i(s) = Kp + Ki / s + Kd s / (T_f s + 1)
+
+The full 6-state MIMO linear model (``hull_statespace``) is also returned
+for inspection.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from vessel_model import Vessel, VesselParams
+
+from .controllers import DPController, DPDesign
+
+__all__ = ["linearize_hull", "hull_statespace", "dp_axis_loops", "DPLoopReport", "analyse_dp",
+           "AXES"]
+
+AXES = ("surge", "sway", "yaw")
+
+
+def linearize_hull(vessel: Vessel, x0, tau0, current=None):
+    """Jacobians (A, B) of the hull dynamics at (x0, tau0), shapes (6, 6), (6, 3).
+
+    Built from :meth:`vessel_model.Vessel.casadi_function` with
+    ``casadi.jacobian`` (the same CasADi function as ``Vessel.linearize``).
+    """
+    import casadi as ca
+    f = vessel.casadi_function()
+    x = ca.SX.sym("x", 6)
+    tau = ca.SX.sym("tau", 3)
+    vc = vessel.current if current is None else np.asarray(current, dtype=float)
+    expr = f(x, tau, vc, vessel.p)
+    jac = ca.Function("hull_jacobians", [x, tau], [ca.jacobian(expr, x), ca.jacobian(expr, tau)])
+    A, B = jac(np.asarray(x0, dtype=float), np.asarray(tau0, dtype=float))
+    return np.array(A), np.array(B)
+
+
+def hull_statespace(params: VesselParams, x0=None, tau0=None):
+    """python-control ``StateSpace`` of the hull linearised at (x0, tau0) (default: rest).
+
+    States x = [N, E, psi, u, v, r], inputs tau = [X, Y, N], outputs eta = [N, E, psi].
+    """
+    import control
+    vessel = Vessel(params)
+    x0 = np.zeros(6) if x0 is None else np.asarray(x0, dtype=float)
+    tau0 = np.zeros(3) if tau0 is None else np.asarray(tau0, dtype=float)
+    A, B = linearize_hull(vessel, x0, tau0)
+    C = np.hstack([np.eye(3), np.zeros((3, 3))])
+    return control.ss(A, B, C, np.zeros((3, 3)), inputs=["X", "Y", "N"],
+                      outputs=["north", "east", "psi"],
+                      states=["north", "east", "psi", "u", "v", "r"])
+
+
+def dp_axis_loops(params: VesselParams, design: DPDesign | None = None, derivative_filter_s: float = 0.5):
+    """Per-axis plant, controller and loop transfer functions of the DP loop.
+
+    Returns
+    -------
+    dict
+        axis -> {"plant", "controller", "loop", "closed"} python-control
+        ``TransferFunction`` objects (position per force; force per position
+        error; L = C P; T = L / (1 + L)).
+    """
+    import control
+    ss = hull_statespace(params)
+    A = np.asarray(ss.A)
+    B = np.asarray(ss.B)
+    dp = DPController(params, design=design)
+    T = params.thrusters.thrust_time_constant_s
+    s = control.tf("s")
+    out = {}
+    for i, axis in enumerate(AXES):
+        # Decoupled axis from the linearised model: nu_i' = A[3+i,3+i] nu_i + B[3+i,i] tau_i.
+        a = A[3 + i, 3 + i]
+        b = B[3 + i, i]
+        plant = b / (s * (s - a)) / (T * s + 1)
+        kp, ki, kd = dp.Kp[i, i], dp.Ki[i, i], dp.Kd[i, i]
+        ctrl = kp + ki / s + kd * s / (derivative_filter_s * s + 1)
+        loop = control.minreal(ctrl * plant, verbose=False)
+        out[axis] = {"plant": plant, "controller": ctrl, "loop": loop,
+                     "closed": control.feedback(loop, 1), "gains": (kp, ki, kd)}
+    return out
+
+
+@dataclass(frozen=True)
+class DPLoopReport:
+    """Margins and step-response figures of one DP axis."""
+
+    axis: str
+    kp: float
+    ki: float
+    kd: float
+    gain_margin_db: float
+    phase_margin_deg: float
+    crossover_rad_s: float
+    bandwidth_rad_s: float
+    rise_time_s: float
+    settling_time_s: float
+    overshoot_percent: float
+    stable: bool
+
+    def as_dict(self) -> dict:
+        import dataclasses
+        d = dataclasses.asdict(self)
+        return {k: (None if isinstance(v, float) and not math.isfinite(v) else v) for k, v in d.items()}
+
+
+def analyse_dp(params: VesselParams, design: DPDesign | None = None, t_final: float = 120.0):
+    """Margins, bandwidth and step responses of each DP axis.
+
+    Returns
+    -------
+    reports : list of DPLoopReport
+    loops : dict
+        As :func:`dp_axis_loops`, plus ``"step"`` (t, y) and ``"bode"``
+        (omega, mag, phase) per axis for plotting.
+    """
+    import control
+    loops = dp_axis_loops(params, design)
+    reports = []
+    t = np.linspace(0.0, t_final, 2001)
+    w = np.logspace(-3, 1, 400)
+    for axis, lp in loops.items():
+        gm, pm, wg, wc = control.margin(lp["loop"])
+        closed = lp["closed"]
+        stable = bool(np.all(np.real(control.poles(closed)) < 0))
+        resp = control.step_response(closed, T=t)
+        info = control.step_info(closed, T=t)
+        try:
+            bw = float(control.bandwidth(closed))
+        except Exception:   # noqa: BLE001 - python-control raises for non-finite bandwidth
+            bw = float("nan")
+        mag, phase, omega = control.frequency_response(lp["loop"], w).magnitude.squeeze(), \
+            control.frequency_response(lp["loop"], w).phase.squeeze(), w
+        lp["step"] = (np.asarray(resp.time), np.asarray(resp.outputs).squeeze())
+        lp["bode"] = (omega, np.asarray(mag), np.asarray(phase))
+        kp, ki, kd = lp["gains"]
+        reports.append(DPLoopReport(
+            axis=axis, kp=float(kp), ki=float(ki), kd=float(kd),
+            gain_margin_db=float(20 * np.log10(gm)) if np.isfinite(gm) and gm > 0 else float("inf"),
+            phase_margin_deg=float(pm), crossover_rad_s=float(wc), bandwidth_rad_s=bw,
+            rise_time_s=float(info["RiseTime"]), settling_time_s=float(info["SettlingTime"]),
+            overshoot_percent=float(info["Overshoot"]), stable=stable))
+    return reports, loops
