@@ -1,0 +1,229 @@
+"""Shared pieces of every allocator: modes, the result type, bounds and input checks.
+
+Thrusters, their limits and the transit ("virtual rudder") layout come from
+:class:`vessel_model.params.ThrusterParams`; nothing here repeats a number of
+the model.
+
+Azimuth bounds per step. With the previous command ``alpha0`` (rad), the rate
+limit ``rate`` (rad/s) and the step ``dt`` (s), the change ``d = alpha - alpha0``
+satisfies ``|d| <= rate * dt``. An allowed sector (centre ``c``, half-width
+``h``) adds ``-h - delta <= d <= h - delta`` with ``delta = wrap(alpha0 - c)``.
+When ``alpha0`` lies outside its sector (after a mode switch) the two intervals
+do not meet; the thruster then walks towards the sector centre, the shorter
+way round, at the rate limit (``d = clip(-delta, -rate dt, rate dt)``).
+"""
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from vessel_model.angles import wrap_angle
+from vessel_model.config import as_array
+from vessel_model.dynamics import thrust_matrix
+
+__all__ = ["AllocationMode", "AllocationResult", "parse_mode", "check_tau", "ModeLimits",
+           "mode_limits", "azimuth_step_bounds", "RATE_MARGIN"]
+
+#: Fraction of the rate limit actually used, so that a command never exceeds
+#: the limit by a rounding error after wrapping.
+RATE_MARGIN = 1.0 - 1e-9
+
+
+class AllocationMode(str, enum.Enum):
+    """What the thrusters may do.
+
+    ``DP``: free azimuths, thrust in [thrust_min_n, thrust_max_n].
+    ``TRANSIT``: "virtual rudder": every azimuth within
+    +-transit_sector_half_width_rad of its transit angle; thrusters whose
+    transit angle points aft (cos < 0, the fore pair at pi) run reversed with
+    thrust in [-thrust_max_n, -thrust_min_n], so they pull the hull forward.
+    """
+
+    DP = "dp"
+    TRANSIT = "transit"
+
+
+def parse_mode(mode) -> AllocationMode:
+    """Return the :class:`AllocationMode` for an Enum member or its string value.
+
+    Raises
+    ------
+    ValueError
+        For anything else, naming the accepted values.
+    """
+    if isinstance(mode, AllocationMode):
+        return mode
+    if isinstance(mode, str):
+        try:
+            return AllocationMode(mode.lower())
+        except ValueError:
+            pass
+    accepted = ", ".join(repr(m.value) for m in AllocationMode)
+    raise ValueError(f"unknown allocation mode {mode!r}; expected one of {accepted} "
+                     "(or an AllocationMode member)")
+
+
+def check_tau(tau) -> np.ndarray:
+    """Validate a desired wrench: finite, shape (3,) [X N, Y N, N N m] in {b}.
+
+    Raises
+    ------
+    vessel_model.config.ConfigError
+        (a ``ValueError``) naming ``tau`` and what was expected.
+    """
+    if type(tau) is np.ndarray and tau.shape == (3,) and tau.dtype == np.float64:
+        if np.isfinite(tau).all():
+            return tau
+    return as_array(tau, "tau (desired wrench [X, Y, N] in N, N, N m)", (3,))
+
+
+@dataclass(frozen=True, eq=False)
+class AllocationResult:
+    """One allocation: the thruster command and what it achieves.
+
+    Attributes
+    ----------
+    f : ndarray, shape (n,)
+        Thrust command [N] (negative = reversed).
+    alpha : ndarray, shape (n,)
+        Azimuth command [rad] in [-pi, pi), 0 = pointing ahead, positive towards starboard.
+    tau : ndarray, shape (3,)
+        Wrench the command achieves, ``B(alpha) f`` evaluated exactly [N, N, N m] in {b}.
+    slack : ndarray, shape (3,)
+        Part of the desired wrench the allocator gave up [N, N, N m] (zero when feasible).
+    feasible : bool
+        True when the desired wrench was reachable within every limit this step.
+    ok : bool
+        True when the solver returned a valid answer; False when this is the
+        last valid command repeated after a failure.
+    message : str
+        Empty when all is well; otherwise what happened.
+    """
+
+    f: np.ndarray
+    alpha: np.ndarray
+    tau: np.ndarray
+    slack: np.ndarray
+    feasible: bool
+    ok: bool
+    message: str = ""
+
+    def __post_init__(self):
+        for name in ("f", "alpha", "tau", "slack"):
+            arr = np.array(getattr(self, name), dtype=float)
+            arr.flags.writeable = False
+            object.__setattr__(self, name, arr)
+
+    def __iter__(self):
+        """Yield ``(f, alpha, tau)`` so ``f, alpha, tau = alloc.allocate(tau_d)`` works."""
+        yield self.f
+        yield self.alpha
+        yield self.tau
+
+
+@dataclass(frozen=True)
+class ModeLimits:
+    """Per-thruster limits of one mode.
+
+    Attributes
+    ----------
+    f_lo, f_hi : ndarray, shape (n,)
+        Thrust bounds [N].
+    sector_centre, sector_half_width : ndarray, shape (n,)
+        Allowed azimuth interval [rad]; half-width >= pi means free.
+    sign : ndarray, shape (n,)
+        +1 where thrust is forward, -1 where it is reversed (used to
+        linearise around a non-zero thrust).
+    """
+
+    f_lo: np.ndarray
+    f_hi: np.ndarray
+    sector_centre: np.ndarray
+    sector_half_width: np.ndarray
+    sign: np.ndarray = field(default=None)
+
+    def __post_init__(self):
+        if self.sign is None:
+            object.__setattr__(self, "sign", np.where(self.f_hi > 0.0, 1.0, -1.0))
+
+
+def sectors_from_intervals(intervals, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """Allowed azimuth intervals ``[[lo, hi], ...]`` (rad, counter-clockwise from lo to hi,
+    i.e. increasing angle) as (centre, half-width); ``None`` rows or ``None`` mean free."""
+    centre = np.zeros(n)
+    half = np.full(n, np.pi)
+    if intervals is None:
+        return centre, half
+    if len(intervals) != n:
+        raise ValueError(f"sectors: expected {n} rows of [lo, hi] rad (or None), got {len(intervals)}")
+    for i, row in enumerate(intervals):
+        if row is None:
+            continue
+        lo, hi = as_array(row, f"sectors[{i}] ([lo, hi] rad)", (2,))
+        width = float(np.mod(hi - lo, 2.0 * np.pi))
+        if width <= 0.0:
+            raise ValueError(f"sectors[{i}]: expected an interval of positive width, got [{lo}, {hi}]")
+        centre[i] = wrap_angle(lo + 0.5 * width)
+        half[i] = 0.5 * width
+    return centre, half
+
+
+def mode_limits(thrusters, mode: AllocationMode, dp_sectors=None) -> ModeLimits:
+    """Limits of ``mode`` read from :class:`~vessel_model.params.ThrusterParams`.
+
+    Parameters
+    ----------
+    thrusters : ThrusterParams
+    mode : AllocationMode
+    dp_sectors : sequence of n ``[lo, hi]`` rows (rad) or None, optional
+        Allowed azimuth intervals in DP (None = free).
+    """
+    n = thrusters.n
+    lo = np.full(n, float(thrusters.thrust_min_n))
+    hi = np.full(n, float(thrusters.thrust_max_n))
+    if mode is AllocationMode.DP:
+        centre, half = sectors_from_intervals(dp_sectors, n)
+        return ModeLimits(lo, hi, centre, half, np.ones(n))
+    centre = np.asarray(thrusters.transit_angles_rad, dtype=float)
+    half = np.full(n, float(thrusters.transit_sector_half_width_rad))
+    reversed_ = np.cos(centre) < 0.0
+    f_lo = np.where(reversed_, -hi, lo)
+    f_hi = np.where(reversed_, -lo, hi)
+    return ModeLimits(f_lo, f_hi, centre, half, np.where(reversed_, -1.0, 1.0))
+
+
+def azimuth_step_bounds(alpha0, limits: ModeLimits, step: float) -> tuple[np.ndarray, np.ndarray]:
+    """Bounds on the azimuth change ``d = alpha - alpha0`` for one step.
+
+    Parameters
+    ----------
+    alpha0 : ndarray, shape (n,)
+        Previous azimuth command [rad].
+    limits : ModeLimits
+    step : float
+        Largest change allowed by the rate limit, ``rate * dt`` [rad].
+
+    Returns
+    -------
+    d_lo, d_hi : ndarray, shape (n,)
+        ``d_lo <= d <= d_hi`` [rad]; equal when the thruster walks back into its sector.
+    """
+    step = step * RATE_MARGIN
+    delta = wrap_angle(alpha0 - limits.sector_centre)
+    half = limits.sector_half_width
+    free = half >= np.pi
+    lo = np.where(free, -step, np.maximum(-step, -half - delta))
+    hi = np.where(free, step, np.minimum(step, half - delta))
+    outside = lo > hi
+    if outside.any():
+        walk = np.clip(-delta, -step, step)
+        lo = np.where(outside, walk, lo)
+        hi = np.where(outside, walk, hi)
+    return lo, hi
+
+
+def exact_wrench(f, alpha, positions) -> np.ndarray:
+    """``B(alpha) f`` [N, N, N m], the wrench a command produces (no linearisation)."""
+    return thrust_matrix(alpha, positions) @ f
