@@ -1,0 +1,344 @@
+"""A small OpenAI-compatible chat-completions client with a hard per-call deadline.
+
+Requests go to ``{base_url}/chat/completions`` (a ``base_url`` that already
+ends in ``/chat/completions`` is used as given) through ``httpx``. The API
+key is read from the first set environment variable of
+``SEMANTIC_LOOKOUT_API_KEY``, ``OPENAI_API_KEY`` and sent only as the
+``Authorization: Bearer`` header; it is never logged, printed or stored in a
+record.
+
+Deadline: every call (including the structured-output fallback below) runs
+under ``asyncio.wait_for(timeout_s)``; when the deadline passes the request
+is cancelled and the call is reported as ``timeout``. Nothing is retried past
+the deadline.
+
+Structured output: with ``structured_output="auto"`` (default) a request
+carries ``response_format = {"type": "json_schema", ...}``. If the server
+answers such a request with HTTP 400, 404, 415, 422 or 501 (how servers
+without that feature reject it), the same call is sent once more without
+``response_format`` (plain JSON, as the prompt asks) inside the same
+deadline, and the client remembers not to ask that server again.
+``"on"`` never falls back; ``"off"`` never asks.
+
+Failures never raise: every call returns a :class:`ChatResult` whose
+``reason`` says what went wrong (``timeout``, ``http_error`` for refused
+connections, HTTP errors and reply bodies that are not chat-completions JSON).
+"""
+from __future__ import annotations
+
+import asyncio
+import base64
+import os
+import threading
+import time
+from dataclasses import dataclass, field
+from enum import Enum
+from pathlib import Path
+
+import numpy as np
+
+from .decision import FallbackReason
+
+__all__ = ["StructuredOutput", "ClientConfig", "ChatResult", "ChatClient", "encode_image_data_url",
+           "run_coroutine", "API_KEY_ENV_VARS"]
+
+API_KEY_ENV_VARS = ("SEMANTIC_LOOKOUT_API_KEY", "OPENAI_API_KEY")
+_REJECTS_RESPONSE_FORMAT = frozenset({400, 404, 415, 422, 501})
+
+
+class StructuredOutput(str, Enum):
+    """Whether to ask the server for JSON-schema constrained output."""
+
+    AUTO = "auto"
+    ON = "on"
+    OFF = "off"
+
+
+@dataclass(frozen=True)
+class ClientConfig:
+    """Connection and sampling settings.
+
+    Attributes
+    ----------
+    base_url : str
+        e.g. ``http://127.0.0.1:8000/v1``.
+    model : str
+        Model name sent in every request.
+    timeout_s : float
+        Hard deadline of one call [s].
+    structured_output : StructuredOutput
+        See the module docstring.
+    temperature : float or None
+        Sent only when set (some reasoning models accept no other value than their default).
+    max_tokens : int or None
+        Reply length cap; sent only when set.
+    api_key_env : tuple of str
+        Environment variables searched for the API key, in order.
+    """
+
+    base_url: str
+    model: str
+    timeout_s: float = 30.0
+    structured_output: StructuredOutput = StructuredOutput.AUTO
+    temperature: float | None = None
+    max_tokens: int | None = None
+    api_key_env: tuple = API_KEY_ENV_VARS
+
+    def __post_init__(self):
+        if not str(self.base_url).startswith(("http://", "https://")):
+            raise ValueError(f"base_url: expected an http:// or https:// URL, got {self.base_url!r}")
+        if not str(self.model).strip():
+            raise ValueError("model: expected a model name")
+        if not (float(self.timeout_s) > 0.0):
+            raise ValueError(f"timeout_s: expected a positive deadline [s], got {self.timeout_s!r}")
+        object.__setattr__(self, "structured_output", StructuredOutput(self.structured_output))
+
+    @property
+    def endpoint(self) -> str:
+        url = str(self.base_url).rstrip("/")
+        return url if url.endswith("/chat/completions") else f"{url}/chat/completions"
+
+
+@dataclass(frozen=True)
+class ChatResult:
+    """Outcome of one chat call (never an exception).
+
+    Attributes
+    ----------
+    content : str or None
+        Message content of the first choice.
+    latency_s : float
+        Wall time, fallback attempt included [s].
+    reason : FallbackReason or None
+        ``timeout`` or ``http_error`` when no usable reply arrived.
+    error : str or None
+    status : int or None
+        HTTP status of the last response.
+    structured_output : bool or None
+        Whether the answered request carried a JSON schema.
+    seed : int or None
+    """
+
+    content: str | None
+    latency_s: float
+    reason: FallbackReason | None = None
+    error: str | None = None
+    status: int | None = None
+    structured_output: bool | None = None
+    seed: int | None = None
+
+
+def encode_image_data_url(image, image_format: str = "png") -> str:
+    """A ``data:image/...;base64,`` URL of an image.
+
+    Parameters
+    ----------
+    image : str, Path, bytes or ndarray (H, W, 3) uint8 RGB
+        A PNG/JPEG file or its bytes (sent as they are), or an RGB array
+        (encoded as ``image_format``).
+    image_format : {"png", "jpeg"}
+        Encoding for arrays.
+    """
+    if isinstance(image, (str, Path)):
+        image = Path(image).read_bytes()
+    if isinstance(image, (bytes, bytearray)):
+        data = bytes(image)
+        if data[:8] == b"\x89PNG\r\n\x1a\n":
+            mime = "image/png"
+        elif data[:3] == b"\xff\xd8\xff":
+            mime = "image/jpeg"
+        else:
+            raise ValueError("image bytes are neither PNG nor JPEG")
+    else:
+        import cv2
+
+        arr = np.asarray(image)
+        if arr.ndim != 3 or arr.shape[2] != 3 or arr.dtype != np.uint8:
+            raise ValueError(f"image: expected an RGB uint8 array (H, W, 3), got {arr.dtype} {arr.shape}")
+        fmt = str(image_format).lower()
+        if fmt not in ("png", "jpeg", "jpg"):
+            raise ValueError(f"image_format: expected 'png' or 'jpeg', got {image_format!r}")
+        ok, buf = cv2.imencode(".png" if fmt == "png" else ".jpg", arr[:, :, ::-1])
+        if not ok:
+            raise ValueError("image could not be encoded")
+        data, mime = buf.tobytes(), "image/png" if fmt == "png" else "image/jpeg"
+    return f"data:{mime};base64,{base64.b64encode(data).decode('ascii')}"
+
+
+def run_coroutine(coro):
+    """Run ``coro`` to completion from synchronous code, also when an event loop is running."""
+    try:
+        asyncio.get_running_loop()
+    except RuntimeError:
+        return asyncio.run(coro)
+    box = {}
+
+    def runner():
+        try:
+            box["value"] = asyncio.run(coro)
+        except BaseException as exc:  # re-raised in the caller's thread
+            box["error"] = exc
+
+    thread = threading.Thread(target=runner, name="lookout-chat", daemon=True)
+    thread.start()
+    thread.join()
+    if "error" in box:
+        raise box["error"]
+    return box["value"]
+
+
+def _content_of(body) -> tuple:
+    """(content, error) from a chat-completions response body."""
+    try:
+        message = body["choices"][0]["message"]
+    except (KeyError, IndexError, TypeError):
+        return None, "response has no choices[0].message"
+    content = message.get("content") if isinstance(message, dict) else None
+    if isinstance(content, list):  # content parts
+        content = "".join(p.get("text", "") for p in content if isinstance(p, dict))
+    if content is None:
+        refusal = message.get("refusal") if isinstance(message, dict) else None
+        return None, f"message has no content{f' (refusal: {refusal})' if refusal else ''}"
+    return str(content), None
+
+
+@dataclass
+class ChatClient:
+    """Chat-completions calls for one server and model (safe to share between threads)."""
+
+    config: ClientConfig
+    _structured_supported: bool | None = field(default=None, init=False, repr=False)
+
+    def _headers(self) -> dict:
+        headers = {"Content-Type": "application/json"}
+        for var in self.config.api_key_env:
+            key = os.environ.get(var)
+            if key:
+                headers["Authorization"] = f"Bearer {key}"
+                break
+        return headers
+
+    def _body(self, messages, seed, schema, schema_name) -> dict:
+        body = {"model": self.config.model, "messages": messages}
+        if seed is not None:
+            body["seed"] = int(seed)
+        if self.config.temperature is not None:
+            body["temperature"] = float(self.config.temperature)
+        if self.config.max_tokens is not None:
+            body["max_tokens"] = int(self.config.max_tokens)
+        if schema is not None:
+            body["response_format"] = {"type": "json_schema",
+                                       "json_schema": {"name": schema_name, "strict": True,
+                                                       "schema": schema}}
+        return body
+
+    def _want_schema(self, schema) -> bool:
+        if schema is None or self.config.structured_output is StructuredOutput.OFF:
+            return False
+        if self.config.structured_output is StructuredOutput.ON:
+            return True
+        return self._structured_supported is not False
+
+    async def _attempt(self, http, messages, seed, schema, schema_name, remaining):
+        import httpx
+
+        body = self._body(messages, seed, schema, schema_name)
+        try:
+            response = await http.post(self.config.endpoint, json=body, headers=self._headers(),
+                                       timeout=httpx.Timeout(max(remaining, 1e-3)))
+        except httpx.TimeoutException as exc:
+            return None, FallbackReason.TIMEOUT, f"timed out ({type(exc).__name__})", None
+        except httpx.HTTPError as exc:
+            return None, FallbackReason.HTTP_ERROR, f"{type(exc).__name__}: {exc}", None
+        if response.status_code >= 400:
+            text = response.text[:300].replace("\n", " ")
+            return None, FallbackReason.HTTP_ERROR, f"HTTP {response.status_code}: {text}", response.status_code
+        try:
+            payload = response.json()
+        except ValueError:
+            return None, FallbackReason.HTTP_ERROR, "response body is not JSON", response.status_code
+        content, err = _content_of(payload)
+        if err is not None:
+            # the server answered but without a message: the reply itself is unusable
+            return None, FallbackReason.INVALID_JSON, err, response.status_code
+        return content, None, None, response.status_code
+
+    async def _call(self, http, messages, seed, schema, schema_name, t0):
+        use_schema = self._want_schema(schema)
+        remaining = self.config.timeout_s - (time.perf_counter() - t0)
+        content, reason, error, status = await self._attempt(
+            http, messages, seed, schema if use_schema else None, schema_name, remaining)
+        if (use_schema and reason is FallbackReason.HTTP_ERROR and status in _REJECTS_RESPONSE_FORMAT
+                and self.config.structured_output is StructuredOutput.AUTO):
+            self._structured_supported = False
+            remaining = self.config.timeout_s - (time.perf_counter() - t0)
+            first_error = error
+            content, reason, error, status = await self._attempt(
+                http, messages, seed, None, schema_name, remaining)
+            use_schema = False
+            if error is not None:
+                error = f"{error} (after structured output was rejected: {first_error})"
+        elif use_schema and reason is None:
+            self._structured_supported = True
+        return content, reason, error, status, use_schema
+
+    async def acomplete(self, messages, *, seed: int | None = None, schema: dict | None = None,
+                        schema_name: str = "reply", http=None) -> ChatResult:
+        """One chat call under the hard deadline.
+
+        Parameters
+        ----------
+        messages : list of dict
+            Chat messages (OpenAI format).
+        seed : int, optional
+            Sampling seed sent with the request.
+        schema : dict, optional
+            JSON schema for structured output.
+        http : httpx.AsyncClient, optional
+            Shared connection pool (one is made when omitted).
+        """
+        import httpx
+
+        t0 = time.perf_counter()
+        own = http is None
+        if own:
+            http = httpx.AsyncClient(trust_env=False)
+        try:
+            content, reason, error, status, used = await asyncio.wait_for(
+                self._call(http, messages, seed, schema, schema_name, t0), timeout=self.config.timeout_s)
+        except asyncio.TimeoutError:
+            content, reason, status, used = None, FallbackReason.TIMEOUT, None, None
+            error = f"no reply within the {self.config.timeout_s:g} s deadline"
+        finally:
+            if own:
+                await http.aclose()
+        return ChatResult(content=content, latency_s=time.perf_counter() - t0, reason=reason, error=error,
+                          status=status, structured_output=used, seed=seed)
+
+    async def acomplete_many(self, requests) -> list:
+        """Issue several calls concurrently; ``requests`` = iterable of keyword dicts for :meth:`acomplete`."""
+        import httpx
+
+        requests = list(requests)
+        limits = httpx.Limits(max_connections=max(len(requests), 1))
+        async with httpx.AsyncClient(trust_env=False, limits=limits) as http:
+            return list(await asyncio.gather(*(self.acomplete(http=http, **r) for r in requests)))
+
+    def complete(self, messages, **kw) -> ChatResult:
+        """Synchronous :meth:`acomplete`."""
+        return run_coroutine(self.acomplete(messages, **kw))
+
+    def complete_many(self, requests) -> list:
+        """Synchronous :meth:`acomplete_many`."""
+        return run_coroutine(self.acomplete_many(requests))
+
+
+def user_message(text: str, image_data_url: str | None = None) -> list:
+    """A one-message chat: the prompt text and, when given, the image."""
+    parts = [{"type": "text", "text": text}]
+    if image_data_url is not None:
+        parts.append({"type": "image_url", "image_url": {"url": image_data_url}})
+    return [{"role": "user", "content": parts}]
+
+
+__all__.append("user_message")

@@ -1,0 +1,71 @@
+"""Ground-truth hazard points in {b} for the ``oracle`` selector (simulation and evaluation only).
+
+Accepted inputs:
+
+- a scene YAML file (``lookout.scenes.load_scene``): hazards are world
+  [N, E]; the pose is the scene's ``pose`` unless one is given;
+- a ``scene.json`` holding ``"hazards": [...]`` where each entry has either
+  ``"position_body_m": [x, y]`` (already in {b} at the alert pose) or a world
+  ``"position": [N, E]``; for world positions the pose comes from the
+  argument, else from the file's ``"pose"`` ([N, E, heading_deg]) or
+  ``"pose_rad"`` ([N, E, psi]).
+"""
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+
+from lookout.camera import world_to_body
+from vessel_model.config import ConfigError, as_array
+
+__all__ = ["hazards_from_scene"]
+
+
+def hazards_from_scene(path, pose=None) -> np.ndarray:
+    """Hazard points (J, 2) in {b} at ``pose`` ([N, E, psi] [m, m, rad]) from a scene file.
+
+    Raises
+    ------
+    ConfigError
+        For a missing or malformed file, a scene without hazards, or no pose for world positions.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise ConfigError(path, None, "file not found (expected a scene YAML or scene.json)")
+    if path.suffix.lower() in (".yaml", ".yml"):
+        from lookout.scenes.schema import load_scene
+
+        scene = load_scene(path)
+        world = scene.hazard_positions()
+        if world.shape[0] == 0:
+            raise ConfigError(path, "hazards", "the scene has no hazards; the oracle needs at least one")
+        return world_to_body(world, scene.pose if pose is None else pose)
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except json.JSONDecodeError as exc:
+        raise ConfigError(path, None, f"not valid JSON: {exc}") from None
+    hazards = data.get("hazards") if isinstance(data, dict) else None
+    if not isinstance(hazards, list) or not hazards:
+        raise ConfigError(path, "hazards", "expected a non-empty list of hazards (the oracle needs one)")
+    if pose is None and isinstance(data.get("pose_rad"), list):
+        pose = as_array(data["pose_rad"], "pose_rad", (3,), path)
+    elif pose is None and isinstance(data.get("pose"), list):
+        p = as_array(data["pose"], "pose", (3,), path)
+        pose = [p[0], p[1], math.radians(p[2])]
+    out = []
+    for i, h in enumerate(hazards):
+        if not isinstance(h, dict):
+            raise ConfigError(path, f"hazards[{i}]", "expected a mapping")
+        if "position_body_m" in h:
+            out.append(as_array(h["position_body_m"], f"hazards[{i}].position_body_m", (2,), path))
+        elif "position" in h:
+            if pose is None:
+                raise ConfigError(path, "pose", "world hazard positions need the vessel pose (give --pose)")
+            xy = as_array(h["position"], f"hazards[{i}].position", (2,), path)
+            out.append(world_to_body(xy, pose)[0])
+        else:
+            raise ConfigError(path, f"hazards[{i}]", "expected 'position_body_m' or 'position'")
+    return np.array(out, dtype=float)

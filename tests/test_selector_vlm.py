@@ -1,0 +1,207 @@
+"""The VLM selector against a real local chat-completions server with scripted replies."""
+from __future__ import annotations
+
+import base64
+import json
+
+import pytest
+
+from chat_server import ChatServer, Reply, chat_server, refused_url, selection_json  # noqa: F401
+from lookout.candidate_set import CandidateSet
+from lookout.selector import FallbackReason, get_selector, load_prompt
+from selector_fixtures import FAN, overlay_png
+
+
+@pytest.fixture
+def overlay(tmp_path):
+    return overlay_png(tmp_path / "overlay.png")
+
+
+def select(srv, overlay, votes=1, cands=FAN, **kw):
+    sel = get_selector("vlm", base_url=srv.url, model="test-vlm", votes=votes, **kw)
+    return sel.select(cands, overlay)
+
+
+def test_valid_reply_and_request_content(chat_server, overlay):
+    srv = chat_server([selection_json(choice_id=3, confidence=0.7)])
+    d = select(srv, overlay)
+    assert d.choice_id == 3
+    assert d.fallback_reason is None
+    assert d.selector == "vlm:test-vlm"
+    assert d.votes == (3,)
+    assert d.see == "open water ahead" and d.confidence == pytest.approx(0.7)
+    assert d.prompt_sha256 == load_prompt("conservative").sha256
+    assert d.calls[0].valid and d.calls[0].structured_output is True
+    req = srv.requests[0]
+    assert req.body["model"] == "test-vlm"
+    # the image travels as a base64 PNG data URL of exactly the overlay file
+    (url,) = req.image_urls
+    assert url.startswith("data:image/png;base64,")
+    with open(overlay, "rb") as fh:
+        assert base64.b64decode(url.split(",", 1)[1]) == fh.read()
+    # the prompt states K and the id-0 rule
+    text = "\n".join(req.text_parts)
+    assert "ids 1 to 5" in text and "from 0 to 5" in text and "Id 0" in text
+    assert "{K}" not in text
+    rf = req.body["response_format"]
+    assert rf["type"] == "json_schema"
+    assert rf["json_schema"]["schema"]["properties"]["choice_id"]["maximum"] == 5
+
+
+def test_api_key_from_environment_is_sent_not_logged(chat_server, overlay, monkeypatch):
+    monkeypatch.setenv("SEMANTIC_LOOKOUT_API_KEY", "sk-secret-123")
+    srv = chat_server([selection_json(choice_id=2)])
+    d = select(srv, overlay)
+    assert srv.requests[0].headers["Authorization"] == "Bearer sk-secret-123"
+    assert "sk-secret-123" not in json.dumps(d.to_dict())
+
+
+@pytest.mark.parametrize("raw", [
+    "```json\n" + selection_json(choice_id=4) + "\n```",
+    "Here is my answer: " + selection_json(choice_id=4),
+])
+def test_fenced_or_leading_text_recovered(chat_server, overlay, raw):
+    srv = chat_server([raw])
+    d = select(srv, overlay)
+    assert d.choice_id == 4 and d.fallback_reason is None
+    assert d.calls[0].valid
+    assert any("recovered" in w for w in d.calls[0].warnings)
+
+
+@pytest.mark.parametrize("raw, reason", [
+    ("I would go left.", FallbackReason.INVALID_JSON),
+    ('{"choice_id": 2}', FallbackReason.INVALID_JSON),                      # missing fields
+    (selection_json(choice_id="2"), FallbackReason.INVALID_JSON),            # id as a string
+    (selection_json(choice_id=2.5), FallbackReason.INVALID_JSON),
+    (selection_json(choice_id=True), FallbackReason.INVALID_JSON),
+    (selection_json(choice_id=2, extra="x"), FallbackReason.INVALID_JSON),   # extra field
+    (selection_json(choice_id=6), FallbackReason.OUT_OF_RANGE),              # K = 5: not clipped onto 5
+    (selection_json(choice_id=-1), FallbackReason.OUT_OF_RANGE),
+    (selection_json(choice_id=2, confidence=1.5), FallbackReason.OUT_OF_RANGE),
+    ("", FallbackReason.INVALID_JSON),
+])
+def test_non_conforming_replies_vote_zero(chat_server, overlay, raw, reason):
+    srv = chat_server([raw])
+    d = select(srv, overlay)
+    assert d.choice_id == 0
+    assert d.fallback_reason is reason
+    assert d.calls[0].valid is False and d.calls[0].choice_id == 0 and d.calls[0].error
+    assert d.calls[0].raw == raw
+
+
+def test_word_limit_reported_not_fatal(chat_server, overlay):
+    long = " ".join(["word"] * 20)
+    srv = chat_server([selection_json(choice_id=1, see=long)])
+    d = select(srv, overlay)
+    assert d.choice_id == 1 and d.calls[0].valid
+    assert any("'see' has 20 words" in w for w in d.calls[0].warnings)
+
+
+def test_slow_reply_past_deadline_is_timeout(chat_server, overlay):
+    srv = chat_server([Reply(selection_json(choice_id=2), delay_s=1.5)])
+    d = select(srv, overlay, timeout_s=0.3)
+    assert d.choice_id == 0 and d.fallback_reason is FallbackReason.TIMEOUT
+    assert d.calls[0].latency_s < 1.4  # no waiting past the deadline
+    assert len(srv.requests) == 1      # no retry
+
+
+@pytest.mark.parametrize("reply", [Reply(status=500), Reply(status=404), Reply(body="<html>oops</html>")])
+def test_http_errors(chat_server, overlay, reply):
+    srv = chat_server([reply])
+    d = select(srv, overlay, structured_output="off")
+    assert d.choice_id == 0 and d.fallback_reason is FallbackReason.HTTP_ERROR
+    assert d.calls[0].error
+
+
+def test_connection_refused(overlay):
+    sel = get_selector("vlm", base_url=refused_url(), model="m", timeout_s=2.0)
+    d = sel.select(FAN, overlay)
+    assert d.choice_id == 0 and d.fallback_reason is FallbackReason.HTTP_ERROR
+    assert "Connect" in d.calls[0].error
+
+
+def test_structured_output_rejection_falls_back_to_plain_json(chat_server, overlay):
+    srv = chat_server([selection_json(choice_id=2)], reject_structured_output=True)
+    sel = get_selector("vlm", base_url=srv.url, model="m", timeout_s=5.0)
+    d = sel.select(FAN, overlay)
+    assert d.choice_id == 2 and d.fallback_reason is None
+    assert d.calls[0].structured_output is False
+    assert "response_format" in srv.requests[0].body and "response_format" not in srv.requests[1].body
+    # the client remembers: the next decision asks in plain JSON straight away
+    d2 = sel.select(FAN, overlay)
+    assert d2.choice_id == 2 and len(srv.requests) == 3
+    assert "response_format" not in srv.requests[2].body
+
+
+def test_fb3_majority_and_distinct_seeds(chat_server, overlay):
+    srv = chat_server([selection_json(choice_id=3, see="first"), selection_json(choice_id=1),
+                       selection_json(choice_id=3, see="third")])
+    d = select(srv, overlay, votes=3, seed=10)
+    assert sorted(d.votes) == [1, 3, 3]
+    assert d.choice_id == 3 and d.fallback_reason is None
+    assert d.see in ("first", "third")       # text from a call that voted for the winner
+    assert sorted(r.body["seed"] for r in srv.requests) == [10, 11, 12]
+
+
+def test_fb3_split_votes_no_majority(chat_server, overlay):
+    srv = chat_server([selection_json(choice_id=1), selection_json(choice_id=2), selection_json(choice_id=3)])
+    d = select(srv, overlay, votes=3)
+    assert d.choice_id == 0 and d.fallback_reason is FallbackReason.NO_MAJORITY
+    assert sorted(d.votes) == [1, 2, 3] and d.see is None
+
+
+def test_fb3_failures_outvote_a_valid_choice(chat_server, overlay):
+    script = lambda req, i: [Reply(status=500), "not json", selection_json(choice_id=2)][i]  # noqa: E731
+    srv = chat_server(script)
+    d = select(srv, overlay, votes=3, structured_output="off")
+    assert d.choice_id == 0
+    # one http_error, one invalid_json: the tie goes to http_error by the documented precedence
+    assert d.fallback_reason is FallbackReason.HTTP_ERROR
+    assert [c.valid for c in d.calls].count(True) == 1
+
+
+def test_fb3_calls_are_concurrent(chat_server, overlay):
+    srv = chat_server([Reply(selection_json(choice_id=1), delay_s=0.6)])
+    d = select(srv, overlay, votes=3)
+    assert d.choice_id == 1
+    # all three requests arrived before the first reply was sent
+    t = [r.t_received for r in srv.requests]
+    assert max(t) - min(t) < 0.5
+
+
+def test_empty_candidate_set_makes_no_call(chat_server, overlay):
+    srv = chat_server([selection_json(choice_id=1)])
+    d = select(srv, overlay, cands=CandidateSet(candidates=(), image_size=(1280, 720)))
+    assert d.choice_id == 0 and d.fallback_reason is FallbackReason.NO_CANDIDATES
+    assert srv.requests == []
+
+
+def test_missing_overlay_makes_no_call(chat_server, tmp_path):
+    srv = chat_server([selection_json(choice_id=1)])
+    d = select(srv, str(tmp_path / "nope.png"), votes=3)
+    assert d.choice_id == 0 and d.fallback_reason is FallbackReason.NO_CANDIDATES
+    assert d.votes == (0, 0, 0) and "overlay missing" in d.calls[0].error
+    assert srv.requests == []
+
+
+def test_array_overlay_sent_as_jpeg(chat_server):
+    import numpy as np
+
+    srv = chat_server([selection_json(choice_id=1)])
+    img = np.full((40, 60, 3), 128, np.uint8)
+    d = select(srv, img, image_format="jpeg")
+    assert d.choice_id == 1
+    assert srv.requests[0].image_urls[0].startswith("data:image/jpeg;base64,")
+
+
+@pytest.mark.parametrize("variant", ["conservative", "neutral", "proactive"])
+def test_prompt_variants_state_k_and_rules(variant):
+    p = load_prompt(variant)
+    text = p.render(7)
+    assert "ids 1 to 7" in text and "from 0 to 7" in text
+    for field in ("see", "implications", "action", "choice_id", "confidence"):
+        assert f'"{field}"' in text
+    assert "15 words" in text and "JSON" in text
+    assert len(p.sha256) == 64 and p.version >= 1
+    with pytest.raises(ValueError):
+        p.render()
