@@ -92,9 +92,11 @@ class AllocationResult:
     tau : ndarray, shape (3,)
         Wrench the command achieves, ``B(alpha) f`` evaluated exactly [N, N, N m] in {b}.
     slack : ndarray, shape (3,)
-        Part of the desired wrench the allocator gave up [N, N, N m] (zero when feasible).
+        Shortfall ``tau_d - tau`` [N, N, N m]: the part of the desired wrench
+        the command does not produce (zero when feasible).
     feasible : bool
-        True when the desired wrench was reachable within every limit this step.
+        True when the command meets the desired wrench (every component of
+        ``slack`` within the allocator's tolerance, 1e-3 N / N m by default).
     ok : bool
         True when the solver returned a valid answer; False when this is the
         last valid command repeated after a failure.

@@ -42,13 +42,19 @@ import numpy as np
 from vessel_model.angles import wrap_angle
 from vessel_model.dynamics import thrust_matrix
 
-from .core import (AllocationMode, AllocationResult, azimuth_step_bounds, check_tau, exact_wrench,
-                   mode_limits, parse_mode)
+from vessel_model.config import as_array
 
-__all__ = ["AzimuthAllocator", "AllocatorOptions", "Formulation", "SOLVER_PREFERENCE",
-           "pick_conic_plugin"]
+from .core import (RATE_MARGIN, AllocationMode, AllocationResult, check_tau, exact_wrench, mode_limits,
+                   parse_mode)
+
+__all__ = ["AzimuthAllocator", "AllocatorOptions", "Formulation", "QPProblem", "SOLVER_PREFERENCE",
+           "pick_conic_plugin", "wrap_sym"]
 
 log = logging.getLogger(__name__)
+
+#: Largest bound violation (scaled thrust, rad) accepted from a solver before
+#: clipping; anything larger is treated as a failed solve.
+_BOUND_TOL = 1e-4
 
 #: Conic plugins in order of preference (fastest reliable first, measured with
 #: ``benchmarks/bench_allocation.py``). ``daqp`` is a dual active-set solver for
@@ -114,8 +120,15 @@ class AllocatorOptions:
     solver : str
         Conic plugin, or ``"auto"`` for the first available in :data:`SOLVER_PREFERENCE`.
     n_iter : int
-        Linearisations per call (>= 1). Two make the achieved wrench match
-        the linearised one to a second-order small error while azimuths turn.
+        Linearisations per call (>= 1). Later ones re-linearise around the
+        previous iterate, so the achieved (exact) wrench matches the linearised
+        one to a higher-order small error while azimuths turn.
+    trust_region : float
+        Linearisation k >= 1 may move each azimuth by at most
+        ``trust_region**k * rate * dt`` from the previous iterate (in (0, 1]).
+    feasibility_tol : float
+        A wrench counts as met (``feasible``) when every component of
+        ``tau_d - B(alpha) f`` is within this [N, N m].
     thrust_weight : float
         ``w_f``, weight on ``(f / f_max)^2`` (power).
     azimuth_weight : float
@@ -139,7 +152,8 @@ class AllocatorOptions:
 
     formulation: Formulation | str = Formulation.LINEARISED
     solver: str = "auto"
-    n_iter: int = 2
+    n_iter: int = 3
+    trust_region: float = 0.25
     thrust_weight: float = 1.0
     azimuth_weight: float = 0.1
     pull_weight: float = 0.5
@@ -147,13 +161,16 @@ class AllocatorOptions:
     slack_l2: float = 1.0e2
     slack_dof_weights: tuple = (1.0, 1.0, 1.0)
     linearisation_floor: float = 0.1
+    feasibility_tol: float = 1e-3
     dp_sectors: object = None
 
     def __post_init__(self):
         object.__setattr__(self, "formulation", _parse_formulation(self.formulation))
         if int(self.n_iter) != self.n_iter or self.n_iter < 1:
             raise ValueError(f"n_iter: expected an integer >= 1, got {self.n_iter!r}")
-        for name in ("thrust_weight", "slack_l1", "slack_l2", "linearisation_floor"):
+        if not (0.0 < self.trust_region <= 1.0):
+            raise ValueError(f"trust_region: expected a number in (0, 1], got {self.trust_region!r}")
+        for name in ("thrust_weight", "slack_l1", "slack_l2", "linearisation_floor", "feasibility_tol"):
             if not (np.isfinite(getattr(self, name)) and getattr(self, name) > 0):
                 raise ValueError(f"{name}: expected a positive finite number, got {getattr(self, name)!r}")
         for name in ("azimuth_weight", "pull_weight"):
@@ -165,25 +182,37 @@ class AllocatorOptions:
         object.__setattr__(self, "slack_dof_weights", tuple(w.tolist()))
 
 
-class QPData:
-    """Symbolic QP data of one linearisation, shared by the conic path and the SLSQP baseline.
+def wrap_sym(x):
+    """CasADi twin of :func:`vessel_model.angles.wrap_angle` (same formula, to [-pi, pi))."""
+    return x - 2.0 * np.pi * ca.floor((x + np.pi) / (2.0 * np.pi))
 
-    Parameter vector ``p`` (length :attr:`n_p`)::
 
-        tau_hat (3)  scaled desired wrench S^-1 tau_d
-        alpha0  (n)  previous azimuth command [rad]
-        f0      (n)  previous thrust command [N]
-        sign    (n)  +1 forward / -1 reversed thrust range
-        w_pull  (n)  pull weights
-        d_ref   (n)  pull targets relative to alpha0 [rad]
+class QPProblem:
+    """The allocation problem as CasADi SX Functions, shared by the conic path and the baselines.
+
+    Three numeric Functions:
+
+    ``prep(r) -> (p, lbz, ubz)``
+        From the raw step data ``r`` (layout :meth:`raw_layout`) to the QP
+        parameters ``p`` and the variable bounds (rate limit, sectors, thrust).
+    ``data0(p) -> (h, g, A, b)`` and ``data(p, z_k) -> (h, g, A, b)``
+        QP of the first linearisation (around the previous command) and of a
+        later one (around the iterate ``z_k``):
+        ``min 0.5 z' diag(h) z + g'z  s.t.  A z = b, lbz <= z <= ubz``.
+    ``post(r, z, lbz, ubz) -> out``
+        Command from a solution: ``out = [f (n), alpha (n), tau (3), bound
+        violation (1)]`` with tau = B(alpha) f exact (no linearisation) and
+        the solution clipped into its bounds.
     """
 
-    def __init__(self, positions: np.ndarray, f_max: float, opts: AllocatorOptions):
-        self.positions = np.asarray(positions, dtype=float)
-        self.n = n = self.positions.shape[0]
+    def __init__(self, thrusters, opts: AllocatorOptions):
+        self.positions = thrusters.positions
+        self.n = n = thrusters.n
         self.nz = 2 * n + 6
         self.n_p = 3 + 5 * n
-        self.f_max = float(f_max)
+        self.n_raw = 3 + 2 * n + 1 + 6 * n + 1
+        self.n_out = 2 * n + 4
+        self.f_max = f_max = float(thrusters.thrust_max_n)
         l_ref = float(np.max(np.linalg.norm(self.positions, axis=1)))
         self.scale = np.array([f_max, f_max, f_max * l_ref])  # S
         self.opts = opts
@@ -193,64 +222,116 @@ class QPData:
                                        np.full(n, 2.0 * opts.azimuth_weight),
                                        np.tile(2.0 * opts.slack_l2 * q, 2)])
         self.g_slack = np.tile(opts.slack_l1 * q, 2)
+        # Extended thrust u = [fx_1, fy_1, ..., fx_n, fy_n]: tau = B_ext u
+        lx, ly = self.positions[:, 0], self.positions[:, 1]
+        B_ext = np.zeros((3, 2 * n))
+        B_ext[0, 0::2] = 1.0
+        B_ext[1, 1::2] = 1.0
+        B_ext[2, 0::2] = -ly
+        B_ext[2, 1::2] = lx
+        self.B_ext_pinv = np.linalg.pinv(B_ext)
+        self._build()
 
-    def split(self, p):
+    # raw layout ---------------------------------------------------------------
+    def raw_layout(self) -> dict:
+        """Slices of the raw vector ``r``: tau [N, N, N m], alpha0 [rad], f0 [N],
+        step [rad], then the mode block (f_lo, f_hi [N], sector centre, half-width [rad],
+        free flag, thrust sign, pull flag)."""
         n = self.n
-        return (p[0:3], p[3:3 + n], p[3 + n:3 + 2 * n], p[3 + 2 * n:3 + 3 * n],
-                p[3 + 3 * n:3 + 4 * n], p[3 + 4 * n:3 + 5 * n])
+        return {"tau": slice(0, 3), "alpha0": slice(3, 3 + n), "f0": slice(3 + n, 3 + 2 * n),
+                "step": 3 + 2 * n, "mode": slice(4 + 2 * n, 4 + 8 * n + 1)}
 
-    def build(self, p, z_k, first: bool):
-        """QP of one linearisation: ``min 0.5 z'diag(h)z + g'z  s.t.  A z = b`` (+ bounds).
+    @staticmethod
+    def mode_block(lim, pull: bool) -> np.ndarray:
+        """Mode block of ``r`` for :class:`~allocation.core.ModeLimits` ``lim``."""
+        free = (lim.sector_half_width >= np.pi).astype(float)
+        return np.concatenate([lim.f_lo, lim.f_hi, lim.sector_centre, lim.sector_half_width,
+                               free, lim.sign, [1.0 if pull else 0.0]])
 
-        Parameters
-        ----------
-        p : casadi.MX or SX, shape (n_p,)
-        z_k : casadi expression, shape (nz,)
-            Previous iterate (ignored for the thrust when ``first``: then the
-            previous command ``f0`` is the linearisation thrust).
+    # symbolic pieces ----------------------------------------------------------
+    def _prep(self, r):
+        n, f_max = self.n, self.f_max
+        tau, alpha0, f0 = r[0:3], r[3:3 + n], r[3 + n:3 + 2 * n]
+        step = r[3 + 2 * n] * RATE_MARGIN
+        m = 4 + 2 * n
+        f_lo, f_hi = r[m:m + n], r[m + n:m + 2 * n]
+        centre, half = r[m + 2 * n:m + 3 * n], r[m + 3 * n:m + 4 * n]
+        free, sign, pull = r[m + 4 * n:m + 5 * n], r[m + 5 * n:m + 6 * n], r[m + 6 * n]
+        # azimuth change bounds: rate limit and sector (see allocation.core)
+        delta = wrap_sym(alpha0 - centre)
+        lo = ca.if_else(free, -step, ca.fmax(-step, -half - delta))
+        hi = ca.if_else(free, step, ca.fmin(step, half - delta))
+        walk = ca.fmin(ca.fmax(-delta, -step), step)
+        outside = lo > hi
+        lo, hi = ca.if_else(outside, walk, lo), ca.if_else(outside, walk, hi)
+        # DP pull towards the extended-thrust (minimum-norm) direction
+        u = ca.mtimes(ca.DM(self.B_ext_pinv), tau)
+        fx, fy = u[0::2], u[1::2]
+        mag = ca.sqrt(fx * fx + fy * fy)
+        w_pull = pull * self.opts.pull_weight * ca.fmin(mag / f_max, 1.0) ** 2
+        d_ref = wrap_sym(ca.atan2(fy, fx) - alpha0)
+        p = ca.vertcat(tau / ca.DM(self.scale), alpha0, f0, sign, w_pull, d_ref)
+        lbz = ca.vertcat(f_lo / f_max, lo, ca.DM.zeros(6))
+        ubz = ca.vertcat(f_hi / f_max, hi, ca.DM.inf(6))
+        return p, lbz, ubz
 
-        Returns
-        -------
-        h (nz,), g (nz,), A (3, nz), b (3,)
-        """
+    def _data(self, p, z_k, first: bool):
         n = self.n
-        tau_hat, alpha0, f0, sign, w_pull, d_ref = self.split(p)
-        d_k = z_k[n:2 * n]
+        tau_hat, alpha0, f0 = p[0:3], p[3:3 + n], p[3 + n:3 + 2 * n]
+        sign, w_pull, d_ref = p[3 + 2 * n:3 + 3 * n], p[3 + 3 * n:3 + 4 * n], p[3 + 4 * n:3 + 5 * n]
+        d_k = ca.SX.zeros(n) if first else z_k[n:2 * n]
         f_k = f0 if first else self.f_max * z_k[0:n]
-        f_lin = sign * ca.fmax(ca.fabs(f_k), self.f_floor)
+        # first linearisation: a floor on |f| so an idle thruster still sees which way to turn;
+        # later ones: the exact Taylor expansion around the iterate
+        f_lin = sign * ca.fmax(ca.fabs(f_k), self.f_floor) if first else f_k
         alpha_k = alpha0 + d_k
-        alpha_sym = ca.MX.sym("a", n) if isinstance(p, ca.MX) else ca.SX.sym("a", n)
-        B_sym = thrust_matrix(alpha_sym, self.positions, ca)
-        # dB/dalpha diag(f_lin): column i only depends on alpha_i
-        D_sym = ca.jacobian(ca.mtimes(B_sym, f_lin), alpha_sym)
-        B_k = ca.substitute(B_sym, alpha_sym, alpha_k)
-        D_k = ca.substitute(D_sym, alpha_sym, alpha_k)
-        s_inv = ca.DM(1.0 / self.scale)
-        A = ca.horzcat(ca.diag(s_inv) @ B_k * self.f_max, ca.diag(s_inv) @ D_k,
+        B_k = thrust_matrix(alpha_k, self.positions, ca)
+        # D_k = dB/dalpha(alpha_k) diag(f_lin): column i depends on alpha_i only
+        a = ca.SX.sym("a", n)
+        D_k = ca.substitute(ca.jacobian(ca.mtimes(thrust_matrix(a, self.positions, ca), f_lin), a),
+                            a, alpha_k)
+        s_inv = ca.diag(ca.DM(1.0 / self.scale))
+        A = ca.horzcat(ca.mtimes(s_inv, B_k) * self.f_max, ca.mtimes(s_inv, D_k),
                        ca.DM.eye(3), -ca.DM.eye(3))
-        b = tau_hat + ca.diag(s_inv) @ (D_k @ d_k)
+        b = tau_hat + ca.mtimes(s_inv, ca.mtimes(D_k, d_k))
         h = ca.vertcat(ca.DM(self.h_const[:n]), ca.DM(self.h_const[n:2 * n]) + 2.0 * w_pull,
                        ca.DM(self.h_const[2 * n:]))
         g = ca.vertcat(ca.DM.zeros(n), -2.0 * w_pull * d_ref, ca.DM(self.g_slack))
-        return h, g, A, b
+        return h, g, ca.densify(A), b
 
-    def function(self) -> ca.Function:
-        """``qp_data(p, z_k, first) -> (h, g, A, b)`` as numeric CasADi Functions (first, later)."""
-        p = ca.MX.sym("p", self.n_p)
-        z = ca.MX.sym("z", self.nz)
-        out = []
-        for first in (True, False):
-            h, g, A, b = self.build(p, z, first)
-            out.append(ca.Function("qp_data_first" if first else "qp_data", [p, z], [h, g, A, b],
-                                   ["p", "z_k"], ["h", "g", "A", "b"]))
-        return out
+    def _post(self, r, z_raw, lbz, ubz):
+        n = self.n
+        alpha0 = r[3:3 + n]
+        viol = ca.mmax(ca.vertcat(lbz[:2 * n] - z_raw[:2 * n], z_raw[:2 * n] - ubz[:2 * n]))
+        z = ca.fmin(ca.fmax(z_raw, lbz), ubz)
+        f = self.f_max * z[0:n]
+        alpha = wrap_sym(alpha0 + z[n:2 * n])
+        tau = ca.mtimes(thrust_matrix(alpha, self.positions, ca), f)
+        return ca.vertcat(f, alpha, tau, viol)
+
+    def _build(self):
+        r = ca.SX.sym("r", self.n_raw)
+        p = ca.SX.sym("p", self.n_p)
+        z = ca.SX.sym("z", self.nz)
+        lbz = ca.SX.sym("lbz", self.nz)
+        ubz = ca.SX.sym("ubz", self.nz)
+        self.prep = ca.Function("alloc_prep", [r], list(self._prep(r)), ["r"], ["p", "lbz", "ubz"])
+        self.data0 = ca.Function("alloc_qp0", [p], list(self._data(p, z, True)), ["p"], ["h", "g", "A", "b"])
+        self.data = ca.Function("alloc_qp", [p, z], list(self._data(p, z, False)), ["p", "z_k"],
+                                ["h", "g", "A", "b"])
+        self.post = ca.Function("alloc_post", [r, z, lbz, ubz], [self._post(r, z, lbz, ubz)],
+                                ["r", "z", "lbz", "ubz"], ["out"])
 
 
 class AzimuthAllocator:
     """Thrust allocation for the azimuth thrusters of :class:`~vessel_model.VesselParams`.
 
     Keeps the previous command (thrust and azimuth) as its state; every call
-    moves the azimuths by at most ``azimuth_rate_max_rad_s * dt``.
+    moves the azimuths by at most ``azimuth_rate_max_rad_s * dt``. The whole
+    step (bounds, ``n_iter`` QP solves, the exact achieved wrench) is one
+    CasADi ``Function`` built once and called through CasADi's buffer
+    interface on preallocated arrays, so a call costs little more than the
+    solves themselves.
 
     Parameters
     ----------
@@ -259,7 +340,7 @@ class AzimuthAllocator:
     dt : float
         Control step [s] (the rate limit applies per step).
     **options
-        Fields of :class:`AllocatorOptions`.
+        Fields of :class:`AllocatorOptions` (unknown keywords raise ``TypeError``).
 
     Examples
     --------
@@ -282,70 +363,56 @@ class AzimuthAllocator:
         th = params.thrusters
         self.n = th.n
         self.positions = th.positions
-        self.f_max = float(th.thrust_max_n)
         self.rate_max = float(th.azimuth_rate_max_rad_s)
         self._limits = {m: mode_limits(th, m, self.options.dp_sectors if m is AllocationMode.DP else None)
                         for m in AllocationMode}
-        self._qpd = QPData(self.positions, self.f_max, self.options)
-        # Extended thrust: tau = B_ext u, u = [fx_1, fy_1, ..., fx_n, fy_n]
-        lx, ly = self.positions[:, 0], self.positions[:, 1]
-        B_ext = np.zeros((3, 2 * self.n))
-        B_ext[0, 0::2] = 1.0
-        B_ext[1, 1::2] = 1.0
-        B_ext[2, 0::2] = -ly
-        B_ext[2, 1::2] = lx
-        self._B_ext_pinv = np.linalg.pinv(B_ext)
-        self.plugin = pick_conic_plugin(self.options.solver)
+        self.problem = QPProblem(th, self.options)
+        self._mode_block = {m: QPProblem.mode_block(self._limits[m], m is AllocationMode.DP)
+                            for m in AllocationMode}
+        self._raw = np.zeros(self.problem.n_raw)
+        self._out = np.zeros(self.problem.n_out)
+        self._lay = self.problem.raw_layout()
         self._build()
         self.reset()
 
-    # ------------------------------------------------------------------ build
     def _build(self):
-        """Build the unrolled SQP (``n_iter`` conic solves) as one CasADi Function, once."""
-        q = self._qpd
-        n, nz = self.n, q.nz
-        p = ca.MX.sym("p", q.n_p)
-        lbz = ca.MX.sym("lbz", nz)
-        ubz = ca.MX.sym("ubz", nz)
-        h0, g0, A0, b0 = q.build(p, ca.MX.zeros(nz), True)
-        a_sp = ca.Sparsity.dense(3, nz)
+        """Build the solver once: ``r -> out`` with ``n_iter`` conic solves inside."""
+        self.plugin = pick_conic_plugin(self.options.solver)
+        q = self.problem
         opts = dict(_PLUGIN_OPTIONS[self.plugin])
         opts["error_on_fail"] = False
-        self._conic = ca.conic("azimuth_qp", self.plugin, {"h": ca.Sparsity.diag(nz), "a": a_sp}, opts)
-        z = ca.MX.zeros(nz)
+        self._conic = ca.conic("azimuth_qp", self.plugin,
+                               {"h": ca.Sparsity.diag(q.nz), "a": ca.Sparsity.dense(3, q.nz)}, opts)
+        r = ca.MX.sym("r", q.n_raw)
+        p, lbz, ubz = q.prep(r)
+        z = None
         for k in range(self.options.n_iter):
-            h, g, A, b = q.build(p, z, k == 0)
-            sol = self._conic(h=ca.diag(h), g=g, a=ca.densify(A), lba=b, uba=b, lbx=lbz, ubx=ubz)
-            z = sol["x"]
-        self._solve_fn = ca.Function("azimuth_allocation", [p, lbz, ubz], [z], ["p", "lbz", "ubz"], ["z"])
-        # Fast call path: CasADi's buffer interface on preallocated numpy arrays.
-        self._p = np.zeros(q.n_p)
-        self._lbz = np.zeros(nz)
-        self._ubz = np.zeros(nz)
-        self._z = np.zeros(nz)
+            h, g, A, b = q.data0(p) if k == 0 else q.data(p, z)
+            lb, ub = lbz, ubz
+            if k > 0:
+                # trust region around the previous iterate, shrinking per linearisation
+                rho = r[self._lay["step"]] * self.options.trust_region ** k
+                n = self.n
+                lb = ca.vertcat(lbz[:n], ca.fmax(lbz[n:2 * n], z[n:2 * n] - rho), lbz[2 * n:])
+                ub = ca.vertcat(ubz[:n], ca.fmin(ubz[n:2 * n], z[n:2 * n] + rho), ubz[2 * n:])
+            z = self._conic(h=ca.diag(h), g=g, a=A, lba=b, uba=b, lbx=lb, ubx=ub)["x"]
+        self._solve_fn = ca.Function("azimuth_allocation", [r], [q.post(r, z, lbz, ubz)], ["r"], ["out"])
         self._buf, self._trigger = self._solve_fn.buffer()
-        self._buf.set_arg(0, memoryview(self._p))
-        self._buf.set_arg(1, memoryview(self._lbz))
-        self._buf.set_arg(2, memoryview(self._ubz))
-        self._buf.set_res(0, memoryview(self._z))
-        self._lbz[2 * n:] = 0.0
-        self._ubz[2 * n:] = np.inf
+        self._buf.set_arg(0, memoryview(self._raw))
+        self._buf.set_res(0, memoryview(self._out))
 
-    def _qp(self, p, lbz, ubz) -> np.ndarray:
-        """Solve the (iterated) QP; returns z, shape (nz,). Replaced in tests to inject failures."""
-        self._p[:] = p
-        self._lbz[:] = lbz
-        self._ubz[:] = ubz
+    def _qp(self) -> np.ndarray:
+        """Run the compiled step on ``self._raw``; returns the ``out`` vector of
+        :class:`QPProblem`. Tests replace it to inject a failing solver."""
+        self._out[:] = np.nan
         self._trigger()
-        return self._z.copy()
+        return self._out
 
     # ------------------------------------------------------------------ state
     def reset(self, alpha=None, f=None) -> None:
         """Forget the previous command: azimuths ``alpha`` [rad] (default 0) and thrusts ``f`` [N] (default 0)."""
-        from vessel_model.config import as_array
-
         self.alpha = np.zeros(self.n) if alpha is None else wrap_angle(as_array(alpha, "alpha", (self.n,)))
-        self.f = np.zeros(self.n) if f is None else as_array(f, "f", (self.n,)).copy()
+        self.f = np.zeros(self.n) if f is None else as_array(f, "f", (self.n,))
         self.mode = None
 
     @property
@@ -358,17 +425,6 @@ class AzimuthAllocator:
         return self._limits[parse_mode(mode)]
 
     # ------------------------------------------------------------------ solve
-    def _pull(self, tau, mode):
-        n = self.n
-        if mode is not AllocationMode.DP or self.options.pull_weight == 0.0:
-            return np.zeros(n), np.zeros(n)
-        u = self._B_ext_pinv @ tau
-        fx, fy = u[0::2], u[1::2]
-        mag = np.hypot(fx, fy)
-        w = self.options.pull_weight * np.minimum(mag / self.f_max, 1.0) ** 2
-        d_ref = wrap_angle(np.arctan2(fy, fx) - self.alpha)
-        return w, d_ref
-
     def allocate(self, tau, mode="dp", dt=None) -> AllocationResult:
         """Allocate a desired wrench to thrusts and azimuths, one control step.
 
@@ -385,59 +441,45 @@ class AzimuthAllocator:
         -------
         AllocationResult
             Unpacks as ``f, alpha, tau``.
+
+        Raises
+        ------
+        ValueError
+            For a ``tau`` that is not 3 finite numbers or an unknown mode.
         """
         tau = check_tau(tau)
         mode = parse_mode(mode)
-        step = self.rate_max * (self.dt if dt is None else float(dt))
-        lim = self._limits[mode]
-        n, q = self.n, self._qpd
-        d_lo, d_hi = azimuth_step_bounds(self.alpha, lim, step)
-        w_pull, d_ref = self._pull(tau, mode)
-        p = np.concatenate([tau / q.scale, self.alpha, self.f, lim.sign, w_pull, d_ref])
-        lbz = self._lbz_template(lim, d_lo)
-        ubz = self._ubz_template(lim, d_hi)
+        lay, raw = self._lay, self._raw
+        raw[lay["tau"]] = tau
+        raw[lay["alpha0"]] = self.alpha
+        raw[lay["f0"]] = self.f
+        raw[lay["step"]] = self.rate_max * (self.dt if dt is None else float(dt))
+        raw[lay["mode"]] = self._mode_block[mode]
         try:
-            z = self._qp(p, lbz, ubz)
+            out = self._qp()
         except Exception as exc:  # a solver that raises is treated like one that fails
             return self._failure(mode, f"QP solver raised {type(exc).__name__}: {exc}")
-        return self._accept(z, tau, mode, lbz, ubz)
+        return self._accept(out, mode)
 
-    def _lbz_template(self, lim, d_lo):
+    def _accept(self, out, mode) -> AllocationResult:
         n = self.n
-        out = np.zeros(self._qpd.nz)
-        out[:n] = lim.f_lo / self.f_max
-        out[n:2 * n] = d_lo
-        return out
-
-    def _ubz_template(self, lim, d_hi):
-        n = self.n
-        out = np.full(self._qpd.nz, np.inf)
-        out[:n] = lim.f_hi / self.f_max
-        out[n:2 * n] = d_hi
-        return out
-
-    def _accept(self, z, tau, mode, lbz, ubz) -> AllocationResult:
-        n = self.n
-        tol = 1e-6
-        if z.shape != (self._qpd.nz,) or not np.isfinite(z).all():
+        if out.shape != (self.problem.n_out,) or not np.isfinite(out).all():
             return self._failure(mode, "QP solver returned non-finite values")
-        if np.any(z[:2 * n] < lbz[:2 * n] - tol) or np.any(z[:2 * n] > ubz[:2 * n] + tol):
-            return self._failure(mode, "QP solver returned a point outside the bounds")
-        z = np.clip(z, lbz, ubz)
-        f = self.f_max * z[:n]
-        alpha = wrap_angle(self.alpha + z[n:2 * n])
-        s_pos, s_neg = z[2 * n:2 * n + 3], z[2 * n + 3:2 * n + 6]
-        slack = self._qpd.scale * (s_pos - s_neg)
-        achieved = exact_wrench(f, alpha, self.positions)
-        feasible = bool(np.sum(s_pos + s_neg) <= 1e-7)
+        if out[2 * n + 3] > _BOUND_TOL:
+            return self._failure(mode, f"QP solver returned a point {out[2 * n + 3]:.3g} outside the bounds")
+        f = out[0:n].copy()
+        alpha = out[n:2 * n].copy()
+        tau = out[2 * n:2 * n + 3]
+        slack = self._raw[0:3] - tau
         self.f, self.alpha, self.mode = f, alpha, mode
-        return AllocationResult(f=f, alpha=alpha, tau=achieved, slack=slack, feasible=feasible, ok=True)
+        return AllocationResult(f=f, alpha=alpha, tau=tau, slack=slack,
+                                feasible=bool(np.abs(slack).max() <= self.options.feasibility_tol), ok=True)
 
     def _failure(self, mode, why: str) -> AllocationResult:
         log.warning("thrust allocation (%s): %s; repeating the last valid command", mode.value, why)
         achieved = exact_wrench(self.f, self.alpha, self.positions)
-        return AllocationResult(f=self.f.copy(), alpha=self.alpha.copy(), tau=achieved,
-                                slack=np.zeros(3), feasible=False, ok=False,
+        return AllocationResult(f=self.f, alpha=self.alpha, tau=achieved,
+                                slack=self._raw[0:3] - achieved, feasible=False, ok=False,
                                 message=f"{why}; repeating the last valid command")
 
     # ------------------------------------------------------------------ core
