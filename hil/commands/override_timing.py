@@ -1,0 +1,100 @@
+"""``semantic-lookout override-timing``: verify the override blend's timing and transients."""
+from __future__ import annotations
+
+import math
+import sys
+from pathlib import Path
+
+from hil.cli import UsageError
+
+HELP = "verify the override blend timing (phase-in, hold, phase-out, loss of signal) and its transients"
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser(
+        "override-timing", help=HELP,
+        description=(
+            "Drive the override blend with joystick profiles (single touch, hold, release, re-touch during "
+            "phase-out, flicker at the threshold, loss of signal), measure its timing against the schedule "
+            "(50 %% at once, 100 %% after T, phase-out T after release, autonomy 2T after release), run the "
+            "vessel under LOS while the blend switches, and analyse the shared-control heading loop for "
+            "alpha in [0, 1] with python-control. Writes timing.json and PNG plots to --out."))
+    p.add_argument("--transition-time", type=float, default=None, metavar="T",
+                   help="transition time T [s] (default: the blend default, 3 s)")
+    p.add_argument("--rate", type=float, default=20.0, metavar="HZ", help="control rate [Hz] (default 20)")
+    p.add_argument("--threshold", type=float, default=None,
+                   help="joystick threshold tau_h_min as a stick deflection in (0, 1) (default 0.05)")
+    p.add_argument("--timeout", type=float, default=None, metavar="S",
+                   help="joystick timeout [s] after which a silent input is hands-off (default 0.5)")
+    p.add_argument("--reaction-delay", type=float, default=0.4, metavar="S",
+                   help="operator reaction delay in the linear analysis [s] (default 0.4)")
+    p.add_argument("--no-transients", action="store_true",
+                   help="skip the closed-loop LOS transient runs (blend and linear analysis only)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the flicker profile (default 0)")
+    p.add_argument("--out", required=True, type=Path, help="output directory")
+    p.set_defaults(func=run)
+
+
+def _config(args):
+    from hil.hmi import BlendConfig
+
+    kw = {}
+    if args.transition_time is not None:
+        kw["transition_time_s"] = args.transition_time
+    if args.threshold is not None:
+        kw["threshold"] = args.threshold
+    if args.timeout is not None:
+        kw["joystick_timeout_s"] = args.timeout
+    try:
+        return BlendConfig(**kw)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
+
+
+def run(args) -> int:
+    from hil import timing
+
+    if not (math.isfinite(args.rate) and args.rate > 0):
+        raise UsageError(f"--rate: expected a positive number [Hz], got {args.rate}")
+    cfg = _config(args)
+    if args.rate * cfg.transition_time_s < 2.0:
+        raise UsageError(f"--rate {args.rate:g} Hz is too slow for T = {cfg.transition_time_s:g} s: "
+                         "expected at least two control periods per transition")
+    if not (math.isfinite(args.reaction_delay) and args.reaction_delay >= 0):
+        raise UsageError(f"--reaction-delay: expected a number >= 0 [s], got {args.reaction_delay}")
+    out = args.out
+    out.mkdir(parents=True, exist_ok=True)
+    runs = timing.run_profiles(cfg, args.rate, seed=args.seed)
+    report = timing.timing_report(runs, cfg, args.rate)
+    timing.plot_profiles(runs, cfg, out / "blend_profiles.png")
+    from hil.hmi import DockingOperator
+
+    fs = cfg.full_scale()
+    probe = DockingOperator(dock=fs[:2] * 0, full_scale=fs, start_s=0.0)
+    analyses = {
+        "proportional steerer": timing.shared_heading_analysis(
+            reaction_delay_s=args.reaction_delay, full_scale=fs),
+        "proportional + yaw-rate damping": timing.shared_heading_analysis(
+            reaction_delay_s=args.reaction_delay, full_scale=fs,
+            human_rate_gain=probe.yaw_rate_gain * float(fs[2])),
+    }
+    timing.plot_linear(analyses, out / "shared_loop_margins.png")
+    report["linear_analysis"] = analyses
+    report["plots"] = ["blend_profiles.png", "shared_loop_margins.png"]
+    if not args.no_transients:
+        try:
+            from hil.demo import transient_runs
+        except ImportError as exc:  # the closed loop is not available
+            report["transients"] = {"skipped": f"closed loop unavailable: {exc}"}
+        else:
+            tr = transient_runs(cfg, args.rate, out)
+            report["transients"] = tr
+            report["plots"] += tr.get("plots", [])
+    timing.write_json_atomic(out / "timing.json", report)
+    req = report["requirements"]
+    width = max(len(k) for k in req)
+    for name, r in req.items():
+        print(f"{name:<{width}}  {'PASS' if r['pass'] else 'FAIL'}  {r['value']}", file=sys.stderr)
+    print(f"override-timing: {'all requirements pass' if report['all_pass'] else 'REQUIREMENTS FAIL'}; "
+          f"wrote {out / 'timing.json'}")
+    return 0 if report["all_pass"] else 1
