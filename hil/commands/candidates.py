@@ -1,0 +1,146 @@
+"""``semantic-lookout candidates``: water mask, gated candidates and the numbered overlay of one frame."""
+from __future__ import annotations
+
+import os
+import shutil
+import tempfile
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from vessel_model.config import ConfigError
+
+__all__ = ["register", "run", "undistort"]
+
+DESCRIPTION = """\
+From one calibrated forward frame: segment the water, gate straight maneuvers
+from the bow anchor on water with a pixel clearance of at least --d-min, thin
+them to --k by farthest-point thinning, and write
+
+  DIR/overlay.png       the frame with the numbered candidates (id 0 = keep station)
+  DIR/water_mask.png    the water mask used (255 = water)
+  DIR/candidates.json   the candidates (ids 1..K, polylines in {b} and in pixels)
+
+If the calibration has lens distortion, the image (and a --water-mask) is
+undistorted first with OpenCV, keeping the camera matrix, and every pixel in
+the outputs refers to the undistorted frame. An empty candidate list is a
+valid answer (K = 0: keep station). Bad input exits with status 2 and writes
+nothing.
+"""
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("candidates", help="gated, numbered fallback maneuver candidates for one camera frame",
+                              description=DESCRIPTION, formatter_class=_raw_formatter())
+    p.add_argument("image", metavar="IMAGE", help="camera frame (PNG or JPEG)")
+    p.add_argument("--camera", required=True, metavar="CAMERA.yaml", help="calibration file (see docs/perception.md)")
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--water-mask", metavar="MASK.png", help="use this water mask (255 = water) instead of segmenting")
+    g.add_argument("--segmenter", default="classical", metavar="{classical,onnx:PATH}",
+                   help="water segmenter: 'classical' (default, no weights) or 'onnx:PATH' (an eWaSR ONNX export)")
+    p.add_argument("--k", type=int, default=15, help="number of candidates after thinning (default 15)")
+    p.add_argument("--d-min", type=float, default=40.0, help="minimum clearance of every visible sample [px] (default 40)")
+    p.add_argument("--out", required=True, metavar="DIR", help="output directory")
+    p.set_defaults(func=run)
+
+
+def _raw_formatter():
+    import argparse
+
+    return argparse.RawDescriptionHelpFormatter
+
+
+def undistort(image, camera, interpolation=cv2.INTER_LINEAR):
+    """The frame without lens distortion, for the same camera matrix, and that rectified camera.
+
+    Parameters
+    ----------
+    image : ndarray, shape (H, W) or (H, W, 3)
+    camera : Camera
+        Calibration with ``distortion`` [k1, k2, p1, p2, k3].
+
+    Returns
+    -------
+    image : ndarray
+        Undistorted frame (unchanged when the camera is already rectified).
+    camera : Camera
+        The same calibration with zero distortion.
+    """
+    from lookout.camera import Camera
+
+    if camera.rectified:
+        return image, camera
+    w, h = camera.image_size
+    map1, map2 = cv2.initUndistortRectifyMap(camera.K, camera.distortion, None, camera.K, (w, h), cv2.CV_32FC1)
+    out = cv2.remap(image, map1, map2, interpolation, borderMode=cv2.BORDER_CONSTANT, borderValue=0)
+    rect = Camera(K=camera.K, image_size=camera.image_size, R_cb=camera.R_cb, r_cb=camera.r_cb,
+                  distortion=np.zeros(5), name=camera.name, source=camera.source)
+    return out, rect
+
+
+def run(args) -> int:
+    from hil.cli import UsageError
+    from lookout.camera import Camera
+    from lookout.candidates import generate_candidates
+    from lookout.overlay import draw_overlay
+    from lookout.segmentation import ClassicalSegmenter, OnnxSegmenter, load_image_rgb, load_mask
+
+    if args.k < 0:
+        raise UsageError(f"--k must be >= 0, got {args.k}")
+    if not (args.d_min >= 0 and np.isfinite(args.d_min)):
+        raise UsageError(f"--d-min must be a finite number >= 0 [px], got {args.d_min}")
+    camera = Camera.from_yaml(args.camera)
+    image = load_image_rgb(args.image)
+    w, h = camera.image_size
+    if (image.shape[1], image.shape[0]) != (w, h):
+        raise ConfigError(args.image, None, f"image is {image.shape[1]}x{image.shape[0]} px but the calibration "
+                          f"{args.camera} is for {w}x{h} px; expected the same size")
+    user_mask = load_mask(args.water_mask, (w, h)) if args.water_mask else None
+    if args.water_mask is None:
+        spec = args.segmenter
+        if spec == "classical":
+            segmenter = None  # built below for the rectified camera
+        elif spec.startswith("onnx:") and len(spec) > len("onnx:"):
+            segmenter = OnnxSegmenter(spec[len("onnx:"):])
+        else:
+            raise UsageError(f"--segmenter: unknown segmenter '{spec}'; expected 'classical' or 'onnx:PATH'")
+
+    undistorted = not camera.rectified
+    image, cam = undistort(image, camera)
+    if user_mask is not None:
+        mask, _ = undistort(user_mask.astype(np.uint8) * 255, camera, cv2.INTER_NEAREST)
+        mask = mask > 127
+        seg_name = f"mask-file:{args.water_mask}"
+    else:
+        if segmenter is None:
+            segmenter = ClassicalSegmenter(cam)
+            seg_name = "classical"
+        else:
+            seg_name = f"onnx:{segmenter.path}"
+        mask = segmenter.water_mask(image)
+
+    cset = generate_candidates(mask, cam, k=args.k, d_min_px=float(args.d_min))
+    cset.params["segmenter"] = seg_name
+    cset.params["undistorted"] = undistorted
+    overlay = draw_overlay(image, cset)
+    _write_outputs(Path(args.out), overlay, mask, cset)
+    print(f"{cset.K} candidate(s) written to {args.out} (segmenter: {seg_name}"
+          f"{', image undistorted' if undistorted else ''}; 0 = keep station)")
+    return 0
+
+
+def _write_outputs(out: Path, overlay, mask, cset) -> None:
+    """Write the three results all-or-nothing: into a temporary folder beside DIR, then renamed into DIR."""
+    out.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=".candidates-", dir=out))
+    try:
+        if not cv2.imwrite(str(tmp / "overlay.png"), cv2.cvtColor(overlay, cv2.COLOR_RGB2BGR)):
+            raise ConfigError(out, None, "could not write overlay.png")
+        if not cv2.imwrite(str(tmp / "water_mask.png"), mask.astype(np.uint8) * 255):
+            raise ConfigError(out, None, "could not write water_mask.png")
+        cset.to_json(tmp / "candidates.json")
+        for name in ("water_mask.png", "overlay.png", "candidates.json"):
+            os.replace(tmp / name, out / name)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)

@@ -1,0 +1,325 @@
+"""Candidate fallback maneuvers: sampling, projection, pixel-space gating and thinning.
+
+The paper's Algorithm 1, vectorised over all N_raw x N_l samples:
+
+1. endpoints e_i in {b} on an annulus sector around the bow anchor a:
+   ``e = a + r [cos phi, sin phi]`` with ``r in [R_min, R_max]``,
+   ``|phi| <= phi_max`` (a deterministic low-discrepancy R2 sequence, so the
+   same frame always gives the same candidates);
+2. each straight line a -> e_i sampled at N_l points (t = 0 .. 1, both ends
+   included) and projected on the water plane, ``u = Pi(K, R_cb (p_b - r_cb))``;
+   a sample is visible when in front of the camera and inside the image;
+3. gate: with k0 the first visible sample, every sample k0..N_l must be
+   visible, on water, W(u_k) = 1, and have clearance D(u_k) >= d_min
+   (pixel looked up at the nearest integer pixel); the endpoint must be
+   visible;
+4. farthest-point thinning of the survivors' endpoint pixels to K
+   (Appendix Alg. "Farthest-point thinning", with the optional minimum
+   separation delta_px); ids 1..K in selection order; id 0 = station keeping.
+
+Default parameters and why (DEFAULT_CAMERA: 1280x720, f = 900 px, 2.2 m above
+the water, pitched 6 deg down):
+
+- ``r_min_m = 8``: the image bottom row sees the water 5.7 m ahead of the
+  body origin, i.e. 1.7 m past the bow anchor; 8 m keeps every line long
+  enough to have several visible samples and to be a real maneuver
+  (about 16 s at 1 kn).
+- ``r_max_m = 35``: endpoints stay about 50 px below the horizon (row 318 vs
+  265 at 35 m ahead), so the d_min = 40 px margin can still hold there; a
+  1 kn maneuver of 35 m takes about 70 s, beyond the risk-relief horizon of 60 s.
+- ``phi_max = 35 deg``: every endpoint of the annulus is inside the frame
+  (u <= 1219 px at 35 m, 35 deg); the camera's half field of view is 35.4 deg.
+- ``n_raw = 1200`` endpoints (>= 1000), ``n_line = 48`` samples per line
+  (>= 40; at most ~0.73 m between samples on the longest line, so at most a
+  few pixels between projected samples).
+- ``k = 15``, ``d_min_px = 40`` (the paper), ``delta_px = 0`` (no extra
+  minimum separation, as in the paper's runs).
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .camera import Camera
+from .candidate_set import Candidate, CandidateSet
+from .clearance import bottom_band_rows, water_clearance
+
+__all__ = ["CandidateParams", "generate_candidates", "sample_endpoints", "farthest_point_thinning",
+           "gate_lines"]
+
+
+@dataclass(frozen=True)
+class CandidateParams:
+    """Every parameter of candidate generation (SI units, radians).
+
+    Attributes
+    ----------
+    k : int
+        Target number of candidates K after thinning.
+    d_min_px : float
+        Minimum clearance D of every visible sample [px].
+    anchor_body_m : tuple (x, y)
+        Bow anchor in {b} [m], the start of every line.
+    r_min_m, r_max_m : float
+        Annulus radii measured from the anchor [m].
+    phi_max_rad : float
+        Half-angle of the annulus sector about the body x axis [rad].
+    n_raw : int
+        Number of sampled endpoints N_raw.
+    n_line : int
+        Samples per line N_l (anchor and endpoint included).
+    delta_px : float
+        Optional minimum separation of thinned endpoint pixels [px] (0 = none).
+    bottom_band_px : int or None
+        Bottom rows counted as water for the clearance (None: 2 % of the height).
+    """
+
+    k: int = 15
+    d_min_px: float = 40.0
+    anchor_body_m: tuple = (4.0, 0.0)
+    r_min_m: float = 8.0
+    r_max_m: float = 35.0
+    phi_max_rad: float = math.radians(35.0)
+    n_raw: int = 1200
+    n_line: int = 48
+    delta_px: float = 0.0
+    bottom_band_px: int | None = None
+
+    def __post_init__(self):
+        if int(self.k) != self.k or self.k < 0:
+            raise ValueError(f"k must be a non-negative integer, got {self.k}")
+        if not (self.d_min_px >= 0 and math.isfinite(self.d_min_px)):
+            raise ValueError(f"d_min_px must be finite and >= 0, got {self.d_min_px}")
+        if len(self.anchor_body_m) != 2:
+            raise ValueError(f"anchor_body_m must be (x, y), got {self.anchor_body_m}")
+        if not (0 < self.r_min_m <= self.r_max_m and math.isfinite(self.r_max_m)):
+            raise ValueError(f"expected 0 < r_min_m <= r_max_m, got {self.r_min_m}, {self.r_max_m}")
+        if not (0 <= self.phi_max_rad <= math.pi):
+            raise ValueError(f"phi_max_rad must lie in [0, pi], got {self.phi_max_rad}")
+        if int(self.n_raw) != self.n_raw or self.n_raw < 1:
+            raise ValueError(f"n_raw must be a positive integer, got {self.n_raw}")
+        if int(self.n_line) != self.n_line or self.n_line < 2:
+            raise ValueError(f"n_line must be an integer >= 2, got {self.n_line}")
+        if not self.delta_px >= 0:
+            raise ValueError(f"delta_px must be >= 0, got {self.delta_px}")
+        object.__setattr__(self, "k", int(self.k))
+        object.__setattr__(self, "n_raw", int(self.n_raw))
+        object.__setattr__(self, "n_line", int(self.n_line))
+        object.__setattr__(self, "anchor_body_m", tuple(float(v) for v in self.anchor_body_m))
+
+    @classmethod
+    def from_kwargs(cls, **kwargs) -> "CandidateParams":
+        """Build from keyword arguments; ``d_min`` is accepted as an alias of ``d_min_px``.
+
+        Raises
+        ------
+        TypeError
+            For an unrecognised keyword.
+        """
+        if "d_min" in kwargs:
+            if "d_min_px" in kwargs:
+                raise TypeError("give d_min_px or its alias d_min, not both")
+            kwargs["d_min_px"] = kwargs.pop("d_min")
+        names = {f.name for f in dataclasses.fields(cls)}
+        for key in kwargs:
+            if key not in names:
+                raise TypeError(f"unrecognized keyword: {key} (expected one of {sorted(names)})")
+        return cls(**kwargs)
+
+    def to_dict(self, image_height: int | None = None) -> dict:
+        """JSON-ready parameters (``phi_max_deg`` added for readers; band resolved if the height is known)."""
+        d = dataclasses.asdict(self)
+        d["anchor_body_m"] = list(self.anchor_body_m)
+        d["phi_max_deg"] = math.degrees(self.phi_max_rad)
+        if image_height is not None:
+            d["bottom_band_px"] = bottom_band_rows(image_height, self.bottom_band_px)
+        d["sampling"] = "R2 low-discrepancy sequence over (r, phi), uniform in r"
+        d["pixel_lookup"] = "nearest integer pixel"
+        return d
+
+
+def sample_endpoints(params: CandidateParams) -> np.ndarray:
+    """Endpoints of the raw candidates in {b}, shape (n_raw, 2) [m].
+
+    The R2 sequence (Roberts 2018, generalised golden ratio g = 1.32472)
+    ``s_i = frac(0.5 + i / g), t_i = frac(0.5 + i / g^2)`` is mapped to
+    ``r = R_min + s (R_max - R_min)``, ``phi = phi_max (2 t - 1)``:
+    deterministic, evenly spread, any count.
+    """
+    g = 1.324717957244746  # plastic number, root of x^3 = x + 1
+    i = np.arange(params.n_raw, dtype=float)
+    s = np.mod(0.5 + i / g, 1.0)
+    t = np.mod(0.5 + i / (g * g), 1.0)
+    r = params.r_min_m + s * (params.r_max_m - params.r_min_m)
+    phi = params.phi_max_rad * (2.0 * t - 1.0)
+    a = np.asarray(params.anchor_body_m)
+    return np.column_stack([a[0] + r * np.cos(phi), a[1] + r * np.sin(phi)])
+
+
+def farthest_point_thinning(points, k: int, delta_px: float = 0.0) -> np.ndarray:
+    """Farthest-point thinning of 2-D points (the paper's appendix algorithm).
+
+    Parameters
+    ----------
+    points : array_like, shape (n, 2)
+        Endpoint pixels u_i [px].
+    k : int
+        Target count K.
+    delta_px : float
+        Optional minimum separation [px]; 0 disables it.
+
+    Returns
+    -------
+    ndarray of int, shape (K',)
+        Indices into ``points`` in selection order, ``K' <= min(K, n)``.
+
+    Notes
+    -----
+    If ``n <= K`` and ``delta_px == 0`` all indices are returned in input order.
+    Otherwise the first pick is the most isolated point,
+    ``argmax_i min_{j != i} d2_ij``; then repeatedly the point whose squared
+    distance to the selected set, ``m_i = min_{j in I} d2_ij``, is largest,
+    stopping early when ``delta_px > 0`` and ``m_i* < delta_px^2``. Ties go to
+    the lowest index (``argmax``). The nearest-neighbour step uses a k-d tree
+    and recomputes the squared distance of each found pair, so the result is
+    the same as with the full n x n matrix.
+    """
+    u = np.asarray(points, dtype=float).reshape(-1, 2)
+    n = len(u)
+    k = int(k)
+    if n == 0 or k <= 0:
+        return np.zeros(0, dtype=int)
+    if n <= k and delta_px == 0:
+        return np.arange(n)
+    if n == 1:
+        first = 0
+    else:
+        from scipy.spatial import cKDTree
+
+        _, nn = cKDTree(u).query(u, k=2)
+        own = np.arange(n)
+        other = np.where(nn[:, 0] == own, nn[:, 1], nn[:, 0])  # duplicates may come first
+        diff = u - u[other]
+        iso = diff[:, 0] * diff[:, 0] + diff[:, 1] * diff[:, 1]
+        first = int(np.argmax(iso))
+    selected = [first]
+    diff = u - u[first]
+    m = diff[:, 0] * diff[:, 0] + diff[:, 1] * diff[:, 1]
+    m[first] = -np.inf  # removed from U
+    delta2 = float(delta_px) ** 2
+    while len(selected) < k and len(selected) < n:
+        i_star = int(np.argmax(m))
+        if delta_px > 0 and m[i_star] < delta2:
+            break
+        selected.append(i_star)
+        diff = u - u[i_star]
+        m = np.minimum(m, diff[:, 0] * diff[:, 0] + diff[:, 1] * diff[:, 1])
+        m[selected] = -np.inf
+    return np.asarray(selected, dtype=int)
+
+
+def gate_lines(pixels, visible, water, clearance, d_min_px: float):
+    """Pixel-space gate of sampled lines (vectorised over lines and samples).
+
+    Parameters
+    ----------
+    pixels : ndarray, shape (n, N_l, 2)
+        Projected samples (u, v) [px] (NaN allowed where not visible).
+    visible : ndarray of bool, shape (n, N_l)
+    water : ndarray of bool, shape (H, W)
+        Water mask W (bottom band included).
+    clearance : ndarray, shape (H, W)
+        Clearance map D [px].
+    d_min_px : float
+
+    Returns
+    -------
+    keep : ndarray of bool, shape (n,)
+        The line passes the gate.
+    first_visible : ndarray of int, shape (n,)
+        Index k0 of the first visible sample (0 where none is visible).
+    min_clearance : ndarray, shape (n,)
+        Smallest D over samples k0..N_l (-inf where a sample there is not visible).
+    """
+    n, n_l = visible.shape
+    h, w = water.shape
+    first = np.argmax(visible, axis=1)
+    any_vis = visible.any(axis=1)
+    in_seg = np.arange(n_l)[None, :] >= first[:, None]
+    uu = np.where(visible, np.rint(pixels[..., 0]), 0).astype(np.intp)
+    vv = np.where(visible, np.rint(pixels[..., 1]), 0).astype(np.intp)
+    np.clip(uu, 0, w - 1, out=uu)
+    np.clip(vv, 0, h - 1, out=vv)
+    d = np.where(visible, clearance[vv, uu], -np.inf)
+    on_water = visible & water[vv, uu]
+    sample_ok = on_water & (d >= d_min_px)
+    keep = any_vis & visible[:, -1] & np.all(sample_ok | ~in_seg, axis=1)
+    min_clear = np.where(in_seg, d, np.inf).min(axis=1)
+    return keep, first, min_clear
+
+
+def generate_candidates(water_mask, camera: Camera, *, clearance=None, **params) -> CandidateSet:
+    """Gated, thinned candidate maneuvers for one frame.
+
+    Parameters
+    ----------
+    water_mask : ndarray of bool, shape (H, W)
+        Water mask of the (rectified) frame, (W, H) = ``camera.image_size``.
+    camera : Camera
+        The calibration of that frame.
+    clearance : ndarray, shape (H, W), optional
+        A precomputed clearance map (:func:`lookout.clearance.water_clearance`
+        with the same ``bottom_band_px``); computed here when omitted.
+    **params
+        Fields of :class:`CandidateParams` (``k``, ``d_min_px`` or ``d_min``,
+        ``anchor_body_m``, ``r_min_m``, ``r_max_m``, ``phi_max_rad``,
+        ``n_raw``, ``n_line``, ``delta_px``, ``bottom_band_px``).
+
+    Returns
+    -------
+    CandidateSet
+        Up to K candidates with ids 1..K in thinning order (possibly none),
+        ``params`` holding every generation parameter and the counts
+        ``n_visible`` and ``n_survivors``.
+
+    Raises
+    ------
+    ValueError
+        A mask of the wrong shape; TypeError for an unknown parameter.
+    """
+    p = CandidateParams.from_kwargs(**params)
+    w, h = camera.image_size
+    mask = np.asarray(water_mask)
+    if mask.shape != (h, w):
+        raise ValueError(f"water mask has shape {mask.shape}, expected (H, W) = {(h, w)} from the camera's image_size")
+    band = bottom_band_rows(h, p.bottom_band_px)
+    water = mask.astype(bool, copy=True)
+    if band:
+        water[-band:, :] = True
+    if clearance is None:
+        clearance = water_clearance(mask, band)
+    elif np.shape(clearance) != (h, w):
+        raise ValueError(f"clearance map has shape {np.shape(clearance)}, expected {(h, w)}")
+
+    ends = sample_endpoints(p)                                   # (n_raw, 2)
+    t = np.linspace(0.0, 1.0, p.n_line)
+    anchor = np.asarray(p.anchor_body_m)
+    lines = anchor + t[None, :, None] * (ends - anchor)[:, None, :]   # (n_raw, n_line, 2)
+    pix, vis = camera.project(lines)
+    keep, first, min_clear = gate_lines(pix, vis, water, clearance, p.d_min_px)
+
+    idx = np.flatnonzero(keep)
+    order = idx[farthest_point_thinning(pix[idx, -1], p.k, p.delta_px)]
+    cands = []
+    for cid, i in enumerate(order, start=1):
+        k0 = int(first[i])
+        cands.append(Candidate(id=cid, endpoint_body_m=ends[i].copy(), endpoint_px=pix[i, -1].copy(),
+                               polyline_body_m=lines[i].copy(), polyline_px=pix[i, k0:].copy(),
+                               min_clearance_px=float(min_clear[i]), first_visible=k0))
+    info = p.to_dict(image_height=h)
+    info["n_visible_endpoints"] = int(vis[:, -1].sum())
+    info["n_survivors"] = int(len(idx))
+    return CandidateSet(candidates=tuple(cands), image_size=(w, h), d_min_px=float(p.d_min_px), params=info)

@@ -1,0 +1,343 @@
+"""Water segmentation behind one interface: ``Segmenter.water_mask(image_rgb) -> bool (H, W)``.
+
+Three segmenters:
+
+- :class:`OnnxSegmenter`: an eWaSR ONNX export run through onnxruntime
+  (input 1x3x384x512 RGB, /255 then ImageNet mean and std; logits for the
+  classes 0 obstacle, 1 water, 2 sky; logits resized back to the frame,
+  argmax, water = class 1).
+- :class:`ClassicalSegmenter`: the offline default without learned weights
+  (horizon from the camera attitude, colour clustering in CIE Lab below the
+  horizon, connectivity to the bottom centre, morphological clean-up).
+- :class:`MaskFileSegmenter`: a mask the user drew or produced elsewhere
+  (PNG, 255 = water).
+
+Images are RGB uint8 arrays (H, W, 3); masks are bool (H, W), True = water.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from vessel_model.config import ConfigError
+
+from .camera import Camera
+
+__all__ = ["Segmenter", "OnnxSegmenter", "ClassicalSegmenter", "MaskFileSegmenter", "make_segmenter",
+           "load_image_rgb", "load_mask", "EWASR_INPUT_HW", "IMAGENET_MEAN", "IMAGENET_STD", "WATER_CLASS"]
+
+EWASR_INPUT_HW = (384, 512)
+IMAGENET_MEAN = np.array([0.485, 0.456, 0.406], dtype=np.float32)
+IMAGENET_STD = np.array([0.229, 0.224, 0.225], dtype=np.float32)
+WATER_CLASS = 1
+N_CLASSES = 3  # obstacle, water, sky
+
+
+def _check_rgb(image) -> np.ndarray:
+    img = np.asarray(image)
+    if img.ndim != 3 or img.shape[2] != 3 or img.dtype != np.uint8 or img.size == 0:
+        raise ValueError(f"expected an RGB uint8 image of shape (H, W, 3), got {img.dtype} {img.shape}")
+    return img
+
+
+def load_image_rgb(path) -> np.ndarray:
+    """Read an image file as RGB uint8 (H, W, 3); ConfigError if unreadable or empty."""
+    path = Path(path)
+    if not path.is_file():
+        raise ConfigError(path, None, "image file not found")
+    img = cv2.imread(str(path), cv2.IMREAD_COLOR)
+    if img is None or img.size == 0:
+        raise ConfigError(path, None, "not a readable image (expected a PNG or JPEG with at least one pixel)")
+    return cv2.cvtColor(img, cv2.COLOR_BGR2RGB)
+
+
+def load_mask(path, expected_size=None) -> np.ndarray:
+    """Read a water mask PNG (nonzero / > 127 = water) as bool (H, W).
+
+    Parameters
+    ----------
+    path : path-like
+    expected_size : tuple (w, h), optional
+        The frame size the mask must have.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise ConfigError(path, None, "water mask file not found")
+    m = cv2.imread(str(path), cv2.IMREAD_GRAYSCALE)
+    if m is None or m.size == 0:
+        raise ConfigError(path, None, "not a readable mask image (expected a PNG, 255 = water, 0 = not water)")
+    if expected_size is not None and (m.shape[1], m.shape[0]) != tuple(expected_size):
+        raise ConfigError(path, None, f"mask is {m.shape[1]}x{m.shape[0]} px, expected {expected_size[0]}x{expected_size[1]} "
+                          "(the size of the image and of the calibration)")
+    return m > 127
+
+
+class Segmenter:
+    """Interface: ``water_mask(image_rgb) -> ndarray of bool, shape (H, W)``."""
+
+    name = "segmenter"
+
+    def water_mask(self, image_rgb) -> np.ndarray:  # pragma: no cover - interface
+        raise NotImplementedError
+
+
+# ---------------------------------------------------------------------------------- ONNX (eWaSR)
+class OnnxSegmenter(Segmenter):
+    """eWaSR-style ONNX segmentation through onnxruntime.
+
+    Parameters
+    ----------
+    path : path-like
+        The ONNX file. It must have one image input of shape (1, 3, 384, 512)
+        (dynamic batch / spatial dimensions allowed: the frame is resized to
+        384x512) and an output of shape (1, 3, h, w): per-pixel logits of
+        obstacle, water, sky at any resolution.
+
+    Raises
+    ------
+    ConfigError
+        Unreadable file, or a model whose inputs / outputs do not look like
+        this (the message says what was found and what was expected).
+    """
+
+    name = "onnx"
+
+    def __init__(self, path, providers=None):
+        import onnxruntime as ort
+
+        self.path = Path(path)
+        if not self.path.is_file():
+            raise ConfigError(self.path, None, "ONNX model file not found")
+        opts = ort.SessionOptions()
+        opts.log_severity_level = 3
+        try:
+            self.session = ort.InferenceSession(str(self.path), sess_options=opts,
+                                                providers=providers or ["CPUExecutionProvider"])
+        except Exception as exc:  # onnxruntime raises its own exception types
+            raise ConfigError(self.path, None, f"not a loadable ONNX model: {str(exc).splitlines()[0][:200]}") from None
+        inputs = self.session.get_inputs()
+        expected_in = "one image input of shape [1, 3, 384, 512] (RGB, normalised)"
+        if len(inputs) != 1:
+            raise ConfigError(self.path, "inputs", f"found {len(inputs)} inputs {[i.name for i in inputs]}; expected {expected_in}")
+        inp = inputs[0]
+        shape = list(inp.shape)
+        if len(shape) != 4:
+            raise ConfigError(self.path, f"input '{inp.name}'", f"has shape {shape}; expected {expected_in}")
+        want = [1, 3, EWASR_INPUT_HW[0], EWASR_INPUT_HW[1]]
+        for dim, (got, exp) in enumerate(zip(shape, want)):
+            if isinstance(got, int) and got != exp:
+                raise ConfigError(self.path, f"input '{inp.name}'", f"has shape {shape} (dimension {dim} is {got}, not {exp}); "
+                                  f"expected {expected_in}")
+        if "float" not in str(inp.type):
+            raise ConfigError(self.path, f"input '{inp.name}'", f"has type {inp.type}; expected a float tensor")
+        self.input_name = inp.name
+        self.input_shape = shape
+        outputs = self.session.get_outputs()
+        picked = None
+        for out in outputs:
+            oshape = list(out.shape)
+            if len(oshape) == 4 and (not isinstance(oshape[1], int) or oshape[1] == N_CLASSES):
+                picked = out
+                break
+        if picked is None:
+            found = {o.name: list(o.shape) for o in outputs}
+            raise ConfigError(self.path, "outputs", f"found {found}; expected a segmentation output of shape [1, 3, h, w] "
+                              "(logits of obstacle, water, sky)")
+        self.output_name = picked.name
+
+    def logits(self, image_rgb) -> np.ndarray:
+        """Class logits at the frame's resolution, shape (H, W, 3) float32."""
+        img = _check_rgb(image_rgb)
+        h, w = img.shape[:2]
+        x = cv2.resize(img, (EWASR_INPUT_HW[1], EWASR_INPUT_HW[0]), interpolation=cv2.INTER_LINEAR)
+        x = (x.astype(np.float32) / 255.0 - IMAGENET_MEAN) / IMAGENET_STD
+        x = np.ascontiguousarray(x.transpose(2, 0, 1)[None])
+        try:
+            out = self.session.run([self.output_name], {self.input_name: x})[0]
+        except Exception as exc:
+            raise ConfigError(self.path, None, f"running the model failed: {str(exc).splitlines()[0][:200]}") from None
+        out = np.asarray(out)
+        if out.ndim != 4 or out.shape[0] != 1 or out.shape[1] != N_CLASSES:
+            raise ConfigError(self.path, f"output '{self.output_name}'",
+                              f"produced shape {list(out.shape)}; expected [1, 3, h, w] (obstacle, water, sky logits)")
+        chw = out[0].astype(np.float32)
+        return cv2.resize(np.ascontiguousarray(chw.transpose(1, 2, 0)), (w, h), interpolation=cv2.INTER_LINEAR)
+
+    def water_mask(self, image_rgb) -> np.ndarray:
+        return np.argmax(self.logits(image_rgb), axis=2) == WATER_CLASS
+
+
+# ------------------------------------------------------------------------------------- mask file
+class MaskFileSegmenter(Segmenter):
+    """A fixed user-given mask (PNG, 255 = water); the image must have the mask's size."""
+
+    name = "mask-file"
+
+    def __init__(self, path):
+        self.path = Path(path)
+        self.mask = load_mask(self.path)
+
+    def water_mask(self, image_rgb) -> np.ndarray:
+        img = _check_rgb(image_rgb)
+        if img.shape[:2] != self.mask.shape:
+            raise ConfigError(self.path, None, f"mask is {self.mask.shape[1]}x{self.mask.shape[0]} px but the image is "
+                              f"{img.shape[1]}x{img.shape[0]} px; expected the same size")
+        return self.mask.copy()
+
+
+# --------------------------------------------------------------------------------------- classical
+class ClassicalSegmenter(Segmenter):
+    """Offline water segmentation without learned weights.
+
+    Steps (at a reduced working resolution, ``work_width`` columns):
+
+    1. horizon: rows above ``camera.horizon_row`` (the camera attitude; the
+       camera is rescaled to the frame) are never water; without a camera the
+       horizon is estimated as the row of strongest change of the row-mean
+       colour in the upper 70 % of the frame;
+    2. colour clustering: k-means (``n_clusters``, seeded, deterministic) in
+       CIE Lab of the smoothed pixels below the horizon, lightness weighted by
+       ``lightness_weight`` so that shading matters less than hue;
+    3. water clusters: those holding at least ``seed_share`` of a seed patch
+       at the bottom centre of the frame, then every cluster whose centre lies
+       within ``merge_distance`` (Lab units) of a water cluster's centre;
+    4. clean-up: morphological opening and closing, then only the connected
+       components that touch the seed patch; holes smaller than
+       ``max_hole_fraction`` of the frame are filled (glints, foam);
+    5. the mask is resized back to the frame (bilinear, threshold 0.5) and
+       cut at the full-resolution horizon.
+
+    Parameters
+    ----------
+    camera : Camera, optional
+        Calibration of the frames (its attitude gives the horizon).
+    """
+
+    name = "classical"
+
+    def __init__(self, camera: Camera | None = None, *, work_width: int = 320, n_clusters: int = 6,
+                 lightness_weight: float = 0.5, seed_share: float = 0.12, merge_distance: float = 10.0,
+                 max_hole_fraction: float = 2e-4, flood_tolerance: float = 3.0, seed: int = 0):
+        self.camera = camera
+        self.work_width = int(work_width)
+        self.n_clusters = int(n_clusters)
+        self.lightness_weight = float(lightness_weight)
+        self.seed_share = float(seed_share)
+        self.merge_distance = float(merge_distance)
+        self.max_hole_fraction = float(max_hole_fraction)
+        self.flood_tolerance = float(flood_tolerance)
+        self.seed = int(seed)
+
+    # -- horizon
+    def _horizon(self, w: int, h: int, lab=None) -> np.ndarray:
+        """Horizon row [px] at each column of a w x h frame."""
+        if self.camera is not None:
+            return self.camera.scaled(w, h).horizon_row()
+        rows = lab.mean(axis=1)  # (h, 3)
+        top = max(3, int(0.7 * h))
+        jump = np.linalg.norm(np.diff(rows[:top], axis=0), axis=1)
+        k = int(np.argmax(jump)) if len(jump) else 0
+        return np.full(w, k + 0.5)
+
+    def _flood(self, lab, seed, below) -> np.ndarray:
+        """Region grown from the seed patch, each step within ``flood_tolerance`` of its neighbour.
+
+        Follows the smooth brightening of water towards the horizon that a
+        global colour cluster misses, and stops at the sharp edges of quays,
+        hulls and shores.
+        """
+        hs, ws = below.shape
+        img = lab.copy()
+        ff = np.zeros((hs + 2, ws + 2), np.uint8)
+        ff[1:-1, 1:-1][~below] = 1  # never flood above the horizon
+        tol = self.flood_tolerance
+        ys, xs = np.nonzero(seed)
+        pick = np.linspace(0, len(ys) - 1, min(len(ys), 9)).astype(int)
+        flags = 4 | cv2.FLOODFILL_MASK_ONLY | (255 << 8)
+        for y, x in zip(ys[pick], xs[pick]):
+            if ff[y + 1, x + 1] == 0:
+                cv2.floodFill(img, ff, (int(x), int(y)), 0, (tol, tol, tol), (tol, tol, tol), flags)
+        return ff[1:-1, 1:-1] == 255
+
+    def water_mask(self, image_rgb) -> np.ndarray:
+        img = _check_rgb(image_rgb)
+        H, W = img.shape[:2]
+        ws = min(W, self.work_width)
+        hs = max(8, int(round(H * ws / W)))
+        small = cv2.resize(img, (ws, hs), interpolation=cv2.INTER_AREA) if ws != W else img
+        lab_sharp = cv2.cvtColor(small, cv2.COLOR_RGB2LAB)
+        lab = cv2.cvtColor(cv2.GaussianBlur(small, (5, 5), 0), cv2.COLOR_RGB2LAB).astype(np.float32)
+        horizon = self._horizon(ws, hs, lab)
+        rows = np.arange(hs, dtype=float)[:, None]
+        below = rows > horizon[None, :] + 0.5
+        if not below.any():
+            return np.zeros((H, W), dtype=bool)
+
+        seed = np.zeros((hs, ws), dtype=bool)
+        seed[int(0.88 * hs):, int(0.35 * ws):int(np.ceil(0.65 * ws))] = True
+        seed &= below
+        if not seed.any():
+            return np.zeros((H, W), dtype=bool)
+
+        feats = lab.reshape(-1, 3) * np.array([self.lightness_weight, 1.0, 1.0], dtype=np.float32)
+        sel = below.ravel()
+        data = feats[sel]
+        step = max(1, len(data) // 6000)
+        cv2.setRNGSeed(self.seed)
+        k = min(self.n_clusters, len(data[::step]))
+        criteria = (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_MAX_ITER, 20, 0.5)
+        _, _, centres = cv2.kmeans(np.ascontiguousarray(data[::step]), k, None, criteria, 1, cv2.KMEANS_PP_CENTERS)
+        d2 = (centres * centres).sum(axis=1)[None, :] - 2.0 * data @ centres.T
+        lab_idx = np.full(hs * ws, -1, dtype=np.int32)
+        lab_idx[sel] = np.argmin(d2, axis=1)
+        labels = lab_idx.reshape(hs, ws)
+
+        share = np.bincount(labels[seed], minlength=k) / max(1, seed.sum())
+        water_c = set(np.flatnonzero(share >= self.seed_share).tolist()) or {int(np.argmax(share))}
+        cdist = np.linalg.norm(centres[:, None, :] - centres[None, :, :], axis=2)
+        grown = True
+        while grown:
+            grown = False
+            for c in range(k):
+                if c not in water_c and min(cdist[c, j] for j in water_c) < self.merge_distance:
+                    water_c.add(c)
+                    grown = True
+        cand = np.isin(labels, sorted(water_c)) & below
+        cand |= self._flood(lab_sharp, seed, below)
+
+        m = cand.astype(np.uint8)
+        kern = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (3, 3))
+        m = cv2.morphologyEx(m, cv2.MORPH_OPEN, kern)
+        m = cv2.morphologyEx(m, cv2.MORPH_CLOSE, kern)
+        n_cc, cc = cv2.connectedComponents(m, connectivity=4)
+        keep_ids = np.unique(cc[seed & (m > 0)])
+        keep_ids = keep_ids[keep_ids > 0]
+        water = np.isin(cc, keep_ids)
+        # fill small holes (components of non-water not touching the frame border)
+        holes = (~water).astype(np.uint8)
+        n_h, hc, stats, _ = cv2.connectedComponentsWithStats(holes, connectivity=4)
+        max_hole = self.max_hole_fraction * hs * ws
+        x, y, bw, bh, area = stats.T
+        small_hole = (area <= max_hole) & (x > 0) & (y > 0) & (x + bw < ws) & (y + bh < hs)
+        small_hole[0] = False  # label 0 is the water itself
+        water |= small_hole[hc]
+        water &= below
+
+        if (ws, hs) != (W, H):
+            up = cv2.resize(water.astype(np.float32), (W, H), interpolation=cv2.INTER_LINEAR) > 0.5
+        else:
+            up = water
+        full_h = self._horizon(W, H, None) if self.camera is not None else np.full(W, float(horizon.mean()) * H / hs)
+        up &= np.arange(H, dtype=float)[:, None] > np.asarray(full_h)[None, :]
+        return up
+
+
+def make_segmenter(spec: str, camera: Camera | None = None) -> Segmenter:
+    """A segmenter from a command-line spec: ``classical`` or ``onnx:PATH``."""
+    if spec == "classical":
+        return ClassicalSegmenter(camera)
+    if spec.startswith("onnx:") and len(spec) > 5:
+        return OnnxSegmenter(spec[5:])
+    raise ValueError(f"unknown segmenter '{spec}'; expected 'classical' or 'onnx:PATH'")
