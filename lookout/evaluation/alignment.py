@@ -97,7 +97,8 @@ def alignment_table(scenes, choices: dict, methods) -> list:
         rows.append(_row(m, ALL, items))
         for cat in present:
             sub = [it for it in items if it[0].category is cat]
-            rows.append(_row(m, cat.value, sub))
+            if sub:   # a method not applicable to a category (the oracle without hazard points) has no row
+                rows.append(_row(m, cat.value, sub))
     return rows
 
 

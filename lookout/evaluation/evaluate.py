@@ -237,8 +237,10 @@ def _report(res: EvaluationResult, cfg: EvalConfig, info: dict) -> str:
     L.append(alignment_markdown([r for r in res.alignment if r.category != ALL], labels))
     all_rows = [r for r in res.alignment if r.category == ALL]
     for key in ("accept_at_1", "best_at_1"):
-        front = pareto_front([r.latency_mean_s for r in all_rows], [getattr(r, key) for r in all_rows])
-        L.append(f"\nPareto front ({key} vs latency): " + ", ".join(all_rows[i].method for i in front) + ".")
+        offline = {m.name for m in cfg.methods if m.kind is MethodKind.OFFLINE}
+        front = pareto_front([0.0 if r.method in offline else r.latency_mean_s for r in all_rows],
+                             [getattr(r, key) for r in all_rows])
+        L.append(f"\nPareto front ({key} vs latency, offline selectors at 0 s): " + ", ".join(all_rows[i].method for i in front) + ".")
     L.append("\n![Accept/Best vs latency](alignment_latency.png)\n\n![Accept@1](leaderboard_accept.png) "
              "![Best@1](leaderboard_best.png)")
 

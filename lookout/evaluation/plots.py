@@ -45,25 +45,30 @@ def _save(fig, path: Path) -> Path:
 
 
 def _scatter_front(ax, names, lat, score, ylabel, title, offline=()):
-    lat = np.asarray(lat, dtype=float)
+    """Scatter with the Pareto front; offline selectors sit at 0 s (their compute time is negligible)."""
+    lat = np.array([0.0 if n in offline else v for n, v in zip(names, lat)], dtype=float)
     score = np.asarray(score, dtype=float)
     front = pareto_front(lat, score)
+    groups = {}
     for i, n in enumerate(names):
-        on = i in front
-        marker = "s" if n in offline else "o"
-        ax.scatter([lat[i]], [score[i]], marker=marker, s=50 if on else 30, alpha=1.0 if on else 0.35,
-                   color="tab:blue" if n not in offline else "tab:gray", zorder=3)
-        ax.annotate(n, (lat[i], score[i]), textcoords="offset points", xytext=(5, 4), fontsize=8,
-                    alpha=1.0 if on else 0.5)
+        if np.isfinite(lat[i]) and np.isfinite(score[i]):
+            groups.setdefault((round(float(lat[i]), 6), round(float(score[i]), 6)), []).append(i)
+    for (x, y), idx in groups.items():
+        on = any(i in front for i in idx)
+        off = all(names[i] in offline for i in idx)
+        ax.scatter([x], [y], marker="s" if off else "o", s=50 if on else 30, alpha=1.0 if on else 0.4,
+                   color="tab:gray" if off else "tab:blue", zorder=3)
+        ax.annotate(", ".join(names[i] for i in idx), (x, y), textcoords="offset points", xytext=(5, 4),
+                    fontsize=7, alpha=1.0 if on else 0.6)
     if front:
         ax.step(lat[front], score[front], where="post", color="tab:red", lw=1.2, label="Pareto front", zorder=2)
-        ax.legend(loc="lower right", fontsize=8)
-    ax.set_xlabel("mean latency [s]")
+        ax.legend(loc="best", fontsize=8)
+    ax.set_xlabel("mean latency [s] (offline selectors at 0)" if offline else "mean latency [s]")
     ax.set_ylabel(ylabel)
     ax.set_title(title, fontsize=10)
     ax.grid(True, alpha=0.3)
-    if np.all(np.isfinite(lat)) and lat.size and lat.max() > 0 and lat.max() / max(lat[lat > 0].min(), 1e-9) > 1e3:
-        ax.set_xscale("symlog", linthresh=1e-3)
+    ax.set_xlim(left=min(0.0, float(np.nanmin(lat)) if lat.size else 0.0) - 0.02 * max(float(np.nanmax(lat)), 1e-3)
+                if lat.size else None)
 
 
 def plot_awareness_latency(rows, path) -> Path | None:

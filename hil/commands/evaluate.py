@@ -1,0 +1,78 @@
+"""``semantic-lookout evaluate``: the paper's offline experiments over a scene dataset."""
+from __future__ import annotations
+
+import sys
+
+from hil.cli import UsageError
+
+DESCRIPTION = """\
+Evaluate fallback selectors on a dataset (one folder per scene: image.png,
+camera.yaml, ratings.json, meta.json, optional candidates.json/overlay.png;
+see docs/evaluation.md). Writes alignment.csv (Accept@1 / Best@1 with 95 %
+Wilson intervals per method and category), risk_relief.csv, latency.csv,
+awareness.csv (with a judge), consensus.json, skipped.json, plots and
+report.md to --out. Models decide by FB-n majority (--votes). Every model
+call is cached by request hash in OUT/cache/responses.jsonl (or --cache):
+a rerun makes no call and an interrupted run continues where it stopped.
+Scenes with bad input are skipped with a reason; a dataset without any
+usable scene exits with status 2.
+"""
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("evaluate", help="evaluate selectors against human consensus, a judge and hazard geometry",
+                              description=DESCRIPTION)
+    p.add_argument("dataset", metavar="DATASET", help="dataset folder (one sub-folder per scene)")
+    p.add_argument("--methods", required=True,
+                   help="comma-separated: keep-station,keep-course,keep-starboard,forward,clearance[,oracle]"
+                        "[,vlm:MODEL...]")
+    p.add_argument("--vlm-url", help="OpenAI-compatible base URL for the vlm:MODEL methods (e.g. http://host:8000/v1)")
+    p.add_argument("--judge-url", help="OpenAI-compatible base URL of the awareness judge")
+    p.add_argument("--judge-model", help="judge model name")
+    p.add_argument("--votes", type=int, default=3, help="n of FB-n for the models (default 3)")
+    p.add_argument("--prompt", default="conservative", choices=["conservative", "neutral", "proactive"],
+                   help="selector prompt variant (default conservative)")
+    p.add_argument("--timeout", type=float, default=60.0, help="hard deadline per model call [s] (default 60)")
+    p.add_argument("--judge-timeout", type=float, default=60.0, help="hard deadline per judge call [s] (default 60)")
+    p.add_argument("--concurrency", type=int, default=4,
+                   help="calls in flight per endpoint (default 4)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the first call of each decision (default 0)")
+    p.add_argument("--structured-output", default="auto", choices=["auto", "on", "off"],
+                   help="ask for JSON-schema output (auto: fall back when the server rejects it)")
+    p.add_argument("--risk-categories", help="comma-separated categories for risk relief (default: every scene "
+                                             "with hazard_body_m), e.g. fire as in the paper")
+    p.add_argument("--cache", help="response cache file (default OUT/cache/responses.jsonl)")
+    p.add_argument("--no-generate", action="store_true",
+                   help="skip scenes without candidates.json instead of generating and freezing one")
+    p.add_argument("--no-plots", action="store_true", help="do not write the PNG figures")
+    p.add_argument("--out", required=True, help="output folder")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from lookout.evaluation import EvalConfig, evaluate, parse_methods
+    from lookout.evaluation.dataset import Category
+
+    try:
+        methods = parse_methods(args.methods)
+        risk_cats = None
+        if args.risk_categories:
+            risk_cats = tuple(c.strip() for c in args.risk_categories.split(",") if c.strip())
+            valid = {c.value for c in Category}
+            bad = [c for c in risk_cats if c not in valid]
+            if bad:
+                raise ValueError(f"--risk-categories: unknown {bad}; expected some of {sorted(valid)}")
+        cfg = EvalConfig(methods=methods, vlm_url=args.vlm_url, judge_url=args.judge_url,
+                         judge_model=args.judge_model, votes=args.votes, prompt=args.prompt,
+                         timeout_s=args.timeout, judge_timeout_s=args.judge_timeout,
+                         concurrency=args.concurrency, seed=args.seed, structured_output=args.structured_output,
+                         risk_categories=risk_cats)
+    except (ValueError, TypeError) as exc:
+        raise UsageError(str(exc)) from None
+    res = evaluate(args.dataset, cfg, args.out, cache_path=args.cache, progress=True,
+                   generate_missing=not args.no_generate, plots=not args.no_plots)
+    o = res.outcome
+    print(f"evaluated {len(res.scenes)} scenes ({len(res.skipped)} skipped) with {len(methods)} methods; "
+          f"model calls made: {o.calls_made}, from cache: {o.cache_hits}; report: {res.files['report.md']}",
+          file=sys.stderr)
+    return 0
