@@ -1,0 +1,324 @@
+/*
+ * FMI 2.0 co-simulation wrapper around the CasADi-generated plant step.
+ *
+ * The numerics live in vessel_casadi.c, generated from
+ * vessel_model.casadi_plant_step (the same dynamics the Python Plant runs);
+ * this file only holds the variables, the FMI state machine and the
+ * call into the generated function. Value references and start values come
+ * from vessel_vr.h, generated from hil.fmu.variables.plant_table.
+ *
+ * One communication step (fmi2DoStep, step h):
+ *   [x, f, alpha] <- plant_step(x, f, alpha, f_cmd, alpha_cmd, current, p, h)
+ *   tau           <- plant_wrench(f, alpha)
+ * The outputs only change in fmi2DoStep (no direct feedthrough).
+ */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fmi2Functions.h"
+#include "vessel_casadi.h"
+#include "vessel_vr.h"
+
+typedef enum { ST_INSTANTIATED, ST_INIT, ST_STEP, ST_TERMINATED, ST_ERROR } Phase;
+
+typedef struct {
+    double r[N_REAL];
+    int n_sub;
+    double time;
+    Phase phase;
+    char *name;
+    const fmi2CallbackFunctions *cb;
+    fmi2Boolean logging;
+    /* CasADi work memory */
+    const casadi_real **arg;
+    casadi_real **res;
+    casadi_int *iw;
+    casadi_real *w;
+} Comp;
+
+static const double START[N_REAL] = START_VALUES;
+
+static void logmsg(Comp *c, fmi2Status status, const char *category, const char *fmt, ...) {
+    char buf[512];
+    va_list ap;
+    if (!c || !c->cb || !c->cb->logger) return;
+    if (status == fmi2OK && !c->logging) return;
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    c->cb->logger(c->cb->componentEnvironment, c->name, status, category, "%s", buf);
+}
+
+static fmi2Status fail(Comp *c, const char *fn, const char *fmt, const char *detail) {
+    char msg[400];
+    snprintf(msg, sizeof msg, fmt, detail);
+    logmsg(c, fmi2Error, "logStatusError", "%s: %s", fn, msg);
+    return fmi2Error;
+}
+
+/* outputs from the initial-state parameters (used until the first step) */
+static void outputs_from_start(Comp *c) {
+    int i;
+    for (i = 0; i < 3; i++) c->r[VR_ETA + i] = c->r[VR_ETA0 + i];
+    for (i = 0; i < 3; i++) c->r[VR_NU + i] = c->r[VR_NU0 + i];
+    c->r[VR_ETA + 2] = atan2(sin(c->r[VR_ETA + 2]), cos(c->r[VR_ETA + 2]));
+    for (i = 0; i < N_THR; i++) {
+        c->r[VR_THRUST_ACTUAL + i] = 0.0;
+        c->r[VR_AZIMUTH_ACTUAL + i] = c->r[VR_AZIMUTH0 + i];
+    }
+    for (i = 0; i < 3; i++) c->r[VR_TAU + i] = 0.0;
+}
+
+/* ---------------------------------------------------------------- common */
+const char *fmi2GetTypesPlatform(void) { return fmi2TypesPlatform; }
+const char *fmi2GetVersion(void) { return fmi2Version; }
+
+fmi2Status fmi2SetDebugLogging(fmi2Component comp, fmi2Boolean on, size_t n, const fmi2String cats[]) {
+    (void)n; (void)cats;
+    ((Comp *)comp)->logging = on;
+    return fmi2OK;
+}
+
+fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type type, fmi2String guid,
+                              fmi2String resourceLocation, const fmi2CallbackFunctions *functions,
+                              fmi2Boolean visible, fmi2Boolean loggingOn) {
+    Comp *c;
+    casadi_int sz_arg, sz_res, sz_iw, sz_w, a2, r2, i2, w2;
+    (void)resourceLocation; (void)visible;
+    if (type != fmi2CoSimulation) {
+        if (functions && functions->logger)
+            functions->logger(functions->componentEnvironment, instanceName, fmi2Error, "logStatusError",
+                              "fmi2Instantiate: only fmi2CoSimulation is supported");
+        return NULL;
+    }
+    if (!guid || strcmp(guid, MODEL_GUID) != 0) {
+        if (functions && functions->logger)
+            functions->logger(functions->componentEnvironment, instanceName, fmi2Error, "logStatusError",
+                              "fmi2Instantiate: GUID mismatch (expected %s)", MODEL_GUID);
+        return NULL;
+    }
+    c = (Comp *)calloc(1, sizeof(Comp));
+    if (!c) return NULL;
+    c->name = (char *)malloc(strlen(instanceName ? instanceName : "Vessel") + 1);
+    strcpy(c->name, instanceName ? instanceName : "Vessel");
+    c->cb = functions;
+    c->logging = loggingOn;
+    memcpy(c->r, START, sizeof START);
+    c->n_sub = N_SUB_BUILT;
+    plant_step_work(&sz_arg, &sz_res, &sz_iw, &sz_w);
+    plant_wrench_work(&a2, &r2, &i2, &w2);
+    if (a2 > sz_arg) sz_arg = a2;
+    if (r2 > sz_res) sz_res = r2;
+    if (i2 > sz_iw) sz_iw = i2;
+    if (w2 > sz_w) sz_w = w2;
+    c->arg = (const casadi_real **)calloc(sz_arg + 1, sizeof(casadi_real *));
+    c->res = (casadi_real **)calloc(sz_res + 1, sizeof(casadi_real *));
+    c->iw = (casadi_int *)calloc(sz_iw + 1, sizeof(casadi_int));
+    c->w = (casadi_real *)calloc(sz_w + 1, sizeof(casadi_real));
+    outputs_from_start(c);
+    c->phase = ST_INSTANTIATED;
+    return c;
+}
+
+void fmi2FreeInstance(fmi2Component comp) {
+    Comp *c = (Comp *)comp;
+    if (!c) return;
+    free(c->arg); free(c->res); free(c->iw); free(c->w); free(c->name);
+    free(c);
+}
+
+fmi2Status fmi2SetupExperiment(fmi2Component comp, fmi2Boolean tolDef, fmi2Real tol,
+                               fmi2Real startTime, fmi2Boolean stopDef, fmi2Real stopTime) {
+    (void)tolDef; (void)tol; (void)stopDef; (void)stopTime;
+    ((Comp *)comp)->time = startTime;
+    return fmi2OK;
+}
+
+fmi2Status fmi2EnterInitializationMode(fmi2Component comp) {
+    Comp *c = (Comp *)comp;
+    c->phase = ST_INIT;
+    outputs_from_start(c);
+    return fmi2OK;
+}
+
+fmi2Status fmi2ExitInitializationMode(fmi2Component comp) {
+    Comp *c = (Comp *)comp;
+    outputs_from_start(c);
+    c->arg[0] = &c->r[VR_THRUST_ACTUAL];
+    c->arg[1] = &c->r[VR_AZIMUTH_ACTUAL];
+    c->res[0] = &c->r[VR_TAU];
+    if (plant_wrench(c->arg, c->res, c->iw, c->w, 0))
+        return fail(c, "fmi2ExitInitializationMode", "%s", "wrench evaluation failed");
+    c->phase = ST_STEP;
+    return fmi2OK;
+}
+
+fmi2Status fmi2Terminate(fmi2Component comp) { ((Comp *)comp)->phase = ST_TERMINATED; return fmi2OK; }
+
+fmi2Status fmi2Reset(fmi2Component comp) {
+    Comp *c = (Comp *)comp;
+    memcpy(c->r, START, sizeof START);
+    c->n_sub = N_SUB_BUILT;
+    c->time = 0.0;
+    outputs_from_start(c);
+    c->phase = ST_INSTANTIATED;
+    return fmi2OK;
+}
+
+/* ------------------------------------------------------------- get / set */
+fmi2Status fmi2GetReal(fmi2Component comp, const fmi2ValueReference vr[], size_t nvr, fmi2Real value[]) {
+    Comp *c = (Comp *)comp;
+    size_t i;
+    if (c->phase == ST_INIT || c->phase == ST_INSTANTIATED) outputs_from_start(c);
+    for (i = 0; i < nvr; i++) {
+        if (vr[i] >= N_REAL) {
+            char d[32];
+            snprintf(d, sizeof d, "%u", (unsigned)vr[i]);
+            return fail(c, "fmi2GetReal", "no Real variable with value reference %s", d);
+        }
+        value[i] = c->r[vr[i]];
+    }
+    return fmi2OK;
+}
+
+static int is_settable(Comp *c, fmi2ValueReference vr) {
+    if (vr >= VR_THRUST && vr < VR_THRUST + N_THR) return 1;
+    if (vr >= VR_AZIMUTH && vr < VR_AZIMUTH + N_THR) return 1;
+    if (vr >= VR_CURRENT && vr < VR_CURRENT + 2) return 1;
+    if (vr >= VR_HULL && vr < VR_HULL + N_HULL) return 1;
+    /* fixed parameters: only before initialisation ends */
+    if (vr >= VR_ETA0 && vr < VR_AZIMUTH0 + N_THR)
+        return c->phase == ST_INSTANTIATED || c->phase == ST_INIT;
+    return 0;
+}
+
+fmi2Status fmi2SetReal(fmi2Component comp, const fmi2ValueReference vr[], size_t nvr, const fmi2Real value[]) {
+    Comp *c = (Comp *)comp;
+    size_t i;
+    for (i = 0; i < nvr; i++) {
+        char d[48];
+        snprintf(d, sizeof d, "%u", (unsigned)vr[i]);
+        if (vr[i] >= N_REAL) return fail(c, "fmi2SetReal", "no Real variable with value reference %s", d);
+        if (!is_settable(c, vr[i]))
+            return fail(c, "fmi2SetReal", "variable with value reference %s cannot be set now (output or fixed parameter)", d);
+        if (!isfinite(value[i])) return fail(c, "fmi2SetReal", "non-finite value for value reference %s", d);
+        c->r[vr[i]] = value[i];
+    }
+    return fmi2OK;
+}
+
+fmi2Status fmi2GetInteger(fmi2Component comp, const fmi2ValueReference vr[], size_t nvr, fmi2Integer value[]) {
+    Comp *c = (Comp *)comp;
+    size_t i;
+    for (i = 0; i < nvr; i++) {
+        if (vr[i] != VR_N_SUB) return fail(c, "fmi2GetInteger", "%s", "no such Integer variable");
+        value[i] = c->n_sub;
+    }
+    return fmi2OK;
+}
+
+fmi2Status fmi2SetInteger(fmi2Component comp, const fmi2ValueReference vr[], size_t nvr, const fmi2Integer value[]) {
+    Comp *c = (Comp *)comp;
+    size_t i;
+    for (i = 0; i < nvr; i++) {
+        char d[96];
+        if (vr[i] != VR_N_SUB) return fail(c, "fmi2SetInteger", "%s", "no such Integer variable");
+        if (value[i] != N_SUB_BUILT) {
+            snprintf(d, sizeof d, "n_sub is fixed at build time to %d (got %d); rebuild with --n-sub",
+                     N_SUB_BUILT, (int)value[i]);
+            return fail(c, "fmi2SetInteger", "%s", d);
+        }
+        c->n_sub = value[i];
+    }
+    return fmi2OK;
+}
+
+fmi2Status fmi2GetBoolean(fmi2Component comp, const fmi2ValueReference vr[], size_t nvr, fmi2Boolean value[]) {
+    (void)vr; (void)value;
+    return nvr ? fail((Comp *)comp, "fmi2GetBoolean", "%s", "this FMU has no Boolean variables") : fmi2OK;
+}
+fmi2Status fmi2SetBoolean(fmi2Component comp, const fmi2ValueReference vr[], size_t nvr, const fmi2Boolean value[]) {
+    (void)vr; (void)value;
+    return nvr ? fail((Comp *)comp, "fmi2SetBoolean", "%s", "this FMU has no Boolean variables") : fmi2OK;
+}
+fmi2Status fmi2GetString(fmi2Component comp, const fmi2ValueReference vr[], size_t nvr, fmi2String value[]) {
+    (void)vr; (void)value;
+    return nvr ? fail((Comp *)comp, "fmi2GetString", "%s", "this FMU has no String variables") : fmi2OK;
+}
+fmi2Status fmi2SetString(fmi2Component comp, const fmi2ValueReference vr[], size_t nvr, const fmi2String value[]) {
+    (void)vr; (void)value;
+    return nvr ? fail((Comp *)comp, "fmi2SetString", "%s", "this FMU has no String variables") : fmi2OK;
+}
+
+/* ------------------------------------------------------------------ step */
+fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real t, fmi2Real h, fmi2Boolean noSetPrior) {
+    Comp *c = (Comp *)comp;
+    double x[6], xn[6], fn[N_THR], an[N_THR], dt = h;
+    int i;
+    (void)noSetPrior;
+    if (c->phase != ST_STEP) return fail(c, "fmi2DoStep", "%s", "called outside step mode");
+    if (!(h > 0.0)) return fail(c, "fmi2DoStep", "%s", "communication step size must be > 0");
+    for (i = 0; i < 3; i++) { x[i] = c->r[VR_ETA + i]; x[3 + i] = c->r[VR_NU + i]; }
+    c->arg[0] = x;
+    c->arg[1] = &c->r[VR_THRUST_ACTUAL];
+    c->arg[2] = &c->r[VR_AZIMUTH_ACTUAL];
+    c->arg[3] = &c->r[VR_THRUST];
+    c->arg[4] = &c->r[VR_AZIMUTH];
+    c->arg[5] = &c->r[VR_CURRENT];
+    c->arg[6] = &c->r[VR_HULL];
+    c->arg[7] = &dt;
+    c->res[0] = xn;
+    c->res[1] = fn;
+    c->res[2] = an;
+    if (plant_step(c->arg, c->res, c->iw, c->w, 0)) return fail(c, "fmi2DoStep", "%s", "plant step evaluation failed");
+    for (i = 0; i < 6; i++) {
+        if (!isfinite(xn[i])) {
+            c->phase = ST_ERROR;
+            return fail(c, "fmi2DoStep", "%s", "state became non-finite");
+        }
+    }
+    for (i = 0; i < 3; i++) { c->r[VR_ETA + i] = xn[i]; c->r[VR_NU + i] = xn[3 + i]; }
+    memcpy(&c->r[VR_THRUST_ACTUAL], fn, sizeof fn);
+    memcpy(&c->r[VR_AZIMUTH_ACTUAL], an, sizeof an);
+    c->arg[0] = &c->r[VR_THRUST_ACTUAL];
+    c->arg[1] = &c->r[VR_AZIMUTH_ACTUAL];
+    c->res[0] = &c->r[VR_TAU];
+    if (plant_wrench(c->arg, c->res, c->iw, c->w, 0)) return fail(c, "fmi2DoStep", "%s", "wrench evaluation failed");
+    c->time = t + h;
+    return fmi2OK;
+}
+
+fmi2Status fmi2CancelStep(fmi2Component comp) { (void)comp; return fmi2Error; }
+
+/* ------------------------------------------- not supported by this FMU */
+fmi2Status fmi2GetFMUstate(fmi2Component comp, fmi2FMUstate *s) { (void)s; return fail((Comp *)comp, "fmi2GetFMUstate", "%s", "not supported"); }
+fmi2Status fmi2SetFMUstate(fmi2Component comp, fmi2FMUstate s) { (void)s; return fail((Comp *)comp, "fmi2SetFMUstate", "%s", "not supported"); }
+fmi2Status fmi2FreeFMUstate(fmi2Component comp, fmi2FMUstate *s) { (void)s; return fail((Comp *)comp, "fmi2FreeFMUstate", "%s", "not supported"); }
+fmi2Status fmi2SerializedFMUstateSize(fmi2Component comp, fmi2FMUstate s, size_t *n) { (void)s; (void)n; return fail((Comp *)comp, "fmi2SerializedFMUstateSize", "%s", "not supported"); }
+fmi2Status fmi2SerializeFMUstate(fmi2Component comp, fmi2FMUstate s, fmi2Byte b[], size_t n) { (void)s; (void)b; (void)n; return fail((Comp *)comp, "fmi2SerializeFMUstate", "%s", "not supported"); }
+fmi2Status fmi2DeSerializeFMUstate(fmi2Component comp, const fmi2Byte b[], size_t n, fmi2FMUstate *s) { (void)b; (void)n; (void)s; return fail((Comp *)comp, "fmi2DeSerializeFMUstate", "%s", "not supported"); }
+fmi2Status fmi2GetDirectionalDerivative(fmi2Component comp, const fmi2ValueReference a[], size_t na, const fmi2ValueReference b[], size_t nb, const fmi2Real dv[], fmi2Real df[]) {
+    (void)a; (void)na; (void)b; (void)nb; (void)dv; (void)df;
+    return fail((Comp *)comp, "fmi2GetDirectionalDerivative", "%s", "not supported");
+}
+fmi2Status fmi2SetRealInputDerivatives(fmi2Component comp, const fmi2ValueReference vr[], size_t n, const fmi2Integer o[], const fmi2Real v[]) {
+    (void)vr; (void)n; (void)o; (void)v;
+    return fail((Comp *)comp, "fmi2SetRealInputDerivatives", "%s", "not supported");
+}
+fmi2Status fmi2GetRealOutputDerivatives(fmi2Component comp, const fmi2ValueReference vr[], size_t n, const fmi2Integer o[], fmi2Real v[]) {
+    (void)vr; (void)n; (void)o; (void)v;
+    return fail((Comp *)comp, "fmi2GetRealOutputDerivatives", "%s", "not supported");
+}
+
+fmi2Status fmi2GetStatus(fmi2Component comp, const fmi2StatusKind s, fmi2Status *v) { (void)comp; (void)s; *v = fmi2OK; return fmi2OK; }
+fmi2Status fmi2GetRealStatus(fmi2Component comp, const fmi2StatusKind s, fmi2Real *v) {
+    Comp *c = (Comp *)comp;
+    if (s == fmi2LastSuccessfulTime) { *v = c->time; return fmi2OK; }
+    return fmi2Discard;
+}
+fmi2Status fmi2GetIntegerStatus(fmi2Component comp, const fmi2StatusKind s, fmi2Integer *v) { (void)comp; (void)s; (void)v; return fmi2Discard; }
+fmi2Status fmi2GetBooleanStatus(fmi2Component comp, const fmi2StatusKind s, fmi2Boolean *v) { (void)comp; (void)s; (void)v; return fmi2Discard; }
+fmi2Status fmi2GetStringStatus(fmi2Component comp, const fmi2StatusKind s, fmi2String *v) { (void)comp; (void)s; (void)v; return fmi2Discard; }

@@ -1,0 +1,271 @@
+"""The FMI variable tables of our FMUs, written once.
+
+One table per block names every FMI scalar variable (OSP variable-group
+style, ``thrust[1]`` .. ``thrust[4]``), its value reference, type,
+causality, variability, unit and start value. The same table produces
+
+- the ``modelDescription.xml`` of both plant builds (native and pythonfmu),
+- the C header of value references the native wrapper compiles against,
+- the variable registration of the pythonfmu slave classes, and
+- the port map of the master's core-backed blocks,
+
+so the native FMU, the Python FMU and the plain core cannot drift apart.
+"""
+from __future__ import annotations
+
+import uuid
+from dataclasses import dataclass, field
+from xml.etree.ElementTree import Element, SubElement, tostring
+from xml.dom import minidom
+
+from vessel_model.dynamics import HULL_PARAM_NAMES, hull_vector
+from vessel_model.params import VesselParams, milliampere
+
+__all__ = ["Var", "Unit", "UNITS", "VariableTable", "plant_table", "model_description_xml",
+           "HULL_PARAM_UNITS"]
+
+
+@dataclass(frozen=True)
+class Unit:
+    """An FMI unit with its SI base-unit exponents (kg, m, s, rad)."""
+
+    name: str
+    kg: int = 0
+    m: int = 0
+    s: int = 0
+    rad: int = 0
+
+
+#: Every unit the FMUs use, by name.
+UNITS = {u.name: u for u in (
+    Unit("m", m=1), Unit("rad", rad=1), Unit("m/s", m=1, s=-1), Unit("rad/s", rad=1, s=-1),
+    Unit("N", kg=1, m=1, s=-2), Unit("N.m", kg=1, m=2, s=-2), Unit("s", s=1),
+    Unit("kg", kg=1), Unit("kg.m", kg=1, m=1), Unit("kg.m2", kg=1, m=2),
+    Unit("kg/s", kg=1, s=-1), Unit("kg/m", kg=1, m=-1), Unit("kg.s/m2", kg=1, m=-2, s=1),
+    Unit("kg.m/s", kg=1, m=1, s=-1), Unit("kg.m2/s", kg=1, m=2, s=-1),
+    Unit("kg.m2.s", kg=1, m=2, s=1),
+)}
+
+#: Units of the hull coefficients: force (moment) divided by the velocity
+#: factors each coefficient multiplies (u, v in m/s; r in 1/s).
+HULL_PARAM_UNITS = {
+    "m11": "kg", "m22": "kg", "m23": "kg.m", "m32": "kg.m", "m33": "kg.m2",
+    "Xu": "kg/s", "Xuu": "kg/m", "Xuuu": "kg.s/m2",
+    "Yv": "kg/s", "Yvv": "kg/m", "Yvvv": "kg.s/m2", "Yr": "kg.m/s", "Yrv": "kg", "Yvr": "kg",
+    "Yrr": "kg.m",
+    "Nv": "kg.m/s", "Nvv": "kg", "Nrv": "kg.m", "Nr": "kg.m2/s", "Nvr": "kg.m", "Nrr": "kg.m2",
+    "Nrrr": "kg.m2.s",
+}
+
+
+@dataclass(frozen=True)
+class Var:
+    """One FMI 2.0 scalar variable.
+
+    ``vr`` is unique across all types of one FMU (pythonfmu numbers its
+    variables that way, and the native build follows the same numbering).
+    """
+
+    name: str
+    vr: int
+    type: str = "Real"            #: Real, Integer, Boolean or String
+    causality: str = "local"      #: input, output, parameter, local
+    variability: str = "continuous"
+    start: float | int | bool | str | None = None
+    unit: str | None = None
+    description: str = ""
+
+    @property
+    def initial(self) -> str | None:
+        if self.causality == "output":
+            return "calculated" if self.type == "Real" and self.variability == "continuous" else "exact"
+        if self.causality in ("parameter",):
+            return "exact"
+        return None
+
+
+@dataclass
+class VariableTable:
+    """The variables of one block, in value-reference order."""
+
+    model_name: str
+    description: str
+    variables: list = field(default_factory=list)
+
+    def add(self, name, type="Real", causality="local", variability=None, start=None,
+            unit=None, description="") -> Var:
+        if variability is None:
+            variability = "continuous" if type == "Real" and causality in ("input", "output", "local") \
+                else ("tunable" if causality == "parameter" else "discrete")
+        v = Var(name, len(self.variables), type, causality, variability, start, unit, description)
+        self.variables.append(v)
+        return v
+
+    def group(self, base: str, n: int, **kw) -> list:
+        """Add ``base[1]`` .. ``base[n]`` (an OSP-style variable group).
+
+        ``start`` may be a sequence of n values; ``description`` may contain ``{i}``.
+        """
+        start = kw.pop("start", None)
+        desc = kw.pop("description", "")
+        out = []
+        for i in range(n):
+            s = start[i] if isinstance(start, (list, tuple)) else start
+            out.append(self.add(f"{base}[{i + 1}]", start=s, description=desc.format(i=i + 1), **kw))
+        return out
+
+    def __getitem__(self, name: str) -> Var:
+        for v in self.variables:
+            if v.name == name:
+                return v
+        raise KeyError(name)
+
+    def names(self, base: str) -> list:
+        """Names of the group ``base[1..n]`` in order."""
+        return [v.name for v in self.variables if v.name.startswith(base + "[")]
+
+    def vrs(self, base: str) -> list:
+        """Value references of the group ``base[1..n]`` in order."""
+        return [v.vr for v in self.variables if v.name.startswith(base + "[")]
+
+    def by_causality(self, causality: str) -> list:
+        return [v for v in self.variables if v.causality == causality]
+
+
+def plant_table(params: VesselParams | None = None, n_sub: int = 1, x0=None, alpha0=None,
+                model_name: str = "Vessel") -> VariableTable:
+    """Variables of the plant FMUs (``Vessel`` native and ``VesselPython``).
+
+    Inputs ``thrust[i]`` [N] and ``azimuth[i]`` [rad, 0 = ahead, positive to
+    starboard]; outputs ``eta[1..3]`` (N, E [m], psi [rad] in {n}),
+    ``nu[1..3]`` (u, v [m/s], r [rad/s] in {b}), achieved ``thrust_actual[i]``,
+    ``azimuth_actual[i]`` and the wrench ``tau[1..3]``; tunable parameters
+    ``current[1..2]`` (north, east [m/s]) and the 22 hull coefficients; fixed
+    parameters for the initial state and the RK4 sub-step count ``n_sub``.
+    """
+    params = params if params is not None else milliampere()
+    n = params.thrusters.n
+    x0 = [0.0] * 6 if x0 is None else [float(a) for a in x0]
+    alpha0 = [0.0] * n if alpha0 is None else [float(a) for a in alpha0]
+    t = VariableTable(model_name, "milliAmpere1 3-DOF plant: hull, azimuth thrusters, current")
+    t.group("thrust", n, causality="input", start=0.0, unit="N",
+            description="thrust command of thruster {i}")
+    t.group("azimuth", n, causality="input", start=0.0, unit="rad",
+            description="azimuth command of thruster {i} (0 = pointing ahead, positive to starboard)")
+    t.add("eta[1]", causality="output", unit="m", description="north position in {n}")
+    t.add("eta[2]", causality="output", unit="m", description="east position in {n}")
+    t.add("eta[3]", causality="output", unit="rad", description="heading psi in [-pi, pi)")
+    t.add("nu[1]", causality="output", unit="m/s", description="surge speed u in {b}")
+    t.add("nu[2]", causality="output", unit="m/s", description="sway speed v in {b}")
+    t.add("nu[3]", causality="output", unit="rad/s", description="yaw rate r")
+    t.group("thrust_actual", n, causality="output", unit="N",
+            description="achieved thrust of thruster {i}")
+    t.group("azimuth_actual", n, causality="output", unit="rad",
+            description="achieved azimuth of thruster {i}")
+    t.add("tau[1]", causality="output", unit="N", description="achieved surge force X in {b}")
+    t.add("tau[2]", causality="output", unit="N", description="achieved sway force Y in {b}")
+    t.add("tau[3]", causality="output", unit="N.m", description="achieved yaw moment N")
+    t.add("current[1]", causality="parameter", variability="tunable", start=0.0, unit="m/s",
+          description="water velocity, north component in {n}")
+    t.add("current[2]", causality="parameter", variability="tunable", start=0.0, unit="m/s",
+          description="water velocity, east component in {n}")
+    for name, unit, v in zip(("eta0[1]", "eta0[2]", "eta0[3]", "nu0[1]", "nu0[2]", "nu0[3]"),
+                             ("m", "m", "rad", "m/s", "m/s", "rad/s"), x0):
+        t.add(name, causality="parameter", variability="fixed", start=v, unit=unit,
+              description="initial state")
+    t.group("azimuth0", n, causality="parameter", variability="fixed", start=alpha0, unit="rad",
+            description="initial azimuth of thruster {i}")
+    for name, value in zip(HULL_PARAM_NAMES, hull_vector(params.hull)):
+        t.add(name, causality="parameter", variability="tunable", start=float(value),
+              unit=HULL_PARAM_UNITS[name], description=f"hull coefficient {name} (Fossen notation)")
+    t.add("n_sub", type="Integer", causality="parameter", variability="fixed", start=int(n_sub),
+          description="RK4 sub-steps per communication step")
+    return t
+
+
+def _fmt(v) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, float):
+        return repr(v)
+    return str(v)
+
+
+def model_description_xml(table: VariableTable, model_identifier: str, guid: str | None = None,
+                          *, needs_execution_tool: bool = False, generation_tool: str = "semantic-lookout",
+                          default_step: float | None = None, output_dependencies=None,
+                          extra_cs_attributes: dict | None = None) -> tuple[str, str]:
+    """An FMI 2.0 co-simulation ``modelDescription.xml`` for ``table``.
+
+    Parameters
+    ----------
+    output_dependencies : dict, optional
+        ``{output name: [input names]}`` for outputs with direct feedthrough;
+        every other output depends on no input (its value only changes in
+        ``fmi2DoStep``), which is written as ``dependencies=""``.
+
+    Returns
+    -------
+    xml, guid : str, str
+    """
+    guid = guid or "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, model_identifier + repr(table.variables))) + "}"
+    root = Element("fmiModelDescription", {
+        "fmiVersion": "2.0", "modelName": table.model_name, "guid": guid,
+        "description": table.description, "generationTool": generation_tool,
+        "variableNamingConvention": "structured", "numberOfEventIndicators": "0"})
+    cs = {"modelIdentifier": model_identifier,
+          "needsExecutionTool": _fmt(needs_execution_tool),
+          "canHandleVariableCommunicationStepSize": "true",
+          "canBeInstantiatedOnlyOncePerProcess": "false",
+          "canNotUseMemoryManagementFunctions": "true",
+          "canGetAndSetFMUstate": "false", "canSerializeFMUstate": "false"}
+    cs.update(extra_cs_attributes or {})
+    SubElement(root, "CoSimulation", cs)
+    used = sorted({v.unit for v in table.variables if v.unit})
+    ud = SubElement(root, "UnitDefinitions")
+    for name in used:
+        u = UNITS[name]
+        e = SubElement(ud, "Unit", {"name": name})
+        base = {k: str(getattr(u, k)) for k in ("kg", "m", "s", "rad") if getattr(u, k)}
+        SubElement(e, "BaseUnit", base)
+    cats = SubElement(root, "LogCategories")
+    for c in ("logStatusError", "logAll"):
+        SubElement(cats, "Category", {"name": c})
+    if default_step:
+        SubElement(root, "DefaultExperiment", {"startTime": "0.0", "stepSize": _fmt(float(default_step))})
+    mv = SubElement(root, "ModelVariables")
+    index = {}
+    for i, v in enumerate(table.variables, start=1):
+        index[v.name] = i
+        attrs = {"name": v.name, "valueReference": str(v.vr), "causality": v.causality,
+                 "variability": v.variability}
+        if v.description:
+            attrs["description"] = v.description
+        if v.initial:
+            attrs["initial"] = v.initial
+        sv = SubElement(mv, "ScalarVariable", attrs)
+        tattrs = {}
+        if v.unit:
+            tattrs["unit"] = v.unit
+        if v.start is not None and v.initial != "calculated":
+            tattrs["start"] = _fmt(v.start)
+        elif v.causality == "input":
+            tattrs["start"] = _fmt(v.start if v.start is not None else 0.0)
+        SubElement(sv, v.type, tattrs)
+    ms = SubElement(root, "ModelStructure")
+    deps = output_dependencies or {}
+    outs = [v for v in table.variables if v.causality == "output"]
+    if outs:
+        o = SubElement(ms, "Outputs")
+        for v in outs:
+            d = " ".join(str(index[n]) for n in deps.get(v.name, []))
+            SubElement(o, "Unknown", {"index": str(index[v.name]), "dependencies": d})
+    init = [v for v in outs if v.initial == "calculated"]
+    if init:
+        iu = SubElement(ms, "InitialUnknowns")
+        for v in init:
+            # an initial output depends on the parameters (initial state) and
+            # the inputs; leaving out "dependencies" declares exactly that
+            SubElement(iu, "Unknown", {"index": str(index[v.name])})
+    xml = minidom.parseString(tostring(root, encoding="unicode")).toprettyxml(indent="  ", encoding="UTF-8")
+    return xml.decode("utf-8"), guid
