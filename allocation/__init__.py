@@ -1,6 +1,13 @@
-"""Thrust allocation for the four azimuth thrusters of milliAmpere1."""
-from .core import AllocationMode, AllocationResult, ModeLimits, mode_limits
-from .qp import AllocatorOptions, AzimuthAllocator, Formulation
+"""Thrust allocation for the four azimuth thrusters of milliAmpere1.
 
-__all__ = ["AllocationMode", "AllocationResult", "ModeLimits", "mode_limits", "AllocatorOptions",
-           "AzimuthAllocator", "Formulation"]
+``AzimuthAllocator(params, dt).allocate(tau, mode="dp")`` is the allocator the
+closed loop uses; ``PseudoInverseAllocator`` and ``SLSQPAllocator`` are the
+baselines it is compared against (see ``docs/allocation.md``).
+"""
+from .baselines import PseudoInverseAllocator, SLSQPAllocator
+from .core import AllocationMode, AllocationResult, ModeLimits, extended_thrust_matrix, mode_limits
+from .qp import SOLVER_PREFERENCE, AllocatorOptions, AzimuthAllocator, Formulation, pick_conic_plugin
+
+__all__ = ["AllocationMode", "AllocationResult", "ModeLimits", "mode_limits", "extended_thrust_matrix",
+           "AllocatorOptions", "AzimuthAllocator", "Formulation", "SOLVER_PREFERENCE", "pick_conic_plugin",
+           "PseudoInverseAllocator", "SLSQPAllocator"]

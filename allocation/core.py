@@ -24,7 +24,8 @@ from vessel_model.config import as_array
 from vessel_model.dynamics import thrust_matrix
 
 __all__ = ["AllocationMode", "AllocationResult", "parse_mode", "check_tau", "ModeLimits",
-           "mode_limits", "azimuth_step_bounds", "RATE_MARGIN"]
+           "mode_limits", "azimuth_step_bounds", "RATE_MARGIN", "extended_thrust_matrix",
+           "exact_wrench"]
 
 #: Fraction of the rate limit actually used, so that a command never exceeds
 #: the limit by a rounding error after wrapping.
@@ -229,3 +230,22 @@ def azimuth_step_bounds(alpha0, limits: ModeLimits, step: float) -> tuple[np.nda
 def exact_wrench(f, alpha, positions) -> np.ndarray:
     """``B(alpha) f`` [N, N, N m], the wrench a command produces (no linearisation)."""
     return thrust_matrix(alpha, positions) @ f
+
+
+def extended_thrust_matrix(positions) -> np.ndarray:
+    """Extended thrust configuration matrix, shape (3, 2n).
+
+    With ``u = [fx_1, fy_1, ..., fx_n, fy_n]`` the force components of each
+    thruster in {b} [N], the wrench is linear: ``tau = B_ext u`` (same
+    geometry as :func:`vessel_model.dynamics.thrust_matrix`, with
+    ``fx = f cos alpha``, ``fy = f sin alpha``).
+    """
+    positions = np.asarray(positions, dtype=float)
+    n = positions.shape[0]
+    lx, ly = positions[:, 0], positions[:, 1]
+    B_ext = np.zeros((3, 2 * n))
+    B_ext[0, 0::2] = 1.0
+    B_ext[1, 1::2] = 1.0
+    B_ext[2, 0::2] = -ly
+    B_ext[2, 1::2] = lx
+    return B_ext

@@ -44,8 +44,8 @@ from vessel_model.dynamics import thrust_matrix
 
 from vessel_model.config import as_array
 
-from .core import (RATE_MARGIN, AllocationMode, AllocationResult, check_tau, exact_wrench, mode_limits,
-                   parse_mode)
+from .core import (RATE_MARGIN, AllocationMode, AllocationResult, check_tau, exact_wrench,
+                   extended_thrust_matrix, mode_limits, parse_mode)
 
 __all__ = ["AzimuthAllocator", "AllocatorOptions", "Formulation", "QPProblem", "SOLVER_PREFERENCE",
            "pick_conic_plugin", "wrap_sym"]
@@ -195,9 +195,11 @@ class QPProblem:
     ``prep(r) -> (p, lbz, ubz)``
         From the raw step data ``r`` (layout :meth:`raw_layout`) to the QP
         parameters ``p`` and the variable bounds (rate limit, sectors, thrust).
-    ``data0(p) -> (h, g, A, b)`` and ``data(p, z_k) -> (h, g, A, b)``
+    ``data0(p) -> (h, g, A, b)`` and ``data(p, z_k, lam_k) -> (h, g, A, b)``
         QP of the first linearisation (around the previous command) and of a
-        later one (around the iterate ``z_k``):
+        later one (around the iterate ``z_k``, with the curvature of the
+        Lagrangian from the equality multipliers ``lam_k`` of the previous QP,
+        CasADi's sign: ``H z + g + A' lam_a + lam_x = 0``):
         ``min 0.5 z' diag(h) z + g'z  s.t.  A z = b, lbz <= z <= ubz``.
     ``post(r, z, lbz, ubz) -> out``
         Command from a solution: ``out = [f (n), alpha (n), tau (3), bound
@@ -222,14 +224,7 @@ class QPProblem:
                                        np.full(n, 2.0 * opts.azimuth_weight),
                                        np.tile(2.0 * opts.slack_l2 * q, 2)])
         self.g_slack = np.tile(opts.slack_l1 * q, 2)
-        # Extended thrust u = [fx_1, fy_1, ..., fx_n, fy_n]: tau = B_ext u
-        lx, ly = self.positions[:, 0], self.positions[:, 1]
-        B_ext = np.zeros((3, 2 * n))
-        B_ext[0, 0::2] = 1.0
-        B_ext[1, 1::2] = 1.0
-        B_ext[2, 0::2] = -ly
-        B_ext[2, 1::2] = lx
-        self.B_ext_pinv = np.linalg.pinv(B_ext)
+        self.B_ext_pinv = np.linalg.pinv(extended_thrust_matrix(self.positions))
         self._build()
 
     # raw layout ---------------------------------------------------------------
@@ -275,7 +270,7 @@ class QPProblem:
         ubz = ca.vertcat(f_hi / f_max, hi, ca.DM.inf(6))
         return p, lbz, ubz
 
-    def _data(self, p, z_k, first: bool):
+    def _data(self, p, z_k, lam, first: bool):
         n = self.n
         tau_hat, alpha0, f0 = p[0:3], p[3:3 + n], p[3 + n:3 + 2 * n]
         sign, w_pull, d_ref = p[3 + 2 * n:3 + 3 * n], p[3 + 3 * n:3 + 4 * n], p[3 + 4 * n:3 + 5 * n]
@@ -294,9 +289,17 @@ class QPProblem:
         A = ca.horzcat(ca.mtimes(s_inv, B_k) * self.f_max, ca.mtimes(s_inv, D_k),
                        ca.DM.eye(3), -ca.DM.eye(3))
         b = tau_hat + ca.mtimes(s_inv, ca.mtimes(D_k, d_k))
-        h = ca.vertcat(ca.DM(self.h_const[:n]), ca.DM(self.h_const[n:2 * n]) + 2.0 * w_pull,
-                       ca.DM(self.h_const[2 * n:]))
-        g = ca.vertcat(ca.DM.zeros(n), -2.0 * w_pull * d_ref, ca.DM(self.g_slack))
+        h_d = ca.DM(self.h_const[n:2 * n]) + 2.0 * w_pull
+        g_d = -2.0 * w_pull * d_ref
+        if not first:
+            # SQP curvature: Hessian of lam' S^-1 B(alpha) f in d_i is -lam' S^-1 b_i(alpha_k) f_i
+            # (b_i column i of B); keep its convex part, centred at the iterate d_k. Without it a
+            # saturated thruster overshoots the azimuth where its force is largest and chatters.
+            curv = ca.fmax(0.0, -ca.mtimes(lam.T, ca.mtimes(s_inv, B_k)).T * f_k)
+            h_d = h_d + curv
+            g_d = g_d - curv * d_k
+        h = ca.vertcat(ca.DM(self.h_const[:n]), h_d, ca.DM(self.h_const[2 * n:]))
+        g = ca.vertcat(ca.DM.zeros(n), g_d, ca.DM(self.g_slack))
         return h, g, ca.densify(A), b
 
     def _post(self, r, z_raw, lbz, ubz):
@@ -316,9 +319,11 @@ class QPProblem:
         lbz = ca.SX.sym("lbz", self.nz)
         ubz = ca.SX.sym("ubz", self.nz)
         self.prep = ca.Function("alloc_prep", [r], list(self._prep(r)), ["r"], ["p", "lbz", "ubz"])
-        self.data0 = ca.Function("alloc_qp0", [p], list(self._data(p, z, True)), ["p"], ["h", "g", "A", "b"])
-        self.data = ca.Function("alloc_qp", [p, z], list(self._data(p, z, False)), ["p", "z_k"],
-                                ["h", "g", "A", "b"])
+        lam = ca.SX.sym("lam", 3)
+        self.data0 = ca.Function("alloc_qp0", [p], list(self._data(p, z, lam, True)), ["p"],
+                                 ["h", "g", "A", "b"])
+        self.data = ca.Function("alloc_qp", [p, z, lam], list(self._data(p, z, lam, False)),
+                                ["p", "z_k", "lam_k"], ["h", "g", "A", "b"])
         self.post = ca.Function("alloc_post", [r, z, lbz, ubz], [self._post(r, z, lbz, ubz)],
                                 ["r", "z", "lbz", "ubz"], ["out"])
 
@@ -387,7 +392,7 @@ class AzimuthAllocator:
         p, lbz, ubz = q.prep(r)
         z = None
         for k in range(self.options.n_iter):
-            h, g, A, b = q.data0(p) if k == 0 else q.data(p, z)
+            h, g, A, b = q.data0(p) if k == 0 else q.data(p, z, lam)
             lb, ub = lbz, ubz
             if k > 0:
                 # trust region around the previous iterate, shrinking per linearisation
@@ -395,7 +400,8 @@ class AzimuthAllocator:
                 n = self.n
                 lb = ca.vertcat(lbz[:n], ca.fmax(lbz[n:2 * n], z[n:2 * n] - rho), lbz[2 * n:])
                 ub = ca.vertcat(ubz[:n], ca.fmin(ubz[n:2 * n], z[n:2 * n] + rho), ubz[2 * n:])
-            z = self._conic(h=ca.diag(h), g=g, a=A, lba=b, uba=b, lbx=lb, ubx=ub)["x"]
+            sol = self._conic(h=ca.diag(h), g=g, a=A, lba=b, uba=b, lbx=lb, ubx=ub)
+            z, lam = sol["x"], sol["lam_a"]
         self._solve_fn = ca.Function("azimuth_allocation", [r], [q.post(r, z, lbz, ubz)], ["r"], ["out"])
         self._buf, self._trigger = self._solve_fn.buffer()
         self._buf.set_arg(0, memoryview(self._raw))
@@ -468,7 +474,9 @@ class AzimuthAllocator:
         if out[2 * n + 3] > _BOUND_TOL:
             return self._failure(mode, f"QP solver returned a point {out[2 * n + 3]:.3g} outside the bounds")
         f = out[0:n].copy()
-        alpha = out[n:2 * n].copy()
+        alpha = wrap_angle(out[n:2 * n])
+        # np.mod rounding lets wrap_angle return +pi for inputs a hair below -pi
+        alpha[alpha >= np.pi] -= 2.0 * np.pi
         tau = out[2 * n:2 * n + 3]
         slack = self._raw[0:3] - tau
         self.f, self.alpha, self.mode = f, alpha, mode
