@@ -6,6 +6,9 @@ autonomy's wrench and the allocator:
 inputs
     ``tau_m`` (3,) autonomy wrench [N, N, N m]; ``sample`` the operator's
     :class:`~hil.hmi.inputs.JoystickSample` or None; ``alert_active`` bool.
+    Instead of ``sample``, ``gated`` may carry the result of
+    ``self.gate.step(t, sample)`` already taken this step (a loop that needs
+    the joystick activity before the autonomy runs).
 outputs
     ``tau_d`` (3,) arbitrated wrench; ``tau_h`` (3,) the gated human wrench
     (zero when not active); ``alpha``; ``joystick_active``; ``mode``
@@ -71,7 +74,10 @@ class Arbiter:
         return not self._episode
 
     def step(self, t: float, dt: float, inputs: dict) -> dict:
-        active, tau_h, status = self.gate.step(t, inputs.get("sample"))
+        gated = inputs.get("gated")
+        if gated is None:
+            gated = self.gate.step(t, inputs.get("sample"))
+        active, tau_h, status = gated
         out = self.blend.step(t, dt, {"tau_m": inputs["tau_m"], "tau_h": tau_h, "joystick_active": active})
         alpha, phase = out["alpha"], out["phase"]
         # --- episode events

@@ -229,10 +229,14 @@ class DockingOperator:
     From ``start_s`` the operator deflects the stick: surge/sway demand is a
     proportional law on the body-frame velocity error toward a desired
     approach velocity (``approach_speed_m_s`` far out, slowing linearly inside
-    ``slow_radius_m``), yaw demand points the bow at the dock while farther
-    than ``slow_radius_m``. The stick is saturated at ``max_deflection``. The
-    operator lets go (centred stick) for good once within ``release_radius_m``
-    and slower than ``release_speed_m_s``, or at ``release_s`` at the latest.
+    ``slow_radius_m``) plus a learned cruise deflection
+    (``cruise_deflection`` at the approach speed, proportional to the desired
+    surge speed: what a person holds to keep way on), yaw demand points the
+    bow at the dock while farther than ``slow_radius_m`` with yaw-rate
+    damping. The stick is saturated at ``max_deflection``. The operator lets
+    go (centred stick) for good once within ``release_radius_m``, or once
+    inside ``slow_radius_m`` and slower than ``release_speed_m_s``, or at
+    ``release_s`` at the latest.
 
     Attributes
     ----------
@@ -253,6 +257,7 @@ class DockingOperator:
     velocity_gain: float = 1.5      # stick per (m/s) of velocity error
     heading_gain: float = 0.8       # stick per rad of heading error
     yaw_rate_gain: float = 4.0      # stick per (rad/s)
+    cruise_deflection: float = 0.15  # surge stick held at the approach speed
     max_deflection: float = 0.6
     name: str = "operator-model"
     released_at: Optional[float] = field(default=None, init=False)
@@ -266,7 +271,8 @@ class DockingOperator:
         d_e = float(self.dock[1]) - E
         dist = math.hypot(d_n, d_e)
         speed = math.hypot(u, v)
-        if t >= self.release_s or (dist < self.release_radius_m and speed < self.release_speed_m_s):
+        if t >= self.release_s or dist < self.release_radius_m or (
+                dist < self.slow_radius_m and speed < self.release_speed_m_s):
             self.released_at = float(t)
             return (0.0, 0.0, 0.0)
         c, s = math.cos(psi), math.sin(psi)
@@ -277,7 +283,8 @@ class DockingOperator:
             vx_ref, vy_ref = u_ref * ex / dist, u_ref * ey / dist
         else:
             vx_ref = vy_ref = 0.0
-        sx = self.velocity_gain * (vx_ref - u)
+        ff = self.cruise_deflection * u_ref / max(self.approach_speed_m_s, 1e-6)
+        sx = ff * (ex / dist if dist > 1e-6 else 0.0) + self.velocity_gain * (vx_ref - u)
         sy = self.velocity_gain * (vy_ref - v)
         if dist > self.slow_radius_m:
             e_psi = wrap_angle(math.atan2(d_e, d_n) - psi)

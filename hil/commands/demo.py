@@ -1,0 +1,93 @@
+"""``semantic-lookout demo``: the closed alert -> fallback -> override run (what ``make demo`` runs)."""
+from __future__ import annotations
+
+import math
+import sys
+from pathlib import Path
+
+from hil.cli import UsageError
+
+HELP = "run the closed alert -> fallback -> override demo in a synthetic harbour (offline by default)"
+
+
+def default_scenario() -> Path:
+    """``scenarios/demo_harbour.yaml`` in the working directory, else in the source tree."""
+    here = Path("scenarios/demo_harbour.yaml")
+    if here.is_file():
+        return here
+    return Path(__file__).resolve().parents[2] / "scenarios" / "demo_harbour.yaml"
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser(
+        "demo", help=HELP,
+        description=(
+            "LOS transit at 2 kn in a synthetic harbour; at a scripted time an anomaly alert; the supervisor "
+            "renders the camera, generates candidates, lets the selector choose once (a VLM with --vlm-url and "
+            "--model, else the named offline selector, default 'oracle'), freezes the choice in the world, holds "
+            "station for the decision latency and follows it at 1 kn; the operator takes over, docks and "
+            "releases; autonomy phases back in. Writes log.csv, events.json, summary.json, plots and ROC frames "
+            "(PNG + GIF) to --out."))
+    p.add_argument("--out", required=True, type=Path, help="output directory")
+    p.add_argument("--scenario", type=Path, default=None,
+                   help="demo scenario YAML (default scenarios/demo_harbour.yaml)")
+    p.add_argument("--selector", default=None, metavar="NAME",
+                   help="offline selector: oracle (default), keep-station, keep-course, keep-starboard, forward, "
+                        "clearance")
+    p.add_argument("--vlm-url", default=None, metavar="URL",
+                   help="OpenAI-compatible chat-completions base URL; selects the VLM selector")
+    p.add_argument("--model", default=None, help="model name for --vlm-url")
+    p.add_argument("--votes", type=int, default=1, help="FB-n votes of the VLM selector (default 1)")
+    p.add_argument("--latency", default=None, metavar="S|measured",
+                   help="decision latency in simulated time [s], or 'measured' (default: the scenario's; "
+                        "'measured' with --vlm-url)")
+    p.add_argument("--no-frames", action="store_true", help="skip the ROC frames and GIF")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    import dataclasses
+
+    from hil.demo import SelectorConfig, load_demo, run_demo
+
+    path = args.scenario or default_scenario()
+    setup = load_demo(path)
+    sel = setup.selector
+    if args.vlm_url:
+        if not args.model:
+            raise UsageError("--vlm-url needs --model")
+        if args.votes < 1:
+            raise UsageError(f"--votes: expected an integer >= 1, got {args.votes}")
+        sel = SelectorConfig(name="vlm", vlm_url=args.vlm_url, model=args.model, votes=args.votes,
+                             timeout_s=sel.timeout_s)
+    elif args.model:
+        raise UsageError("--model needs --vlm-url")
+    elif args.selector:
+        from lookout.selector import OFFLINE_SELECTORS
+        if args.selector not in OFFLINE_SELECTORS:
+            raise UsageError(f"--selector: unknown offline selector {args.selector!r}; expected one of "
+                             f"{sorted(OFFLINE_SELECTORS)} (or --vlm-url/--model for a VLM)")
+        sel = SelectorConfig(name=args.selector, timeout_s=sel.timeout_s)
+    sup = setup.supervisor
+    if args.latency is not None:
+        if args.latency == "measured":
+            sup = dataclasses.replace(sup, latency_s=None)
+        else:
+            try:
+                lat = float(args.latency)
+            except ValueError:
+                raise UsageError(f"--latency: expected seconds or 'measured', got {args.latency!r}") from None
+            if not (math.isfinite(lat) and lat >= 0):
+                raise UsageError(f"--latency: expected a number >= 0, got {args.latency!r}")
+            sup = dataclasses.replace(sup, latency_s=lat)
+    elif args.vlm_url:
+        sup = dataclasses.replace(sup, latency_s=None)
+    setup = dataclasses.replace(setup, selector=sel, supervisor=sup)
+    summary = run_demo(setup, args.out, progress=True, frames=not args.no_frames)
+    ok = summary["complete"]
+    print(f"demo: {'complete' if ok else 'INCOMPLETE'} in {summary['demo_wall_time_s']:.1f} s wall time; "
+          f"selector {summary.get('selector')} chose {summary.get('choice_id')}; "
+          f"events {' -> '.join(summary.get('events', []))}", file=sys.stderr)
+    print(f"demo: wrote {args.out}/log.csv, events.json, summary.json, map.png, hmi_wrenches.png, thrusters.png"
+          + ("" if args.no_frames else ", roc/*.png, roc.gif"))
+    return 0 if ok else 1

@@ -1,0 +1,518 @@
+"""The closed alert -> fallback -> override run (``semantic-lookout demo``, ``make demo``).
+
+:class:`HmiClosedLoop` is the project's :class:`hil.closed_loop.ClosedLoop`
+with three stages extended (the loop itself is not re-implemented):
+
+- ``control``: reads the operator input and gates it
+  (:class:`hil.hmi.JoystickGate`), steps the :class:`hil.supervisor.Supervisor`
+  (alert, perception, one decision, orders) and applies a new order to the
+  motion controller (``set_path`` / ``set_station``), then runs the motion
+  controller as usual (tau_m);
+- ``arbitrate``: the override blend (:class:`hil.hmi.Arbiter`), tau_d;
+  while the operator has any authority (joystick active or alpha > 0) the
+  allocation runs in ``dp`` mode (free azimuths), so a sideways or turning
+  demand of the operator can be delivered;
+- extra log columns: ``alpha``, the HMI ``mode`` code, ``tau_h_*``,
+  ``joystick_active``, the weights, the supervisor's order and the alert flag.
+
+In ``log.csv`` the motion controller's column ``mode`` (path following /
+station keeping) is written as ``motion_mode`` and ``mode`` is the HMI mode
+(codes :data:`MODE_CODES`): 0 AUTONOMY, 1 FALLBACK, 2 SHARED, 3 MANUAL.
+
+The demo scenario is a closed-loop scenario (:mod:`hil.scenario`) with extra
+top-level sections, loaded here and removed before the rest goes to
+:meth:`hil.scenario.Scenario.from_dict` (so every key is checked once)::
+
+    scene: scenes/harbour_demo_fire.yaml   # relative to the scenario file
+    alert: {time_s: 48.0, clear_s: null}
+    selector: {name: oracle}               # or vlm_url/model (see the CLI)
+    supervisor: {latency_s: 8.0, segmentation: classical}
+    blend: {transition_time_s: 3.0, threshold: 0.05, joystick_timeout_s: 0.5}
+    operator: {model: dock, start_s: 100.0, dock: [N, E], ...}
+    roc: {width: 1280, gif_width: 640, frame_s: 1.2}
+"""
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path as FilePath
+from typing import Optional
+
+import numpy as np
+
+from hil.closed_loop import ClosedLoop, ClosedLoopError
+from hil.hmi import (Arbiter, BlendConfig, DockingOperator, Mode, NullInput, ScriptedProfile,
+                     UdpJoystick)
+from hil.log import INT_COLUMNS, Log, atomic_write_text, summarize
+from hil.scenario import Scenario
+from hil.supervisor import Order, Supervisor, SupervisorConfig
+from vessel_model.config import ConfigError, as_array, as_float, load_yaml, reject_unknown
+
+__all__ = ["MODE_CODES", "ORDER_CODES", "HMI_COLUMNS", "HmiClosedLoop", "DemoSetup", "load_demo", "run_demo",
+           "transient_runs", "REQUIRED_EVENTS"]
+
+MODE_CODES = {Mode.AUTONOMY: 0, Mode.FALLBACK: 1, Mode.SHARED: 2, Mode.MANUAL: 3}
+ORDER_CODES = {Order.VOYAGE: 0, Order.HOLD_AT_ALERT: 1, Order.FALLBACK_PATH: 2, Order.FALLBACK_STATION: 3,
+               Order.HOLD_AT_RELEASE: 4}
+HMI_COLUMNS = ("alpha", "hmi_mode", "tau_h_x", "tau_h_y", "tau_h_n", "joystick_active", "human_weight",
+               "autonomy_weight", "order", "alert_active")
+#: log.csv header renames (in-memory name -> file name)
+CSV_RENAME = {"mode": "motion_mode", "hmi_mode": "mode"}
+REQUIRED_EVENTS = ("alert", "decision", "fallback_started", "override_started", "full_override", "released",
+                   "autonomy_resumed")
+DEMO_KEYS = ("scene", "alert", "selector", "supervisor", "blend", "operator", "roc", "candidates")
+
+
+class HmiClosedLoop(ClosedLoop):
+    """Closed loop with operator input, supervisor and override blend (module docstring).
+
+    Parameters
+    ----------
+    scenario : Scenario
+    arbiter : Arbiter
+    operator : object with ``read(t, x)``, optional
+        Operator input (None: nobody at the joystick).
+    supervisor : Supervisor, optional
+        None: no alert handling (the voyage plan only; used for transients).
+    alert : callable ``t -> bool``, optional
+        The raw anomaly flag; default never.
+    params, design, allocator
+        As for :class:`ClosedLoop`.
+    """
+
+    extra_columns = HMI_COLUMNS
+
+    def __init__(self, scenario: Scenario, arbiter: Arbiter, operator=None, supervisor: Supervisor | None = None,
+                 alert=None, params=None, design=None, allocator=None):
+        super().__init__(scenario, params=params, design=design, allocator=allocator)
+        self.log = Log(self.columns, scenario.n_steps,
+                       int_columns=set(INT_COLUMNS) | {"hmi_mode", "joystick_active", "order", "alert_active"})
+        self.arbiter = arbiter
+        self.operator = operator if operator is not None else NullInput()
+        self.supervisor = supervisor
+        self.alert = alert if alert is not None else (lambda t: False)
+        self._gated = (False, np.zeros(3), "silent")
+        self._sup = {"alert_active": False, "order": Order.VOYAGE}
+        self._hmi = None
+
+    def control(self, t: float, nav: dict) -> dict:
+        x = self.plant_out["x"]
+        sample = self.operator.read(t, x)
+        self._gated = self.arbiter.gate.step(t, sample)
+        alert = bool(self.alert(t))
+        if self.supervisor is not None:
+            sup = self.supervisor.step(t, self.dt, {
+                "alert": alert, "pose": nav["eta"], "pose_true": x[:3], "mode": self.arbiter.modes.mode,
+                "blend_phase": None if self._hmi is None else self._hmi["phase"],
+                "joystick_active": self._gated[0]})
+            if sup["order_changed"]:
+                if sup["path"] is not None:
+                    self.motion.set_path(sup["path"])
+                else:
+                    st = sup["station"]
+                    self.motion.set_station(st[:2], float(st[2]), eta=nav["eta"], nu=nav["nu"])
+        else:
+            sup = {"alert_active": alert, "order": Order.VOYAGE}
+        self._sup = sup
+        return super().control(t, nav)
+
+    def arbitrate(self, t: float, tau_m, ctx: dict):
+        out = self.arbiter.step(t, self.dt, {"tau_m": tau_m, "gated": self._gated,
+                                             "alert_active": self._sup["alert_active"]})
+        if out["joystick_active"] or out["alpha"] > 0.0:
+            # the operator has authority: free azimuths so any demanded wrench can be delivered
+            ctx["control"]["alloc_mode"] = "dp"
+        ctx["hmi"] = out
+        self._hmi = out
+        return out["tau_d"]
+
+    def extra_values(self, ctx: dict):
+        h = ctx["hmi"]
+        th = h["tau_h"]
+        return (h["alpha"], MODE_CODES[h["mode"]], float(th[0]), float(th[1]), float(th[2]),
+                1.0 if h["joystick_active"] else 0.0, h["human_weight"], h["autonomy_weight"],
+                float(ORDER_CODES[self._sup["order"]]), 1.0 if self._sup["alert_active"] else 0.0)
+
+    def csv_text(self) -> str:
+        """``log.csv`` text with the header renames of :data:`CSV_RENAME`."""
+        text = self.log.to_csv_text()
+        header, rest = text.split("\n", 1)
+        cols = [CSV_RENAME.get(c, c) for c in header.split(",")]
+        return ",".join(cols) + "\n" + rest
+
+
+# --------------------------------------------------------------------------- configuration
+
+@dataclass(frozen=True)
+class AlertConfig:
+    """Scripted anomaly flag: raised at ``time_s``, cleared at ``clear_s`` (None: never) [s]."""
+
+    time_s: float
+    clear_s: Optional[float] = None
+
+    def __call__(self, t: float) -> bool:
+        return t >= self.time_s - 1e-9 and (self.clear_s is None or t < self.clear_s - 1e-9)
+
+
+@dataclass(frozen=True)
+class SelectorConfig:
+    """Which selector decides: an offline name, or a VLM at ``vlm_url`` with ``model``."""
+
+    name: str = "oracle"
+    vlm_url: Optional[str] = None
+    model: Optional[str] = None
+    votes: int = 1
+    timeout_s: float = 30.0
+
+
+@dataclass(frozen=True)
+class RocConfig:
+    """ROC view output: frame width [px] of the PNGs and of the GIF, seconds per GIF frame."""
+
+    width: int = 1280
+    gif_width: int = 640
+    frame_s: float = 1.2
+
+
+@dataclass
+class DemoSetup:
+    """Everything a demo run needs (from :func:`load_demo`)."""
+
+    scenario: Scenario
+    scene: object
+    scene_path: str
+    alert: AlertConfig
+    selector: SelectorConfig
+    supervisor: SupervisorConfig
+    blend: BlendConfig
+    operator: dict
+    roc: RocConfig = field(default_factory=RocConfig)
+    candidates: dict = field(default_factory=dict)
+    source: str = "<memory>"
+
+
+_OPERATOR_MODELS = ("dock", "scripted", "udp", "joystick", "none")
+_DOCK_KEYS = ("model", "start_s", "dock", "release_s", "approach_speed_m_s", "slow_radius_m", "release_radius_m",
+              "release_speed_m_s", "velocity_gain", "heading_gain", "yaw_rate_gain", "max_deflection")
+
+
+def _section(data, key, src):
+    value = data.get(key) or {}
+    if not isinstance(value, dict):
+        raise ConfigError(src, key, f"expected a mapping, got {value!r}")
+    return value
+
+
+def _parse_operator(d, src):
+    model = d.get("model", "none")
+    if model not in _OPERATOR_MODELS:
+        raise ConfigError(src, "operator.model", f"expected one of {list(_OPERATOR_MODELS)}, got {model!r}")
+    if model == "dock":
+        reject_unknown(d, _DOCK_KEYS, src, "operator.")
+        if "start_s" not in d or "dock" not in d:
+            raise ConfigError(src, "operator.start_s" if "start_s" not in d else "operator.dock",
+                              "missing required field (the dock operator needs start_s and dock)")
+        out = {"model": "dock", "dock": as_array(d["dock"], "operator.dock", (2,), src)}
+        for k in _DOCK_KEYS[3:] + ("start_s",):
+            if k in d:
+                out[k] = as_float(d[k], f"operator.{k}", src, min_value=0.0)
+        return out
+    if model == "scripted":
+        reject_unknown(d, ("model", "segments"), src, "operator.")
+        return {"model": "scripted", "profile": ScriptedProfile.from_list(d.get("segments", []), src)}
+    if model == "udp":
+        reject_unknown(d, ("model", "host", "port"), src, "operator.")
+        host = d.get("host", "127.0.0.1")
+        port = d.get("port", 0)
+        if not isinstance(host, str) or isinstance(port, bool) or not isinstance(port, int) or not 0 <= port < 65536:
+            raise ConfigError(src, "operator.port", f"expected a host string and a port 0..65535, got {host!r}:{port!r}")
+        return {"model": "udp", "host": host, "port": port}
+    if model == "joystick":
+        reject_unknown(d, ("model", "device_index"), src, "operator.")
+        return {"model": "joystick", "device_index": int(d.get("device_index", 0))}
+    reject_unknown(d, ("model",), src, "operator.")
+    return {"model": "none"}
+
+
+def load_demo(path) -> DemoSetup:
+    """Load a demo scenario (strict; errors name the file and the key)."""
+    from lookout.scenes import load_scene
+
+    src = str(path)
+    data = load_yaml(path)
+    mine = {k: data.pop(k) for k in DEMO_KEYS if k in data}
+    scenario = Scenario.from_dict(data, source=path)
+    if scenario.path is None:
+        raise ConfigError(src, "control.mode", "the demo needs a voyage plan: expected mode 'path'")
+    scene_ref = mine.get("scene")
+    if not isinstance(scene_ref, str):
+        raise ConfigError(src, "scene", f"expected a scene file name (relative to this file), got {scene_ref!r}")
+    sp = FilePath(scene_ref)
+    if not sp.is_absolute():
+        sp = FilePath(path).parent / sp
+    if not sp.is_file():
+        raise ConfigError(src, "scene", f"scene file {sp} not found")
+    scene = load_scene(sp)
+    a = _section(mine, "alert", src)
+    reject_unknown(a, ("time_s", "clear_s"), src, "alert.")
+    if "time_s" not in a:
+        raise ConfigError(src, "alert.time_s", "missing required field")
+    t_alert = as_float(a["time_s"], "alert.time_s", src, min_value=0.0, max_value=scenario.duration_s)
+    clear = as_float(a.get("clear_s"), "alert.clear_s", src, allow_none=True)
+    if clear is not None and clear <= t_alert:
+        raise ConfigError(src, "alert.clear_s", f"expected a time after alert.time_s = {t_alert}, got {clear}")
+    from vessel_model.config import from_mapping
+    sel = from_mapping(SelectorConfig, _section(mine, "selector", src), src, "selector.")
+    sup = SupervisorConfig.from_dict(_section(mine, "supervisor", src), src)
+    blend = BlendConfig.from_dict(_section(mine, "blend", src), src, "blend.")
+    roc = from_mapping(RocConfig, _section(mine, "roc", src), src, "roc.")
+    op = _parse_operator(_section(mine, "operator", src), src)
+    cand = _section(mine, "candidates", src)
+    return DemoSetup(scenario=scenario, scene=scene, scene_path=str(sp), alert=AlertConfig(t_alert, clear),
+                     selector=sel, supervisor=sup, blend=blend, operator=op, roc=roc, candidates=dict(cand),
+                     source=src)
+
+
+def make_operator(op: dict, full_scale):
+    """Operator input object for a parsed ``operator`` section."""
+    m = op["model"]
+    if m == "dock":
+        kw = {k: v for k, v in op.items() if k not in ("model", "dock")}
+        return DockingOperator(dock=np.asarray(op["dock"], dtype=float), full_scale=np.asarray(full_scale), **kw)
+    if m == "scripted":
+        return op["profile"]
+    if m == "udp":
+        return UdpJoystick(full_scale, host=op["host"], port=op["port"])
+    if m == "joystick":
+        from hil.hmi.joystick import PygameJoystick
+        return PygameJoystick(full_scale, device_index=op["device_index"])
+    return NullInput()
+
+
+def make_selector(cfg: SelectorConfig):
+    """An injected selector object for the supervisor, or None (the supervisor builds the named one)."""
+    from lookout.selector import get_selector
+    if cfg.vlm_url:
+        if not cfg.model:
+            raise ConfigError("selector", "model", "a VLM selector needs a model name (--model)")
+        return get_selector("vlm", base_url=cfg.vlm_url, model=cfg.model, votes=cfg.votes, timeout_s=cfg.timeout_s)
+    if cfg.name == "oracle":
+        return None  # needs the scene's ground truth at the alert pose: built by the supervisor
+    try:
+        return get_selector(cfg.name)
+    except ValueError as exc:
+        raise ConfigError("selector", "name", str(exc)) from None
+
+
+# --------------------------------------------------------------------------- run
+
+def _merge_events(sup_events, arb_events) -> list:
+    evs = sorted(list(sup_events) + list(arb_events), key=lambda e: e["t"])
+    return [{k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in e.items()} for e in evs]
+
+
+def _event_order_ok(events) -> bool:
+    names = [e["event"] for e in events]
+    pos = []
+    for req in REQUIRED_EVENTS:
+        if req not in names:
+            return False
+        pos.append(names.index(req))
+    return pos == sorted(pos)
+
+
+def _jsonable(o):
+    if isinstance(o, dict):
+        return {str(k): _jsonable(v) for k, v in o.items()}
+    if isinstance(o, (list, tuple)):
+        return [_jsonable(v) for v in o]
+    if isinstance(o, np.ndarray):
+        return _jsonable(o.tolist())
+    if isinstance(o, (np.floating, float)):
+        v = float(o)
+        return v if math.isfinite(v) else None
+    if isinstance(o, (np.integer,)):
+        return int(o)
+    if isinstance(o, (np.bool_,)):
+        return bool(o)
+    if hasattr(o, "value") and not isinstance(o, (str, int, float, bool)):
+        return o.value
+    return o
+
+
+def _write_json(path, obj) -> None:
+    atomic_write_text(path, json.dumps(_jsonable(obj), indent=2, allow_nan=False) + "\n")
+
+
+def run_demo(setup: DemoSetup, out_dir, progress: bool = True, frames: bool = True) -> dict:
+    """Run the closed demo and write every output into ``out_dir``; returns the summary."""
+    import time
+
+    out = FilePath(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    t_wall = time.perf_counter()
+    params = setup.scenario.params()
+    arbiter = Arbiter(setup.blend, params)
+    operator = make_operator(setup.operator, arbiter.full_scale)
+    selector = make_selector(setup.selector)
+    voyage = setup.scenario.path
+    plan_before = np.array(voyage.waypoints, dtype=float).tolist()
+    supervisor = Supervisor(setup.scene, voyage, selector=selector, selector_name=setup.selector.name,
+                            config=setup.supervisor, params=params, candidate_params=setup.candidates)
+    loop = HmiClosedLoop(setup.scenario, arbiter, operator=operator, supervisor=supervisor, alert=setup.alert,
+                         params=params)
+    complete, error = True, None
+    try:
+        loop.run(progress=progress)
+    except ClosedLoopError as exc:
+        complete, error = False, str(exc)
+    finally:
+        if hasattr(operator, "close"):
+            operator.close()
+    plan_after = np.array(voyage.waypoints, dtype=float).tolist()
+    events = _merge_events(supervisor.events, arbiter.events)
+    d = supervisor.perception.decision if supervisor.perception is not None else None
+    atomic_write_text(out / "log.csv", loop.csv_text())
+    ev_doc = {"events": events, "voyage_plan_before": plan_before, "voyage_plan_after": plan_after,
+              "mode_transitions": arbiter.modes.to_list(),
+              "mode_codes": {m.value: c for m, c in MODE_CODES.items()},
+              "order_codes": {o.value: c for o, c in ORDER_CODES.items()}}
+    if supervisor.perception is not None:
+        ev_doc["fallback_plan"] = supervisor.perception.plan.to_dict()
+        ev_doc["candidates_K"] = int(supervisor.perception.candidates.K)
+    _write_json(out / "events.json", ev_doc)
+    summary = summarize(loop.log, setup.scenario, params, wall_time_s=getattr(loop, "wall_time_s", 0.0),
+                        complete=complete, error=error, n_thrusters=params.thrusters.n)
+    summary.update(_demo_figures(loop, setup, events, d, plan_before, plan_after))
+    plots = {}
+    try:
+        from hil import roc_view
+        plots = roc_view.write_demo_plots(out, loop, setup, supervisor, events)
+        if frames and supervisor.perception is not None:
+            plots.update(roc_view.write_roc_frames(out, loop, setup, supervisor, events))
+    except Exception as exc:  # plots must never hide the run's results
+        summary["plot_error"] = f"{type(exc).__name__}: {exc}"
+    summary["outputs"] = {k: str(v) for k, v in plots.items()}
+    summary["demo_wall_time_s"] = float(time.perf_counter() - t_wall)
+    summary["complete"] = bool(complete and summary.get("event_order_ok", False))
+    if not summary["event_order_ok"] and complete:
+        summary["incomplete_reason"] = "not every required event happened in order"
+    _write_json(out / "summary.json", summary)
+    return summary
+
+
+def _demo_figures(loop, setup, events, decision, plan_before, plan_after) -> dict:
+    log = loop.log
+    T = setup.blend.transition_time_s
+    a = log["alpha"]
+    th = np.column_stack([log["tau_h_x"], log["tau_h_y"], log["tau_h_n"]])
+    tm = np.column_stack([log["tau_m_x"], log["tau_m_y"], log["tau_m_n"]])
+    td = np.column_stack([log["tau_d_x"], log["tau_d_y"], log["tau_d_n"]])
+    blend_err = float(np.abs(td - ((1 - a)[:, None] * tm + (0.5 + 0.5 * a)[:, None] * th)).max()) if len(log) else 0.0
+    active = log["joystick_active"] > 0.5
+    wh = log["human_weight"]
+    ev = {e["event"]: e for e in reversed(events)}  # first occurrence wins
+    first = {}
+    for e in events:
+        first.setdefault(e["event"], e)
+    out = {
+        "transition_time_s": T,
+        "blend": dataclasses.asdict(setup.blend),
+        "selector": None if decision is None else str(decision.selector),
+        "choice_id": None if decision is None else int(decision.choice_id),
+        "decision_latency_s": first.get("decision", {}).get("latency_s"),
+        "event_order_ok": _event_order_ok(events),
+        "events": [e["event"] for e in events],
+        "voyage_plan_unchanged": plan_before == plan_after,
+        "blend_max_error": blend_err,
+        "human_weight_min_when_active": float(wh[active].min()) if active.any() else None,
+        "alpha_max_rate_per_s": float(np.abs(np.diff(a)).max() / loop.dt) if len(a) > 1 else 0.0,
+        "mode_codes": {m.value: c for m, c in MODE_CODES.items()},
+        "scene": setup.scene_path,
+    }
+    if "override_started" in first and "full_override" in first:
+        out["time_to_full_override_s"] = first["full_override"]["t"] - first["override_started"]["t"]
+    if "released" in first and "autonomy_resumed" in first:
+        out["time_to_autonomy_after_release_s"] = first["autonomy_resumed"]["t"] - first["released"]["t"]
+    # hazard standoff along the track
+    hz = [np.asarray(h.position, dtype=float) for h in setup.scene.hazards]
+    if hz and len(log):
+        pts = np.column_stack([log["north"], log["east"]])
+        dist = np.min([np.hypot(*(pts - h).T) for h in hz], axis=0)
+        out["min_hazard_distance_m"] = float(dist.min())
+        ta = first.get("alert", {}).get("t")
+        if ta is not None:
+            k = int(round(ta / loop.dt))
+            out["hazard_distance_at_alert_m"] = float(dist[min(k, len(dist) - 1)])
+    dock = setup.operator.get("dock")
+    if dock is not None and len(log):
+        out["final_distance_to_dock_m"] = float(np.hypot(log["north"][-1] - dock[0], log["east"][-1] - dock[1]))
+    del ev
+    return out
+
+
+# --------------------------------------------------------------------------- transients (override-timing)
+
+def transient_runs(config: BlendConfig, rate_hz: float, out_dir, params=None) -> dict:
+    """LOS transit at the anomaly speed while the blend switches; plots and figures.
+
+    Three runs on the project's closed loop (no scene, no alert): the
+    operator pushes a turning and sideways demand and lets go (``push_release``),
+    the link drops in the middle of a push (``loss_of_signal``), and the
+    operator re-touches during the phase-out (``retouch``).
+    """
+    from hil import roc_view
+    from vessel_model.params import milliampere
+
+    p = params or milliampere()
+    dt = 1.0 / rate_hz
+    T = config.transition_time_s
+    U = p.speeds.anomaly_m_s
+    arb0 = Arbiter(config, p)
+    fs = arb0.full_scale
+    push = [0.0, 0.25 * fs[1], 0.2 * fs[2]]
+    t0 = 10.0
+    profiles = {
+        "push_release": [{"start_s": t0, "end_s": t0 + 2 * T + 4.0, "tau_h": push}],
+        "loss_of_signal": [{"start_s": t0, "end_s": t0 + 2 * T + 4.0, "tau_h": push},
+                           {"start_s": t0 + 2 * T + 4.0, "end_s": 1e9, "signal": "lost"}],
+        "retouch": [{"start_s": t0, "end_s": t0 + 2 * T + 4.0, "tau_h": push},
+                    {"start_s": t0 + 4 * T + 4.0 + 0.5 * T, "end_s": t0 + 5 * T + 6.0, "tau_h": push}],
+    }
+    duration = t0 + 8 * T + 40.0
+    scen = Scenario.from_dict({
+        "name": "override_transient", "duration_s": duration, "dt_s": dt, "seed": 1,
+        "initial": {"north_m": 0.0, "east_m": 0.0, "heading_deg": 0.0, "u_m_s": U},
+        "control": {"mode": "path", "waypoints": [[0.0, 0.0], [U * duration + 50.0, 0.0]],
+                    "speed_kn": p.speeds.anomaly_kn}}, source="override-timing transient")
+    results = {}
+    logs = {}
+    for name, segs in profiles.items():
+        arb = Arbiter(config, p)
+        loop = HmiClosedLoop(scen, arb, operator=ScriptedProfile.from_list(segs, "override-timing"), params=p)
+        loop.run(progress=False)
+        log = loop.log
+        logs[name] = (log, arb.events)
+        td = np.column_stack([log["tau_d_x"], log["tau_d_y"], log["tau_d_n"]])
+        ev = {e["event"]: e["t"] for e in reversed(arb.events)}
+        t = log["t"]
+        res = {"events": arb.events,
+               "max_cross_track_m": float(np.nanmax(np.abs(log["cross_track_m"]))),
+               "max_heading_deviation_deg": float(np.degrees(np.abs(np.unwrap(log["psi"]))).max())}
+        if "autonomy_resumed" in ev:
+            after = t >= ev["autonomy_resumed"]
+            e_after = np.abs(log["cross_track_m"][after])
+            res["cross_track_at_autonomy_resumed_m"] = float(e_after[0]) if e_after.size else None
+            settled = np.nonzero(e_after < 0.5)[0]
+            res["settle_to_0_5_m_after_resume_s"] = float(t[after][settled[0]] - ev["autonomy_resumed"]) \
+                if settled.size else None
+        d = np.abs(np.diff(td, axis=0)).max(axis=1)
+        edge = np.diff(log["joystick_active"]) != 0
+        res["largest_tau_d_step_outside_edges"] = float(d[~edge].max()) if (~edge).any() else 0.0
+        results[name] = res
+    path = FilePath(out_dir) / "transients_los.png"
+    roc_view.plot_transients(logs, config, path)
+    return {"runs": results, "plots": [path.name], "speed_m_s": U, "push_tau_h": push}

@@ -1,0 +1,504 @@
+"""The ROC view of the demo and its plots.
+
+ROC frames (what a remote operator would see): the camera image rendered at
+the vessel's true pose, with
+
+- a persistent mode/authority banner on top (mode name in its colour, the
+  operator's and the autonomy's weights, the current order, time and speed);
+- the numbered candidate overlay at the alert, the highlighted choice when
+  the decision arrives, and afterwards the chosen corridor (the frozen world
+  polyline, widened by the beam, projected into the current view);
+- a label at each hazard with its kind, distance and bearing (relative to
+  the bow, and true), or an edge arrow when the hazard is out of view;
+- an authority bar (alpha) at the bottom.
+
+Frames are taken at the run's events (a handful, not a video) and written as
+PNGs plus one animated GIF (imageio).
+
+Plots: map (voyage plan, frozen candidates, fallback path, track coloured by
+mode, hazards, quays, dock), alpha and the three wrenches over time, and the
+thrusters (:func:`hil.plots.plot_thrusters`).
+"""
+from __future__ import annotations
+
+import math
+import os
+import tempfile
+from pathlib import Path as FilePath
+
+import cv2
+import numpy as np
+
+from lookout.camera import world_to_body
+
+__all__ = ["MODE_COLOURS", "write_demo_plots", "write_roc_frames", "plot_transients", "annotate_frame",
+           "frame_times"]
+
+#: RGB colours of the modes (banner and plots)
+MODE_COLOURS = {"AUTONOMY": (40, 150, 70), "FALLBACK": (230, 150, 20), "SHARED": (40, 110, 210),
+                "MANUAL": (200, 40, 40)}
+MODE_NAMES = ("AUTONOMY", "FALLBACK", "SHARED", "MANUAL")  # by code
+ORDER_TEXT = {0: "voyage plan", 1: "holding station: selector deciding", 2: "fallback path at 1 kn",
+              3: "fallback: station keeping", 4: "holding where the operator released"}
+
+
+def _plt():
+    import matplotlib
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def _save_fig(fig, path) -> None:
+    path = FilePath(path)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=".png", dir=path.parent)
+    os.close(fd)
+    try:
+        fig.savefig(tmp, dpi=110)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def _save_png(path, rgb) -> None:
+    path = FilePath(path)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=".png", dir=path.parent)
+    os.close(fd)
+    try:
+        if not cv2.imwrite(tmp, cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR)):
+            raise OSError(f"could not write {path}")
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def _mpl(c):
+    return tuple(v / 255.0 for v in c)
+
+
+# --------------------------------------------------------------------------- plots
+
+def _mode_spans(t, codes):
+    """Contiguous (t0, t1, code) spans of a mode-code series."""
+    spans = []
+    if len(t) == 0:
+        return spans
+    k0 = 0
+    for k in range(1, len(t) + 1):
+        if k == len(t) or codes[k] != codes[k0]:
+            spans.append((t[k0], t[min(k, len(t) - 1)], int(codes[k0])))
+            k0 = k
+    return spans
+
+
+def plot_map(loop, setup, supervisor, events, path) -> None:
+    """Map in {n}: voyage plan, candidates, fallback path, track by mode, hazards, quays, dock."""
+    plt = _plt()
+    from matplotlib.patches import Circle, Polygon
+
+    from hil.plots import vessel_outline
+
+    log = loop.log
+    scene = setup.scene
+    fig, ax = plt.subplots(figsize=(8.5, 8.5))
+    for q in scene.quays:
+        poly = np.asarray(q.polygon)
+        ax.add_patch(Polygon(poly[:, ::-1], closed=True, fc="0.82", ec="0.55", lw=0.8, zorder=1))
+    for p in scene.piers:
+        s, e = np.asarray(p.start), np.asarray(p.end)
+        d = (e - s) / max(np.linalg.norm(e - s), 1e-9)
+        nrm = np.array([-d[1], d[0]]) * p.width_m / 2
+        poly = np.array([s + nrm, e + nrm, e - nrm, s - nrm])
+        ax.add_patch(Polygon(poly[:, ::-1], closed=True, fc=(0.62, 0.5, 0.38), ec="0.4", lw=0.6, zorder=1))
+    for b in scene.boats:
+        o = vessel_outline(b.position[0], b.position[1], b.heading, b.length_m, b.beam_m)
+        ax.fill(o[:, 0], o[:, 1], color="0.6", zorder=2)
+    avoid = scene.ground_truth.avoid_radius_m
+    for h in scene.hazards:
+        ax.plot(h.position[1], h.position[0], marker="*", ms=18, color="tab:red", mec="k", zorder=6)
+        ax.annotate(h.kind.value.upper(), (h.position[1], h.position[0]), xytext=(8, -14),
+                    textcoords="offset points", color="tab:red", fontsize=9, weight="bold")
+        if avoid:
+            ax.add_patch(Circle((h.position[1], h.position[0]), avoid, fill=False, ls=":", ec="tab:red",
+                                lw=1.0, zorder=3))
+    wp = np.asarray(setup.scenario.path.waypoints)
+    ax.plot(wp[:, 1], wp[:, 0], "k--", lw=1.3, label="voyage plan (unchanged)", zorder=4)
+    ax.plot(wp[:, 1], wp[:, 0], "ko", ms=4, zorder=4)
+    p = supervisor.perception
+    if p is not None:
+        first = True
+        for cid, poly in p.plan.paths.items():
+            ax.plot(poly[:, 1], poly[:, 0], "-", color="0.55", lw=0.7, alpha=0.8, zorder=3,
+                    label="frozen candidates" if first else None)
+            ax.annotate(str(cid), (poly[-1, 1], poly[-1, 0]), fontsize=6, color="0.35")
+            first = False
+        if supervisor.fallback is not None:
+            fw = supervisor.fallback.waypoints
+            ax.plot(fw[:, 1], fw[:, 0], "-", color="tab:purple", lw=3.0, alpha=0.8, zorder=4,
+                    label=f"fallback path (choice {p.decision.choice_id})")
+        elif p.decision.choice_id == 0:
+            sp = p.plan.station_point
+            ax.plot(sp[1], sp[0], "P", color="tab:purple", ms=12, label="fallback: station keeping")
+    t = log["t"]
+    codes = log["hmi_mode"].astype(int)
+    east, north = log["east"], log["north"]
+    seen = set()
+    for t0, t1, c in _mode_spans(t, codes):
+        sel = (t >= t0) & (t <= t1)
+        name = MODE_NAMES[c]
+        ax.plot(east[sel], north[sel], "-", color=_mpl(MODE_COLOURS[name]), lw=2.2, zorder=5,
+                label=f"track: {name}" if name not in seen else None)
+        seen.add(name)
+    h = setup.scenario.params().hull
+    n = len(t)
+    if n:
+        for k in list(range(0, n, max(1, n // 14))) + [n - 1]:
+            o = vessel_outline(north[k], east[k], log["psi"][k], h.length_m, h.beam_m)
+            ax.plot(o[:, 0], o[:, 1], color="k", lw=0.6, alpha=0.6, zorder=5)
+    dock = setup.operator.get("dock")
+    if dock is not None:
+        ax.plot(dock[1], dock[0], "s", mfc="none", mec="tab:blue", ms=11, mew=2, zorder=6, label="operator's dock")
+    marks = {"alert": "alert", "decision": "decision", "override_started": "override",
+             "released": "released", "autonomy_resumed": "autonomy back"}
+    done = set()
+    for e in events:
+        lab = marks.get(e["event"])
+        if lab is None or e["event"] in done:
+            continue
+        done.add(e["event"])
+        k = min(int(round(e["t"] / loop.dt)), n - 1)
+        ax.plot(east[k], north[k], "o", color="k", ms=5, zorder=7)
+        ax.annotate(f"{lab}\n{e['t']:.0f} s", (east[k], north[k]), xytext=(-52, 4), textcoords="offset points",
+                    fontsize=7.5, zorder=8, bbox=dict(boxstyle="round,pad=0.2", fc="white", ec="0.6", alpha=0.85))
+    pts = [np.column_stack([east, north])]
+    pts += [np.array([[hz.position[1], hz.position[0]]]) for hz in scene.hazards]
+    pts.append(wp[:, ::-1])
+    allp = np.vstack(pts)
+    lo, hi = allp.min(axis=0) - 25, allp.max(axis=0) + 25
+    ax.set_xlim(lo[0], hi[0])
+    ax.set_ylim(lo[1], hi[1])
+    ax.set_aspect("equal", adjustable="box")
+    ax.set_xlabel("east [m]")
+    ax.set_ylabel("north [m]")
+    sel_name = p.decision.selector if p is not None else "none"
+    ax.set_title(f"{setup.scenario.name}: alert -> fallback -> override (selector: {sel_name})", fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend(loc="lower right", fontsize=7.5, framealpha=0.9)
+    fig.tight_layout()
+    _save_fig(fig, path)
+    plt.close(fig)
+
+
+def plot_hmi(loop, setup, events, path) -> None:
+    """alpha and weights, then X, Y, N of tau_m, tau_h and tau_d, with mode shading."""
+    plt = _plt()
+    log = loop.log
+    t = log["t"]
+    fig, axs = plt.subplots(4, 1, figsize=(10, 10), sharex=True)
+    codes = log["hmi_mode"].astype(int)
+    for ax in axs:
+        for t0, t1, c in _mode_spans(t, codes):
+            ax.axvspan(t0, t1, color=_mpl(MODE_COLOURS[MODE_NAMES[c]]), alpha=0.10, lw=0)
+    a = log["alpha"]
+    axs[0].plot(t, a, "k", lw=1.8, label="alpha")
+    axs[0].plot(t, log["human_weight"], "--", color="tab:blue", lw=1.3, label="human weight 0.5+0.5a (active)")
+    axs[0].plot(t, log["autonomy_weight"], "--", color="tab:red", lw=1.3, label="autonomy weight 1-a")
+    axs[0].fill_between(t, 0, 1.05, where=log["joystick_active"] > 0.5, step="post", color="tab:orange",
+                        alpha=0.25, label="joystick active")
+    axs[0].set_ylim(-0.05, 1.1)
+    axs[0].set_ylabel("[-]")
+    for ax, axis, unit in zip(axs[1:], "xyn", ("X [N]", "Y [N]", "N [N m]")):
+        tm = log[f"tau_m_{axis}"]
+        weighted = log["autonomy_weight"] > 0.0
+        ax.plot(t, np.where(weighted, tm, np.nan), color="tab:red", lw=1.0, label="tau_m (autonomy)")
+        ax.plot(t, np.where(weighted, np.nan, tm), color="tab:red", lw=0.6, alpha=0.3,
+                label="tau_m at zero weight")
+        ax.plot(t, log[f"tau_h_{axis}"], color="tab:blue", lw=1.0, label="tau_h (operator, gated)")
+        ax.plot(t, log[f"tau_d_{axis}"], color="k", lw=1.4, label="tau_d (blend)")
+        ax.plot(t, log[f"tau_alloc_{axis}"], ":", color="tab:green", lw=1.0, label="allocated")
+        # scale to what acts (tau_m at zero weight may be saturated and would hide the rest)
+        vis = np.concatenate([tm[weighted], log[f"tau_h_{axis}"], log[f"tau_d_{axis}"]])
+        vis = vis[np.isfinite(vis)]
+        if vis.size:
+            lo, hi = float(vis.min()), float(vis.max())
+            pad = 0.12 * max(hi - lo, 1.0)
+            ax.set_ylim(lo - pad, hi + pad)
+        ax.set_ylabel(unit)
+    done = set()
+    for e in events:
+        if e["event"] in ("alert", "decision", "override_started", "full_override", "released",
+                          "autonomy_resumed") and e["event"] not in done:
+            done.add(e["event"])
+            for ax in axs:
+                ax.axvline(e["t"], color="0.3", lw=0.7, ls=":")
+            axs[0].annotate(e["event"].replace("_", " "), (e["t"], 1.06), rotation=90, fontsize=7, va="top",
+                            ha="right")
+    for ax in axs:
+        ax.grid(alpha=0.3)
+        ax.legend(loc="upper left", fontsize=7, ncol=4)
+    axs[-1].set_xlabel("t [s]")
+    axs[0].set_title(f"Override blend (T = {setup.blend.transition_time_s:g} s): "
+                     "shading AUTONOMY green, FALLBACK amber, SHARED blue, MANUAL red", fontsize=9)
+    fig.tight_layout()
+    _save_fig(fig, path)
+    plt.close(fig)
+
+
+def write_demo_plots(out, loop, setup, supervisor, events) -> dict:
+    """Write map.png, hmi_wrenches.png and thrusters.png; returns name -> path."""
+    from hil.plots import plot_thrusters
+
+    out = FilePath(out)
+    paths = {"map": out / "map.png", "hmi_wrenches": out / "hmi_wrenches.png", "thrusters": out / "thrusters.png"}
+    plot_map(loop, setup, supervisor, events, paths["map"])
+    plot_hmi(loop, setup, events, paths["hmi_wrenches"])
+    plot_thrusters(loop.log, setup.scenario.params(), paths["thrusters"])
+    return paths
+
+
+def plot_transients(logs: dict, config, path) -> None:
+    """Cross-track error, heading, alpha and tau_d of each transient run."""
+    plt = _plt()
+    fig, axs = plt.subplots(4, 1, figsize=(10, 9), sharex=True)
+    for name, (log, events) in logs.items():
+        t = log["t"]
+        line, = axs[0].plot(t, log["cross_track_m"], lw=1.2, label=name.replace("_", " "))
+        c = line.get_color()
+        axs[1].plot(t, np.degrees(log["psi"]), lw=1.2, color=c)
+        axs[2].plot(t, log["alpha"], lw=1.4, color=c)
+        axs[2].fill_between(t, 0, 1, where=log["joystick_active"] > 0.5, step="post", color=c, alpha=0.08)
+        axs[3].plot(t, log["tau_d_n"], lw=1.0, color=c)
+        for e in events:
+            if e["event"] in ("released", "autonomy_resumed"):
+                axs[2].axvline(e["t"], color=c, lw=0.6, ls=":")
+    axs[0].set_ylabel("cross-track [m]")
+    axs[1].set_ylabel("heading [deg]")
+    axs[2].set_ylabel("alpha [-]")
+    axs[3].set_ylabel("tau_d N [N m]")
+    axs[3].set_xlabel("t [s]")
+    for ax in axs:
+        ax.grid(alpha=0.3)
+    axs[0].legend(fontsize=8)
+    axs[0].set_title(f"LOS transit at 1 kn while the blend switches (T = {config.transition_time_s:g} s)",
+                     fontsize=10)
+    fig.tight_layout()
+    _save_fig(fig, path)
+    plt.close(fig)
+
+
+# --------------------------------------------------------------------------- ROC frames
+
+def frame_times(events, duration_s: float, dt: float) -> list:
+    """A handful of (t, label) frame times from the run's events."""
+    first = {}
+    for e in events:
+        first.setdefault(e["event"], e["t"])
+    want = [("alert", 0.0, "alert: candidates"), ("decision", 0.0, "decision"),
+            ("fallback_started", 12.0, "fallback maneuver"), ("override_started", 0.5, "operator touches"),
+            ("full_override", 1.0, "full override"), ("released", -6.0, "manual approach"),
+            ("released", 0.0, "released"), ("autonomy_resumed", 1.0, "autonomy back")]
+    out = [(min(5.0, duration_s), "nominal transit")]
+    for ev, off, label in want:
+        if ev in first:
+            out.append((float(np.clip(first[ev] + off, 0.0, duration_s - dt)), label))
+    out.append((duration_s - dt, "end"))
+    out.sort(key=lambda x: x[0])
+    dedup = []
+    for t, lab in out:
+        if not dedup or t - dedup[-1][0] > 0.9:
+            dedup.append((t, lab))
+    return dedup
+
+
+def _text(img, text, org, scale, colour=(255, 255, 255), thick=2, outline=(0, 0, 0), box=False):
+    if box:
+        (w, h), base = cv2.getTextSize(text, cv2.FONT_HERSHEY_SIMPLEX, scale, thick)
+        x, y = org
+        layer = img.copy()
+        cv2.rectangle(layer, (x - 6, y - h - 8), (x + w + 6, y + base + 4), (15, 15, 20), -1)
+        cv2.addWeighted(layer, 0.6, img, 0.4, 0, dst=img)
+    cv2.putText(img, text, org, cv2.FONT_HERSHEY_SIMPLEX, scale, outline, thick + 3, cv2.LINE_AA)
+    cv2.putText(img, text, org, cv2.FONT_HERSHEY_SIMPLEX, scale, colour, thick, cv2.LINE_AA)
+
+
+def _corridor(img, camera, poly_n, pose, half_width, colour):
+    """Draw a world polyline widened by ``half_width`` [m] as a translucent band in the view."""
+    poly = np.asarray(poly_n, dtype=float)
+    if len(poly) < 2:
+        return
+    seg = np.linspace(0, 1, 40)
+    dense = poly[0] + seg[:, None] * (poly[-1] - poly[0]) if len(poly) == 2 else poly
+    d = np.gradient(dense, axis=0)
+    d /= np.maximum(np.linalg.norm(d, axis=1, keepdims=True), 1e-9)
+    nrm = np.column_stack([-d[:, 1], d[:, 0]]) * half_width
+    left_b = world_to_body(dense + nrm, pose)
+    right_b = world_to_body(dense - nrm, pose)
+    centre_b = world_to_body(dense, pose)
+    lp, lv = camera.project(left_b)
+    rp, rv = camera.project(right_b)
+    cp, cv = camera.project(centre_b)
+    ok = lv & rv & (left_b[:, 0] > 1.0) & (right_b[:, 0] > 1.0)
+    if ok.sum() >= 2:
+        poly_px = np.vstack([lp[ok], rp[ok][::-1]]).astype(np.int32)
+        layer = img.copy()
+        cv2.fillPoly(layer, [poly_px], colour, cv2.LINE_AA)
+        cv2.addWeighted(layer, 0.35, img, 0.65, 0, dst=img)
+        cv2.polylines(img, [lp[ok].astype(np.int32)], False, colour, 2, cv2.LINE_AA)
+        cv2.polylines(img, [rp[ok].astype(np.int32)], False, colour, 2, cv2.LINE_AA)
+    okc = cv & (centre_b[:, 0] > 1.0)
+    if okc.sum() >= 2:
+        cv2.polylines(img, [cp[okc].astype(np.int32)], False, (255, 255, 255), 1, cv2.LINE_AA)
+
+
+def annotate_frame(render, row: dict, corridor=None, beam: float = 2.8, label: str = "") -> np.ndarray:
+    """ROC annotations on one rendered frame (see the module docstring).
+
+    Parameters
+    ----------
+    render : SceneRender
+        Frame (``image`` may already carry the candidate overlay).
+    row : dict
+        ``t``, ``mode`` (code), ``alpha``, ``human_weight``, ``autonomy_weight``,
+        ``joystick_active``, ``order`` (code), ``speed_m_s``, ``choice_id``.
+    corridor : ndarray (n, 2), optional
+        Chosen world polyline [N, E] to draw as a corridor.
+    """
+    img = np.ascontiguousarray(render.image.copy())
+    H, W = img.shape[:2]
+    s = W / 1280.0
+    pose = np.asarray(render.pose, dtype=float)
+    if corridor is not None:
+        _corridor(img, render.camera, corridor, pose, beam / 2 + 1.0, (170, 60, 220))
+    # hazards: label with distance and bearing
+    for hz in render.hazards:
+        pb = np.asarray(hz["position_body"], dtype=float)
+        rng = float(np.hypot(*pb))
+        rel = math.degrees(math.atan2(pb[1], pb[0]))
+        pn = np.asarray(hz["position_n"], dtype=float)
+        true_brg = math.degrees(math.atan2(pn[1] - pose[1], pn[0] - pose[0])) % 360.0
+        side = "stbd" if rel >= 0 else "port"
+        text = f"{hz['kind'].upper()}  {rng:.0f} m  {abs(rel):.0f} deg {side}  (brg {true_brg:03.0f})"
+        if hz.get("bbox") is not None and hz.get("visible"):
+            u0, v0, u1, v1 = [int(round(v)) for v in hz["bbox"]]
+            cv2.rectangle(img, (u0 - 4, v0 - 4), (u1 + 4, v1 + 4), (255, 40, 40), max(2, int(2 * s)), cv2.LINE_AA)
+            tx = int(np.clip(u0 - 60 * s, 5, W - 520 * s))
+            ty = int(np.clip(v1 + 30 * s, 130 * s, H - 70 * s))
+            _text(img, text, (tx, ty), 0.62 * s, (255, 210, 200), max(1, int(2 * s)), box=True)
+        else:
+            # out of view: arrow at the image edge pointing toward it
+            x = W - 40 * s if rel > 0 else 40 * s
+            y = 0.42 * H
+            tip = (int(x + (25 * s if rel > 0 else -25 * s)), int(y))
+            cv2.arrowedLine(img, (int(x - (30 * s if rel > 0 else -30 * s)), int(y)), tip, (255, 40, 40),
+                            max(3, int(4 * s)), cv2.LINE_AA, tipLength=0.5)
+            tx = int(W - 540 * s) if rel > 0 else int(20 * s)
+            _text(img, text + " (out of view)", (tx, int(y + 40 * s)), 0.58 * s, (255, 210, 200), max(1, int(2 * s)),
+                  box=True)
+    # banner
+    mode = MODE_NAMES[int(row["mode"])]
+    col = MODE_COLOURS[mode]
+    bh = int(84 * s)
+    band = img[:bh].astype(np.float32)
+    img[:bh] = (0.35 * band + 0.65 * np.array([20, 24, 30], np.float32)).astype(np.uint8)
+    cv2.rectangle(img, (int(10 * s), int(10 * s)), (int(250 * s), bh - int(10 * s)), col, -1)
+    _text(img, mode, (int(22 * s), int(56 * s)), 1.05 * s, (255, 255, 255), max(2, int(3 * s)), outline=col)
+    hw = float(row["human_weight"]) if row["joystick_active"] else 0.0
+    _text(img, f"OPERATOR {100 * hw:3.0f} %   AUTONOMY {100 * float(row['autonomy_weight']):3.0f} %",
+          (int(270 * s), int(38 * s)), 0.75 * s, (255, 255, 255), max(1, int(2 * s)))
+    order = ORDER_TEXT.get(int(row["order"]), "")
+    if int(row["order"]) == 2 and row.get("choice_id") is not None:
+        order = f"fallback path {row['choice_id']} at 1 kn"
+    _text(img, f"autonomy: {order}", (int(270 * s), int(70 * s)), 0.6 * s, (220, 220, 220), max(1, int(2 * s)))
+    _text(img, f"t = {row['t']:6.1f} s   {row['speed_m_s'] / 0.5144:.1f} kn", (int(W - 300 * s), int(38 * s)),
+          0.7 * s, (255, 255, 255), max(1, int(2 * s)))
+    if label:
+        _text(img, label, (int(W - 300 * s), int(70 * s)), 0.6 * s, (255, 235, 160), max(1, int(2 * s)))
+    # authority bar
+    y0, y1 = H - int(26 * s), H - int(10 * s)
+    x0, x1 = int(20 * s), W - int(20 * s)
+    cv2.rectangle(img, (x0, y0), (x1, y1), (30, 30, 30), -1)
+    xa = int(x0 + float(row["alpha"]) * (x1 - x0))
+    cv2.rectangle(img, (x0, y0), (xa, y1), MODE_COLOURS["MANUAL"], -1)
+    cv2.rectangle(img, (x0, y0), (x1, y1), (230, 230, 230), 1)
+    _text(img, f"alpha {float(row['alpha']):.2f}", (x0 + 6, y0 - int(8 * s)), 0.55 * s, (255, 255, 255), 1)
+    return img
+
+
+def write_roc_frames(out, loop, setup, supervisor, events) -> dict:
+    """Render and annotate the ROC frames; write PNGs and an animated GIF."""
+    import imageio.v2 as imageio
+
+    from lookout.overlay import draw_choice
+    from lookout.scenes import render_scene
+
+    out = FilePath(out)
+    fdir = out / "roc"
+    fdir.mkdir(parents=True, exist_ok=True)
+    log = loop.log
+    n = len(log)
+    p = supervisor.perception
+    choice = int(p.decision.choice_id)
+    corridor = None if supervisor.fallback is None else np.asarray(supervisor.fallback.waypoints)
+    beam = setup.scenario.params().hull.beam_m
+    times = frame_times(events, n * loop.dt, loop.dt)
+    first = {}
+    for e in events:
+        first.setdefault(e["event"], e["t"])
+    paths = []
+    gif_frames = []
+    for i, (t, label) in enumerate(times):
+        k = int(np.clip(round(t / loop.dt), 0, n - 1))
+        row = {c: float(log[c][k]) for c in ("t", "alpha", "human_weight", "autonomy_weight", "order")}
+        row["mode"] = int(log["hmi_mode"][k])
+        row["joystick_active"] = bool(log["joystick_active"][k] > 0.5)
+        row["speed_m_s"] = float(np.hypot(log["u"][k], log["v"][k]))
+        row["choice_id"] = choice
+        if label.startswith("alert"):
+            render = p.render
+            render = _with_image(render, p.overlay)
+            img = annotate_frame(render, row, None, beam, label)
+        elif label == "decision":
+            render = _with_image(p.render, draw_choice(p.render.image, p.candidates, choice))
+            img = annotate_frame(render, row, None, beam, label)
+        else:
+            pose = np.array([log["north"][k], log["east"][k], log["psi"][k]])
+            render = render_scene(setup.scene, pose)
+            show = corridor if (corridor is not None and t >= first.get("decision", math.inf)) else None
+            img = annotate_frame(render, row, show, beam, label)
+        if setup.roc.width != img.shape[1]:
+            h = int(round(img.shape[0] * setup.roc.width / img.shape[1]))
+            img = cv2.resize(img, (setup.roc.width, h), interpolation=cv2.INTER_AREA)
+        name = f"frame_{i:02d}_{t:06.1f}s_{label.split(':')[0].replace(' ', '_')}.png"
+        _save_png(fdir / name, img)
+        paths.append(fdir / name)
+        gw = setup.roc.gif_width
+        gif_frames.append(cv2.resize(img, (gw, int(round(img.shape[0] * gw / img.shape[1]))),
+                                     interpolation=cv2.INTER_AREA))
+    gif = out / "roc.gif"
+    fd, tmp = tempfile.mkstemp(prefix=".roc.", suffix=".gif", dir=out)
+    os.close(fd)
+    try:
+        imageio.mimsave(tmp, gif_frames, format="GIF", duration=setup.roc.frame_s, loop=0)
+        os.replace(tmp, gif)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+    res = {f"roc_frame_{i:02d}": pth for i, pth in enumerate(paths)}
+    res["roc_gif"] = gif
+    return res
+
+
+class _Frame:
+    """A SceneRender look-alike with another image (overlay drawn on the alert frame)."""
+
+    def __init__(self, render, image):
+        self.image = image
+        self.pose = render.pose
+        self.camera = render.camera
+        self.hazards = render.hazards
+
+
+def _with_image(render, image):
+    return _Frame(render, image)

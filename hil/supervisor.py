@@ -1,0 +1,332 @@
+"""The supervisory block: alert -> perception -> one decision -> frozen fallback order.
+
+Pure core with ``step(t, dt, inputs) -> outputs``. It decides what the
+*autonomy* commands (the operator's share is the arbiter's business,
+:class:`hil.hmi.Arbiter`):
+
+inputs
+    ``alert`` (bool, the raw anomaly flag), ``pose`` (3,) navigation estimate
+    [N, E, psi] [m, m, rad] (freezing and hold points use it), ``pose_true``
+    (3,) optional true pose (the camera renders from it; default ``pose``),
+    ``mode`` (:class:`hil.hmi.Mode` of the previous step), ``blend_phase``
+    (:class:`hil.hmi.BlendPhase` of the previous step, optional) and
+    ``joystick_active`` (bool).
+outputs
+    ``order`` (:class:`Order`), ``order_changed`` (bool: apply the new order
+    now), ``path`` (:class:`guidance.Path` to follow or None), ``station``
+    (3,) [N, E, psi] to hold or None, ``alert_active`` (bool), ``decision``
+    (:class:`lookout.selector.Decision` or None; only from ``t_alert +
+    latency`` on) and ``t_decision`` [s] or None.
+
+Flow (one decision per alert, no replanning):
+
+1. ``VOYAGE``: follow the voyage plan (never modified; a separate object
+   from every fallback path).
+2. Alert rising edge at t_alert: render the camera at the pose, water mask
+   (classical segmenter or the renderer's ground truth), candidates, numbered
+   overlay, selector -> :class:`Decision`; freeze the candidates in {n} with
+   the pose at the alert. Order ``HOLD_AT_ALERT`` (station keeping at that
+   pose) while the decision is "in flight".
+3. At ``t_alert + latency`` (configured, or the selector's measured wall
+   time) the decision arrives: ``FALLBACK_PATH`` (the frozen polyline of the
+   chosen id at the anomaly speed, by LOS) or ``FALLBACK_STATION`` (id 0).
+4. Operator override (joystick active) ends the fallback maneuver. When the
+   operator has let go and the autonomy gets weight again (the blend leaves
+   MANUAL, i.e. the phase-out starts): ``HOLD_AT_RELEASE`` (station keeping
+   where the vessel then is, the DP reference starting from its motion)
+   while the alert is still active, or ``VOYAGE`` if it has cleared. Autonomy resumes the voyage plan only when the alert has cleared
+   and the operator has released.
+
+Side products for the ROC view (``perception``): the render, water mask,
+candidate set, overlay and the frozen :class:`~lookout.selector.FallbackPlan`.
+No file or network code here; a VLM selector is injected as an object.
+"""
+from __future__ import annotations
+
+import enum
+import math
+import time
+from dataclasses import dataclass
+from typing import Callable, Optional
+
+import numpy as np
+
+from guidance import Path
+from hil.hmi.blend import BlendPhase
+from hil.hmi.modes import Mode
+from guidance.path import DEFAULT_ACCEPTANCE_RADIUS_M
+from vessel_model.config import ConfigError, from_mapping
+from vessel_model.params import VesselParams, milliampere
+
+__all__ = ["Order", "SupervisorConfig", "Perception", "Supervisor", "fallback_path"]
+
+
+class Order(enum.Enum):
+    """What the autonomy is told to do."""
+
+    VOYAGE = "voyage"                      # the voyage plan
+    HOLD_AT_ALERT = "hold_at_alert"        # station keeping while the decision is in flight
+    FALLBACK_PATH = "fallback_path"        # the chosen frozen polyline, by LOS
+    FALLBACK_STATION = "fallback_station"  # decision 0: station keeping at the alert pose
+    HOLD_AT_RELEASE = "hold_at_release"    # station keeping where the operator let go
+
+
+@dataclass(frozen=True)
+class SupervisorConfig:
+    """Parameters of the supervisory block.
+
+    Attributes
+    ----------
+    latency_s : float or None
+        Modelled decision latency [s] in simulated time; None uses the
+        selector's measured wall time.
+    segmentation : str
+        ``"classical"`` (:class:`lookout.segmentation.ClassicalSegmenter`) or
+        ``"ground_truth"`` (the renderer's water mask).
+    fallback_speed_kn : float or None
+        Speed on the fallback path [kn]; None = the vessel's anomaly speed.
+    acceptance_radius_m : float
+        Acceptance radius of the fallback path [m] (reduced to half the leg
+        when the leg is shorter than twice it).
+    oracle_horizon_s : float
+        Horizon of the ground-truth oracle [s].
+    """
+
+    latency_s: Optional[float] = 8.0
+    segmentation: str = "classical"
+    fallback_speed_kn: Optional[float] = None
+    acceptance_radius_m: float = DEFAULT_ACCEPTANCE_RADIUS_M
+    oracle_horizon_s: float = 30.0
+
+    def __post_init__(self):
+        if self.latency_s is not None and not (self.latency_s >= 0.0 and math.isfinite(self.latency_s)):
+            raise ValueError(f"latency_s: expected a number >= 0 or null, got {self.latency_s!r}")
+        if self.segmentation not in ("classical", "ground_truth"):
+            raise ValueError(f"segmentation: expected 'classical' or 'ground_truth', got {self.segmentation!r}")
+        if self.fallback_speed_kn is not None and not self.fallback_speed_kn > 0.0:
+            raise ValueError(f"fallback_speed_kn: expected a positive number, got {self.fallback_speed_kn!r}")
+        if not self.acceptance_radius_m > 0.0:
+            raise ValueError(f"acceptance_radius_m: expected a positive number, got {self.acceptance_radius_m!r}")
+
+    @classmethod
+    def from_dict(cls, data, source=None, prefix: str = "supervisor.") -> "SupervisorConfig":
+        data = dict(data or {})
+        if data.get("latency_s") == "measured":
+            data["latency_s"] = None
+        return from_mapping(cls, data, source=source, prefix=prefix)
+
+
+@dataclass(frozen=True)
+class Perception:
+    """What the supervisor saw and decided at the alert (for logs and the ROC view)."""
+
+    t_alert: float
+    pose: np.ndarray
+    render: object            # lookout.scenes.SceneRender
+    water_mask: np.ndarray
+    candidates: object        # lookout.CandidateSet
+    overlay: np.ndarray
+    plan: object              # lookout.selector.FallbackPlan
+    decision: object          # lookout.selector.Decision
+    wall_time_s: float        # perception + selection wall time [s]
+
+
+def fallback_path(plan, choice_id: int, speed_m_s: float,
+                  acceptance_radius_m: float = DEFAULT_ACCEPTANCE_RADIUS_M) -> Optional[Path]:
+    """Guidance path of a frozen candidate: anchor -> endpoint in {n}; None for id 0.
+
+    The candidate polylines are straight lines sampled at N_l points, so the
+    path keeps the first (bow anchor) and last (endpoint) points. The
+    acceptance radius is reduced to half the leg if the leg is shorter than
+    twice it, so that a short candidate is still a valid path.
+    """
+    poly = plan.path_for(choice_id)
+    if poly is None:
+        return None
+    wp = np.array([poly[0], poly[-1]], dtype=float)
+    L = float(np.hypot(*(wp[1] - wp[0])))
+    R = min(float(acceptance_radius_m), 0.5 * L)
+    return Path(wp, speed_m_s, acceptance_radius=R, source=f"fallback candidate {int(choice_id)}")
+
+
+class Supervisor:
+    """Alert handling core (see the module docstring).
+
+    Parameters
+    ----------
+    scene : lookout.scenes.Scene
+        The synthetic scene the camera sees.
+    voyage_plan : guidance.Path
+        The voyage plan (read-only; never replaced or modified).
+    selector : object with ``select(candidates, overlay) -> Decision``, optional
+        An injected selector (e.g. a VLM selector). If None, ``selector_name``
+        is built from :func:`lookout.selector.get_selector` at the alert (the
+        oracle gets the hazards' body positions from the scene's ground truth).
+    selector_name : str
+        Registry name when ``selector`` is None (default ``"oracle"``).
+    config : SupervisorConfig, optional
+    params : VesselParams, optional
+    candidate_params : dict, optional
+        Keyword arguments of :func:`lookout.generate_candidates`.
+    clock : callable, optional
+        Wall clock for the measured latency (default ``time.perf_counter``).
+    """
+
+    def __init__(self, scene, voyage_plan: Path, selector=None, selector_name: str = "oracle",
+                 config: SupervisorConfig | None = None, params: VesselParams | None = None,
+                 candidate_params: dict | None = None, clock: Callable[[], float] = time.perf_counter):
+        if not isinstance(voyage_plan, Path):
+            raise TypeError(f"voyage_plan: expected a guidance.Path, got {type(voyage_plan).__name__}")
+        self.scene = scene
+        self.voyage_plan = voyage_plan
+        self.selector = selector
+        self.selector_name = getattr(selector, "name", None) or selector_name
+        self.config = config or SupervisorConfig()
+        self.params = params or milliampere()
+        self.candidate_params = dict(candidate_params or {})
+        self.clock = clock
+        kn = self.config.fallback_speed_kn
+        from vessel_model import KNOT
+        self.fallback_speed_m_s = self.params.speeds.anomaly_m_s if kn is None else kn * KNOT
+        self.order = Order.VOYAGE
+        self.path: Optional[Path] = voyage_plan
+        self.station: Optional[np.ndarray] = None
+        self.perception: Optional[Perception] = None
+        self.fallback: Optional[Path] = None
+        self.t_alert: Optional[float] = None
+        self.t_decision: Optional[float] = None
+        self.decided = False
+        self.overridden = False
+        self.events: list[dict] = []
+        self._alert_prev = False
+        self._alert_active = False
+        self._js_prev = False
+        self._hold_pending = False
+        self._segmenter = None
+
+    # ------------------------------------------------------------------ perception
+    def _segment(self, render) -> np.ndarray:
+        if self.config.segmentation == "ground_truth":
+            return np.asarray(render.water_mask, dtype=bool)
+        if self._segmenter is None:
+            from lookout.segmentation import ClassicalSegmenter
+            self._segmenter = ClassicalSegmenter(camera=render.camera)
+        return self._segmenter.water_mask(render.image)
+
+    def _make_selector(self, render):
+        if self.selector is not None:
+            return self.selector
+        from lookout.selector import get_selector
+        if self.selector_name == "oracle":
+            hz = [h["position_body"] for h in render.hazards]
+            if not hz:
+                raise ConfigError(getattr(self.scene, "name", "scene"), "hazards",
+                                  "the oracle selector needs at least one hazard in the scene")
+            return get_selector("oracle", hazards_body_m=np.array(hz), horizon_s=self.config.oracle_horizon_s,
+                                speed_m_s=self.fallback_speed_m_s)
+        return get_selector(self.selector_name)
+
+    def perceive(self, t: float, pose_est, pose_true) -> Perception:
+        """Render, segment, generate, overlay, select and freeze at the alert."""
+        from lookout.candidates import generate_candidates
+        from lookout.overlay import draw_overlay
+        from lookout.scenes import render_scene
+        from lookout.selector import freeze
+
+        t0 = self.clock()
+        render = render_scene(self.scene, pose=np.asarray(pose_true, dtype=float))
+        mask = self._segment(render)
+        cands = generate_candidates(mask, render.camera, **self.candidate_params)
+        overlay = draw_overlay(render.image, cands)
+        selector = self._make_selector(render)
+        decision = selector.select(cands, overlay)
+        plan = freeze(cands, pose_est, t_alert=t)
+        wall = self.clock() - t0
+        return Perception(float(t), np.array(pose_est, dtype=float), render, mask, cands, overlay, plan,
+                          decision, float(wall))
+
+    # ------------------------------------------------------------------ core
+    def _set(self, order: Order, path=None, station=None):
+        self.order, self.path = order, path
+        self.station = None if station is None else np.array(station, dtype=float)
+
+    def _event(self, t, name, **kw):
+        self.events.append({"t": float(t), "event": name, **kw})
+
+    def step(self, t: float, dt: float, inputs: dict) -> dict:
+        alert = bool(inputs.get("alert", False))
+        pose = np.asarray(inputs["pose"], dtype=float)
+        pose_true = inputs.get("pose_true")
+        pose_true = pose if pose_true is None else np.asarray(pose_true, dtype=float)
+        js = bool(inputs.get("joystick_active", False))
+        changed = False
+        # alert edges
+        if alert and not self._alert_prev:
+            self._alert_active = True
+            self.t_alert = float(t)
+            self.decided = False
+            self.overridden = js
+            self.fallback = None
+            p = self.perception = self.perceive(t, pose, pose_true)
+            lat = self.config.latency_s
+            latency = float(p.decision.latency_s if lat is None else lat)
+            self.t_decision = float(t) + latency
+            self._latency = latency
+            hz = [{"kind": h["kind"], "position_n": list(map(float, h["position_n"])),
+                   "range_m": float(np.hypot(*h["position_body"])),
+                   "bearing_deg": math.degrees(math.atan2(h["position_body"][1], h["position_body"][0]))}
+                  for h in p.render.hazards]
+            self._event(t, "alert", pose=pose.tolist(), hazards=hz, K=int(p.candidates.K))
+            if not js:
+                self._set(Order.HOLD_AT_ALERT, None, p.plan.station_pose)
+                changed = True
+        if not alert and self._alert_prev:
+            self._alert_active = False
+            self._event(t, "alert_cleared")
+        self._alert_prev = alert
+        # the decision arrives
+        if self.t_decision is not None and not self.decided and t >= self.t_decision - 1e-9:
+            self.decided = True
+            d = self.perception.decision
+            self._event(t, "decision", choice_id=int(d.choice_id), selector=str(d.selector),
+                        latency_s=float(self._latency), measured_latency_s=float(d.latency_s),
+                        fallback_reason=None if d.fallback_reason is None else str(getattr(
+                            d.fallback_reason, "value", d.fallback_reason)),
+                        see=d.see, implications=d.implications, action=d.action, confidence=d.confidence)
+            if self._alert_active and not self.overridden and not js:
+                path = fallback_path(self.perception.plan, d.choice_id, self.fallback_speed_m_s,
+                                     self.config.acceptance_radius_m)
+                self.fallback = path
+                if path is None:
+                    self._set(Order.FALLBACK_STATION, None, self.perception.plan.station_pose)
+                else:
+                    self._set(Order.FALLBACK_PATH, path, None)
+                changed = True
+                self._event(t, "fallback_started", order=self.order.value, choice_id=int(d.choice_id),
+                            path=None if path is None else path.waypoints.tolist(),
+                            speed_m_s=self.fallback_speed_m_s)
+        # operator
+        if js and not self._js_prev and self._alert_active:
+            self.overridden = True
+        if not js and self._js_prev and self._alert_active:
+            self._hold_pending = True
+        if js:
+            self._hold_pending = False
+        # hold where the operator left the vessel, set when the autonomy gets weight again (phase-out),
+        # so the DP reference starts from the state the autonomy takes over
+        phase_out = inputs.get("blend_phase") is BlendPhase.PHASE_OUT
+        if self._hold_pending and self._alert_active and (phase_out or inputs.get("mode") is not Mode.MANUAL):
+            self._hold_pending = False
+            self._set(Order.HOLD_AT_RELEASE, None, pose)
+            self._event(t, "hold_at_release", station=pose.tolist())
+            changed = True
+        # voyage plan resumes only when the alert has cleared and the operator has released
+        if not self._alert_active and not js and self.order is not Order.VOYAGE:
+            self._set(Order.VOYAGE, self.voyage_plan, None)
+            self._event(t, "voyage_resumed")
+            changed = True
+        self._js_prev = js
+        return {"order": self.order, "order_changed": changed, "path": self.path, "station": self.station,
+                "alert_active": self._alert_active,
+                "decision": self.perception.decision if self.decided else None,
+                "t_decision": self.t_decision}

@@ -1,0 +1,120 @@
+"""The closed alert -> fallback -> override demo: outputs, event order, voyage-plan integrity, blend in the log."""
+import csv
+import json
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from hil.cli import main
+from hil.demo import REQUIRED_EVENTS
+
+ROOT = Path(__file__).resolve().parents[1]
+SCENARIO = ROOT / "scenarios" / "demo_harbour.yaml"
+
+
+@pytest.fixture(scope="session")
+def demo_out(tmp_path_factory):
+    """The real demo, offline (oracle selector), frames included; run once per session."""
+    out = tmp_path_factory.mktemp("demo")
+    rc = main(["demo", "--out", str(out)])
+    assert rc == 0
+    return out
+
+
+def _read_log(path):
+    with open(path, newline="") as fh:
+        rows = list(csv.reader(fh))
+    header = rows[0]
+    data = np.array([[float(v) for v in r] for r in rows[1:]])
+    return header, data
+
+
+def test_events_in_order_with_decision_fields(demo_out):
+    doc = json.loads((demo_out / "events.json").read_text())
+    names = [e["event"] for e in doc["events"]]
+    pos = [names.index(n) for n in REQUIRED_EVENTS]
+    assert pos == sorted(pos)
+    ts = [e["t"] for e in doc["events"]]
+    assert ts == sorted(ts)
+    dec = doc["events"][names.index("decision")]
+    assert dec["selector"] == "oracle"
+    assert isinstance(dec["choice_id"], int) and dec["choice_id"] >= 0
+    assert dec["latency_s"] == pytest.approx(8.0)
+    alert = doc["events"][names.index("alert")]
+    assert dec["t"] == pytest.approx(alert["t"] + dec["latency_s"])
+    assert doc["events"][names.index("fallback_started")]["t"] == pytest.approx(dec["t"])
+    # one decision, no replanning
+    assert names.count("decision") == 1 and names.count("fallback_started") == 1
+    T = json.loads((demo_out / "summary.json").read_text())["transition_time_s"]
+    ev = {e["event"]: e["t"] for e in reversed(doc["events"])}
+    assert ev["full_override"] - ev["override_started"] == pytest.approx(T, abs=0.051)
+    assert ev["autonomy_resumed"] - ev["released"] == pytest.approx(2 * T, abs=0.051)
+
+
+def test_voyage_plan_untouched(demo_out):
+    doc = json.loads((demo_out / "events.json").read_text())
+    assert doc["voyage_plan_before"] == doc["voyage_plan_after"]
+    import yaml
+    wp = yaml.safe_load(SCENARIO.read_text())["control"]["waypoints"]
+    np.testing.assert_allclose(doc["voyage_plan_before"], wp, rtol=0, atol=1e-12)
+
+
+def test_log_has_hmi_columns_and_tau_d_is_the_blend(demo_out):
+    header, d = _read_log(demo_out / "log.csv")
+    for c in ("alpha", "mode", "tau_m_x", "tau_m_y", "tau_m_n", "tau_h_x", "tau_h_y", "tau_h_n", "tau_d_x",
+              "tau_d_y", "tau_d_n", "joystick_active", "north", "east", "psi", "f1", "a1"):
+        assert c in header, c
+    assert len(set(header)) == len(header)
+    col = {c: d[:, i] for i, c in enumerate(header)}
+    a = col["alpha"]
+    for ax in "xyn":
+        blend = (1 - a) * col[f"tau_m_{ax}"] + (0.5 + 0.5 * a) * col[f"tau_h_{ax}"]
+        np.testing.assert_allclose(col[f"tau_d_{ax}"], blend, rtol=0, atol=1e-6)
+    active = col["joystick_active"] > 0.5
+    assert active.any()
+    assert np.all(0.5 + 0.5 * a[active] >= 0.5)
+    assert np.all(col["tau_h_x"][~active] == 0.0)
+    # every mode occurred, MANUAL only with alpha = 1
+    modes = set(col["mode"].astype(int))
+    assert modes == {0, 1, 2, 3}
+    assert np.all(a[col["mode"] == 3] == 1.0)
+    assert np.abs(np.diff(a)).max() <= 0.05 / 3.0 + 1e-9
+    assert len(d) == 4800  # 240 s at 20 Hz
+
+
+def test_summary_and_plots(demo_out):
+    s = json.loads((demo_out / "summary.json").read_text())
+    assert s["complete"] is True
+    assert s["transition_time_s"] == 3.0
+    assert s["selector"] == "oracle"
+    assert s["voyage_plan_unchanged"] is True
+    assert s["blend_max_error"] < 1e-9
+    for k in ("thrust_limit_violations", "azimuth_rate_violations", "real_time_factor", "duration_s"):
+        assert k in s
+    assert s["thrust_limit_violations"] == 0
+    assert s["final_distance_to_dock_m"] < 6.0  # the operator brought it to the quay
+    for name in ("map.png", "hmi_wrenches.png", "thrusters.png", "roc.gif"):
+        assert (demo_out / name).stat().st_size > 20_000, name
+    frames = sorted((demo_out / "roc").glob("*.png"))
+    assert 5 <= len(frames) <= 14
+    import imageio.v2 as imageio
+    gif = imageio.mimread(demo_out / "roc.gif")
+    assert len(gif) == len(frames)
+    assert not list(demo_out.rglob("*.tmp")) and not list(demo_out.rglob(".*.png"))
+
+
+def test_cli_rejects_bad_arguments(tmp_path, capsys):
+    assert main(["demo", "--out", str(tmp_path / "a"), "--model", "m"]) == 2
+    assert "--model needs --vlm-url" in capsys.readouterr().err
+    assert main(["demo", "--out", str(tmp_path / "b"), "--selector", "bogus"]) == 2
+    assert "unknown offline selector" in capsys.readouterr().err
+    assert main(["demo", "--out", str(tmp_path / "c"), "--latency", "soon"]) == 2
+    bad = tmp_path / "bad.yaml"
+    text = SCENARIO.read_text().replace("roc:\n", "rock: 1\nroc:\n")
+    bad.write_text(text)
+    shutil.copytree(ROOT / "scenarios" / "scenes", tmp_path / "scenes")
+    assert main(["demo", "--out", str(tmp_path / "d"), "--scenario", str(bad)]) == 2
+    err = capsys.readouterr().err
+    assert "bad.yaml" in err and "rock" in err
