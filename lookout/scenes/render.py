@@ -1,0 +1,626 @@
+"""Synthetic harbour camera: renders a scene through the lookout's camera model.
+
+The image is built in two passes:
+
+1. **Background, per pixel.** Every pixel's viewing ray in {b}
+   (:meth:`lookout.camera.Camera.rays_body`) either points above the water
+   plane (sky: a gradient from the horizon colour to the zenith colour by ray
+   elevation) or hits the plane z = 0 at a body point (``Camera.backproject``).
+   Water is shaded by a fresnel-like mix of the water colour and the
+   reflected sky (grazing rays reflect more), hazed with distance, and
+   modulated by a seeded ripple texture sampled at the hit point's *world*
+   coordinates (so ripples stay put on the water while the vessel moves).
+   Everything except the ripple lookup depends on the camera only and is
+   cached.
+2. **Objects, painter's algorithm.** Quays, piers, buildings, boats, buoys
+   and hazards are planar 3-D polygons in {n} (:mod:`lookout.scenes.geometry`).
+   Each frame, their vertices go world -> body -> camera with the camera's own
+   ``R_cb``, ``r_cb`` and ``K`` (the same equations as ``Camera.project_body``),
+   are clipped against a near plane, back-face culled and filled with
+   ``cv2.fillPoly`` in layer order (skyline, land tops, land, water) and far
+   to near within a layer. The same polygons are filled into an object-id
+   buffer; the ground-truth water mask is the water pixels that no object
+   covers.
+
+With a distorted calibration the pinhole rendering is warped once at the end
+with the camera's distortion, so ``Camera.project`` of a point lands where
+the point is drawn.
+"""
+from __future__ import annotations
+
+import math
+import weakref
+from dataclasses import dataclass
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from vessel_model.config import ConfigError, as_array
+
+from ..camera import Camera, world_to_body
+from .geometry import Layer, billboard_faces, build_objects
+from .ordering import FootprintSet, draw_order
+from .schema import Scene, load_scene
+
+__all__ = ["SceneRender", "SceneRenderer", "render_scene", "hazard_ground_truth", "camera_world_position"]
+
+_NEAR = 0.1          # near plane [m] in front of the camera
+_MAX_PX = 4.0e6      # clamp for projected coordinates before fillPoly
+_SHIFT = 4           # fillPoly sub-pixel bits
+_MIN_VISIBLE_PX = 4  # a hazard with fewer unoccluded pixels counts as not visible
+
+
+@dataclass(frozen=True)
+class SceneRender:
+    """One rendered frame with its ground truth.
+
+    Attributes
+    ----------
+    image : ndarray, shape (H, W, 3), uint8
+        RGB camera image.
+    water_mask : ndarray, shape (H, W), bool
+        True where the water surface is visible and not covered by any object.
+    sky_mask : ndarray, shape (H, W), bool
+        True where the ray points above the water plane and no object covers it.
+    hazards : tuple of dict
+        One per scene hazard, in file order: ``kind`` (str), ``position_n``
+        [N, E] world [m], ``position_body`` [x, y] in {b} [m] at ``pose``,
+        ``visible`` (bool: at least a few unoccluded pixels of the hazard are
+        drawn), ``pixel`` [u, v] = ``camera.project(position_body)`` where that
+        projection is valid else None, ``visible_px`` (int) and ``bbox`` [u0, v0,
+        u1, v1] of its unoccluded pixels or None.
+    camera : Camera
+        The calibration the image was rendered with.
+    pose : ndarray, shape (3,)
+        Vessel pose [N, E, psi] [m, m, rad].
+    """
+
+    image: np.ndarray
+    water_mask: np.ndarray
+    sky_mask: np.ndarray
+    hazards: tuple
+    camera: Camera
+    pose: np.ndarray
+
+
+def camera_world_position(camera: Camera, pose) -> np.ndarray:
+    """Camera centre in {n} [m] (z down) for vessel ``pose`` = [N, E, psi]."""
+    c, s = math.cos(pose[2]), math.sin(pose[2])
+    r = camera.r_cb
+    return np.array([pose[0] + c * r[0] - s * r[1], pose[1] + s * r[0] + c * r[1], r[2]])
+
+
+def _world_to_camera(camera: Camera, pose):
+    """(M, t) with p_c = M p_n + t: p_b = R_bn (p_n - [N, E, 0]), p_c = R_cb (p_b - r_cb)."""
+    c, s = math.cos(pose[2]), math.sin(pose[2])
+    R_bn = np.array([[c, s, 0.0], [-s, c, 0.0], [0.0, 0.0, 1.0]])
+    M = camera.R_cb @ R_bn
+    t = -camera.R_cb @ (R_bn @ np.array([pose[0], pose[1], 0.0]) + camera.r_cb)
+    return M, t
+
+
+def _ripple_texture(seed: int, n: int, texel_m: float, wavelength_m: float) -> np.ndarray:
+    """Tileable (n, n) float32 ripple field, zero mean, about unit amplitude; axis 1 = wave direction."""
+    rng = np.random.default_rng(seed)
+    noise = rng.standard_normal((n, n))
+    kx = np.fft.fftfreq(n, d=texel_m)[None, :]
+    ky = np.fft.fftfreq(n, d=texel_m)[:, None]
+    k0 = 1.0 / wavelength_m
+    # energy around k0 along the wave direction; narrow across it: long crests
+    spec = np.exp(-((np.abs(kx) - k0) / (0.45 * k0)) ** 2 - (ky / (0.35 * k0)) ** 2)
+    spec += 0.35 * np.exp(-((np.abs(kx) - 2.2 * k0) / (0.6 * k0)) ** 2 - (ky / (0.8 * k0)) ** 2)
+    field = np.real(np.fft.ifft2(np.fft.fft2(noise) * spec))
+    field /= 2.5 * field.std() + 1e-12
+    return np.clip(field, -1, 1).astype(np.float32)
+
+
+def _clip_near(P: np.ndarray, near: float):
+    """Sutherland-Hodgman clip of a camera-frame polygon (n, 3) to z >= near."""
+    out = []
+    n = len(P)
+    for i in range(n):
+        a, b = P[i], P[(i + 1) % n]
+        ina, inb = a[2] >= near, b[2] >= near
+        if ina:
+            out.append(a)
+        if ina != inb:
+            t = (near - a[2]) / (b[2] - a[2])
+            out.append(a + t * (b - a))
+    return np.array(out) if len(out) >= 3 else None
+
+
+_LUT_STEP_DEG = 0.005
+_LUT_N = int(round(180.0 / _LUT_STEP_DEG)) + 1
+_GEOMETRY: dict = {}
+
+
+def _camera_geometry(cam: Camera) -> dict:
+    """Per-pixel ray quantities of a pinhole camera (cached per camera object).
+
+    ``water`` (H, W) bool: the ray reaches the water plane; ``v0``: first image row with water;
+    ``lut_index`` (H, W): ray elevation bin; ``x``, ``y`` (H - v0, W) float32: body-frame hit point
+    on the water [m] (clamped to 3 km, zero off the water).
+    """
+    key = id(cam)
+    hit = _GEOMETRY.get(key)
+    if hit is not None and hit[0] is cam:
+        return hit[1]
+    W, H = cam.image_size
+    uu, vv = np.meshgrid(np.arange(W, dtype=np.float64), np.arange(H, dtype=np.float64))
+    rays = cam.rays_body(np.stack([uu, vv], axis=-1))
+    dz = rays[..., 2]
+    water = dz > 1e-5
+    rows = np.nonzero(water.any(axis=1))[0]
+    v0 = int(rows[0]) if len(rows) else H
+    elev_deg = np.degrees(np.arcsin(np.clip(-dz, -1.0, 1.0)))
+    lut_index = np.clip(np.round((elev_deg + 90.0) / _LUT_STEP_DEG), 0, _LUT_N - 1).astype(np.int32)
+    r = rays[v0:]
+    wz = water[v0:]
+    lam = np.where(wz, -cam.r_cb[2] / np.where(wz, r[..., 2], 1.0), 0.0)
+    x = cam.r_cb[0] + lam * r[..., 0]
+    y = cam.r_cb[1] + lam * r[..., 1]
+    far = np.hypot(x, y)
+    scale = np.where(far > 3000.0, 3000.0 / np.maximum(far, 1e-9), 1.0) * wz
+    geo = {"water": water, "v0": v0, "lut_index": lut_index,
+           "x": np.ascontiguousarray(x * scale, dtype=np.float32), "y": np.ascontiguousarray(y * scale, dtype=np.float32)}
+    if len(_GEOMETRY) > 8:
+        _GEOMETRY.clear()
+    _GEOMETRY[key] = (cam, geo)
+    return geo
+
+
+class SceneRenderer:
+    """Renders one scene from any vessel pose; caches all pose-independent work.
+
+    Parameters
+    ----------
+    scene : Scene
+    camera : Camera, optional
+        Overrides the scene's calibration.
+    """
+
+    def __init__(self, scene: Scene, camera: Camera | None = None):
+        self.scene = scene
+        self.camera = camera if camera is not None else scene.camera
+        cam = self.camera
+        self._pin = cam if cam.rectified else Camera(K=cam.K, image_size=cam.image_size, R_cb=cam.R_cb,
+                                                     r_cb=cam.r_cb, name=cam.name)
+        self._objects = build_objects(scene)
+        self._prepare_faces()
+        self._prepare_background()
+        self._prepare_distortion()
+
+    # ----------------------------------------------------------- statics
+    def _prepare_faces(self):
+        verts, starts, meta = [], [], []
+        k = 0
+        for oi, o in enumerate(self._objects):
+            for fi, f in enumerate(o.faces):
+                starts.append(k)
+                verts.append(f.verts)
+                k += len(f.verts)
+                meta.append((oi, fi))
+        self._V = np.concatenate(verts) if verts else np.zeros((0, 3))
+        self._starts = np.array(starts, dtype=np.intp)
+        self._counts = np.diff(np.r_[self._starts, k]).astype(np.intp)
+        self._face_index = {m: i for i, m in enumerate(meta)}
+        normals = np.array([f.normal if (f.normal is not None and f.cull) else [np.nan] * 3
+                            for o in self._objects for f in o.faces]).reshape(-1, 3)
+        self._normals = normals
+        self._cull = ~np.isnan(normals[:, 0])
+        self._fv0 = self._V[self._starts] if len(self._starts) else np.zeros((0, 3))
+        self._centroids = (np.add.reduceat(self._V, self._starts, axis=0) / self._counts[:, None]
+                           if len(self._starts) else np.zeros((0, 3)))
+        self._colours = np.array([f.colour for o in self._objects for f in o.faces]).reshape(-1, 3)
+        self._emissive = np.array([f.emissive for o in self._objects for f in o.faces], dtype=bool)
+        # footprints for depth sorting: edges of every object's footprint
+        a, b, owner = [], [], []
+        for oi, o in enumerate(self._objects):
+            fp = np.asarray(o.footprint, float)
+            if len(fp) == 1:
+                fp = np.vstack([fp, fp])
+            nxt = np.roll(fp, -1, axis=0) if len(fp) > 2 else fp[::-1]
+            a.append(fp)
+            b.append(nxt)
+            owner.append(np.full(len(fp), oi))
+        self._ea = np.concatenate(a) if a else np.zeros((0, 2))
+        self._eb = np.concatenate(b) if b else np.zeros((0, 2))
+        owner = np.concatenate(owner) if owner else np.zeros(0, int)
+        self._edge_starts = np.searchsorted(owner, np.arange(len(self._objects)))
+        self._layers = np.array([o.layer for o in self._objects])
+        self._face_owner = np.array([oi for oi, _ in meta], dtype=np.intp)
+        self._fs = FootprintSet([o.footprint for o in self._objects])
+        self._hazard_proxies = []
+        for oi, o in enumerate(self._objects):
+            if o.hazard_index is None:
+                continue
+            r, top = o.extent
+            c = np.asarray(o.hazard.position, float)
+            corners = np.array([[c[0] + dx, c[1] + dy, z] for dx in (-r, r) for dy in (-r, r) for z in (0.0, -top)])
+            self._hazard_proxies.append((oi, corners))
+        self._bias = np.array([o.sort_bias for o in self._objects])
+        self._textures = {}
+
+    def _prepare_background(self):
+        cam, sc = self._pin, self.scene
+        W, H = cam.image_size
+        g = _camera_geometry(cam)
+        water = g["water"]
+        self._water_region = water
+        v0 = g["v0"]
+        self._v0 = v0
+        # every background quantity is a function of the ray's elevation only: tabulate it
+        elev = np.deg2rad(np.arange(_LUT_N) * _LUT_STEP_DEG - 90.0)          # ray elevation, + up
+        dz = -np.sin(elev)                                                   # ray z in {b} (down)
+        below = dz > 1e-7
+        hdist = np.where(below, -cam.r_cb[2] * np.cos(elev) / np.where(below, dz, 1.0), np.inf)
+        sky_h = np.asarray(sc.sky.horizon, float)
+        sky_z = np.asarray(sc.sky.zenith, float)
+        haze = np.asarray(sc.haze.colour if sc.haze.colour is not None else sc.sky.horizon, float)
+        b = sc.light.brightness
+
+        def sky_colour(e):
+            t = np.clip(e / math.radians(40.0), 0.0, 1.0) ** 0.6
+            return sky_h[None] * (1 - t[:, None]) + sky_z[None] * t[:, None]
+
+        sky = sky_colour(np.maximum(elev, 0.0)) * min(1.25, 0.75 + 0.3 * b)
+        # water: fresnel mix of the water body colour and the reflected sky, hazed with distance
+        cos_i = np.clip(dz, 0.0, 1.0)
+        F = np.clip((0.02 + 0.98 * (1.0 - cos_i) ** 5) * sc.water.reflectivity, 0.0, 1.0)
+        refl = sky_colour(np.arcsin(cos_i)) * 0.82
+        wcol = np.asarray(sc.water.colour, float)[None] * (0.55 + 0.45 * b)
+        wat = (1 - F[:, None]) * wcol + F[:, None] * refl
+        fog = np.where(below, 1.0 - np.exp(-np.minimum(hdist, 1e7) / sc.haze.visibility_m), 1.0)
+        wat = wat * (1 - fog[:, None]) + haze[None] * b * fog[:, None]
+        lut = np.where(below[:, None], wat, sky).astype(np.float32)
+        idx = g["lut_index"]
+        bg = lut[idx]                                                        # (H, W, 3)
+        amp = sc.water.ripple_amplitude
+        d = np.minimum(hdist, 1e7)
+        famp_lut = (amp * 0.5 * (1 - np.exp(-d / 40.0)) * np.exp(-d / 900.0) * below).astype(np.float32)
+        fine_lut = (amp * np.exp(-d / 22.0) * below).astype(np.float32)
+        coarse_lut = (amp * 0.7 * np.exp(-d / 110.0) * (1 - np.exp(-d / 8.0)) * below).astype(np.float32)
+        # far-field streaks (sky reflected on long low swells), static in the image
+        rng = np.random.default_rng(sc.seed + 77)
+        nrow = max(H - v0, 1)
+        streak = cv2.resize(rng.standard_normal((nrow, 24)).astype(np.float32), (W, nrow),
+                            interpolation=cv2.INTER_CUBIC)
+        wb = bg[v0:]
+        wb *= (1.0 + streak * famp_lut[idx[v0:]])[..., None]
+        self._bg_sky = np.clip(bg[:v0], 0, 255).astype(np.uint8)
+        self._bg_water = np.ascontiguousarray(wb)
+        self._water_x, self._water_y = g["x"], g["y"]
+        self._amp_fine = fine_lut[idx[v0:]]
+        self._amp_coarse = coarse_lut[idx[v0:]]
+        self._texel_m = sc.water.ripple_scale_m / 12.0
+        self._tex_fine = _ripple_texture(sc.seed, 256, self._texel_m, sc.water.ripple_scale_m)
+        self._tex_coarse = _ripple_texture(sc.seed + 1, 256, self._texel_m * 4, sc.water.ripple_scale_m * 6)
+        self._haze = haze * b
+
+    def _prepare_distortion(self):
+        cam = self.camera
+        self._dmap = None
+        if cam.rectified:
+            return
+        W, H = cam.image_size
+        uu, vv = np.meshgrid(np.arange(W, dtype=np.float32), np.arange(H, dtype=np.float32))
+        pts = np.stack([uu.ravel(), vv.ravel()], axis=-1).reshape(-1, 1, 2)
+        ideal = cv2.undistortPoints(pts, cam.K, cam.distortion, R=None, P=cam.K,
+                                    criteria=(cv2.TERM_CRITERIA_COUNT | cv2.TERM_CRITERIA_EPS, 40, 1e-6))
+        ideal = ideal.reshape(H, W, 2).astype(np.float32)
+        self._dmap = (ideal[..., 0].copy(), ideal[..., 1].copy())
+
+    # ------------------------------------------------------------ render
+    def render(self, pose=None) -> SceneRender:
+        """Render the camera frame at vessel ``pose`` = [N, E, psi] [m, m, rad] (default: the scene's pose)."""
+        sc = self.scene
+        pose = sc.pose.copy() if pose is None else as_array(pose, "pose", (3,), "render_scene")
+        cam = self._pin
+        W, H = cam.image_size
+        v0 = self._v0
+
+        # ---- background: sky (static) + water with world-anchored ripples
+        img = np.empty((H, W, 3), np.uint8)
+        img[:v0] = self._bg_sky
+        if v0 < H:
+            # texture coordinates are affine in the body-frame hit point (x, y):
+            # along = ((N0 + c x - s y) cos th + (E0 + s x + c y) sin th) / texel
+            th = sc.water.ripple_heading
+            tx = self._texel_m
+            a_x, a_y = math.cos(th - pose[2]) / tx, math.sin(th - pose[2]) / tx
+            a_0 = (pose[0] * math.cos(th) + pose[1] * math.sin(th)) / tx % 256.0
+            b_0 = (-pose[0] * math.sin(th) + pose[1] * math.cos(th)) / tx % 256.0
+            x, y = self._water_x, self._water_y
+            along = cv2.addWeighted(x, a_x, y, a_y, a_0)
+            across = cv2.addWeighted(x, -a_y, y, a_x, b_0)
+            r = cv2.remap(self._tex_fine, along, across, cv2.INTER_LINEAR, borderMode=cv2.BORDER_WRAP)
+            r = cv2.multiply(r, self._amp_fine)
+            r2 = cv2.remap(self._tex_coarse, cv2.multiply(along, 0.25), cv2.multiply(across, 0.25),
+                           cv2.INTER_LINEAR, borderMode=cv2.BORDER_WRAP)
+            r = cv2.add(r, cv2.multiply(r2, self._amp_coarse))
+            r = cv2.add(r, 1.0)
+            wat = cv2.multiply(self._bg_water, cv2.cvtColor(r, cv2.COLOR_GRAY2RGB))
+            img[v0:] = cv2.convertScaleAbs(wat)   # values are >= 0: saturating cast to uint8
+
+        labels = np.zeros((H, W), np.uint16)
+        bboxes = {}
+        self._draw_objects(img, labels, pose, bboxes)
+
+        water_region = self._water_region
+        if self._dmap is not None:
+            mx, my = self._dmap
+            img = cv2.remap(img, mx, my, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+            labels = cv2.remap(labels, mx, my, cv2.INTER_NEAREST, borderMode=cv2.BORDER_REPLICATE)
+            water_region = cv2.remap(water_region.astype(np.uint8), mx, my, cv2.INTER_NEAREST,
+                                     borderMode=cv2.BORDER_REPLICATE).astype(bool)
+            bboxes = None
+        free = labels == 0
+        water_mask = water_region & free
+        sky_mask = ~water_region & free
+        hazards = self._hazard_records(pose, labels, bboxes)
+        return SceneRender(image=img, water_mask=water_mask, sky_mask=sky_mask, hazards=tuple(hazards),
+                           camera=self.camera, pose=np.asarray(pose, float))
+
+    def _draw_objects(self, img, labels, pose, bboxes):
+        cam = self._pin
+        W, H = cam.image_size
+        objs = self._objects
+        if not objs:
+            return
+        M, t = _world_to_camera(cam, pose)
+        cam_n = camera_world_position(cam, pose)
+        K = cam.K
+        Vc = self._V @ M.T + t
+        zc = Vc[:, 2]
+        zmax = np.maximum.reduceat(zc, self._starts) if len(zc) else np.zeros(0)
+        zmin = np.minimum.reduceat(zc, self._starts) if len(zc) else np.zeros(0)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            zs = np.where(zc > _NEAR, zc, np.nan)
+            proj = np.column_stack([(K[0, 0] * Vc[:, 0] + K[0, 1] * Vc[:, 1]) / zs + K[0, 2],
+                                    K[1, 1] * Vc[:, 1] / zs + K[1, 2]])
+        front = np.einsum("ij,ij->i", np.nan_to_num(self._normals), cam_n[None] - self._fv0) > 0
+        show = (zmax > _NEAR) & (~self._cull | front)
+        # haze by distance to the face centroid
+        d = np.linalg.norm(self._centroids - cam_n[None], axis=1)
+        fog = 1.0 - np.exp(-d / self.scene.haze.visibility_m)
+        fog = np.where(self._emissive, fog * 0.3, fog)
+        cols = self._colours * (1 - fog[:, None]) + self._haze[None] * fog[:, None]
+
+        # distance key: nearest footprint point to the camera
+        p = cam_n[:2]
+        ab = self._eb - self._ea
+        tt = np.clip(np.einsum("ij,ij->i", p[None] - self._ea, ab) / np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-12),
+                     0, 1)
+        ed = np.linalg.norm(self._ea + tt[:, None] * ab - p[None], axis=1)
+        od = np.minimum.reduceat(ed, self._edge_starts) + self._bias
+        boxes = self._object_boxes(proj, zmin, zmax, show, M, t, W, H)
+        order = []
+        for layer in (Layer.SKYLINE, Layer.LAND_TOP, Layer.LAND, Layer.WATER):
+            members = np.nonzero((self._layers == layer) & (boxes[:, 2] >= 0) & (boxes[:, 0] <= W - 1)
+                                 & (boxes[:, 3] >= 0) & (boxes[:, 1] <= H - 1))[0]
+            if layer in (Layer.LAND, Layer.WATER):
+                order += draw_order(self._fs, members, boxes, p, od)
+            else:
+                order += members[np.argsort(-od[members], kind="stable")].tolist()
+
+        fidx = self._face_index
+        light = self.scene.light
+        for oi in order:
+            o = objs[oi]
+            oid = int(oi) + 1
+            box = [W, H, -1, -1]
+            for fi, f in enumerate(o.faces):
+                k = fidx[(oi, fi)]
+                if not show[k]:
+                    continue
+                a, n = self._starts[k], self._counts[k]
+                if zmin[k] > _NEAR:
+                    pts = proj[a:a + n]
+                else:
+                    clipped = _clip_near(Vc[a:a + n], _NEAR)
+                    if clipped is None:
+                        continue
+                    q = clipped @ K.T
+                    pts = q[:, :2] / q[:, 2:3]
+                self._fill(img, labels, pts, cols[k], oid if o.occludes_water else 0, box)
+                if f.texture is not None and zmin[k] > _NEAR:
+                    self._draw_texture(img, f, pts, cols[k] / np.maximum(f.colour, 1.0))
+            if o.hazard_index is not None:
+                faces, blobs = billboard_faces(o, cam_n, light)
+                for f in faces:
+                    Pc = f.verts @ M.T + t
+                    if Pc[:, 2].max() <= _NEAR:
+                        continue
+                    if Pc[:, 2].min() <= _NEAR:
+                        Pc = _clip_near(Pc, _NEAR)
+                        if Pc is None:
+                            continue
+                    q = Pc @ K.T
+                    dd = float(np.linalg.norm(f.verts.mean(axis=0) - cam_n))
+                    fg = (1.0 - math.exp(-dd / self.scene.haze.visibility_m)) * (0.3 if f.emissive else 1.0)
+                    col = f.colour * (1 - fg) + self._haze * fg
+                    self._fill(img, labels, q[:, :2] / q[:, 2:3], col, oid, box)
+                for bl in blobs:
+                    self._draw_blob(img, bl, M, t)
+                bboxes[oi] = box
+
+    def _object_boxes(self, proj, zmin, zmax, show, M, t, W, H):
+        """Screen boxes (n_obj, 4) [u0, v0, u1, v1] of every object's visible faces (conservative)."""
+        n_obj = len(self._objects)
+        boxes = np.tile(np.array([np.inf, np.inf, -np.inf, -np.inf]), (n_obj, 1))
+        if len(self._starts):
+            with np.errstate(invalid="ignore"):
+                fb = np.column_stack([np.fmin.reduceat(proj[:, 0], self._starts), np.fmin.reduceat(proj[:, 1], self._starts),
+                                      np.fmax.reduceat(proj[:, 0], self._starts), np.fmax.reduceat(proj[:, 1], self._starts)])
+            crossing = show & (zmin <= _NEAR)
+            fb[crossing] = [-np.inf, -np.inf, np.inf, np.inf]
+            fb[~show] = [np.inf, np.inf, -np.inf, -np.inf]
+            owner = self._face_owner
+            np.minimum.at(boxes[:, 0], owner, fb[:, 0])
+            np.minimum.at(boxes[:, 1], owner, fb[:, 1])
+            np.maximum.at(boxes[:, 2], owner, fb[:, 2])
+            np.maximum.at(boxes[:, 3], owner, fb[:, 3])
+        K = self._pin.K
+        for oi, corners in self._hazard_proxies:
+            pc = corners @ M.T + t
+            if pc[:, 2].max() <= _NEAR:
+                continue
+            if pc[:, 2].min() <= _NEAR:
+                b = [-np.inf, -np.inf, np.inf, np.inf]
+            else:
+                q = pc @ K.T
+                uv = q[:, :2] / q[:, 2:3]
+                b = [uv[:, 0].min(), uv[:, 1].min(), uv[:, 0].max(), uv[:, 1].max()]
+            boxes[oi] = [min(boxes[oi, 0], b[0]), min(boxes[oi, 1], b[1]), max(boxes[oi, 2], b[2]),
+                         max(boxes[oi, 3], b[3])]
+        return boxes
+
+    @staticmethod
+    def _fill(img, labels, pts, colour, label, box):
+        W, H = img.shape[1], img.shape[0]
+        u0, v0 = pts.min(axis=0)
+        u1, v1 = pts.max(axis=0)
+        if u1 < 0 or v1 < 0 or u0 > W - 1 or v0 > H - 1:
+            return
+        if u0 < -_MAX_PX or v0 < -_MAX_PX or u1 > _MAX_PX or v1 > _MAX_PX:
+            pts = np.clip(pts, -_MAX_PX, _MAX_PX)
+        ip = np.round(pts * (1 << _SHIFT)).astype(np.int32).reshape(-1, 1, 2)
+        cv2.fillPoly(img, [ip], tuple(float(c) for c in colour), cv2.LINE_AA, _SHIFT)
+        if label:
+            cv2.fillPoly(labels, [ip], int(label), cv2.LINE_8, _SHIFT)
+            box[0] = min(box[0], max(0, int(u0)))
+            box[1] = min(box[1], max(0, int(v0)))
+            box[2] = max(box[2], min(W - 1, int(math.ceil(u1))))
+            box[3] = max(box[3], min(H - 1, int(math.ceil(v1))))
+
+    def _draw_texture(self, img, face, pts, gain):
+        W, H = img.shape[1], img.shape[0]
+        u0, v0 = np.floor(pts.min(axis=0)).astype(int)
+        u1, v1 = np.ceil(pts.max(axis=0)).astype(int)
+        u0c, v0c, u1c, v1c = max(u0, 0), max(v0, 0), min(u1, W - 1), min(v1, H - 1)
+        if u1c - u0c < 3 or v1c - v0c < 2:
+            return
+        width_px = max(float(np.linalg.norm(pts[1] - pts[0])), 1.0)
+        key = id(face)
+        pyr = self._textures.get(key)
+        if pyr is None:
+            pyr = [face.texture]
+            while pyr[-1].shape[1] > 16:
+                pyr.append(cv2.pyrDown(pyr[-1]))
+            self._textures[key] = pyr
+        tex = pyr[0]
+        for level in pyr:
+            if level.shape[1] >= width_px:
+                tex = level
+        th, tw = tex.shape[:2]
+        src = np.float32([[0, 0], [tw - 1, 0], [tw - 1, th - 1], [0, th - 1]])
+        dst = (pts - np.array([u0c, v0c])).astype(np.float32)
+        Hm = cv2.getPerspectiveTransform(src, dst)
+        roi = img[v0c:v1c + 1, u0c:u1c + 1]
+        texg = np.clip(tex.astype(np.float32) * np.asarray(gain, np.float32)[None, None], 0, 255).astype(np.uint8)
+        cv2.warpPerspective(texg, Hm, (roi.shape[1], roi.shape[0]), dst=roi, flags=cv2.INTER_LINEAR,
+                            borderMode=cv2.BORDER_TRANSPARENT)
+
+    def _draw_blob(self, img, bl, M, t):
+        pc = M @ bl.centre + t
+        if pc[2] <= _NEAR + bl.radius:
+            return
+        K = self._pin.K
+        u = K[0, 0] * pc[0] / pc[2] + K[0, 1] * pc[1] / pc[2] + K[0, 2]
+        v = K[1, 1] * pc[1] / pc[2] + K[1, 2]
+        r = K[0, 0] * bl.radius / pc[2]
+        H, W = img.shape[:2]
+        u0, v0, u1, v1 = int(u - r - 2), int(v - r - 2), int(u + r + 3), int(v + r + 3)
+        u0c, v0c, u1c, v1c = max(u0, 0), max(v0, 0), min(u1, W), min(v1, H)
+        if u1c <= u0c or v1c <= v0c or r < 0.5:
+            return
+        roi = img[v0c:v1c, u0c:u1c]
+        over = roi.copy()
+        cen = (int(round((u - u0c) * 16)), int(round((v - v0c) * 16)))
+        col = tuple(float(c) for c in bl.colour)
+        cv2.circle(over, cen, int(r * 16), col, -1, cv2.LINE_AA, 4)
+        cv2.addWeighted(over, bl.alpha * 0.6, roi, 1 - bl.alpha * 0.6, 0, dst=roi)
+        over = roi.copy()
+        cv2.circle(over, cen, int(r * 0.65 * 16), col, -1, cv2.LINE_AA, 4)
+        cv2.addWeighted(over, bl.alpha * 0.5, roi, 1 - bl.alpha * 0.5, 0, dst=roi)
+
+    def _hazard_records(self, pose, labels, bboxes):
+        out = []
+        hz_objs = {o.hazard_index: (i, o) for i, o in enumerate(self._objects) if o.hazard_index is not None}
+        for idx, h in enumerate(self.scene.hazards):
+            pb = world_to_body(h.position[None], pose)[0]
+            pix, valid = self.camera.project(pb)
+            oi, _ = hz_objs[idx]
+            box = bboxes.get(oi) if bboxes is not None else None
+            if box is not None and box[2] >= box[0] and box[3] >= box[1]:
+                sub = labels[box[1]:box[3] + 1, box[0]:box[2] + 1] == oi + 1
+            else:
+                sub = labels == oi + 1
+            count = int(np.count_nonzero(sub))
+            bbox = None
+            if count:
+                rr, cc = np.nonzero(sub)
+                ox, oy = (box[0], box[1]) if (box is not None and box[2] >= box[0]) else (0, 0)
+                bbox = [int(cc.min() + ox), int(rr.min() + oy), int(cc.max() + ox), int(rr.max() + oy)]
+            out.append({"kind": h.kind.value, "position_n": [float(h.position[0]), float(h.position[1])],
+                        "position_body": [float(pb[0]), float(pb[1])], "visible": count >= _MIN_VISIBLE_PX,
+                        "pixel": [float(pix[0]), float(pix[1])] if bool(valid) else None,
+                        "visible_px": count, "bbox": bbox})
+        return out
+
+
+_CACHE: "weakref.WeakKeyDictionary[Scene, SceneRenderer]" = weakref.WeakKeyDictionary()
+
+
+def _renderer(scene: Scene) -> SceneRenderer:
+    r = _CACHE.get(scene)
+    if r is None:
+        r = SceneRenderer(scene)
+        _CACHE[scene] = r
+    return r
+
+
+def render_scene(scene, pose=None) -> SceneRender:
+    """Render a scene from a vessel pose.
+
+    Parameters
+    ----------
+    scene : Scene or str or Path
+        A loaded scene or the path of a scene file.
+    pose : array_like, shape (3,), optional
+        Vessel pose [N, E, psi] in {n} [m, m, rad]; default: the scene's ``pose``.
+
+    Returns
+    -------
+    SceneRender
+        Image, ground-truth water and sky masks, hazards with world, body and pixel positions.
+    """
+    if isinstance(scene, (str, Path)):
+        scene = load_scene(scene)
+    if not isinstance(scene, Scene):
+        raise ConfigError("render_scene", "scene", f"expected a Scene or a scene file path, got {type(scene).__name__}")
+    return _renderer(scene).render(pose)
+
+
+def hazard_ground_truth(scene: Scene, pose=None, camera: Camera | None = None) -> list[dict]:
+    """Hazards' world and body positions at ``pose`` without rendering (occlusion not checked).
+
+    Returns
+    -------
+    list of dict
+        ``kind``, ``position_n`` [N, E] [m], ``position_body`` [x, y] [m],
+        ``range_m``, ``bearing`` (rad, positive to starboard), ``in_view``
+        (``camera.project`` valid) and ``pixel`` [u, v] or None.
+    """
+    pose = scene.pose if pose is None else as_array(pose, "pose", (3,), "hazard_ground_truth")
+    camera = camera or scene.camera
+    out = []
+    for h in scene.hazards:
+        pb = world_to_body(h.position[None], pose)[0]
+        pix, valid = camera.project(pb)
+        out.append({"kind": h.kind.value, "position_n": [float(h.position[0]), float(h.position[1])],
+                    "position_body": [float(pb[0]), float(pb[1])], "range_m": float(np.hypot(*pb)),
+                    "bearing": float(math.atan2(pb[1], pb[0])), "in_view": bool(valid),
+                    "pixel": [float(pix[0]), float(pix[1])] if bool(valid) else None})
+    return out
