@@ -352,6 +352,35 @@ def ensure_overlay(scene: Scene) -> Path:
 
 # --------------------------------------------------------------------------- loading
 
+_CAMERA_MEMO: dict = {}
+
+
+def _load_camera(path: Path) -> Camera:
+    """``Camera.from_dict`` of a calibration file, memoised on the file's bytes.
+
+    Scenes of one dataset usually share one calibration; parsing it once (with
+    libyaml's C loader when present) keeps loading 400 scenes well under a
+    second. Errors are those of :meth:`Camera.from_dict`.
+    """
+    import yaml
+
+    raw = path.read_bytes()
+    cam = _CAMERA_MEMO.get(raw)
+    if cam is not None:
+        return cam
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+    try:
+        data = yaml.load(raw.decode("utf-8"), Loader=loader)
+    except (yaml.YAMLError, UnicodeDecodeError) as exc:
+        raise ConfigError(path, None, f"not valid YAML: {exc}") from None
+    if not isinstance(data, dict):
+        raise ConfigError(path, None, "expected a mapping at the top level")
+    cam = Camera.from_dict(data, source=str(path))
+    if len(_CAMERA_MEMO) < 256:
+        _CAMERA_MEMO[raw] = cam
+    return cam
+
+
 def load_scene(scene_dir, generate_missing: bool = True) -> Scene:
     """Validate and load one scene folder.
 
@@ -384,7 +413,7 @@ def load_scene(scene_dir, generate_missing: bool = True) -> Scene:
     meta = parse_meta(_read_json(d / META_FILE, sid), sid)
     sheets = parse_ratings(_read_json(d / RATINGS_FILE, sid), sid)
     try:
-        camera = Camera.from_yaml(d / CAMERA_FILE)
+        camera = _load_camera(d / CAMERA_FILE)
     except ConfigError as exc:
         raise SceneError(sid, f"{CAMERA_FILE}: {exc.detail if exc.key is None else exc.key + ': ' + exc.detail}") from None
     if (camera.width, camera.height) != (w, h):

@@ -138,8 +138,11 @@ def evaluate(dataset, cfg: EvalConfig, out_dir, cache_path=None, progress: bool 
         files["awareness_calls.csv"] = write_csv(out_dir / "awareness_calls.csv", cols,
                                                  [[c[k] for k in cols] for c in calls])
     files["latency.csv"] = write_csv(out_dir / "latency.csv", CSV_LATENCY, [r.csv_row() for r in lat])
-    files["consensus.json"] = write_json(out_dir / "consensus.json",
-                                         {s.scene_id: s.consensus.to_dict() for s in scenes})
+    # one scene per line: readable and diffable
+    files["consensus.json"] = write_text(
+        out_dir / "consensus.json",
+        "{\n" + ",\n".join(f" {json.dumps(s.scene_id)}: {json.dumps(s.consensus.to_dict())}" for s in scenes)
+        + "\n}\n")
     files["decisions.jsonl"] = write_text(
         out_dir / "decisions.jsonl",
         "".join(json.dumps(outcome.decisions[m][s.scene_id].to_dict()) + "\n"

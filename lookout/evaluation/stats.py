@@ -94,7 +94,7 @@ def mean_ci(values, confidence: float = 0.95) -> MeanCI:
     median = float(np.median(x))
     if n == 1:
         return MeanCI(1, mean, mean, mean, median)
-    from scipy.stats import t as student_t
+    from scipy.special import stdtrit  # Student-t quantile (lighter import than scipy.stats)
 
-    half = float(student_t.ppf(0.5 + confidence / 2.0, n - 1) * x.std(ddof=1) / math.sqrt(n))
+    half = float(stdtrit(n - 1, 0.5 + confidence / 2.0) * x.std(ddof=1) / math.sqrt(n))
     return MeanCI(n, mean, mean - half, mean + half, median)
