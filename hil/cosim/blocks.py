@@ -224,7 +224,8 @@ class FmuBlock(Block):
 #: Python cores by name: ``name -> (slave class path, build config)``. The
 #: classes are the pythonfmu slaves of :mod:`hil.fmu.slaves` (and those of
 #: the control and supervisor blocks), driven without FMI.
-CORES: dict = {"plant": "hil.fmu.slaves:VesselPythonSlave"}
+CORES: dict = {"plant": "hil.fmu.slaves:VesselPythonSlave",
+                "motion_control": "hil.fmu.control:MotionControlSlave"}
 
 
 def register_core(name: str, target: str) -> None:

@@ -37,7 +37,7 @@ class {model}(_Base):
 
 def build_python_fmu(model: str, base: str, out_dir, config: dict | None = None,
                      params_file=None, module: str = "hil.fmu.slaves",
-                     output_dependencies=None) -> Path:
+                     output_dependencies=None, extra_files=()) -> Path:
     """Build ``out_dir/<model>.fmu`` from the slave class ``module.base``.
 
     Parameters
@@ -52,6 +52,8 @@ def build_python_fmu(model: str, base: str, out_dir, config: dict | None = None,
         A vessel parameter YAML bundled as ``resources/vessel_params.yaml``.
     output_dependencies : dict, optional
         Direct-feedthrough outputs ``{output: [inputs]}`` for the model description.
+    extra_files : sequence of path
+        More files for ``resources/`` (e.g. the bundled scenario).
     """
     from pythonfmu.builder import FmuBuilder
 
@@ -67,6 +69,9 @@ def build_python_fmu(model: str, base: str, out_dir, config: dict | None = None,
         if params_file is not None:
             shutil.copy2(params_file, tmp / "vessel_params.yaml")
             files.append(tmp / "vessel_params.yaml")
+        for f in extra_files:
+            shutil.copy2(f, tmp / Path(f).name)
+            files.append(tmp / Path(f).name)
         built = Path(FmuBuilder.build_FMU(script, dest=tmp / "build", project_files=files))
         # the table as the slave sees it, to write our model description
         import importlib

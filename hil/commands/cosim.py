@@ -1,0 +1,87 @@
+"""``semantic-lookout cosim``: a scenario as an FMI co-simulation (fmpy or libcosim)."""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from hil.cli import UsageError
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser(
+        "cosim", help="run a scenario as an FMU co-simulation (fmpy master or libcosim)",
+        description="Builds MotionControl.fmu and the plant FMU for SCENARIO, wires them "
+                    "(control -> vessel -> control) and runs them on our fixed-step fmpy master or on "
+                    "libcosim (OSP). Writes OUT/log.csv and OUT/summary.json in the layout of "
+                    "'simulate', OUT/system.yaml (the system description it ran), OUT/fmus/ and, for "
+                    "libcosim, OUT/osp/OspSystemStructure.xml with the FMUs.")
+    p.add_argument("scenario", type=Path, help="scenario YAML (as for simulate)")
+    p.add_argument("--engine", choices=("fmpy", "libcosim"), default="fmpy",
+                   help="co-simulation engine (default fmpy: our Gauss-Seidel master)")
+    p.add_argument("--fmu-kind", choices=("native", "python"), default="native",
+                   help="plant FMU: native Vessel.fmu (C, default) or VesselPython.fmu (pythonfmu)")
+    p.add_argument("--algorithm", choices=("gauss-seidel", "jacobi"), default=None,
+                   help="fmpy master coupling (default gauss-seidel: no added delay; jacobi couples "
+                        "as libcosim does, one macro step of command delay)")
+    p.add_argument("--realtime", type=float, default=None, metavar="FACTOR",
+                   help="pace the fmpy run to FACTOR x real time (1 = real time)")
+    p.add_argument("--out", required=True, type=Path, help="output folder")
+    p.set_defaults(func=_run)
+
+
+def _run(args) -> int:
+    from hil.cosim.osp import libcosim_available
+    from hil.cosim.scenario import build_scenario_fmus, run_scenario, scenario_system
+    from hil.fmu import BuildError
+    from hil.log import summarize, write_results
+    from hil.scenario import Scenario
+
+    scenario = Scenario.from_yaml(args.scenario)
+    if args.engine == "libcosim" and args.algorithm == "gauss-seidel":
+        raise UsageError("--algorithm gauss-seidel: libcosim's fixedStep algorithm always couples as jacobi")
+    if args.engine == "libcosim" and args.realtime:
+        raise UsageError("--realtime: only with --engine fmpy")
+    if args.realtime is not None and not args.realtime > 0:
+        raise UsageError(f"--realtime: expected a factor > 0, got {args.realtime}")
+    if args.engine == "libcosim" and not libcosim_available():
+        raise UsageError("--engine libcosim: libcosimpy (with its bundled libcosim) does not load here")
+    algorithm = args.algorithm or ("jacobi" if args.engine == "libcosim" else "gauss-seidel")
+    out = args.out
+    fmu_dir = out / "fmus"
+    try:
+        build_scenario_fmus(scenario, args.scenario, fmu_dir, args.fmu_kind)
+    except BuildError as exc:
+        print(f"semantic-lookout cosim: error: {exc}", file=sys.stderr)
+        return 1
+    system = scenario_system(scenario, fmu_dir.resolve(), args.fmu_kind, algorithm, args.scenario)
+    out.mkdir(parents=True, exist_ok=True)
+    _write_system(system, out / "system.yaml")
+    log, info = run_scenario(scenario, system, args.engine, osp_dir=out / "osp",
+                             realtime_factor=args.realtime, progress=True)
+    summary = summarize(log, scenario, scenario.params(), wall_time_s=info["wall_time_s"],
+                        complete=info["complete"], error=info["error"],
+                        n_thrusters=scenario.params().thrusters.n)
+    summary["cosim"] = {
+        "engine": args.engine, "algorithm": algorithm, "fmu_kind": args.fmu_kind,
+        "plant_fmu": system.component("vessel").fmu, "control_fmu": system.component("control").fmu,
+        "macro_step_s": system.step_size,
+        "command_delay_steps": 1 if algorithm == "jacobi" else 0,
+        "system": "system.yaml",
+    }
+    write_results(out, log, summary)
+    if not info["complete"]:
+        print(f"semantic-lookout cosim: error: {info['error']} (partial log kept, summary complete=false)",
+              file=sys.stderr)
+        return 1
+    print(f"{scenario.name}: {args.engine} ({algorithm}), {len(log)} steps, "
+          f"{summary.get('real_time_factor', float('nan')):.1f}x real time -> {out}")
+    return 0
+
+
+def _write_system(system, path: Path) -> None:
+    """The system description, with FMU paths relative to the output folder."""
+    import dataclasses
+
+    rel = dataclasses.replace(system, components=tuple(
+        dataclasses.replace(c, fmu=f"fmus/{c.fmu}") for c in system.components), base_dir=str(path.parent))
+    rel.write(path)

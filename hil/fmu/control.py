@@ -1,0 +1,242 @@
+"""``MotionControl.fmu``: the controller side of the plain closed loop as one FMU.
+
+The slave hosts a :class:`hil.closed_loop.ClosedLoop` built from the bundled
+scenario and calls its own stages, in its own order, every step:
+``sense`` (seeded GNSS/compass on the true state from the plant inputs ->
+navigation filter), ``control`` (:class:`guidance.MotionController`),
+``arbitrate`` (identity) and ``actuate`` (:class:`allocation.AzimuthAllocator`).
+Nothing of that logic is repeated here; the plant inside that object is
+never stepped (the plant is the other FMU).
+
+Timing: ``fmi2DoStep(t_k, h)`` samples the inputs (the plant's state at
+``t_k``), runs one control step and publishes the commands for
+``[t_k, t_k + h]``. The outputs are therefore declared to depend on the
+inputs, and the Gauss-Seidel master steps this block before the plant.
+
+Orders (inputs): ``order`` 0 = follow the path, 1 = hold the station
+``station[1..3]``. The path is ``path_n`` waypoints in ``path_north[i]``,
+``path_east[i]`` [m] with leg speeds ``path_speed[i]`` [m/s], up to
+:data:`MAX_WAYPOINTS`. A new order is taken when ``order_id`` changes (so a
+supervisor can re-issue the same kind of order); the start values are the
+bundled scenario's order with ``order_id`` 0.
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path as FilePath
+
+import numpy as np
+
+from .slaves import TableSlave
+from .variables import VariableTable
+
+__all__ = ["MotionControlSlave", "control_table", "MAX_WAYPOINTS", "build_control_fmus",
+           "SCENARIO_FILE", "load_bundled_scenario"]
+
+#: Waypoint slots of the path inputs.
+MAX_WAYPOINTS = 8
+SCENARIO_FILE = "scenario.yaml"
+DEFAULT_SCENARIO = FilePath(__file__).resolve().parents[2] / "scenarios" / "los_transit.yaml"
+
+ORDER_PATH, ORDER_STATION = 0, 1
+
+#: Diagnostic outputs (what the closed-loop log records from the control side).
+DIAGNOSTICS = (("feasible", None), ("alloc_ok", None), ("motion_mode", None), ("alloc_mode", None),
+               ("psi_d", "rad"), ("U_d", "m/s"), ("cross_track", "m"), ("wp_index", None),
+               ("waypoints_reached", None), ("compass", "rad"))
+
+
+def load_bundled_scenario(resources, config: dict):
+    """The scenario bundled in ``resources/`` (or named in the build config)."""
+    from hil.scenario import Scenario
+
+    if resources and (FilePath(resources) / SCENARIO_FILE).is_file():
+        return Scenario.from_yaml(FilePath(resources) / SCENARIO_FILE)
+    return Scenario.from_yaml(config.get("scenario", DEFAULT_SCENARIO))
+
+
+def control_table(scenario, n_thr: int, model_name: str = "MotionControl") -> VariableTable:
+    """Variables of ``MotionControl`` for ``scenario`` (its order gives the start values)."""
+    t = VariableTable(model_name, "LOS/DP motion control, navigation filter and azimuth allocation "
+                                  "of the milliAmpere1 closed loop")
+    names = ("north", "east", "heading psi")
+    units = ("m", "m", "rad")
+    for i in range(3):
+        t.add(f"eta[{i + 1}]", causality="input", start=0.0, unit=units[i],
+              description=f"true {names[i]} in {{n}} (from the plant)")
+    for i, (n, u) in enumerate((("surge u", "m/s"), ("sway v", "m/s"), ("yaw rate r", "rad/s"))):
+        t.add(f"nu[{i + 1}]", causality="input", start=0.0, unit=u, description=f"true {n} (from the plant)")
+    c = scenario.control
+    path = c.path
+    wp = np.zeros((MAX_WAYPOINTS, 2))
+    sp = np.full(MAX_WAYPOINTS - 1, 0.5)
+    n_wp = 0
+    if path is not None:
+        n_wp = path.waypoints.shape[0]
+        if n_wp > MAX_WAYPOINTS:
+            raise ValueError(f"scenario path has {n_wp} waypoints; MotionControl takes at most {MAX_WAYPOINTS}")
+        wp[:n_wp] = path.waypoints
+        sp[: n_wp - 1] = path.speeds_m_s
+    station = c.setpoint if c.setpoint is not None else (0.0, 0.0, 0.0)
+    t.add("order", type="Integer", causality="input", variability="discrete",
+          start=ORDER_PATH if path is not None else ORDER_STATION,
+          description="0 = follow the path inputs, 1 = hold the station inputs")
+    t.add("order_id", type="Integer", causality="input", variability="discrete", start=0,
+          description="a new order is taken when this changes")
+    t.add("path_n", type="Integer", causality="input", variability="discrete", start=int(n_wp),
+          description=f"number of valid waypoints (2..{MAX_WAYPOINTS})")
+    t.group("path_north", MAX_WAYPOINTS, causality="input", variability="discrete",
+            start=[float(v) for v in wp[:, 0]], unit="m", description="waypoint {i}, north in {{n}}")
+    t.group("path_east", MAX_WAYPOINTS, causality="input", variability="discrete",
+            start=[float(v) for v in wp[:, 1]], unit="m", description="waypoint {i}, east in {{n}}")
+    t.group("path_speed", MAX_WAYPOINTS - 1, causality="input", variability="discrete",
+            start=[float(v) for v in sp], unit="m/s", description="speed on leg {i}")
+    for i, (n, u) in enumerate((("north", "m"), ("east", "m"), ("heading", "rad"))):
+        t.add(f"station[{i + 1}]", causality="input", variability="discrete", start=float(station[i]),
+              unit=u, description=f"station-keeping set-point, {n}")
+    t.group("thrust_cmd", n_thr, causality="output", unit="N", description="thrust command {i}")
+    t.group("azimuth_cmd", n_thr, causality="output", unit="rad", description="azimuth command {i}")
+    for base, unit3, what in (("eta_hat", ("m", "m", "rad"), "estimated pose"),
+                              ("nu_hat", ("m/s", "m/s", "rad/s"), "estimated velocity"),
+                              ("tau_m", ("N", "N", "N.m"), "motion-controller wrench"),
+                              ("tau_d", ("N", "N", "N.m"), "wrench given to the allocator"),
+                              ("tau_alloc", ("N", "N", "N.m"), "wrench of the allocated commands"),
+                              ("station_sp", ("m", "m", "rad"), "active DP set-point (NaN in transit)")):
+        for i in range(3):
+            t.add(f"{base}[{i + 1}]", causality="output", unit=unit3[i], description=what)
+    t.add("gnss[1]", causality="output", unit="m", description="GNSS north sample (NaN: none this step)")
+    t.add("gnss[2]", causality="output", unit="m", description="GNSS east sample (NaN: none this step)")
+    for name, unit in DIAGNOSTICS:
+        t.add(name, causality="output", unit=unit, description="closed-loop diagnostic (codes as in hil.log)")
+    return t
+
+
+class MotionControlSlave(TableSlave):
+    """pythonfmu slave over the control stages of :class:`hil.closed_loop.ClosedLoop`."""
+
+    def make_table(self) -> VariableTable:
+        self.scenario = load_bundled_scenario(self.resources, self.config)
+        self.n_thr = self.scenario.params().thrusters.n
+        table = control_table(self.scenario, self.n_thr, self.config.get("model_name", "MotionControl"))
+        inputs = [v.name for v in table.variables if v.causality == "input"]
+        self.output_dependencies = {v.name: inputs for v in table.variables if v.causality == "output"}
+        return table
+
+    def start(self):
+        from hil.closed_loop import ClosedLoop
+
+        loop = ClosedLoop(self.scenario)
+        self._order_key = (int(self.values["order"]), int(self.values["order_id"]))
+        self._initial_key = self._order_key
+        self._publish_idle(loop)
+        return loop
+
+    def _publish_idle(self, loop) -> None:
+        """Outputs before the first step: hold the initial azimuths at zero thrust."""
+        self.put("thrust_cmd", np.zeros(self.n_thr))
+        self.put("azimuth_cmd", loop._plant_inputs["alpha_cmd"])
+        for base in ("eta_hat", "nu_hat", "tau_m", "tau_d", "tau_alloc", "station_sp"):
+            self.put(base, np.full(3, math.nan))
+
+    def _apply_order(self) -> None:
+        key = (int(self.values["order"]), int(self.values["order_id"]))
+        if key == self._order_key:
+            return
+        self._order_key = key
+        motion = self.core.motion
+        if key[0] == ORDER_STATION:
+            st = self.group("station")
+            motion.set_station(st[:2], float(st[2]))
+        elif key[0] == ORDER_PATH:
+            from guidance.path import Path
+
+            n = int(self.values["path_n"])
+            if not 2 <= n <= MAX_WAYPOINTS:
+                raise ValueError(f"path_n: expected 2..{MAX_WAYPOINTS} waypoints, got {n}")
+            wp = np.column_stack([self.group("path_north")[:n], self.group("path_east")[:n]])
+            motion.set_path(Path(wp, self.group("path_speed")[: n - 1],
+                                 acceptance_radius=motion.design.acceptance_radius_m,
+                                 source=f"{self.instance_name} inputs", key="path_north"))
+        else:
+            raise ValueError(f"order: expected 0 (path) or 1 (station), got {key[0]}")
+
+    def advance(self, t: float, dt: float) -> None:
+        loop = self.core
+        if abs(dt - loop.dt) > 1e-9 * max(1.0, loop.dt):
+            raise ValueError(f"communication step {dt} s differs from the control step dt_s = {loop.dt} s "
+                             f"of scenario {self.scenario.name}")
+        self._apply_order()
+        loop.plant_out = {"x": np.concatenate([self.group("eta"), self.group("nu")])}
+        nav = loop.sense(t)
+        ctl = loop.control(t, nav)
+        ctx = {"t": t, "plant": loop.plant_out, "nav": nav, "control": ctl}
+        tau_d = np.asarray(loop.arbitrate(t, ctl["tau"], ctx), dtype=float)
+        alloc = loop.actuate(t, tau_d, ctl["alloc_mode"])
+        self._publish(nav, ctl, tau_d, alloc)
+
+    def _publish(self, nav, ctl, tau_d, alloc) -> None:
+        from hil.log import ALLOC_CODES, MODE_CODES
+
+        v = self.values
+        self.put("thrust_cmd", alloc["f_cmd"])
+        self.put("azimuth_cmd", alloc["alpha_cmd"])
+        self.put("eta_hat", nav["eta"])
+        self.put("nu_hat", nav["nu"])
+        self.put("tau_m", ctl["tau"])
+        self.put("tau_d", tau_d)
+        self.put("tau_alloc", alloc["tau"])
+        self.put("station_sp", ctl["station"])
+        g = nav["meas"]["gnss"]
+        c = nav["meas"]["compass"]
+        v["gnss[1]"] = math.nan if g is None else float(g[0])
+        v["gnss[2]"] = math.nan if g is None else float(g[1])
+        v["compass"] = math.nan if c is None else float(c)
+        v["feasible"] = 1.0 if alloc["feasible"] else 0.0
+        v["alloc_ok"] = 1.0 if alloc["ok"] else 0.0
+        v["motion_mode"] = float(MODE_CODES[ctl["mode"].value])
+        v["alloc_mode"] = float(ALLOC_CODES[ctl["alloc_mode"]])
+        v["psi_d"] = float(ctl["psi_d"])
+        v["U_d"] = float(ctl["U_d"])
+        v["cross_track"] = float(ctl["cross_track_m"])
+        v["wp_index"] = float(ctl["wp_index"])
+        v["waypoints_reached"] = float(ctl["waypoints_reached"])
+
+
+def build_control_fmus(out_dir, kinds=("control",), scenario_file=None, params_file=None) -> dict:
+    """Build ``MotionControl.fmu`` (and ``Supervisor.fmu`` when available) into ``out_dir``."""
+    import tempfile
+
+    from .python_build import build_python_fmu
+
+    out = {}
+    scenario_file = FilePath(scenario_file) if scenario_file else DEFAULT_SCENARIO
+    if "control" in kinds:
+        with tempfile.TemporaryDirectory() as tmp:
+            bundled = FilePath(tmp) / SCENARIO_FILE
+            _bundle_scenario(scenario_file, bundled)
+            probe = MotionControlSlave(instance_name="describe", resources=tmp)
+            deps = probe.output_dependencies
+            out["control"] = build_python_fmu("MotionControl", "MotionControlSlave", out_dir, {},
+                                              module="hil.fmu.control", output_dependencies=deps,
+                                              extra_files=[bundled])
+    if "supervisor" in kinds:
+        try:
+            from .supervisor import build_supervisor_fmu
+        except ImportError:
+            pass  # the supervisory block is master-hosted until its FMU exists
+        else:
+            out["supervisor"] = build_supervisor_fmu(out_dir, scenario_file)
+    return out
+
+
+def _bundle_scenario(src: FilePath, dst: FilePath) -> None:
+    """Copy a scenario, making a relative ``vessel:`` path absolute so it still resolves."""
+    import yaml
+
+    from vessel_model.config import load_yaml
+
+    data = load_yaml(src)
+    if isinstance(data.get("vessel"), str) and not FilePath(data["vessel"]).is_absolute():
+        data["vessel"] = str((FilePath(src).parent / data["vessel"]).resolve())
+    dst.write_text(yaml.safe_dump(data, sort_keys=False))
+

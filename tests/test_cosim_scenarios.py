@@ -1,0 +1,143 @@
+"""dp_hold and los_transit as co-simulations vs the plain closed loop (simulate)."""
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from hil.closed_loop import ClosedLoop
+from hil.cosim.blocks import CosimError
+from hil.cosim.master import Master
+from hil.cosim.osp import libcosim_available
+from hil.cosim.scenario import build_scenario_fmus, run_scenario, scenario_system
+from hil.cosim.system import Connection
+from hil.scenario import Scenario
+
+pytestmark = pytest.mark.integration
+
+ROOT = Path(__file__).resolve().parents[1]
+POS_TOL_M = 0.05
+HEADING_TOL_DEG = 0.5
+_CACHE: dict = {}
+
+
+def _scenario(name, tmp_path_factory, duration=None):
+    key = (name, duration)
+    if key not in _CACHE:
+        src = ROOT / "scenarios" / f"{name}.yaml"
+        if duration is not None:
+            data = yaml.safe_load(src.read_text())
+            data["duration_s"] = float(duration)
+            d = tmp_path_factory.mktemp(f"{name}_{int(duration)}s")
+            src = d / f"{name}.yaml"
+            src.write_text(yaml.safe_dump(data))
+        sc = Scenario.from_yaml(src)
+        fmus = tmp_path_factory.mktemp(f"fmus_{name}_{duration}")
+        build_scenario_fmus(sc, src, fmus, "native")
+        ref = ClosedLoop(sc).run(progress=False)
+        _CACHE[key] = (sc, src, fmus, ref)
+    return _CACHE[key]
+
+
+def _differences(log, ref):
+    dpos = np.hypot(log["north"] - ref["north"], log["east"] - ref["east"])
+    dpsi = np.degrees(np.abs(np.angle(np.exp(1j * (log["psi"] - ref["psi"])))))
+    return float(dpos.max()), float(dpsi.max())
+
+
+@pytest.mark.parametrize("name", ["dp_hold", "los_transit"])
+def test_fmpy_cosim_matches_plain_loop_at_every_step(name, tmp_path_factory):
+    sc, src, fmus, ref = _scenario(name, tmp_path_factory)
+    log, info = run_scenario(sc, scenario_system(sc, fmus, "native", "gauss-seidel", src), "fmpy")
+    assert info["complete"], info["error"]
+    assert len(log) == len(ref) == sc.n_steps
+    np.testing.assert_allclose(log["t"], ref["t"], atol=1e-9)
+    dpos, dpsi = _differences(log, ref)
+    assert dpos <= POS_TOL_M and dpsi <= HEADING_TOL_DEG
+    # the estimate comes through the FMU boundary too (the thrust split is not
+    # unique in DP, so individual thrusts may differ while the motion agrees)
+    assert np.max(np.hypot(log["north_hat"] - ref["north_hat"], log["east_hat"] - ref["east_hat"])) <= POS_TOL_M
+    if name == "los_transit":
+        assert log["waypoints_reached"][-1] == ref["waypoints_reached"][-1]
+
+
+def test_plain_cores_through_the_master_reproduce_the_loop_exactly(tmp_path_factory):
+    sc, src, fmus, ref = _scenario("dp_hold", tmp_path_factory, duration=20.0)
+    system = scenario_system(sc, fmus, "native", "gauss-seidel", src).with_kind("core")
+    log, info = run_scenario(sc, system, "fmpy")
+    assert info["complete"]
+    np.testing.assert_allclose(log.table, ref.table, rtol=0, atol=1e-12, equal_nan=True)
+
+
+@pytest.mark.skipif(not libcosim_available(), reason="libcosimpy does not load here")
+@pytest.mark.parametrize("name", ["dp_hold", "los_transit"])
+def test_libcosim_agrees_with_fmpy_on_the_same_coupling(name, tmp_path_factory, tmp_path):
+    """libcosim couples as Jacobi (one macro step of command delay); our master with
+    algorithm=jacobi is the same system, and the plain cores with the same coupling are
+    the plain loop with that delay accounted for."""
+    sc, src, fmus, ref = _scenario(name, tmp_path_factory, duration=20.0)
+    system = scenario_system(sc, fmus, "native", "jacobi", src)
+    lc, info = run_scenario(sc, system, "libcosim", osp_dir=tmp_path / "osp")
+    assert info["complete"], info["error"]
+    fm, _ = run_scenario(sc, system, "fmpy")
+    cores, _ = run_scenario(sc, system.with_kind("core"), "fmpy")
+    for other in (fm, cores):
+        dpos, dpsi = _differences(lc, other)
+        assert dpos <= POS_TOL_M and dpsi <= HEADING_TOL_DEG
+    assert (tmp_path / "osp" / "OspSystemStructure.xml").is_file()
+    # the delay is real: the Jacobi run is not the zero-delay loop step for step
+    assert np.max(np.abs(lc["f_cmd1"] - ref["f_cmd1"])) > 1e-6
+
+
+def test_python_plant_fmu_in_the_loop(tmp_path_factory, tmp_path):
+    sc, src, fmus, ref = _scenario("dp_hold", tmp_path_factory, duration=20.0)
+    build_scenario_fmus(sc, src, tmp_path, "python")
+    log, info = run_scenario(sc, scenario_system(sc, tmp_path, "python", "gauss-seidel", src), "fmpy")
+    assert info["complete"]
+    dpos, dpsi = _differences(log, ref)
+    assert dpos <= 1e-6 and dpsi <= 1e-5
+
+
+def test_connection_loop_through_feedthrough_blocks_is_rejected(tmp_path_factory):
+    sc, src, fmus, _ = _scenario("dp_hold", tmp_path_factory, duration=20.0)
+    system = scenario_system(sc, fmus, "native", "gauss-seidel", src)
+    import dataclasses
+    comps = (system.components[0], dataclasses.replace(system.components[0], name="control2"))
+    loop = (Connection(("control", "thrust_cmd[1]"), ("control2", "eta[1]")),
+            Connection(("control2", "thrust_cmd[1]"), ("control", "eta[1]")))
+    bad = dataclasses.replace(system, components=comps, connections=loop, observe=())
+    with pytest.raises(CosimError, match="connection loop") as e:
+        Master(bad)
+    assert e.value.call == "ordering connections" and e.value.variable == "eta[1]"
+    assert "control.thrust_cmd[1]" in str(e.value)
+
+
+def test_cosim_command_writes_log_summary_and_system(tmp_path_factory, tmp_path):
+    sc, src, _, ref = _scenario("dp_hold", tmp_path_factory, duration=20.0)
+    out = tmp_path / "run"
+    proc = subprocess.run([sys.executable, "-m", "hil", "cosim", str(src), "--out", str(out)],
+                          capture_output=True, text=True, cwd=ROOT)
+    assert proc.returncode == 0, proc.stderr
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["complete"] is True and summary["cosim"]["engine"] == "fmpy"
+    assert summary["cosim"]["command_delay_steps"] == 0
+    header = (out / "log.csv").read_text().splitlines()[0].split(",")
+    assert header == list(ref.columns)
+    data = np.genfromtxt(out / "log.csv", delimiter=",", names=True)
+    assert len(data) == len(ref)
+    assert np.max(np.hypot(data["north"] - ref["north"], data["east"] - ref["east"])) <= POS_TOL_M
+    assert (out / "system.yaml").is_file() and (out / "fmus" / "Vessel.fmu").is_file()
+
+
+def test_cosim_command_bad_scenario_exits_2(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("name: x\nduration_s: -1\n")
+    proc = subprocess.run([sys.executable, "-m", "hil", "cosim", str(bad), "--out", str(tmp_path / "o")],
+                          capture_output=True, text=True, cwd=ROOT)
+    assert proc.returncode == 2
+    assert "bad.yaml" in proc.stderr and "duration_s" in proc.stderr
