@@ -136,3 +136,27 @@ def test_decision_json_round_trip(tmp_path):
     assert keys == {"choice_id", "selector", "votes", "fallback_reason", "see", "implications", "action",
                     "confidence", "latency_s", "prompt_sha256", "calls"}
     assert not list(tmp_path.glob("sub/*.part"))
+
+
+def test_hazards_from_scene_json(tmp_path):
+    import json
+    import math
+
+    from lookout.selector.scene_hazards import hazards_from_scene
+    from vessel_model.config import ConfigError
+
+    p = tmp_path / "scene.json"
+    p.write_text(json.dumps({"pose": [10.0, 0.0, 90.0],
+                             "hazards": [{"kind": "fire", "position": [0.0, 20.0], "position_body": [20.0, 10.0]}]}))
+    np.testing.assert_allclose(hazards_from_scene(p), [[20.0, 10.0]])            # as written at the render pose
+    # an explicit alert pose moves the world position into {b}: heading north from the origin
+    np.testing.assert_allclose(hazards_from_scene(p, [0.0, 0.0, 0.0]), [[0.0, 20.0]], atol=1e-12)
+    np.testing.assert_allclose(hazards_from_scene(p, [0.0, 0.0, math.pi / 2]), [[20.0, 0.0]], atol=1e-12)
+    p.write_text(json.dumps({"hazards": []}))
+    with pytest.raises(ConfigError, match="hazards"):
+        hazards_from_scene(p)
+    p.write_text(json.dumps({"hazards": [{"position": [1.0, 2.0]}]}))
+    with pytest.raises(ConfigError, match="pose"):
+        hazards_from_scene(p)
+    with pytest.raises(ConfigError, match="not found"):
+        hazards_from_scene(tmp_path / "nope.json")

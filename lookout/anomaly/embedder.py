@@ -174,20 +174,30 @@ def _gelu(x):
     return 0.5 * x * (1.0 + erf(x / np.sqrt(2.0)))
 
 
+_BLAS_CONTROLLER = []
+
+
 def _single_thread_blas():
     """One BLAS thread for the small matrices of one sentence.
 
     Threaded BLAS gains nothing on (L x 384) products and slows down by an
     order of magnitude when the cores are shared; threadpoolctl (if
-    installed) limits it for the duration of a forward pass.
+    installed) limits it for the duration of a forward pass. The controller
+    is made once (finding the BLAS libraries costs about a millisecond).
     """
-    try:
-        from threadpoolctl import threadpool_limits
-    except ImportError:  # pragma: no cover - optional
+    if not _BLAS_CONTROLLER:
+        try:
+            from threadpoolctl import ThreadpoolController
+
+            _BLAS_CONTROLLER.append(ThreadpoolController())
+        except ImportError:  # pragma: no cover - optional
+            _BLAS_CONTROLLER.append(None)
+    controller = _BLAS_CONTROLLER[0]
+    if controller is None:  # pragma: no cover - optional
         import contextlib
 
         return contextlib.nullcontext()
-    return threadpool_limits(limits=1, user_api="blas")
+    return controller.limit(limits=1, user_api="blas")
 
 
 class MiniLMEmbedder:

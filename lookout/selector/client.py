@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import asyncio
 import base64
+import json
 import os
 import threading
 import time
@@ -187,6 +188,38 @@ def run_coroutine(coro):
     return box["value"]
 
 
+_SSL_CONTEXT = []
+
+
+def _verify_for(url: str):
+    """TLS verification setting for ``url``: one certificate context per process for https.
+
+    Building a verifying context costs about 0.1 s; it is made once, and not
+    at all for plain-http servers (local model servers).
+    """
+    if not str(url).startswith("https://"):
+        return False
+    if not _SSL_CONTEXT:
+        import ssl
+
+        try:
+            import certifi
+
+            _SSL_CONTEXT.append(ssl.create_default_context(cafile=certifi.where()))
+        except ImportError:  # pragma: no cover - httpx depends on certifi
+            _SSL_CONTEXT.append(ssl.create_default_context())
+    return _SSL_CONTEXT[0]
+
+
+def _encode_body(body: dict, messages_json: str | None) -> bytes:
+    """JSON bytes of a request; ``messages_json`` (the serialised messages) is spliced in when given."""
+    if messages_json is None:
+        return json.dumps(body).encode("utf-8")
+    rest = json.dumps({k: v for k, v in body.items() if k != "messages"})
+    sep = ", " if rest != "{}" else ""
+    return ('{"messages": ' + messages_json + sep + rest[1:]).encode("utf-8")
+
+
 def _content_of(body) -> tuple:
     """(content, error) from a chat-completions response body."""
     try:
@@ -239,13 +272,13 @@ class ChatClient:
             return True
         return self._structured_supported is not False
 
-    async def _attempt(self, http, messages, seed, schema, schema_name, remaining):
+    async def _attempt(self, http, messages, seed, schema, schema_name, remaining, messages_json=None):
         import httpx
 
         body = self._body(messages, seed, schema, schema_name)
         try:
-            response = await http.post(self.config.endpoint, json=body, headers=self._headers(),
-                                       timeout=httpx.Timeout(max(remaining, 1e-3)))
+            response = await http.post(self.config.endpoint, content=_encode_body(body, messages_json),
+                                       headers=self._headers(), timeout=httpx.Timeout(max(remaining, 1e-3)))
         except httpx.TimeoutException as exc:
             return None, FallbackReason.TIMEOUT, f"timed out ({type(exc).__name__})", None
         except httpx.HTTPError as exc:
@@ -263,18 +296,18 @@ class ChatClient:
             return None, FallbackReason.INVALID_JSON, err, response.status_code
         return content, None, None, response.status_code
 
-    async def _call(self, http, messages, seed, schema, schema_name, t0):
+    async def _call(self, http, messages, seed, schema, schema_name, t0, messages_json):
         use_schema = self._want_schema(schema)
         remaining = self.config.timeout_s - (time.perf_counter() - t0)
         content, reason, error, status = await self._attempt(
-            http, messages, seed, schema if use_schema else None, schema_name, remaining)
+            http, messages, seed, schema if use_schema else None, schema_name, remaining, messages_json)
         if (use_schema and reason is FallbackReason.HTTP_ERROR and status in _REJECTS_RESPONSE_FORMAT
                 and self.config.structured_output is StructuredOutput.AUTO):
             self._structured_supported = False
             remaining = self.config.timeout_s - (time.perf_counter() - t0)
             first_error = error
             content, reason, error, status = await self._attempt(
-                http, messages, seed, None, schema_name, remaining)
+                http, messages, seed, None, schema_name, remaining, messages_json)
             use_schema = False
             if error is not None:
                 error = f"{error} (after structured output was rejected: {first_error})"
@@ -283,7 +316,7 @@ class ChatClient:
         return content, reason, error, status, use_schema
 
     async def acomplete(self, messages, *, seed: int | None = None, schema: dict | None = None,
-                        schema_name: str = "reply", http=None) -> ChatResult:
+                        schema_name: str = "reply", http=None, messages_json: str | None = None) -> ChatResult:
         """One chat call under the hard deadline.
 
         Parameters
@@ -296,16 +329,20 @@ class ChatClient:
             JSON schema for structured output.
         http : httpx.AsyncClient, optional
             Shared connection pool (one is made when omitted).
+        messages_json : str, optional
+            ``json.dumps(messages)``, when the caller has it already (one
+            serialisation of the image for all calls of a decision).
         """
         import httpx
 
         t0 = time.perf_counter()
         own = http is None
         if own:
-            http = httpx.AsyncClient(trust_env=False)
+            http = httpx.AsyncClient(trust_env=False, verify=_verify_for(self.config.endpoint))
         try:
             content, reason, error, status, used = await asyncio.wait_for(
-                self._call(http, messages, seed, schema, schema_name, t0), timeout=self.config.timeout_s)
+                self._call(http, messages, seed, schema, schema_name, t0, messages_json),
+                timeout=self.config.timeout_s)
         except asyncio.TimeoutError:
             content, reason, status, used = None, FallbackReason.TIMEOUT, None, None
             error = f"no reply within the {self.config.timeout_s:g} s deadline"
@@ -319,9 +356,16 @@ class ChatClient:
         """Issue several calls concurrently; ``requests`` = iterable of keyword dicts for :meth:`acomplete`."""
         import httpx
 
-        requests = list(requests)
+        requests = [dict(r) for r in requests]
+        encoded = {}
+        for r in requests:   # serialise each distinct message list (and its image) once
+            key = id(r["messages"])
+            if key not in encoded:
+                encoded[key] = json.dumps(r["messages"])
+            r.setdefault("messages_json", encoded[key])
         limits = httpx.Limits(max_connections=max(len(requests), 1))
-        async with httpx.AsyncClient(trust_env=False, limits=limits) as http:
+        async with httpx.AsyncClient(trust_env=False, limits=limits,
+                                     verify=_verify_for(self.config.endpoint)) as http:
             return list(await asyncio.gather(*(self.acomplete(http=http, **r) for r in requests)))
 
     def complete(self, messages, **kw) -> ChatResult:

@@ -4,11 +4,12 @@ Accepted inputs:
 
 - a scene YAML file (``lookout.scenes.load_scene``): hazards are world
   [N, E]; the pose is the scene's ``pose`` unless one is given;
-- a ``scene.json`` holding ``"hazards": [...]`` where each entry has either
-  ``"position_body_m": [x, y]`` (already in {b} at the alert pose) or a world
-  ``"position": [N, E]``; for world positions the pose comes from the
-  argument, else from the file's ``"pose"`` ([N, E, heading_deg]) or
-  ``"pose_rad"`` ([N, E, psi]).
+- a ``scene.json`` (written by ``semantic-lookout render-scene``) holding
+  ``"hazards": [...]`` whose entries have a world ``"position": [N, E]``
+  and/or ``"position_body": [x, y]`` (in {b} at the file's ``"pose"``,
+  [N, E, heading_deg]). Without a ``pose`` argument the body positions are
+  used as written (the alert pose is the render pose); with one, the world
+  positions are moved into {b} at that pose.
 """
 from __future__ import annotations
 
@@ -50,22 +51,22 @@ def hazards_from_scene(path, pose=None) -> np.ndarray:
     hazards = data.get("hazards") if isinstance(data, dict) else None
     if not isinstance(hazards, list) or not hazards:
         raise ConfigError(path, "hazards", "expected a non-empty list of hazards (the oracle needs one)")
-    if pose is None and isinstance(data.get("pose_rad"), list):
-        pose = as_array(data["pose_rad"], "pose_rad", (3,), path)
-    elif pose is None and isinstance(data.get("pose"), list):
+    explicit_pose = pose is not None
+    if pose is None and isinstance(data.get("pose"), list):
         p = as_array(data["pose"], "pose", (3,), path)
         pose = [p[0], p[1], math.radians(p[2])]
     out = []
     for i, h in enumerate(hazards):
         if not isinstance(h, dict):
             raise ConfigError(path, f"hazards[{i}]", "expected a mapping")
-        if "position_body_m" in h:
-            out.append(as_array(h["position_body_m"], f"hazards[{i}].position_body_m", (2,), path))
+        body_key = next((k for k in ("position_body", "position_body_m") if k in h), None)
+        if body_key is not None and not (explicit_pose and "position" in h):
+            out.append(as_array(h[body_key], f"hazards[{i}].{body_key}", (2,), path))
         elif "position" in h:
             if pose is None:
                 raise ConfigError(path, "pose", "world hazard positions need the vessel pose (give --pose)")
             xy = as_array(h["position"], f"hazards[{i}].position", (2,), path)
             out.append(world_to_body(xy, pose)[0])
         else:
-            raise ConfigError(path, f"hazards[{i}]", "expected 'position_body_m' or 'position'")
+            raise ConfigError(path, f"hazards[{i}]", "expected 'position' [N, E] or 'position_body' [x, y]")
     return np.array(out, dtype=float)

@@ -100,7 +100,7 @@ class VLMSelector:
         results = await self.client.acomplete_many(
             {"messages": messages, "seed": self.seed + i, "schema": schema, "schema_name": "fallback_choice"}
             for i in range(self.votes))
-        calls = tuple(self._record(r, K) for r in results)
+        calls = tuple(self.call_record(r, K) for r in results)
         choice, reason, text_call = aggregate_calls(calls)
         fields = text_call.parsed if text_call is not None else {}
         return Decision(choice_id=choice, selector=self.name, votes=tuple(c.choice_id for c in calls),
@@ -109,7 +109,8 @@ class VLMSelector:
                         latency_s=time.perf_counter() - t0, prompt_sha256=self.prompt.sha256, calls=calls)
 
     @staticmethod
-    def _record(result, K) -> CallRecord:
+    def call_record(result, K) -> CallRecord:
+        """The :class:`CallRecord` (vote, reason, parsed fields) of one :class:`ChatResult` for K candidates."""
         if result.reason is not None:
             return CallRecord(raw=result.content or "", valid=False, choice_id=0, latency_s=result.latency_s,
                               error=result.error, reason=result.reason, seed=result.seed,
@@ -119,6 +120,8 @@ class VLMSelector:
                           latency_s=result.latency_s, error=parsed.error, reason=parsed.reason, seed=result.seed,
                           parsed=parsed.fields, warnings=parsed.warnings,
                           structured_output=result.structured_output)
+
+    _record = call_record  # older name, kept for callers
 
     def select(self, candidates: CandidateSet, overlay=None) -> Decision:
         """Choose 0..K for one overlay.
