@@ -20,10 +20,15 @@ Mode logic
   is given (a vessel without orders keeps its position).
 
 Heading in path following: LOS gives a desired course chi_d; with
-``crab_compensation`` the heading command is ``psi_d = chi_d - beta_hat``,
+``crab_compensation`` the heading command is ``psi_d = chi_d - g beta_hat``,
 with the estimated sideslip ``beta_hat = atan2(v_hat, u_hat)`` (limited to
-``crab_max_rad`` and used only above ``crab_min_speed_m_s``), so a current
-across the leg does not leave a standing cross-track error.
+``crab_max_rad``, used only above ``crab_min_speed_m_s``) and the gain
+g = ``crab_gain`` (0.7), so a current across the leg or the outward slide
+after a turn does not leave a standing cross-track error.
+
+Surge in path following: the speed controller's force, but never less than
+``steer_margin * |N| / k`` (:func:`transit_steer_ratio`): the virtual rudder
+steers only while it pushes.
 """
 from __future__ import annotations
 
@@ -41,7 +46,7 @@ from .controllers import (DPController, DPDesign, HeadingController, LoopDesign,
 from .los import LOSGuidance
 from .path import DEFAULT_ACCEPTANCE_RADIUS_M, DEFAULT_LOOKAHEAD_M, Path
 
-__all__ = ["MotionMode", "MotionDesign", "MotionController"]
+__all__ = ["MotionMode", "MotionDesign", "MotionController", "transit_steer_ratio"]
 
 
 class MotionMode(Enum):
@@ -77,19 +82,55 @@ class MotionDesign:
         Subtract the estimated sideslip from the LOS course.
     crab_min_speed_m_s, crab_max_rad : float
         Speed below which no sideslip is estimated [m/s]; sideslip limit [rad].
+    crab_filter_s : float
+        Time constant of the low-pass filter on the sideslip estimate [s].
+    crab_gain : float
+        Share of the (filtered) sideslip subtracted from the LOS course.
+        Below 1 on purpose: the hull slides outwards in a turn (v/r of about
+        -4 m/(rad) at 2 kn), so full compensation feeds the turn back into
+        the heading command and the course loop weaves (see docs/guidance.md).
+    sway_damping_n_s_m : float
+        Optional sway force -k v asked of the virtual rudder [N s/m] (off by
+        default: transit allocation has little sway authority).
+    steer_margin : float
+        Surge force kept per moment, relative to :func:`transit_steer_ratio`.
+    transit_min_surge_n : float
+        Smallest surge force commanded while path following [N].
     """
 
     lookahead_m: float = DEFAULT_LOOKAHEAD_M
     acceptance_radius_m: float = DEFAULT_ACCEPTANCE_RADIUS_M
-    heading: LoopDesign = LoopDesign(0.3)
-    heading_reference: ReferenceDesign = ReferenceDesign(0.5, 1.0, rate_max=math.radians(10.0),
-                                                        accel_max=math.radians(3.0))
-    surge: LoopDesign = LoopDesign(0.3)
+    heading: LoopDesign = LoopDesign(0.2)
+    heading_reference: ReferenceDesign = ReferenceDesign(1.0, 1.0, rate_max=math.radians(8.0),
+                                                        accel_max=math.radians(4.0))
+    surge: LoopDesign = LoopDesign(0.12)
     speed_accel_max: float = 0.05
     dp: DPDesign = field(default_factory=DPDesign)
     crab_compensation: bool = True
     crab_min_speed_m_s: float = 0.2
     crab_max_rad: float = math.radians(20.0)
+    crab_filter_s: float = 0.0
+    crab_gain: float = 0.7
+    sway_damping_n_s_m: float = 0.0
+    steer_margin: float = 1.2
+    transit_min_surge_n: float = 20.0
+
+
+def transit_steer_ratio(params: VesselParams) -> float:
+    """Yaw moment the virtual rudder gives per newton of surge force [N m / N].
+
+    In transit every thruster pushes forward within +-h of its transit angle,
+    so yaw comes from the lateral components (lever |x|, share tan h) and
+    from port/starboard thrust differences (lever |y|):
+    ``k = mean|x_i| tan h + mean|y_i|`` (1.28 m for milliAmpere1). Steering
+    needs surge thrust: the path-following surge command is kept at or above
+    ``steer_margin * |N| / k`` (and ``transit_min_surge_n``), so the heading
+    loop never asks for a moment the allocator cannot give.
+    """
+    tp = params.thrusters
+    pos = tp.positions
+    return float(np.mean(np.abs(pos[:, 0])) * math.tan(tp.transit_sector_half_width_rad)
+                 + np.mean(np.abs(pos[:, 1])))
 
 
 class MotionController:
@@ -122,14 +163,17 @@ class MotionController:
         self.dt = as_float(dt, "dt", positive=True)
         self.design = design if design is not None else MotionDesign()
         d = self.design
-        self.heading = HeadingController(params, d.heading, d.heading_reference)
+        self.steer_ratio = transit_steer_ratio(params)
         self.speed = SurgeSpeedController(params, d.surge, accel_max=d.speed_accel_max)
+        self.heading = HeadingController(params, d.heading, d.heading_reference,
+                                         moment_limit=self.steer_ratio * self.speed.limit / d.steer_margin)
         self.dp = DPController(params, dt, d.dp)
         self.mode: MotionMode | None = None
         self.path: Path | None = None
         self.los: LOSGuidance | None = None
         self._reset_autopilots = False
         self._last_los: dict | None = None
+        self._beta = 0.0
 
     # --- orders -------------------------------------------------------------
     def set_path(self, path: Path) -> None:
@@ -173,6 +217,7 @@ class MotionController:
         if self._reset_autopilots:
             self.heading.reset(psi, r)
             self.speed.reset(u)
+            self._beta = 0.0
             self._reset_autopilots = False
         g = self.los.step(t, dt, {"eta": eta})
         self._last_los = g
@@ -181,11 +226,17 @@ class MotionController:
         beta = 0.0
         if d.crab_compensation and u > d.crab_min_speed_m_s:
             beta = min(max(math.atan2(v, u), -d.crab_max_rad), d.crab_max_rad)
-        psi_d = wrap_angle(g["psi_d"] - beta)
+        # Low-pass: compensate the steady crab (current), not the skid of a turn.
+        k = 1.0 if d.crab_filter_s <= dt else dt / d.crab_filter_s
+        self._beta += k * (beta - self._beta)
+        psi_d = wrap_angle(g["psi_d"] - d.crab_gain * self._beta)
         n_cmd, psi_r, _ = self.heading.step(psi_d, psi, r, dt)
         x_cmd, _ = self.speed.step(g["U_d"], u, dt)
+        # Virtual rudder: no surge thrust, no steering (see transit_steer_ratio).
+        x_cmd = max(x_cmd, d.steer_margin * abs(n_cmd) / self.steer_ratio, d.transit_min_surge_n)
         nan3 = np.full(3, np.nan)
-        return {"tau": np.array([x_cmd, 0.0, n_cmd]), "alloc_mode": "transit",
+        y_cmd = -d.sway_damping_n_s_m * v
+        return {"tau": np.array([x_cmd, y_cmd, n_cmd]), "alloc_mode": "transit",
                 "mode": MotionMode.PATH_FOLLOWING, "psi_d": psi_d, "psi_ref": psi_r,
                 "U_d": g["U_d"], "cross_track_m": g["cross_track_m"], "wp_index": g["wp_index"],
                 "waypoints_reached": g["waypoints_reached"], "finished": False,

@@ -1,0 +1,164 @@
+"""PNG plots of a closed-loop log: track, speeds, thrusters, wrench.
+
+All figures use matplotlib's Agg backend and are written atomically
+(temporary file + rename) by :func:`write_plots`.
+"""
+from __future__ import annotations
+
+import math
+import os
+import tempfile
+from pathlib import Path as FilePath
+
+import numpy as np
+
+__all__ = ["write_plots", "plot_track", "plot_speeds", "plot_thrusters", "plot_wrench",
+           "vessel_outline"]
+
+
+def _plt():
+    import matplotlib
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def vessel_outline(north: float, east: float, psi: float, length: float, beam: float) -> np.ndarray:
+    """Closed hull outline in {n} [east, north] for plotting, shape (6, 2) (a pointed box)."""
+    L, B = length / 2.0, beam / 2.0
+    body = np.array([[L, 0.0], [0.6 * L, B], [-L, B], [-L, -B], [0.6 * L, -B], [L, 0.0]])  # (x, y) in {b}
+    c, s = math.cos(psi), math.sin(psi)
+    n = north + c * body[:, 0] - s * body[:, 1]
+    e = east + s * body[:, 0] + c * body[:, 1]
+    return np.column_stack([e, n])
+
+
+def _save(fig, path) -> None:
+    path = FilePath(path)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=".png", dir=path.parent)
+    os.close(fd)
+    try:
+        fig.savefig(tmp, dpi=110)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def plot_track(log, scenario, params, path):
+    """Track in {n} (east right, north up, equal axes) over waypoints/set-point, hull outlines."""
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(7, 7))
+    ax.plot(log["east"], log["north"], "-", color="tab:blue", lw=1.5, label="true track")
+    ax.plot(log["east_hat"], log["north_hat"], ":", color="tab:orange", lw=1.0, label="estimate")
+    if scenario.path is not None:
+        wp = scenario.path.waypoints
+        R = scenario.path.acceptance_radius
+        ax.plot(wp[:, 1], wp[:, 0], "k--", lw=1.0, label="path")
+        for i, (n, e) in enumerate(wp):
+            ax.add_patch(plt.Circle((e, n), R, fill=False, ls=":", color="gray"))
+            ax.annotate(f"wp{i}", (e, n), textcoords="offset points", xytext=(6, 6), fontsize=8)
+    if scenario.is_dp:
+        sp = scenario.control.setpoint
+        ax.plot(sp[1], sp[0], "r+", ms=14, mew=2, label="set-point")
+    h = params.hull
+    n_rows = len(log)
+    if n_rows:
+        span = max(np.ptp(log["north"]), np.ptp(log["east"]), 1.0)
+        every = max(1, n_rows // 12)
+        for k in list(range(0, n_rows, every)) + [n_rows - 1]:
+            o = vessel_outline(log["north"][k], log["east"][k], log["psi"][k], h.length_m, h.beam_m)
+            ax.plot(o[:, 0], o[:, 1], color="tab:blue", lw=0.8, alpha=0.7 if span > 20 else 0.4)
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("east [m]")
+    ax.set_ylabel("north [m]")
+    ax.set_title(f"{scenario.name}: track in {{n}}")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize=8)
+    fig.tight_layout()
+    _save(fig, path)
+    plt.close(fig)
+
+
+def plot_speeds(log, scenario, path):
+    """Surge/sway speed (true, estimate, command), yaw rate, heading vs desired, cross-track."""
+    plt = _plt()
+    t = log["t"]
+    fig, axs = plt.subplots(4, 1, figsize=(9, 9), sharex=True)
+    axs[0].plot(t, log["u"], label="u")
+    axs[0].plot(t, log["u_hat"], ":", label="u_hat")
+    axs[0].plot(t, log["U_d"], "--", label="U_d")
+    axs[0].plot(t, log["v"], label="v")
+    axs[0].set_ylabel("[m/s]")
+    axs[1].plot(t, np.degrees(log["r"]), label="r")
+    axs[1].set_ylabel("[deg/s]")
+    axs[2].plot(t, np.degrees(log["psi"]), label="psi")
+    axs[2].plot(t, np.degrees(log["psi_d"]), "--", label="psi_d")
+    axs[2].set_ylabel("[deg]")
+    if scenario.is_dp:
+        sp = scenario.control.setpoint
+        axs[3].plot(t, np.hypot(log["north"] - sp[0], log["east"] - sp[1]), label="position error")
+    else:
+        axs[3].plot(t, log["cross_track_m"], label="cross-track (active leg)")
+    axs[3].set_ylabel("[m]")
+    axs[3].set_xlabel("t [s]")
+    for a in axs:
+        a.grid(True, alpha=0.3)
+        a.legend(loc="upper right", fontsize=8)
+    axs[0].set_title(f"{scenario.name}: speeds, heading, errors")
+    fig.tight_layout()
+    _save(fig, path)
+    plt.close(fig)
+
+
+def plot_thrusters(log, params, path):
+    """Thrust [N] and azimuth [deg] of each thruster (actual and command), with limits."""
+    plt = _plt()
+    t = log["t"]
+    tp = params.thrusters
+    fig, axs = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
+    for i in range(1, tp.n + 1):
+        line, = axs[0].plot(t, log[f"f{i}"], label=f"f{i}")
+        axs[0].plot(t, log[f"f_cmd{i}"], ":", color=line.get_color())
+        axs[1].plot(t, np.degrees(log[f"a{i}"]), color=line.get_color(), label=f"a{i}")
+    for lim in (tp.thrust_max_n, -tp.thrust_max_n):
+        axs[0].axhline(lim, color="r", lw=0.8, ls="--")
+    axs[0].set_ylabel("thrust [N] (dotted: command)")
+    axs[1].set_ylabel("azimuth [deg]")
+    axs[1].set_xlabel("t [s]")
+    for a in axs:
+        a.grid(True, alpha=0.3)
+        a.legend(loc="upper right", fontsize=8, ncol=4)
+    fig.tight_layout()
+    _save(fig, path)
+    plt.close(fig)
+
+
+def plot_wrench(log, path):
+    """Desired wrench (after arbitration) vs what the allocation achieves and what acts."""
+    plt = _plt()
+    t = log["t"]
+    fig, axs = plt.subplots(3, 1, figsize=(9, 7), sharex=True)
+    for a, key, unit in zip(axs, "xyn", ("X [N]", "Y [N]", "N [N m]")):
+        a.plot(t, log[f"tau_d_{key}"], "k-", lw=1.0, label="desired")
+        a.plot(t, log[f"tau_alloc_{key}"], "--", label="allocated")
+        a.plot(t, log[f"tau_{key}"], ":", label="acting (thruster state)")
+        a.set_ylabel(unit)
+        a.grid(True, alpha=0.3)
+        a.legend(loc="upper right", fontsize=8)
+    axs[-1].set_xlabel("t [s]")
+    fig.tight_layout()
+    _save(fig, path)
+    plt.close(fig)
+
+
+def write_plots(out_dir, log, scenario, params) -> dict:
+    """Write ``track.png``, ``speeds.png``, ``thrusters.png`` and ``wrench.png``; returns the paths."""
+    out_dir = FilePath(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    paths = {k: out_dir / f"{k}.png" for k in ("track", "speeds", "thrusters", "wrench")}
+    plot_track(log, scenario, params, paths["track"])
+    plot_speeds(log, scenario, paths["speeds"])
+    plot_thrusters(log, params, paths["thrusters"])
+    plot_wrench(log, paths["wrench"])
+    return paths

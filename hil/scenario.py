@@ -1,0 +1,332 @@
+"""Closed-loop scenarios: a strict YAML format and its frozen dataclass.
+
+A scenario says how long to simulate, at which steps, from which initial
+state, in which current, with which sensors and what the motion controller
+is told to do. Example (``scenarios/dp_hold.yaml``)::
+
+    name: dp_hold
+    description: free text (optional)
+    duration_s: 180.0
+    dt_s: 0.05               # control step [s] (20 Hz); > 0
+    plant_substeps: 1        # RK4 sub-steps of the plant per control step; >= 1
+    vessel: null             # optional vessel parameter file (relative to this file)
+    seed: 7                  # seeds the sensor noise
+    initial:                 # true initial state
+      north_m: 5.0
+      east_m: 5.0
+      heading_deg: 20.0
+      u_m_s: 0.0             # optional, default 0 (also v_m_s, r_deg_s)
+      azimuth_deg: [...]     # optional (4 values); default: the transit angles
+    current:                 # optional; direction the water comes FROM
+      speed_m_s: 0.2
+      from_deg: 90.0         # 0 = from north, 90 = from east
+    sensors:                 # optional; noise-free by default
+      gnss_rate_hz: 5.0
+      gnss_noise_std_m: 0.05
+      compass_rate_hz: 10.0
+      compass_noise_std_deg: 0.2
+    control:
+      mode: dp               # dp | path
+      setpoint: {north_m: 0.0, east_m: 0.0, heading_deg: 0.0}      # mode dp
+      # mode path instead:
+      # waypoints: [[0, 0], [60, 0], ...]   # [north, east] in {n} [m]
+      # speed_kn: 2.0                       # one number, or one per leg
+      # acceptance_radius_m: 7.5            # optional
+      # lookahead_m: 10.0                   # optional
+
+Loading is strict: an unknown key, a missing field, a NaN, a non-positive
+step, or a waypoint leg not longer than the acceptance radius raises
+:class:`~vessel_model.config.ConfigError` naming the file and the key.
+
+Extending the format
+--------------------
+A tool that adds its own top-level sections (e.g. the human-in-the-loop demo
+with ``alert``, ``operator``, ``blend``, ``scene``, ``selector``) loads the
+YAML mapping itself, pops its own keys, and passes the rest here::
+
+    data = load_yaml(path)
+    mine = {k: data.pop(k) for k in ("alert", "operator") if k in data}
+    scenario = Scenario.from_dict(data, source=path)
+
+so every key is still checked by exactly one owner.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from enum import Enum
+from pathlib import Path as FilePath
+
+import numpy as np
+
+from guidance.navigation import SensorConfig
+from guidance.path import DEFAULT_ACCEPTANCE_RADIUS_M, DEFAULT_LOOKAHEAD_M, Path
+from vessel_model import KNOT, VesselParams, load_params, milliampere
+from vessel_model.config import (ConfigError, as_array, as_float, load_yaml, reject_unknown,
+                                 require)
+
+__all__ = ["Scenario", "ControlMode", "InitialState", "CurrentConfig", "ControlConfig"]
+
+TOP_KEYS = ("name", "description", "duration_s", "dt_s", "plant_substeps", "vessel", "seed",
+            "initial", "current", "sensors", "control")
+
+
+class ControlMode(Enum):
+    """What the motion controller is told at t = 0."""
+
+    PATH = "path"
+    DP = "dp"
+
+
+@dataclass(frozen=True)
+class InitialState:
+    """True initial state of the vessel.
+
+    ``north_m``, ``east_m`` [m] in {n}; ``heading_deg`` [deg]; ``u_m_s``,
+    ``v_m_s`` [m/s]; ``r_deg_s`` [deg/s]; ``azimuth_deg`` (n,) [deg] or None
+    (the transit angles of the vessel parameters).
+    """
+
+    north_m: float
+    east_m: float
+    heading_deg: float
+    u_m_s: float = 0.0
+    v_m_s: float = 0.0
+    r_deg_s: float = 0.0
+    azimuth_deg: tuple | None = None
+
+    @property
+    def x(self) -> np.ndarray:
+        """State [N, E, psi, u, v, r], shape (6,) [m, m, rad, m/s, m/s, rad/s]."""
+        return np.array([self.north_m, self.east_m, math.radians(self.heading_deg),
+                         self.u_m_s, self.v_m_s, math.radians(self.r_deg_s)])
+
+
+@dataclass(frozen=True)
+class CurrentConfig:
+    """Uniform, constant ocean current.
+
+    ``speed_m_s`` [m/s] >= 0; ``from_deg`` [deg]: the compass direction the
+    water comes from (90 = from the east, so the water moves west).
+    """
+
+    speed_m_s: float = 0.0
+    from_deg: float = 0.0
+
+    @property
+    def velocity_n(self) -> np.ndarray:
+        """Water velocity in {n} [north, east] [m/s], shape (2,)."""
+        a = math.radians(self.from_deg)
+        return np.array([-self.speed_m_s * math.cos(a), -self.speed_m_s * math.sin(a)])
+
+
+@dataclass(frozen=True)
+class ControlConfig:
+    """The order given to the motion controller.
+
+    Mode ``path``: ``waypoints`` (n, 2) [m] in {n}, ``speeds_m_s`` (n-1,) (from
+    ``speed_kn`` at the edge), ``acceptance_radius_m``, ``lookahead_m``.
+    Mode ``dp``: ``setpoint`` (north [m], east [m], heading [rad]).
+    """
+
+    mode: ControlMode
+    path: Path | None = None
+    lookahead_m: float = DEFAULT_LOOKAHEAD_M
+    setpoint: tuple | None = None
+
+
+def _parse_initial(d, src, n_thr) -> InitialState:
+    key = "initial"
+    if not isinstance(d, dict):
+        raise ConfigError(src, key, f"expected a mapping, got {d!r}")
+    reject_unknown(d, InitialState.__dataclass_fields__, src, "initial.")
+    kw = {k: as_float(require(d, k, src, "initial."), f"initial.{k}", src)
+          for k in ("north_m", "east_m", "heading_deg")}
+    for k in ("u_m_s", "v_m_s", "r_deg_s"):
+        if k in d:
+            kw[k] = as_float(d[k], f"initial.{k}", src)
+    if d.get("azimuth_deg") is not None:
+        kw["azimuth_deg"] = tuple(as_array(d["azimuth_deg"], "initial.azimuth_deg", (n_thr,), src).tolist())
+    return InitialState(**kw)
+
+
+def _parse_current(d, src) -> CurrentConfig:
+    if d is None:
+        return CurrentConfig()
+    if not isinstance(d, dict):
+        raise ConfigError(src, "current", f"expected a mapping, got {d!r}")
+    reject_unknown(d, ("speed_m_s", "from_deg"), src, "current.")
+    return CurrentConfig(
+        speed_m_s=as_float(d.get("speed_m_s", 0.0), "current.speed_m_s", src, min_value=0.0),
+        from_deg=as_float(d.get("from_deg", 0.0), "current.from_deg", src))
+
+
+def _parse_sensors(d, src) -> SensorConfig:
+    if d is None:
+        return SensorConfig()
+    if not isinstance(d, dict):
+        raise ConfigError(src, "sensors", f"expected a mapping, got {d!r}")
+    fields = SensorConfig.__dataclass_fields__
+    reject_unknown(d, fields, src, "sensors.")
+    kw = {}
+    for k, v in d.items():
+        if k.endswith("_rate_hz"):
+            kw[k] = as_float(v, f"sensors.{k}", src, positive=True)
+        else:
+            kw[k] = as_float(v, f"sensors.{k}", src, min_value=0.0)
+    return SensorConfig(**kw)
+
+
+_DP_KEYS = ("mode", "setpoint")
+_PATH_KEYS = ("mode", "waypoints", "speed_kn", "acceptance_radius_m", "lookahead_m")
+
+
+def _parse_control(d, src) -> ControlConfig:
+    if not isinstance(d, dict):
+        raise ConfigError(src, "control", f"expected a mapping, got {d!r}")
+    raw = require(d, "mode", src, "control.")
+    try:
+        mode = ControlMode(raw)
+    except ValueError:
+        raise ConfigError(src, "control.mode", f"expected one of {[m.value for m in ControlMode]}, got {raw!r}") from None
+    if mode is ControlMode.DP:
+        reject_unknown(d, _DP_KEYS, src, "control.")
+        sp = require(d, "setpoint", src, "control.")
+        if not isinstance(sp, dict):
+            raise ConfigError(src, "control.setpoint", f"expected a mapping, got {sp!r}")
+        reject_unknown(sp, ("north_m", "east_m", "heading_deg"), src, "control.setpoint.")
+        vals = [as_float(require(sp, k, src, "control.setpoint."), f"control.setpoint.{k}", src)
+                for k in ("north_m", "east_m", "heading_deg")]
+        return ControlConfig(mode=mode, setpoint=(vals[0], vals[1], math.radians(vals[2])))
+    reject_unknown(d, _PATH_KEYS, src, "control.")
+    wp = require(d, "waypoints", src, "control.")
+    spd = require(d, "speed_kn", src, "control.")
+    if isinstance(spd, (list, tuple)):
+        speeds = as_array(spd, "control.speed_kn", (None,), src) * KNOT
+    else:
+        speeds = as_float(spd, "control.speed_kn", src, positive=True) * KNOT
+    R = as_float(d.get("acceptance_radius_m", DEFAULT_ACCEPTANCE_RADIUS_M), "control.acceptance_radius_m",
+                 src, positive=True)
+    L = as_float(d.get("lookahead_m", DEFAULT_LOOKAHEAD_M), "control.lookahead_m", src, positive=True)
+    if isinstance(spd, (list, tuple)):
+        # Per-leg speeds: check the count here so the error names speed_kn.
+        n_wp = len(wp) if isinstance(wp, (list, tuple)) else 0
+        if n_wp >= 2 and len(spd) != n_wp - 1:
+            raise ConfigError(src, "control.speed_kn",
+                              f"expected one speed per leg ({n_wp - 1}), got {len(spd)}")
+        for i, s in enumerate(speeds):
+            if s <= 0:
+                raise ConfigError(src, f"control.speed_kn[{i}]", f"expected a positive speed, got {spd[i]!r}")
+    path = Path(wp, speeds, acceptance_radius=R, source=src, key="control.waypoints")
+    return ControlConfig(mode=mode, path=path, lookahead_m=L)
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A closed-loop scenario (see the module docstring for the YAML format).
+
+    Attributes
+    ----------
+    name : str
+    duration_s : float
+        Simulated time [s] > 0.
+    dt_s : float
+        Control step [s] > 0 (default 0.05 s, 20 Hz).
+    plant_substeps : int
+        RK4 sub-steps of the plant per control step (>= 1).
+    vessel_file : str or None
+        Vessel parameter file (resolved path), None for milliAmpere1.
+    seed : int
+        Seed of every random source of the run.
+    initial : InitialState
+    current : CurrentConfig
+    sensors : SensorConfig
+    control : ControlConfig
+    description : str
+    source : str
+        File the scenario came from.
+    """
+
+    name: str
+    duration_s: float
+    initial: InitialState
+    control: ControlConfig
+    dt_s: float = 0.05
+    plant_substeps: int = 1
+    vessel_file: str | None = None
+    seed: int = 0
+    current: CurrentConfig = field(default_factory=CurrentConfig)
+    sensors: SensorConfig = field(default_factory=SensorConfig)
+    description: str = ""
+    source: str = "<memory>"
+
+    # --- loading -----------------------------------------------------------
+    @classmethod
+    def from_yaml(cls, path) -> "Scenario":
+        """Load and check a scenario file (raises ConfigError naming file and key)."""
+        return cls.from_dict(load_yaml(path), source=path)
+
+    @classmethod
+    def from_dict(cls, data, source=None) -> "Scenario":
+        """Build a scenario from a mapping (e.g. what is left after popping extra sections).
+
+        Relative ``vessel`` paths are resolved against the directory of ``source``.
+        """
+        src = "<input>" if source is None else str(source)
+        if not isinstance(data, dict):
+            raise ConfigError(src, None, f"expected a mapping at the top level, got {type(data).__name__}")
+        reject_unknown(data, TOP_KEYS, src)
+        name = require(data, "name", src)
+        if not isinstance(name, str) or not name:
+            raise ConfigError(src, "name", f"expected a non-empty string, got {name!r}")
+        desc = data.get("description", "")
+        if not isinstance(desc, str):
+            raise ConfigError(src, "description", f"expected a string, got {desc!r}")
+        duration = as_float(require(data, "duration_s", src), "duration_s", src, positive=True)
+        dt = as_float(data.get("dt_s", 0.05), "dt_s", src, positive=True)
+        if dt > duration:
+            raise ConfigError(src, "dt_s", f"expected a step no longer than duration_s ({duration}), got {dt}")
+        n_sub = data.get("plant_substeps", 1)
+        if isinstance(n_sub, bool) or not isinstance(n_sub, int) or n_sub < 1:
+            raise ConfigError(src, "plant_substeps", f"expected an integer >= 1, got {n_sub!r}")
+        seed = data.get("seed", 0)
+        if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+            raise ConfigError(src, "seed", f"expected an integer >= 0, got {seed!r}")
+        vessel_file = data.get("vessel")
+        params = milliampere()
+        if vessel_file is not None:
+            if not isinstance(vessel_file, str):
+                raise ConfigError(src, "vessel", f"expected a file name, got {vessel_file!r}")
+            vp = FilePath(vessel_file)
+            if not vp.is_absolute() and source is not None:
+                vp = FilePath(source).parent / vp
+            if not vp.is_file():
+                raise ConfigError(src, "vessel", f"vessel parameter file {vp} not found")
+            params = load_params(vp)
+            vessel_file = str(vp)
+        initial = _parse_initial(require(data, "initial", src), src, params.thrusters.n)
+        current = _parse_current(data.get("current"), src)
+        sensors = _parse_sensors(data.get("sensors"), src)
+        control = _parse_control(require(data, "control", src), src)
+        return cls(name=name, description=desc, duration_s=duration, dt_s=dt, plant_substeps=n_sub,
+                   vessel_file=vessel_file, seed=seed, initial=initial, current=current,
+                   sensors=sensors, control=control, source=src)
+
+    # --- derived ----------------------------------------------------------
+    @property
+    def n_steps(self) -> int:
+        """Number of control steps (rows of the log)."""
+        return int(math.floor(self.duration_s / self.dt_s + 1e-9))
+
+    def params(self) -> VesselParams:
+        """The vessel parameters of this scenario (milliAmpere1 unless ``vessel`` is set)."""
+        return milliampere() if self.vessel_file is None else load_params(self.vessel_file)
+
+    @property
+    def path(self) -> Path | None:
+        """The voyage plan (mode path) or None."""
+        return self.control.path
+
+    @property
+    def is_dp(self) -> bool:
+        return self.control.mode is ControlMode.DP
