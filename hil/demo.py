@@ -473,16 +473,17 @@ def transient_runs(config: BlendConfig, rate_hz: float, out_dir, params=None) ->
     U = p.speeds.anomaly_m_s
     arb0 = Arbiter(config, p)
     fs = arb0.full_scale
-    push = [0.0, 0.25 * fs[1], 0.2 * fs[2]]
+    push = [0.0, 0.1 * fs[1], 0.04 * fs[2]]  # a sideways nudge to starboard with a little turn
     t0 = 10.0
+    t_rel = t0 + T + 2.0  # full override is reached, then held for 2 s
     profiles = {
-        "push_release": [{"start_s": t0, "end_s": t0 + 2 * T + 4.0, "tau_h": push}],
-        "loss_of_signal": [{"start_s": t0, "end_s": t0 + 2 * T + 4.0, "tau_h": push},
-                           {"start_s": t0 + 2 * T + 4.0, "end_s": 1e9, "signal": "lost"}],
-        "retouch": [{"start_s": t0, "end_s": t0 + 2 * T + 4.0, "tau_h": push},
-                    {"start_s": t0 + 4 * T + 4.0 + 0.5 * T, "end_s": t0 + 5 * T + 6.0, "tau_h": push}],
+        "push_release": [{"start_s": t0, "end_s": t_rel, "tau_h": push}],
+        "loss_of_signal": [{"start_s": t0, "end_s": t_rel, "tau_h": push},
+                           {"start_s": t_rel, "end_s": 1e9, "signal": "lost"}],
+        "retouch": [{"start_s": t0, "end_s": t_rel, "tau_h": push},
+                    {"start_s": t_rel + 1.5 * T, "end_s": t_rel + 2.5 * T, "tau_h": push}],
     }
-    duration = t0 + 8 * T + 40.0
+    duration = t0 + 8 * T + 90.0
     scen = Scenario.from_dict({
         "name": "override_transient", "duration_s": duration, "dt_s": dt, "seed": 1,
         "initial": {"north_m": 0.0, "east_m": 0.0, "heading_deg": 0.0, "u_m_s": U},
@@ -501,7 +502,8 @@ def transient_runs(config: BlendConfig, rate_hz: float, out_dir, params=None) ->
         t = log["t"]
         res = {"events": arb.events,
                "max_cross_track_m": float(np.nanmax(np.abs(log["cross_track_m"]))),
-               "max_heading_deviation_deg": float(np.degrees(np.abs(np.unwrap(log["psi"]))).max())}
+               "max_heading_deviation_deg": float(np.degrees(np.abs(np.unwrap(log["psi"]))).max()),
+               "t_release_s": t_rel}
         if "autonomy_resumed" in ev:
             after = t >= ev["autonomy_resumed"]
             e_after = np.abs(log["cross_track_m"][after])
@@ -511,7 +513,8 @@ def transient_runs(config: BlendConfig, rate_hz: float, out_dir, params=None) ->
                 if settled.size else None
         d = np.abs(np.diff(td, axis=0)).max(axis=1)
         edge = np.diff(log["joystick_active"]) != 0
-        res["largest_tau_d_step_outside_edges"] = float(d[~edge].max()) if (~edge).any() else 0.0
+        inner = ~edge & (t[1:] >= 0.5 * t0)  # after the autopilots' start-up transient
+        res["largest_tau_d_step_outside_edges"] = float(d[inner].max()) if inner.any() else 0.0
         results[name] = res
     path = FilePath(out_dir) / "transients_los.png"
     roc_view.plot_transients(logs, config, path)

@@ -262,11 +262,12 @@ def plot_transients(logs: dict, config, path) -> None:
     """Cross-track error, heading, alpha and tau_d of each transient run."""
     plt = _plt()
     fig, axs = plt.subplots(4, 1, figsize=(10, 9), sharex=True)
-    for name, (log, events) in logs.items():
+    styles = ("-", "--", "-.", ":")
+    for i, (name, (log, events)) in enumerate(logs.items()):
         t = log["t"]
-        line, = axs[0].plot(t, log["cross_track_m"], lw=1.2, label=name.replace("_", " "))
+        line, = axs[0].plot(t, log["cross_track_m"], lw=1.4, ls=styles[i % 4], label=name.replace("_", " "))
         c = line.get_color()
-        axs[1].plot(t, np.degrees(log["psi"]), lw=1.2, color=c)
+        axs[1].plot(t, np.degrees(np.unwrap(log["psi"])), lw=1.2, color=c)
         axs[2].plot(t, log["alpha"], lw=1.4, color=c)
         axs[2].fill_between(t, 0, 1, where=log["joystick_active"] > 0.5, step="post", color=c, alpha=0.08)
         axs[3].plot(t, log["tau_d_n"], lw=1.0, color=c)

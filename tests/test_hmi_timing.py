@@ -85,3 +85,21 @@ def test_override_timing_cli_writes_timing_json(tmp_path):
 def test_override_timing_cli_rejects_bad_arguments(tmp_path, argv, capsys):
     assert main(["override-timing", *argv, "--no-transients", "--out", str(tmp_path / "x")]) == 2
     assert "error" in capsys.readouterr().err
+
+
+def test_closed_loop_transients_loss_of_signal_equals_release(tmp_path):
+    """On the real closed loop, a lost link behaves exactly like letting go (hands-off), never a jump."""
+    from hil.demo import transient_runs
+
+    cfg = BlendConfig(transition_time_s=2.0)
+    res = transient_runs(cfg, 10.0, tmp_path)
+    runs = res["runs"]
+    a, b = runs["push_release"], runs["loss_of_signal"]
+    assert a["max_cross_track_m"] == pytest.approx(b["max_cross_track_m"], rel=1e-12)
+    names = [e["event"] for e in b["events"]]
+    assert names == ["override_started", "full_override", "released", "autonomy_resumed"]
+    rel = [e for e in b["events"] if e["event"] == "released"][0]
+    assert rel["phase_out_start_s"] - rel["t"] == pytest.approx(2.0, abs=1e-6)
+    assert "retouch" in [e["event"] for e in runs["retouch"]["events"]]
+    assert all(r["max_cross_track_m"] < 10.0 for r in runs.values())  # a nudge, not a loss of the path
+    assert (tmp_path / "transients_los.png").stat().st_size > 20_000
