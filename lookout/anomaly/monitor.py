@@ -192,6 +192,7 @@ class AnomalyMonitor:
                              "recalibrate with this embedder")
         self.cache = cache
         self.embedder = embedder
+        self._cache_unit = _unit(cache.embeddings).astype(np.float32)
         self._last = {"score": 0.0, "anomalous": False, "threshold": cache.threshold}
 
     @property
@@ -202,8 +203,11 @@ class AnomalyMonitor:
         captions = [str(c) for c in captions]
         if not captions:
             return []
+        from .embedder import _single_thread_blas
+
         e = self.embedder.embed(captions)
-        sim = _unit(e) @ _unit(self.cache.embeddings).T
+        with _single_thread_blas():   # a (M x d) by (d x N) product: threads only cost here
+            sim = _unit(e).astype(np.float32) @ self._cache_unit.T
         best = sim.argmax(axis=1)
         s = 1.0 - sim[np.arange(len(captions)), best]
         return [AnomalyScore(caption=c, score=float(si), threshold=self.threshold, anomalous=bool(si > self.threshold),
