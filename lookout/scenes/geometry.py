@@ -81,6 +81,7 @@ class SceneObject:
     hazard_index: int | None = None
     sort_bias: float = 0.0
     occludes_water: bool = True
+    group: int | None = None      # objects of one group are ordered by distance only (quay walls: -1)
 
 
 # ------------------------------------------------------------------ helpers
@@ -196,9 +197,10 @@ def build_objects(scene: Scene) -> list[SceneObject]:
         objs.append(SceneObject("quay", Layer.LAND_TOP, poly, [top]))
         for i in range(len(poly)):
             p0, p1 = poly[i], poly[(i + 1) % len(poly)]
-            for a, b in _split_segment(p0, p1, 6.0):
+            # segments only for distance haze; walls are never ordered against each other (group -1)
+            for a, b in _split_segment(p0, p1, 40.0):
                 face = _wall(a, b, 0.0, -q.height_m, q.wall_colour, _outward(p0, p1))
-                objs.append(SceneObject("quay_wall", Layer.LAND, np.array([a, b]), [face]))
+                objs.append(SceneObject("quay_wall", Layer.LAND, np.array([a, b]), [face], group=-1))
                 # dark fender strip / tide line at the waterline
                 strip = _wall(a, b, 0.0, -min(0.35, q.height_m * 0.3), np.asarray(q.wall_colour) * 0.45,
                               _outward(p0, p1))
@@ -213,23 +215,11 @@ def build_objects(scene: Scene) -> list[SceneObject]:
         d = p.end - p.start
         L = float(np.linalg.norm(d))
         heading = math.atan2(d[1], d[0])
-        chunks = _split_segment(p.start, p.end, 4.0)
         side = np.asarray(p.colour) * 0.7
-        for k, (a, b) in enumerate(chunks):
-            rect = _ccw(_rect((a + b) / 2, heading, np.linalg.norm(b - a), p.width_m))
-            faces = []
-            axis = d / L
-            for i in range(4):
-                e0, e1 = rect[i], rect[(i + 1) % 4]
-                n = _outward(e0, e1)
-                along = n[0] * axis[0] + n[1] * axis[1]
-                if along < -0.7 and k != 0:                 # inner chunk ends are hidden
-                    continue
-                if along > 0.7 and k != len(chunks) - 1:
-                    continue
-                faces.append(_wall(e0, e1, 0.0, -p.height_m, side, n))
-            faces.append(_flat(rect, -p.height_m, p.colour))
-            objs.append(SceneObject("pier", Layer.WATER, rect, faces))
+        rect = _ccw(_rect((p.start + p.end) / 2, heading, L, p.width_m))
+        faces = [_wall(rect[i], rect[(i + 1) % 4], 0.0, -p.height_m, side) for i in range(4)]
+        faces.append(_flat(rect, -p.height_m, p.colour))
+        objs.append(SceneObject("pier", Layer.WATER, rect, faces))
 
     boat_objs = []
     for b in scene.boats:

@@ -21,14 +21,16 @@ import numpy as np
 
 __all__ = ["FootprintSet", "draw_order"]
 
-_PAD = 12
+_PAD = 8
 
 
 class FootprintSet:
     """Convex footprints (n_obj, PAD, 2) and their separating axes (n_obj, 2 PAD, 2), padded."""
 
-    def __init__(self, footprints):
+    def __init__(self, footprints, groups=None):
         n = len(footprints)
+        self.groups = np.array([-2 - i if g is None else g for i, g in enumerate(groups)]) if groups is not None \
+            else -2 - np.arange(n)
         self.verts = np.zeros((n, _PAD, 2))
         self.axes = np.zeros((n, _PAD, 2))
         for i, fp in enumerate(footprints):
@@ -100,6 +102,8 @@ def draw_order(fs: FootprintSet, members, boxes, cam_xy, key) -> list:
     b = boxes[members]
     ov = ((b[:, None, 0] <= b[None, :, 2]) & (b[None, :, 0] <= b[:, None, 2]) &
           (b[:, None, 1] <= b[None, :, 3]) & (b[None, :, 1] <= b[:, None, 3]))
+    g = fs.groups[members]
+    ov &= g[:, None] != g[None, :]
     ii, jj = np.nonzero(np.triu(ov, 1))
     if len(ii) == 0:
         return members[np.argsort(-key[members], kind="stable")].tolist()

@@ -162,8 +162,22 @@ def _camera_geometry(cam: Camera) -> dict:
     y = cam.r_cb[1] + lam * r[..., 1]
     far = np.hypot(x, y)
     scale = np.where(far > 3000.0, 3000.0 / np.maximum(far, 1e-9), 1.0) * wz
+    # the same on a half-resolution grid of the water rows (pixel centres u = 2j + 0.5, v = v0 + 2i + 0.5)
+    hh, wh = (H - v0 + 1) // 2, (W + 1) // 2
+    uh, vh = np.meshgrid(2.0 * np.arange(wh) + 0.5, v0 + 2.0 * np.arange(hh) + 0.5)
+    rh = cam.rays_body(np.stack([uh, vh], axis=-1))
+    wh_ = rh[..., 2] > 1e-5
+    lamh = np.where(wh_, -cam.r_cb[2] / np.where(wh_, rh[..., 2], 1.0), 0.0)
+    xh = cam.r_cb[0] + lamh * rh[..., 0]
+    yh = cam.r_cb[1] + lamh * rh[..., 1]
+    farh = np.hypot(xh, yh)
+    scaleh = np.where(farh > 3000.0, 3000.0 / np.maximum(farh, 1e-9), 1.0) * wh_
+    elevh = np.degrees(np.arcsin(np.clip(-rh[..., 2], -1.0, 1.0)))
     geo = {"water": water, "v0": v0, "lut_index": lut_index,
-           "x": np.ascontiguousarray(x * scale, dtype=np.float32), "y": np.ascontiguousarray(y * scale, dtype=np.float32)}
+           "xh": np.ascontiguousarray(xh * scaleh, dtype=np.float32),
+           "yh": np.ascontiguousarray(yh * scaleh, dtype=np.float32),
+           "lut_index_h": np.clip(np.round((elevh + 90.0) / _LUT_STEP_DEG), 0, _LUT_N - 1).astype(np.int32)}
+    del x, y, scale
     if len(_GEOMETRY) > 8:
         _GEOMETRY.clear()
     _GEOMETRY[key] = (cam, geo)
@@ -230,8 +244,9 @@ class SceneRenderer:
         self._edge_starts = np.searchsorted(owner, np.arange(len(self._objects)))
         self._layers = np.array([o.layer for o in self._objects])
         self._face_owner = np.array([oi for oi, _ in meta], dtype=np.intp)
-        self._fs = FootprintSet([o.footprint for o in self._objects])
+        self._fs = FootprintSet([o.footprint for o in self._objects], [o.group for o in self._objects])
         self._hazard_proxies = []
+        self._hazard_objects = {o.hazard_index: (i, o) for i, o in enumerate(self._objects) if o.hazard_index is not None}
         for oi, o in enumerate(self._objects):
             if o.hazard_index is None:
                 continue
@@ -290,9 +305,9 @@ class SceneRenderer:
         wb *= (1.0 + streak * famp_lut[idx[v0:]])[..., None]
         self._bg_sky = np.clip(bg[:v0], 0, 255).astype(np.uint8)
         self._bg_water = np.ascontiguousarray(wb)
-        self._water_x, self._water_y = g["x"], g["y"]
-        self._amp_fine = fine_lut[idx[v0:]]
-        self._amp_coarse = coarse_lut[idx[v0:]]
+        self._water_x, self._water_y = g["xh"], g["yh"]
+        self._amp_fine = fine_lut[g["lut_index_h"]]
+        self._amp_coarse = coarse_lut[g["lut_index_h"]]
         self._texel_m = sc.water.ripple_scale_m / 12.0
         self._tex_fine = _ripple_texture(sc.seed, 256, self._texel_m, sc.water.ripple_scale_m)
         self._tex_coarse = _ripple_texture(sc.seed + 1, 256, self._texel_m * 4, sc.water.ripple_scale_m * 6)
@@ -340,6 +355,7 @@ class SceneRenderer:
                            cv2.INTER_LINEAR, borderMode=cv2.BORDER_WRAP)
             r = cv2.add(r, cv2.multiply(r2, self._amp_coarse))
             r = cv2.add(r, 1.0)
+            r = cv2.resize(r, (W, H - v0), interpolation=cv2.INTER_LINEAR)
             wat = cv2.multiply(self._bg_water, cv2.cvtColor(r, cv2.COLOR_GRAY2RGB))
             img[v0:] = cv2.convertScaleAbs(wat)   # values are >= 0: saturating cast to uint8
 
@@ -394,7 +410,8 @@ class SceneRenderer:
                      0, 1)
         ed = np.linalg.norm(self._ea + tt[:, None] * ab - p[None], axis=1)
         od = np.minimum.reduceat(ed, self._edge_starts) + self._bias
-        boxes = self._object_boxes(proj, zmin, zmax, show, M, t, W, H)
+        boxes, fb = self._object_boxes(proj, zmin, zmax, show, M, t, W, H)
+        show &= (fb[:, 2] >= 0) & (fb[:, 0] <= W - 1) & (fb[:, 3] >= 0) & (fb[:, 1] <= H - 1)
         order = []
         for layer in (Layer.SKYLINE, Layer.LAND_TOP, Layer.LAND, Layer.WATER):
             members = np.nonzero((self._layers == layer) & (boxes[:, 2] >= 0) & (boxes[:, 0] <= W - 1)
@@ -417,13 +434,14 @@ class SceneRenderer:
                 a, n = self._starts[k], self._counts[k]
                 if zmin[k] > _NEAR:
                     pts = proj[a:a + n]
+                    self._fill(img, labels, pts, cols[k], oid if o.occludes_water else 0, box, fb[k])
                 else:
                     clipped = _clip_near(Vc[a:a + n], _NEAR)
                     if clipped is None:
                         continue
                     q = clipped @ K.T
                     pts = q[:, :2] / q[:, 2:3]
-                self._fill(img, labels, pts, cols[k], oid if o.occludes_water else 0, box)
+                    self._fill(img, labels, pts, cols[k], oid if o.occludes_water else 0, box)
                 if f.texture is not None and zmin[k] > _NEAR:
                     self._draw_texture(img, f, pts, cols[k] / np.maximum(f.colour, 1.0))
             if o.hazard_index is not None:
@@ -449,6 +467,7 @@ class SceneRenderer:
         """Screen boxes (n_obj, 4) [u0, v0, u1, v1] of every object's visible faces (conservative)."""
         n_obj = len(self._objects)
         boxes = np.tile(np.array([np.inf, np.inf, -np.inf, -np.inf]), (n_obj, 1))
+        fb = np.zeros((0, 4))
         if len(self._starts):
             with np.errstate(invalid="ignore"):
                 fb = np.column_stack([np.fmin.reduceat(proj[:, 0], self._starts), np.fmin.reduceat(proj[:, 1], self._starts),
@@ -474,13 +493,16 @@ class SceneRenderer:
                 b = [uv[:, 0].min(), uv[:, 1].min(), uv[:, 0].max(), uv[:, 1].max()]
             boxes[oi] = [min(boxes[oi, 0], b[0]), min(boxes[oi, 1], b[1]), max(boxes[oi, 2], b[2]),
                          max(boxes[oi, 3], b[3])]
-        return boxes
+        return boxes, fb
 
     @staticmethod
-    def _fill(img, labels, pts, colour, label, box):
+    def _fill(img, labels, pts, colour, label, box, bbox=None):
         W, H = img.shape[1], img.shape[0]
-        u0, v0 = pts.min(axis=0)
-        u1, v1 = pts.max(axis=0)
+        if bbox is None:
+            u0, v0 = pts.min(axis=0)
+            u1, v1 = pts.max(axis=0)
+        else:
+            u0, v0, u1, v1 = bbox
         if u1 < 0 or v1 < 0 or u0 > W - 1 or v0 > H - 1:
             return
         if u0 < -_MAX_PX or v0 < -_MAX_PX or u1 > _MAX_PX or v1 > _MAX_PX:
@@ -547,7 +569,7 @@ class SceneRenderer:
 
     def _hazard_records(self, pose, labels, bboxes):
         out = []
-        hz_objs = {o.hazard_index: (i, o) for i, o in enumerate(self._objects) if o.hazard_index is not None}
+        hz_objs = self._hazard_objects
         for idx, h in enumerate(self.scene.hazards):
             pb = world_to_body(h.position[None], pose)[0]
             pix, valid = self.camera.project(pb)
