@@ -186,3 +186,31 @@ def test_bad_arguments_exit_2(tmp_path, capsys, dataset, argv, message):
     rc = main(["evaluate", str(dataset), *argv, "--out", str(tmp_path / "o")])
     assert rc == 2
     assert message in capsys.readouterr().err
+
+
+def test_calls_to_one_endpoint_respect_the_concurrency_limit(tmp_path):
+    import threading
+
+    from chat_server import Reply
+
+    root = tmp_path / "ds"
+    make_dataset(root, n_per_cat=2)          # 8 scenes x 3 votes = 24 selector calls, 24 judge calls
+    state = {"now": 0, "peak": 0}
+    lock = threading.Lock()
+
+    def counting(request, index):
+        with lock:
+            state["now"] += 1
+            state["peak"] = max(state["peak"], state["now"])
+        time.sleep(0.05)
+        with lock:
+            state["now"] -= 1
+        return Reply(content=script(request, index))
+
+    with ChatServer(counting) as srv:
+        cfg = EvalConfig(methods=parse_methods("vlm:m"), vlm_url=srv.url, judge_url=srv.url, judge_model="j",
+                         concurrency=3)
+        res = evaluate(root, cfg, tmp_path / "out", plots=False)
+        assert len(srv.requests) == 48 and res.outcome.calls_made == 48
+    # model and judge share the endpoint, so they share its limit; calls did overlap
+    assert 2 <= state["peak"] <= 3
