@@ -15,3 +15,6 @@ from .segmentation import (  # noqa: E402
 __all__ += ["CandidateParams", "generate_candidates", "farthest_point_thinning", "water_clearance",
             "draw_overlay", "draw_choice", "encode_png",
             "Segmenter", "ClassicalSegmenter", "OnnxSegmenter", "MaskFileSegmenter", "make_segmenter"]
+from .scenes import load_scene, render_scene  # noqa: E402
+
+__all__ += ["render_scene", "load_scene"]

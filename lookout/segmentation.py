@@ -191,23 +191,38 @@ class MaskFileSegmenter(Segmenter):
 class ClassicalSegmenter(Segmenter):
     """Offline water segmentation without learned weights.
 
-    Steps (at a reduced working resolution, ``work_width`` columns):
+    Steps, at a reduced working resolution (``work_width`` columns, INTER_AREA):
 
     1. horizon: rows above ``camera.horizon_row`` (the camera attitude; the
        camera is rescaled to the frame) are never water; without a camera the
        horizon is estimated as the row of strongest change of the row-mean
        colour in the upper 70 % of the frame;
-    2. colour clustering: k-means (``n_clusters``, seeded, deterministic) in
-       CIE Lab of the smoothed pixels below the horizon, lightness weighted by
-       ``lightness_weight`` so that shading matters less than hue;
-    3. water clusters: those holding at least ``seed_share`` of a seed patch
-       at the bottom centre of the frame, then every cluster whose centre lies
-       within ``merge_distance`` (Lab units) of a water cluster's centre;
-    4. clean-up: morphological opening and closing, then only the connected
-       components that touch the seed patch; holes smaller than
-       ``max_hole_fraction`` of the frame are filled (glints, foam);
-    5. the mask is resized back to the frame (bilinear, threshold 0.5) and
+    2. seed: a patch at the bottom centre of the frame (rows 88..100 %,
+       columns 35..65 %), assumed to be water just ahead of the bow;
+    3. region growing: a 4-connected flood fill from the seed over the
+       median-filtered CIE Lab image in which each step to a neighbour may
+       change every channel by at most ``tol``; ``tol`` is
+       ``flood_tolerance`` (3) or, if larger, the water's own texture in the
+       seed patch (90th percentile of neighbour steps + 1, capped at
+       ``max_flood_tolerance``). This follows the smooth brightening of water
+       towards the horizon (haze, sky reflection) and stops at the sharp
+       edges of quays, hulls and shores;
+    4. colour clustering: k-means (``n_clusters``, seeded, deterministic) in
+       Lab of the smoothed pixels below the horizon (lightness weighted by
+       ``lightness_weight``); the clusters holding at least ``seed_share`` of
+       the seed patch are water colours, and their pixels within
+       ``cluster_reach_px`` of the grown region join it (fills ripples and
+       glints the fill stepped around; ``None`` = no distance limit);
+    5. clean-up: morphological opening and closing (3x3), only the connected
+       components that touch the seed, holes smaller than
+       ``max_hole_fraction`` of the frame filled (glints, foam);
+    6. the mask is resized back to the frame (bilinear, threshold 0.5) and
        cut at the full-resolution horizon.
+
+    Limits: the seed must be water (a bow or a quay at the bottom centre of
+    the frame defeats it); objects whose colour blends into the water through
+    a soft edge (haze at a distance, low-contrast piers) may be taken as
+    water; reflections of boats count as not water when their colour differs.
 
     Parameters
     ----------
@@ -218,16 +233,23 @@ class ClassicalSegmenter(Segmenter):
     name = "classical"
 
     def __init__(self, camera: Camera | None = None, *, work_width: int = 320, n_clusters: int = 6,
-                 lightness_weight: float = 0.5, seed_share: float = 0.12, merge_distance: float = 10.0,
-                 max_hole_fraction: float = 2e-4, flood_tolerance: float = 3.0, seed: int = 0):
+                 lightness_weight: float = 0.5, seed_share: float = 0.12,
+                 max_hole_fraction: float = 2e-4, flood_tolerance: float = 3.0, cluster_reach_px: int | None = 2,
+                 adaptive_tolerance: bool = True, max_flood_tolerance: float = 8.0,
+                 denoise: str | None = "median", seed: int = 0):
         self.camera = camera
         self.work_width = int(work_width)
         self.n_clusters = int(n_clusters)
         self.lightness_weight = float(lightness_weight)
         self.seed_share = float(seed_share)
-        self.merge_distance = float(merge_distance)
         self.max_hole_fraction = float(max_hole_fraction)
         self.flood_tolerance = float(flood_tolerance)
+        self.cluster_reach_px = cluster_reach_px
+        self.adaptive_tolerance = bool(adaptive_tolerance)
+        self.max_flood_tolerance = float(max_flood_tolerance)
+        self.last_flood_tolerance = None
+        self._horizon_cache = {}
+        self.denoise = denoise
         self.seed = int(seed)
 
     # -- horizon
@@ -241,6 +263,24 @@ class ClassicalSegmenter(Segmenter):
         k = int(np.argmax(jump)) if len(jump) else 0
         return np.full(w, k + 0.5)
 
+    def _denoise(self, small):
+        if self.denoise == "median":
+            return cv2.medianBlur(small, 3)
+        if self.denoise == "bilateral":
+            return cv2.bilateralFilter(small, 5, 20, 3)
+        return small
+
+    @staticmethod
+    def _texture(lab, seed) -> float:
+        """Neighbour-to-neighbour colour step of the water in the seed patch (90th percentile, Lab units)."""
+        ys, xs = np.nonzero(seed)
+        y0, y1, x0, x1 = ys.min(), ys.max() + 1, xs.min(), xs.max() + 1
+        patch = lab[y0:y1, x0:x1].astype(np.int16)
+        steps = [np.abs(np.diff(patch, axis=a)).max(axis=2).ravel() for a in (0, 1) if patch.shape[a] > 1]
+        if not steps:
+            return 0.0
+        return float(np.percentile(np.concatenate(steps), 90)) + 1.0
+
     def _flood(self, lab, seed, below) -> np.ndarray:
         """Region grown from the seed patch, each step within ``flood_tolerance`` of its neighbour.
 
@@ -253,6 +293,9 @@ class ClassicalSegmenter(Segmenter):
         ff = np.zeros((hs + 2, ws + 2), np.uint8)
         ff[1:-1, 1:-1][~below] = 1  # never flood above the horizon
         tol = self.flood_tolerance
+        if self.adaptive_tolerance:
+            tol = max(tol, min(self.max_flood_tolerance, self._texture(lab, seed)))
+        self.last_flood_tolerance = tol
         ys, xs = np.nonzero(seed)
         pick = np.linspace(0, len(ys) - 1, min(len(ys), 9)).astype(int)
         flags = 4 | cv2.FLOODFILL_MASK_ONLY | (255 << 8)
@@ -267,11 +310,10 @@ class ClassicalSegmenter(Segmenter):
         ws = min(W, self.work_width)
         hs = max(8, int(round(H * ws / W)))
         small = cv2.resize(img, (ws, hs), interpolation=cv2.INTER_AREA) if ws != W else img
-        lab_sharp = cv2.cvtColor(small, cv2.COLOR_RGB2LAB)
+        lab_sharp = cv2.cvtColor(self._denoise(small), cv2.COLOR_RGB2LAB)
         lab = cv2.cvtColor(cv2.GaussianBlur(small, (5, 5), 0), cv2.COLOR_RGB2LAB).astype(np.float32)
         horizon = self._horizon(ws, hs, lab)
-        rows = np.arange(hs, dtype=float)[:, None]
-        below = rows > horizon[None, :] + 0.5
+        below = np.arange(hs, dtype=float)[:, None] > horizon[None, :] + 0.5
         if not below.any():
             return np.zeros((H, W), dtype=bool)
 
@@ -296,16 +338,14 @@ class ClassicalSegmenter(Segmenter):
 
         share = np.bincount(labels[seed], minlength=k) / max(1, seed.sum())
         water_c = set(np.flatnonzero(share >= self.seed_share).tolist()) or {int(np.argmax(share))}
-        cdist = np.linalg.norm(centres[:, None, :] - centres[None, :, :], axis=2)
-        grown = True
-        while grown:
-            grown = False
-            for c in range(k):
-                if c not in water_c and min(cdist[c, j] for j in water_c) < self.merge_distance:
-                    water_c.add(c)
-                    grown = True
-        cand = np.isin(labels, sorted(water_c)) & below
-        cand |= self._flood(lab_sharp, seed, below)
+        clustered = np.isin(labels, sorted(water_c)) & below
+        flood = self._flood(lab_sharp, seed, below)
+        if self.cluster_reach_px is None:
+            cand = clustered | flood
+        else:
+            reach = 2 * int(self.cluster_reach_px) + 1
+            near = cv2.dilate(flood.astype(np.uint8), cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (reach, reach))) > 0
+            cand = flood | (clustered & near)
 
         m = cand.astype(np.uint8)
         kern = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (3, 3))
@@ -326,12 +366,22 @@ class ClassicalSegmenter(Segmenter):
         water &= below
 
         if (ws, hs) != (W, H):
-            up = cv2.resize(water.astype(np.float32), (W, H), interpolation=cv2.INTER_LINEAR) > 0.5
+            up = cv2.resize(water.astype(np.uint8) * 255, (W, H), interpolation=cv2.INTER_LINEAR) > 127
         else:
             up = water
-        full_h = self._horizon(W, H, None) if self.camera is not None else np.full(W, float(horizon.mean()) * H / hs)
-        up &= np.arange(H, dtype=float)[:, None] > np.asarray(full_h)[None, :]
+        if self.camera is not None:
+            up &= self._below_horizon(W, H)
+        else:
+            up[: int(np.ceil(float(horizon.mean()) * H / hs)), :] = False
         return up
+
+    def _below_horizon(self, w: int, h: int) -> np.ndarray:
+        """Pixels strictly below the camera's horizon in a w x h frame (cached per size)."""
+        key = (w, h)
+        if key not in self._horizon_cache:
+            hrow = self.camera.scaled(w, h).horizon_row()
+            self._horizon_cache = {key: np.arange(h, dtype=float)[:, None] > hrow[None, :]}
+        return self._horizon_cache[key]
 
 
 def make_segmenter(spec: str, camera: Camera | None = None) -> Segmenter:

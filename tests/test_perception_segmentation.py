@@ -1,9 +1,13 @@
 """Water segmentation: ONNX path with graphs built here, the classical default, mask files."""
+from pathlib import Path
+
 import cv2
 import numpy as np
 import pytest
 
-from lookout import DEFAULT_CAMERA, ClassicalSegmenter, MaskFileSegmenter, OnnxSegmenter, make_segmenter
+from lookout import (DEFAULT_CAMERA, ClassicalSegmenter, MaskFileSegmenter, OnnxSegmenter, generate_candidates,
+                     make_segmenter, render_scene)
+from lookout.scenes import load_scene
 from lookout.segmentation import IMAGENET_MEAN, IMAGENET_STD
 from vessel_model.config import ConfigError
 
@@ -126,3 +130,36 @@ def test_classical_without_camera_estimates_the_horizon():
 def test_classical_rejects_non_images():
     with pytest.raises(ValueError, match="RGB uint8"):
         ClassicalSegmenter().water_mask(np.zeros((10, 10), np.uint8))
+
+
+# ------------------------------------------------------------------------ rendered harbour scenes
+SCENES = sorted((Path(__file__).resolve().parents[1] / "scenarios" / "scenes").glob("*.yaml"))
+
+
+def test_enough_scenes_are_shipped():
+    assert len(SCENES) >= 12
+
+
+@pytest.fixture(scope="session")
+def rendered():
+    return {p.stem: render_scene(load_scene(p)) for p in SCENES}
+
+
+@pytest.mark.parametrize("scene", [p.stem for p in SCENES])
+def test_classical_iou_on_every_shipped_scene(scene, rendered):
+    frame = rendered[scene]
+    mask = ClassicalSegmenter(frame.camera).water_mask(frame.image)
+    assert iou(mask, frame.water_mask) >= 0.9
+
+
+@pytest.mark.parametrize("scene", [p.stem for p in SCENES[::3]])
+def test_candidates_from_the_classical_mask_stay_on_true_water(scene, rendered):
+    frame = rendered[scene]
+    mask = ClassicalSegmenter(frame.camera).water_mask(frame.image)
+    cset = generate_candidates(mask, frame.camera)
+    truth = frame.water_mask.copy()
+    truth[-cset.params["bottom_band_px"]:] = True
+    for c in cset:
+        cols = np.rint(c.polyline_px[:, 0]).astype(int)
+        rows = np.rint(c.polyline_px[:, 1]).astype(int)
+        assert truth[rows, cols].all(), f"candidate {c.id} leaves the true water"
