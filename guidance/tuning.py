@@ -12,6 +12,11 @@ error, so the rotation R(psi) is the identity):
                from the linearised M^-1 and D_L of the 3-DOF model, with
                the first-order thruster lag 1 / (T s + 1) in series
     controller C_i(s) = Kp + Ki / s + Kd s / (T_f s + 1)
+    closed loop T_i(s) = P_i (Kp + Ki / s) / (1 + P_i C_i)
+               (the derivative acts on the measured velocity, not on the
+               error, as in :class:`guidance.DPController`)
+
+Margins are those of the loop L_i = C_i P_i broken at the plant input.
 
 The full 6-state MIMO linear model (``hull_statespace``) is also returned
 for inspection.
@@ -92,8 +97,11 @@ def dp_axis_loops(params: VesselParams, design: DPDesign | None = None, derivati
         kp, ki, kd = dp.Kp[i, i], dp.Ki[i, i], dp.Kd[i, i]
         ctrl = kp + ki / s + kd * s / (derivative_filter_s * s + 1)
         loop = control.minreal(ctrl * plant, verbose=False)
+        # The DP law differentiates the measurement, not the error (tau = ... - Kd (nu - nu_r)
+        # with nu_r = 0 for a set-point step): T = P (Kp + Ki/s) / (1 + P C).
+        closed = control.minreal(control.feedback(plant, ctrl) * (kp + ki / s), verbose=False)
         out[axis] = {"plant": plant, "controller": ctrl, "loop": loop,
-                     "closed": control.feedback(loop, 1), "gains": (kp, ki, kd)}
+                     "closed": closed, "gains": (kp, ki, kd)}
     return out
 
 
