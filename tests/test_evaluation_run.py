@@ -214,3 +214,31 @@ def test_calls_to_one_endpoint_respect_the_concurrency_limit(tmp_path):
         assert len(srv.requests) == 48 and res.outcome.calls_made == 48
     # model and judge share the endpoint, so they share its limit; calls did overlap
     assert 2 <= state["peak"] <= 3
+
+
+def test_failed_calls_are_retried_and_bad_judgements_left_out(tmp_path):
+    from chat_server import Reply
+
+    root = tmp_path / "ds"
+    make_dataset(root)                        # 4 usable scenes
+
+    def flaky(request, index):
+        if is_judge(request):
+            return json.dumps({"hazard_score": 0.6, "implication_score": 1, "action_score": 1, "notes": ""})
+        if request.body.get("seed") == 1:
+            return Reply(status=500)          # no reply: votes 0, not cached
+        return script(request, index)
+
+    with ChatServer(flaky) as srv:
+        cfg = EvalConfig(methods=parse_methods("vlm:m"), vlm_url=srv.url, judge_url=srv.url, judge_model="j")
+        res = evaluate(root, cfg, tmp_path / "out", plots=False)
+        o = res.outcome
+        assert o.calls_made == 12 + 8 and o.calls_failed == 4 and o.judge_failed == 8
+        # votes (1, 0, 2): no strict majority -> 0 on every scene
+        assert {d.choice_id for d in o.decisions["vlm:m"].values()} == {0}
+        (row,) = [r for r in res.awareness if r.category == "all"]
+        assert row.n_calls == 4 and row.n_unreported == 4 and row.awareness_mean == 0.0
+        assert row.n_judge_failed == 8
+        res2 = evaluate(root, cfg, tmp_path / "out", plots=False)
+        assert res2.outcome.calls_made == 4    # only the calls that got no reply are made again
+        assert res2.outcome.cache_hits == 8 + 8

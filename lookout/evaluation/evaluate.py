@@ -125,7 +125,7 @@ def evaluate(dataset, cfg: EvalConfig, out_dir, cache_path=None, progress: bool 
     files["risk_relief.csv"] = write_csv(
         out_dir / "risk_relief.csv", ("method", "horizon_s", "mean_m", "min_m", "max_m"),
         [(s.method, float(h), float(s.mean_m[i]), float(s.min_m[i]), float(s.max_m[i]))
-         for s in risk for i, h in enumerate(s.horizons_s)])
+         for s in risk if s.n for i, h in enumerate(s.horizons_s)])
     files["risk_relief_curves.csv"] = write_csv(
         out_dir / "risk_relief_curves.csv", ("method", "t_s", "mean_m", "min_m", "max_m"),
         [(s.method, float(t), float(s.curve_mean_m[i]), float(s.curve_min_m[i]), float(s.curve_max_m[i]))

@@ -417,6 +417,12 @@ class _Runner:
             return CallJudgement(spec.name, scene.scene_id, index, rec.seed, rec.latency_s,
                                  JudgeScores(True, 0.0, 0.0, 0.0, 0.0, notes=""), judged=False,
                                  note=f"no report to judge ({why}); scored 0")
+        if not scene.policy:
+            self.out.judge_failed += 1
+            self._tick()
+            return CallJudgement(spec.name, scene.scene_id, index, rec.seed, rec.latency_s,
+                                 JudgeScores(False, error="scene has no policy text"), judged=False,
+                                 note="scene has no policy text; not graded")
         fields = {k: parsed.get(k) if isinstance(parsed.get(k), str) else "" for k in TEXT_FIELDS}
         messages = jprompt.messages(scene.policy, fields["see"], fields["implications"], fields["action"])
         c = judge.config
