@@ -84,16 +84,16 @@ def test_threshold_separates_held_out_captions(caption_embeddings):
     nom, e_nom, anom, e_anom = caption_embeddings
     fprs, tprs = [], []
     for seed in range(3):
-        cal, held = split(len(nom), 300, seed)
+        cal, held = split(len(nom), 350, seed)
         tau = quantile_threshold(leave_one_out_scores(e_nom[cal]), 0.95)
         s_held = anomaly_scores(e_nom[held], e_nom[cal])
         s_anom = anomaly_scores(e_anom, e_nom[cal])
         auc = np.mean(s_anom[:, None] > s_held[None, :])
-        assert auc >= 0.85
+        assert auc >= 0.9
         fprs.append(np.mean(s_held > tau))
         tprs.append(np.mean(s_anom > tau))
     assert np.mean(fprs) <= 0.15      # about 1 - alpha on held-out nominal captions
-    assert np.mean(tprs) >= 0.5
+    assert np.mean(tprs) >= 0.7
 
 
 def test_monitor_with_real_embedder(minilm):
