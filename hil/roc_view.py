@@ -314,13 +314,19 @@ def frame_times(events, duration_s: float, dt: float) -> list:
 
 
 def _text(img, text, org, scale, colour=(255, 255, 255), thick=2, outline=(0, 0, 0), box=False):
+    """Text with a dark outline (offset copies, so the glyph advance matches) and an optional backing box."""
+    thick = max(1, int(thick))
     if box:
         (w, h), base = cv2.getTextSize(text, cv2.FONT_HERSHEY_SIMPLEX, scale, thick)
         x, y = org
         layer = img.copy()
         cv2.rectangle(layer, (x - 6, y - h - 8), (x + w + 6, y + base + 4), (15, 15, 20), -1)
         cv2.addWeighted(layer, 0.6, img, 0.4, 0, dst=img)
-    cv2.putText(img, text, org, cv2.FONT_HERSHEY_SIMPLEX, scale, outline, thick + 3, cv2.LINE_AA)
+    if outline is not None:
+        r = 1 + thick // 2
+        for dx, dy in ((-r, 0), (r, 0), (0, -r), (0, r), (-r, -r), (r, r), (-r, r), (r, -r)):
+            cv2.putText(img, text, (org[0] + dx, org[1] + dy), cv2.FONT_HERSHEY_SIMPLEX, scale, outline, thick,
+                        cv2.LINE_AA)
     cv2.putText(img, text, org, cv2.FONT_HERSHEY_SIMPLEX, scale, colour, thick, cv2.LINE_AA)
 
 
@@ -397,33 +403,37 @@ def annotate_frame(render, row: dict, corridor=None, beam: float = 2.8, label: s
             tx = int(W - 540 * s) if rel > 0 else int(20 * s)
             _text(img, text + " (out of view)", (tx, int(y + 40 * s)), 0.58 * s, (255, 210, 200), max(1, int(2 * s)),
                   box=True)
-    # banner
+    # banner above and status strip below the camera image (nothing of the camera view is covered)
+    bh, fh = int(84 * s), int(62 * s)
+    canvas = np.full((bh + H + fh, W, 3), (22, 26, 32), np.uint8)
+    canvas[bh:bh + H] = img
     mode = MODE_NAMES[int(row["mode"])]
     col = MODE_COLOURS[mode]
-    bh = int(84 * s)
-    band = img[:bh].astype(np.float32)
-    img[:bh] = (0.35 * band + 0.65 * np.array([20, 24, 30], np.float32)).astype(np.uint8)
-    cv2.rectangle(img, (int(10 * s), int(10 * s)), (int(250 * s), bh - int(10 * s)), col, -1)
-    _text(img, mode, (int(22 * s), int(56 * s)), 1.05 * s, (255, 255, 255), max(2, int(3 * s)), outline=col)
+    cv2.rectangle(canvas, (int(10 * s), int(10 * s)), (int(250 * s), bh - int(10 * s)), col, -1)
+    _text(canvas, mode, (int(22 * s), int(56 * s)), 1.05 * s, (255, 255, 255), max(2, int(3 * s)), outline=col)
     hw = float(row["human_weight"]) if row["joystick_active"] else 0.0
-    _text(img, f"OPERATOR {100 * hw:3.0f} %   AUTONOMY {100 * float(row['autonomy_weight']):3.0f} %",
+    _text(canvas, f"OPERATOR {100 * hw:3.0f} %   AUTONOMY {100 * float(row['autonomy_weight']):3.0f} %",
           (int(270 * s), int(38 * s)), 0.75 * s, (255, 255, 255), max(1, int(2 * s)))
     order = ORDER_TEXT.get(int(row["order"]), "")
     if int(row["order"]) == 2 and row.get("choice_id") is not None:
         order = f"fallback path {row['choice_id']} at 1 kn"
-    _text(img, f"autonomy: {order}", (int(270 * s), int(70 * s)), 0.6 * s, (220, 220, 220), max(1, int(2 * s)))
-    _text(img, f"t = {row['t']:6.1f} s   {row['speed_m_s'] / 0.5144:.1f} kn", (int(W - 300 * s), int(38 * s)),
+    _text(canvas, f"autonomy: {order}", (int(270 * s), int(70 * s)), 0.6 * s, (220, 220, 220), max(1, int(2 * s)))
+    _text(canvas, f"t = {row['t']:6.1f} s   {row['speed_m_s'] / 0.5144:.1f} kn", (int(W - 300 * s), int(38 * s)),
           0.7 * s, (255, 255, 255), max(1, int(2 * s)))
     if label:
-        _text(img, label, (int(W - 300 * s), int(70 * s)), 0.6 * s, (255, 235, 160), max(1, int(2 * s)))
-    # authority bar
-    y0, y1 = H - int(26 * s), H - int(10 * s)
-    x0, x1 = int(20 * s), W - int(20 * s)
-    cv2.rectangle(img, (x0, y0), (x1, y1), (30, 30, 30), -1)
+        _text(canvas, label, (int(W - 300 * s), int(70 * s)), 0.6 * s, (255, 235, 160), max(1, int(2 * s)))
+    # authority bar (alpha) and the decision line
+    y0 = bh + H + int(10 * s)
+    y1 = y0 + int(14 * s)
+    x0, x1 = int(130 * s), W - int(20 * s)
+    cv2.rectangle(canvas, (x0, y0), (x1, y1), (50, 50, 50), -1)
     xa = int(x0 + float(row["alpha"]) * (x1 - x0))
-    cv2.rectangle(img, (x0, y0), (xa, y1), MODE_COLOURS["MANUAL"], -1)
-    cv2.rectangle(img, (x0, y0), (x1, y1), (230, 230, 230), 1)
-    _text(img, f"alpha {float(row['alpha']):.2f}", (x0 + 6, y0 - int(8 * s)), 0.55 * s, (255, 255, 255), 1)
+    cv2.rectangle(canvas, (x0, y0), (xa, y1), MODE_COLOURS["MANUAL"], -1)
+    cv2.rectangle(canvas, (x0, y0), (x1, y1), (230, 230, 230), 1)
+    _text(canvas, f"alpha {float(row['alpha']):.2f}", (int(20 * s), y1), 0.55 * s, (255, 255, 255), 1)
+    if row.get("decision_text"):
+        _text(canvas, row["decision_text"], (int(20 * s), bh + H + int(50 * s)), 0.55 * s, (210, 230, 255), 1)
+    img = canvas
     return img
 
 
@@ -437,6 +447,8 @@ def write_roc_frames(out, loop, setup, supervisor, events) -> dict:
     out = FilePath(out)
     fdir = out / "roc"
     fdir.mkdir(parents=True, exist_ok=True)
+    for old in fdir.glob("frame_*.png"):  # frames of an earlier run in the same directory
+        old.unlink()
     log = loop.log
     n = len(log)
     p = supervisor.perception
@@ -447,6 +459,7 @@ def write_roc_frames(out, loop, setup, supervisor, events) -> dict:
     first = {}
     for e in events:
         first.setdefault(e["event"], e["t"])
+    first_latency = next((e.get("latency_s", 0.0) for e in events if e["event"] == "decision"), 0.0)
     paths = []
     gif_frames = []
     for i, (t, label) in enumerate(times):
@@ -456,6 +469,17 @@ def write_roc_frames(out, loop, setup, supervisor, events) -> dict:
         row["joystick_active"] = bool(log["joystick_active"][k] > 0.5)
         row["speed_m_s"] = float(np.hypot(log["u"][k], log["v"][k]))
         row["choice_id"] = choice
+        if t >= first.get("decision", math.inf) - 1e-9:
+            d = p.decision
+            txt = f"decision: {'keep station (0)' if choice == 0 else f'path {choice}'} by {d.selector}, " \
+                  f"latency {first_latency:.1f} s"
+            if d.action:
+                txt += f"  |  {d.action}"
+            elif d.fallback_reason is not None:
+                txt += f"  |  fallback: {getattr(d.fallback_reason, 'value', d.fallback_reason)}"
+            row["decision_text"] = txt
+        else:
+            row["decision_text"] = "selector deciding..." if t >= first.get("alert", math.inf) else ""
         if label.startswith("alert"):
             render = p.render
             render = _with_image(render, p.overlay)
