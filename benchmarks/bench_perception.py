@@ -2,7 +2,8 @@
 
     .venv/bin/python benchmarks/bench_perception.py [--repeat 30]
 
-Measures (median and 90th percentile over --repeat runs, milliseconds):
+Measures (wall-clock median / 90th percentile / minimum and the median process CPU time
+over --repeat runs, milliseconds; on a shared machine the CPU time is the steadier figure):
 
 - ``candidates``: sampling, projection, gating and thinning (``generate_candidates``
   given the clearance map; segmentation excluded), N_raw = 1200, N_l = 48;
@@ -14,8 +15,8 @@ Measures (median and 90th percentile over --repeat runs, milliseconds):
   channels, 1x1 head; built here with ``onnx.helper``), pre- and post-processing included;
 - ``overlay``: :func:`lookout.draw_overlay`.
 
-The frame is a scene from ``scenarios/scenes/`` rendered by ``lookout.render_scene``
-when that renderer is installed, otherwise the hand-drawn harbour of the tests.
+The frame is the first scene of ``scenarios/scenes/`` rendered by ``lookout.render_scene``
+(its ground-truth water mask feeds the candidate timings).
 Ratios within one run are meaningful; absolute figures depend on the machine's load.
 """
 from __future__ import annotations
@@ -35,30 +36,30 @@ sys.path.insert(0, str(ROOT / "tests"))
 
 
 def _timeit(fn, repeat):
+    """Wall-clock and process-CPU milliseconds per call (CPU time is less sensitive to other load)."""
     fn()  # warm-up
-    ts = []
+    wall, cpu = [], []
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        c0, t0 = time.process_time(), time.perf_counter()
         fn()
-        ts.append((time.perf_counter() - t0) * 1e3)
-    ts = np.array(ts)
-    return {"median_ms": round(float(np.median(ts)), 3), "p90_ms": round(float(np.percentile(ts, 90)), 3),
-            "min_ms": round(float(ts.min()), 3), "runs": int(repeat)}
+        wall.append((time.perf_counter() - t0) * 1e3)
+        cpu.append((time.process_time() - c0) * 1e3)
+    wall = np.array(wall)
+    return {"median_ms": round(float(np.median(wall)), 3), "p90_ms": round(float(np.percentile(wall, 90)), 3),
+            "min_ms": round(float(wall.min()), 3), "cpu_median_ms": round(float(np.median(cpu)), 3),
+            "runs": int(repeat)}
 
 
 def _frame():
+    """A rendered shipped scene (the first in name order) or, without the renderer, the tests' drawing."""
     from lookout import DEFAULT_CAMERA
 
     scenes = sorted((ROOT / "scenarios" / "scenes").glob("*.yaml"))
-    try:
-        from lookout.scenes import load_scene, render_scene  # noqa: F401
-    except ImportError:
-        scenes = []
     if scenes:
-        from perception_scenes import render_frame
+        from lookout.scenes import load_scene, render_scene
 
-        img, water, cam = render_frame(scenes[0])
-        return img, water, cam, f"rendered {scenes[0].name}"
+        frame = render_scene(load_scene(scenes[0]))
+        return frame.image, frame.water_mask, frame.camera, f"rendered scenarios/scenes/{scenes[0].name}"
     from perception_fixtures import draw_harbour
 
     img, water = draw_harbour(DEFAULT_CAMERA, seed=0, variant=0)
@@ -99,9 +100,12 @@ def main(argv=None) -> int:
         res["onnx_segmentation"]["model"] = "3x conv3x3 stride 2 (16/32/64) + 1x1 head, input 1x3x384x512"
     res["targets_ms"] = {"candidates": 20.0, "classical_segmentation": 50.0}
     res["ratios"] = {"candidates_over_target": round(res["candidates"]["median_ms"] / 20.0, 3),
-                     "classical_over_target": round(res["classical_segmentation"]["median_ms"] / 50.0, 3)}
-    res["machine"] = {"python": platform.python_version(), "cpu_count": __import__("os").cpu_count(),
-                      "opencv": cv2.__version__}
+                     "classical_over_target": round(res["classical_segmentation"]["median_ms"] / 50.0, 3),
+                     "candidates_cpu_over_target": round(res["candidates"]["cpu_median_ms"] / 20.0, 3),
+                     "classical_cpu_over_target": round(res["classical_segmentation"]["cpu_median_ms"] / 50.0, 3)}
+    res["machine"] = {"load_average_1min": round(__import__("os").getloadavg()[0], 2)}
+    res["machine"].update({"python": platform.python_version(), "cpu_count": __import__("os").cpu_count(),
+                      "opencv": cv2.__version__})
     print(json.dumps(res, indent=1))
     return 0
 

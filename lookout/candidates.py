@@ -38,6 +38,7 @@ the water, pitched 6 deg down):
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 from dataclasses import dataclass
 
@@ -159,6 +160,18 @@ def sample_endpoints(params: CandidateParams) -> np.ndarray:
     return np.column_stack([a[0] + r * np.cos(phi), a[1] + r * np.sin(phi)])
 
 
+@functools.lru_cache(maxsize=8)
+def _raw_lines(params: CandidateParams):
+    """Endpoints (n_raw, 2) and sampled lines (n_raw, n_line, 2) in {b} [m]; read-only, cached per parameters."""
+    ends = sample_endpoints(params)
+    t = np.linspace(0.0, 1.0, params.n_line)
+    anchor = np.asarray(params.anchor_body_m)
+    lines = anchor + t[None, :, None] * (ends - anchor)[:, None, :]
+    ends.setflags(write=False)
+    lines.setflags(write=False)
+    return ends, lines
+
+
 def farthest_point_thinning(points, k: int, delta_px: float = 0.0) -> np.ndarray:
     """Farthest-point thinning of 2-D points (the paper's appendix algorithm).
 
@@ -249,12 +262,12 @@ def gate_lines(pixels, visible, water, clearance, d_min_px: float):
     first = np.argmax(visible, axis=1)
     any_vis = visible.any(axis=1)
     in_seg = np.arange(n_l)[None, :] >= first[:, None]
-    uu = np.where(visible, np.rint(pixels[..., 0]), 0).astype(np.intp)
-    vv = np.where(visible, np.rint(pixels[..., 1]), 0).astype(np.intp)
-    np.clip(uu, 0, w - 1, out=uu)
-    np.clip(vv, 0, h - 1, out=vv)
-    d = np.where(visible, clearance[vv, uu], -np.inf)
-    on_water = visible & water[vv, uu]
+    with np.errstate(invalid="ignore"):
+        uu = np.clip(np.where(visible, np.rint(pixels[..., 0]), 0), 0, w - 1).astype(np.intp)
+        vv = np.clip(np.where(visible, np.rint(pixels[..., 1]), 0), 0, h - 1).astype(np.intp)
+    flat = vv * w + uu
+    d = np.where(visible, np.asarray(clearance).ravel()[flat], -np.inf)
+    on_water = visible & np.asarray(water).ravel()[flat]
     sample_ok = on_water & (d >= d_min_px)
     keep = any_vis & visible[:, -1] & np.all(sample_ok | ~in_seg, axis=1)
     min_clear = np.where(in_seg, d, np.inf).min(axis=1)
@@ -304,10 +317,7 @@ def generate_candidates(water_mask, camera: Camera, *, clearance=None, **params)
     elif np.shape(clearance) != (h, w):
         raise ValueError(f"clearance map has shape {np.shape(clearance)}, expected {(h, w)}")
 
-    ends = sample_endpoints(p)                                   # (n_raw, 2)
-    t = np.linspace(0.0, 1.0, p.n_line)
-    anchor = np.asarray(p.anchor_body_m)
-    lines = anchor + t[None, :, None] * (ends - anchor)[:, None, :]   # (n_raw, n_line, 2)
+    ends, lines = _raw_lines(p)
     pix, vis = camera.project(lines)
     keep, first, min_clear = gate_lines(pix, vis, water, clearance, p.d_min_px)
 
