@@ -118,6 +118,7 @@ class NominalCache:
         try:
             np.savez(tmp, embeddings=self.embeddings.astype(np.float32), captions=np.array(self.captions, dtype=str),
                      loo_scores=self.loo_scores, meta=np.array(meta))
+            os.chmod(tmp, 0o644)   # mkstemp makes 0600 files
             os.replace(tmp, path)
         except BaseException:
             Path(tmp).unlink(missing_ok=True)

@@ -158,6 +158,7 @@ class Decision:
             with os.fdopen(fd, "w", encoding="utf-8") as fh:
                 json.dump(self.to_dict(), fh, indent=1)
                 fh.write("\n")
+            os.chmod(tmp, 0o644)   # mkstemp makes 0600 files; a decision is for everyone to read
             os.replace(tmp, path)
         except BaseException:
             Path(tmp).unlink(missing_ok=True)
