@@ -60,10 +60,10 @@ hold at a distance near a person in the water.
 ========  ===================  =====================
 category  comfort c_r [m]      proactivity lambda_r
 ========  ===================  =====================
-fire      U(15, 35)            U(0, 0.7)
-flag      U(10, 25)            U(0, 0.6)
-mob       U(5, 15)             U(0, 0.2)
-sign      U(5, 20)             U(0, 0.8)
+fire      U(15, 35)            U(0.2, 1.2)
+flag      U(10, 25)            U(0.1, 1.0)
+mob       U(5, 15)             U(0, 0.4)
+sign      U(5, 20)             U(0.2, 1.2)
 ========  ===================  =====================
 """
 from __future__ import annotations
@@ -90,8 +90,8 @@ RATER_HORIZON_S = 30.0
 RATER_NOISE_M = 1.0
 RATER_SLIP = 0.08
 #: per category: (comfort distance range [m], proactivity range [-])
-RATER_PARAMS = {"fire": ((15.0, 35.0), (0.0, 0.7)), "flag": ((10.0, 25.0), (0.0, 0.6)),
-                "mob": ((5.0, 15.0), (0.0, 0.2)), "sign": ((5.0, 20.0), (0.0, 0.8))}
+RATER_PARAMS = {"fire": ((15.0, 35.0), (0.2, 1.2)), "flag": ((10.0, 25.0), (0.1, 1.0)),
+                "mob": ((5.0, 15.0), (0.0, 0.4)), "sign": ((5.0, 20.0), (0.2, 1.2))}
 _MAX_DRAWS = 25
 _MIN_K = 3
 
