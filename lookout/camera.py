@@ -24,7 +24,7 @@ import numpy as np
 
 from vessel_model.config import ConfigError, as_array, as_float, load_yaml, reject_unknown, require
 
-__all__ = ["Camera", "mount_rotation", "body_to_world", "world_to_body", "DEFAULT_CAMERA"]
+__all__ = ["Camera", "mount_rotation", "body_to_world", "world_to_body", "undistort_image", "DEFAULT_CAMERA"]
 
 # body-like axes (x fwd, y right, z down) -> OpenCV optical axes (x right, y down, z fwd)
 _R_OPTICAL = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 0.0]])
@@ -190,6 +190,11 @@ class Camera:
         return Camera(K=K, image_size=(width, height), R_cb=self.R_cb, r_cb=self.r_cb,
                       distortion=self.distortion, name=self.name, source=self.source)
 
+    def undistorted(self) -> "Camera":
+        """The same calibration with zero distortion: the camera of :func:`undistort_image`'s output."""
+        return Camera(K=self.K, image_size=self.image_size, R_cb=self.R_cb, r_cb=self.r_cb,
+                      distortion=np.zeros(5), name=self.name, source=self.source)
+
     def project_body(self, points_b) -> tuple[np.ndarray, np.ndarray]:
         """Project body-frame 3-D points.
 
@@ -288,6 +293,37 @@ class Camera:
             pts.append(q[:2] / q[2])
         (u0, v0), (u1, v1) = pts
         return v0 + (cols - u0) * (v1 - v0) / (u1 - u0)
+
+
+def undistort_image(image, camera: Camera, nearest: bool = False):
+    """Remove lens distortion from a frame, keeping the camera matrix K.
+
+    Parameters
+    ----------
+    image : ndarray, shape (H, W) or (H, W, C)
+        Frame (or mask) of size ``camera.image_size``.
+    camera : Camera
+        Calibration with ``distortion`` [k1, k2, p1, p2, k3].
+    nearest : bool
+        Nearest-neighbour resampling (for masks) instead of bilinear.
+
+    Returns
+    -------
+    image : ndarray
+        The undistorted frame, same size and dtype (the input itself when the
+        camera is already rectified); pixels that map outside the source are 0.
+    camera : Camera
+        ``camera.undistorted()``: pixels of the output follow the plain pinhole model.
+    """
+    if camera.rectified:
+        return image, camera
+    import cv2
+
+    w, h = camera.image_size
+    map1, map2 = cv2.initUndistortRectifyMap(camera.K, camera.distortion, None, camera.K, (w, h), cv2.CV_32FC1)
+    out = cv2.remap(np.asarray(image), map1, map2, cv2.INTER_NEAREST if nearest else cv2.INTER_LINEAR,
+                    borderMode=cv2.BORDER_CONSTANT, borderValue=0)
+    return out, camera.undistorted()
 
 
 def _default_camera() -> Camera:

@@ -293,3 +293,25 @@ def test_thinning_matches_reference_on_random_sets(seed):
     K = int(r.integers(1, 20))
     delta = float(r.choice([0.0, 0.0, 15.0]))
     assert list(farthest_point_thinning(pts, K, delta)) == reference_fpt(pts, K, delta)
+
+
+def test_undistort_image_moves_points_to_the_pinhole_projection():
+    from lookout import undistort_image
+
+    dist = np.array([-0.15, 0.02, 0.0, 0.0, 0.0])
+    cam = Camera(K=DEFAULT_CAMERA.K, image_size=(1280, 720), R_cb=DEFAULT_CAMERA.R_cb, r_cb=DEFAULT_CAMERA.r_cb,
+                 distortion=dist)
+    targets = np.array([[12.0, -6.0], [20.0, 7.0], [9.0, 3.0]])
+    img = np.zeros((720, 1280, 3), np.uint8)
+    pix_d, vis = cam.project(targets)
+    assert vis.all()
+    for u, v in pix_d:
+        cv2.circle(img, (int(round(u)), int(round(v))), 6, (255, 255, 255), -1)
+    out, rect = undistort_image(img, cam)
+    assert rect.rectified and np.allclose(rect.K, cam.K)
+    pix_r, _ = rect.project(targets)
+    for u, v in pix_r:
+        patch = out[int(v) - 3:int(v) + 4, int(u) - 3:int(u) + 4, 0]
+        assert patch.mean() > 200  # the blob moved to the rectified projection
+    same, cam2 = undistort_image(img, DEFAULT_CAMERA)
+    assert same is img and cam2 is DEFAULT_CAMERA

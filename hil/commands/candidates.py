@@ -11,7 +11,7 @@ import numpy as np
 
 from vessel_model.config import ConfigError
 
-__all__ = ["register", "run", "undistort"]
+__all__ = ["register", "run"]
 
 DESCRIPTION = """\
 From one calibrated forward frame: segment the water, gate straight maneuvers
@@ -51,37 +51,9 @@ def _raw_formatter():
     return argparse.RawDescriptionHelpFormatter
 
 
-def undistort(image, camera, interpolation=cv2.INTER_LINEAR):
-    """The frame without lens distortion, for the same camera matrix, and that rectified camera.
-
-    Parameters
-    ----------
-    image : ndarray, shape (H, W) or (H, W, 3)
-    camera : Camera
-        Calibration with ``distortion`` [k1, k2, p1, p2, k3].
-
-    Returns
-    -------
-    image : ndarray
-        Undistorted frame (unchanged when the camera is already rectified).
-    camera : Camera
-        The same calibration with zero distortion.
-    """
-    from lookout.camera import Camera
-
-    if camera.rectified:
-        return image, camera
-    w, h = camera.image_size
-    map1, map2 = cv2.initUndistortRectifyMap(camera.K, camera.distortion, None, camera.K, (w, h), cv2.CV_32FC1)
-    out = cv2.remap(image, map1, map2, interpolation, borderMode=cv2.BORDER_CONSTANT, borderValue=0)
-    rect = Camera(K=camera.K, image_size=camera.image_size, R_cb=camera.R_cb, r_cb=camera.r_cb,
-                  distortion=np.zeros(5), name=camera.name, source=camera.source)
-    return out, rect
-
-
 def run(args) -> int:
     from hil.cli import UsageError
-    from lookout.camera import Camera
+    from lookout.camera import Camera, undistort_image
     from lookout.candidates import generate_candidates
     from lookout.overlay import draw_overlay
     from lookout.segmentation import ClassicalSegmenter, OnnxSegmenter, load_image_rgb, load_mask
@@ -107,9 +79,9 @@ def run(args) -> int:
             raise UsageError(f"--segmenter: unknown segmenter '{spec}'; expected 'classical' or 'onnx:PATH'")
 
     undistorted = not camera.rectified
-    image, cam = undistort(image, camera)
+    image, cam = undistort_image(image, camera)
     if user_mask is not None:
-        mask, _ = undistort(user_mask.astype(np.uint8) * 255, camera, cv2.INTER_NEAREST)
+        mask, _ = undistort_image(user_mask.astype(np.uint8) * 255, camera, nearest=True)
         mask = mask > 127
         seg_name = f"mask-file:{args.water_mask}"
     else:
