@@ -197,6 +197,12 @@ def evaluate(dataset, cfg: EvalConfig, out_dir, cache_path=None, progress: bool 
     return res
 
 
+def _images(res: EvaluationResult, items) -> str:
+    """Markdown image links for the figures that were written."""
+    links = [f"![{alt}]({name})" for alt, name in items if name in res.files]
+    return ("\n" + " ".join(links)) if links else ""
+
+
 def _report(res: EvaluationResult, cfg: EvalConfig, info: dict) -> str:
     scenes = res.scenes
     labels = {m.name: (f"{m.name} (FB-{cfg.votes})" if m.kind is MethodKind.VLM else f"{m.name} (offline)")
@@ -244,8 +250,8 @@ def _report(res: EvaluationResult, cfg: EvalConfig, info: dict) -> str:
         front = pareto_front([0.0 if r.method in offline else r.latency_mean_s for r in all_rows],
                              [getattr(r, key) for r in all_rows])
         L.append(f"\nPareto front ({key} vs latency, offline selectors at 0 s): " + ", ".join(all_rows[i].method for i in front) + ".")
-    L.append("\n![Accept/Best vs latency](alignment_latency.png)\n\n![Accept@1](leaderboard_accept.png) "
-             "![Best@1](leaderboard_best.png)")
+    L.append(_images(res, [("Accept/Best vs latency", "alignment_latency.png"), ("Accept@1", "leaderboard_accept.png"),
+                           ("Best@1", "leaderboard_best.png")]))
 
     L.append("\n## Risk relief\n")
     n_h = res.risk[0].n if res.risk else 0
@@ -254,7 +260,7 @@ def _report(res: EvaluationResult, cfg: EvalConfig, info: dict) -> str:
              "its endpoint at 1 kn and stops there; Delta d_H = |x_H - h| - |x_0 - h| (> 0: farther from the "
              "hazard; station keeping is 0).\n")
     L.append(risk_markdown(res.risk, labels))
-    L.append("\n![Risk relief](risk_relief.png)")
+    L.append(_images(res, [("Risk relief", "risk_relief.png")]))
 
     if cfg.has_judge:
         L.append("\n## Scene understanding (awareness)\n")
@@ -267,7 +273,8 @@ def _report(res: EvaluationResult, cfg: EvalConfig, info: dict) -> str:
         a_all = [r for r in res.awareness if r.category == ALL]
         front = pareto_front([r.latency_call_mean_s for r in a_all], [r.awareness_mean for r in a_all])
         L.append("\nPareto front (awareness vs latency): " + ", ".join(a_all[i].method for i in front) + ".")
-        L.append("\n![Awareness vs latency](awareness_latency.png) ![Awareness](leaderboard_awareness.png)")
+        L.append(_images(res, [("Awareness vs latency", "awareness_latency.png"),
+                               ("Awareness", "leaderboard_awareness.png")]))
     else:
         L.append("\n## Scene understanding\n\nNo judge given (`--judge-url`, `--judge-model`): awareness not computed.")
 
