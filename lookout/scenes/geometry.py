@@ -499,14 +499,14 @@ def billboard_faces(obj: SceneObject, cam_n: np.ndarray, light) -> tuple[list, l
             faces.append(Face(bb(outline, off), np.array(colour, float), None, False, emissive=True))
         # smoke: puffs rising and drifting downwind, growing and fading with height
         drift = np.array([math.cos(scene_wind(h)), math.sin(scene_wind(h))])
-        n = 14
+        n = 22
         for k in range(n):
             t = (k + 0.5) / n
-            hgt = H * 0.7 + t * h.smoke_height_m
-            c = pos + drift * (t ** 1.5) * h.smoke_height_m * 0.8 + right * rng.uniform(-0.4, 0.4) * H * t
-            r = 0.35 * H + t * 0.45 * h.smoke_height_m
-            col = np.asarray(h.colour, float) * (0.8 + 0.5 * t) * light.brightness
-            blobs.append(Blob(np.array([c[0], c[1], z0 - hgt]), r, np.clip(col, 0, 255), 0.55 * (1 - 0.6 * t)))
+            hgt = H * 0.75 + t * h.smoke_height_m
+            c = pos + drift * (t ** 1.4) * h.smoke_height_m * 0.9 + right * rng.uniform(-0.5, 0.5) * H * (0.3 + t)
+            r = (0.3 * H + t * 0.4 * h.smoke_height_m) * rng.uniform(0.8, 1.15)
+            col = np.asarray(h.colour, float) * (0.75 + 0.75 * t) * light.brightness
+            blobs.append(Blob(np.array([c[0], c[1], z0 - hgt]), r, np.clip(col, 0, 255), 0.8 * (1 - 0.55 * t)))
     else:  # MOB: head, shoulders in a lifejacket, raised arms
         k = h.size_m / 0.45
         skin = shade((222, 178, 150), None, light)

@@ -289,6 +289,7 @@ class SceneRenderer:
         fog = np.where(below, 1.0 - np.exp(-np.minimum(hdist, 1e7) / sc.haze.visibility_m), 1.0)
         wat = wat * (1 - fog[:, None]) + haze[None] * b * fog[:, None]
         lut = np.where(below[:, None], wat, sky).astype(np.float32)
+        refl_lut = (np.where(below, F, 0.0) * sc.water.reflections).astype(np.float32)
         idx = g["lut_index"]
         bg = lut[idx]                                                        # (H, W, 3)
         amp = sc.water.ripple_amplitude
@@ -306,6 +307,7 @@ class SceneRenderer:
         self._bg_sky = np.clip(bg[:v0], 0, 255).astype(np.uint8)
         self._bg_water = np.ascontiguousarray(wb)
         self._water_x, self._water_y = g["xh"], g["yh"]
+        self._refl_alpha = refl_lut[idx[v0:]]
         self._amp_fine = fine_lut[g["lut_index_h"]]
         self._amp_coarse = coarse_lut[g["lut_index_h"]]
         self._texel_m = sc.water.ripple_scale_m / 12.0
@@ -338,6 +340,7 @@ class SceneRenderer:
         # ---- background: sky (static) + water with world-anchored ripples
         img = np.empty((H, W, 3), np.uint8)
         img[:v0] = self._bg_sky
+        self._ripple = None
         if v0 < H:
             # texture coordinates are affine in the body-frame hit point (x, y):
             # along = ((N0 + c x - s y) cos th + (E0 + s x + c y) sin th) / texel
@@ -356,6 +359,7 @@ class SceneRenderer:
             r = cv2.add(r, cv2.multiply(r2, self._amp_coarse))
             r = cv2.add(r, 1.0)
             r = cv2.resize(r, (W, H - v0), interpolation=cv2.INTER_LINEAR)
+            self._ripple = r
             wat = cv2.multiply(self._bg_water, cv2.cvtColor(r, cv2.COLOR_GRAY2RGB))
             img[v0:] = cv2.convertScaleAbs(wat)   # values are >= 0: saturating cast to uint8
 
@@ -421,6 +425,9 @@ class SceneRenderer:
             else:
                 order += members[np.argsort(-od[members], kind="stable")].tolist()
 
+        if self.scene.water.reflections > 0 and self._v0 < H:
+            self._draw_reflections(img, order, M, t, cam_n, cols)
+
         fidx = self._face_index
         light = self.scene.light
         for oi in order:
@@ -459,9 +466,80 @@ class SceneRenderer:
                     fg = (1.0 - math.exp(-dd / self.scene.haze.visibility_m)) * (0.3 if f.emissive else 1.0)
                     col = f.colour * (1 - fg) + self._haze * fg
                     self._fill(img, labels, q[:, :2] / q[:, 2:3], col, oid, box)
-                for bl in blobs:
-                    self._draw_blob(img, bl, M, t)
+                if blobs:
+                    self._draw_smoke(img, blobs, M, t, o.rng_seed)
                 bboxes[oi] = box
+
+    def _draw_reflections(self, img, order, M, t, cam_n, cols):
+        """Mirror the scene in the water plane and blend it into the water, fresnel-weighted and rippled."""
+        if not len(self._starts):
+            return
+        cam = self._pin
+        K = cam.K
+        W, H = cam.image_size
+        v0w = self._v0
+        flip = np.array([1.0, 1.0, -1.0])
+        Vc = (self._V * flip) @ M.T + t
+        zc = Vc[:, 2]
+        zmax = np.maximum.reduceat(zc, self._starts)
+        zmin = np.minimum.reduceat(zc, self._starts)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            zs = np.where(zc > _NEAR, zc, np.nan)
+            proj = np.column_stack([(K[0, 0] * Vc[:, 0] + K[0, 1] * Vc[:, 1]) / zs + K[0, 2],
+                                    K[1, 1] * Vc[:, 1] / zs + K[1, 2]])
+        front = np.einsum("ij,ij->i", np.nan_to_num(self._normals) * flip, cam_n[None] - self._fv0 * flip) > 0
+        show = (zmax > _NEAR) & (~self._cull | front) & (zmin > _NEAR)
+        canvas = img[v0w:].copy()
+        box = [W, H, -1, -1]
+        off = np.array([0.0, float(v0w)])
+        fidx = self._face_index
+        for oi in order:
+            o = self._objects[oi]
+            if o.layer == Layer.LAND_TOP:
+                continue
+            for fi in range(len(o.faces)):
+                k = fidx[(oi, fi)]
+                if not show[k]:
+                    continue
+                a, n = self._starts[k], self._counts[k]
+                pts = proj[a:a + n] - off
+                u0, vv0 = pts.min(axis=0)
+                u1, vv1 = pts.max(axis=0)
+                if vv1 < 0 or u1 < 0 or u0 > W - 1 or vv0 > H - 1:
+                    continue
+                if min(u0, vv0) < -_MAX_PX or max(u1, vv1) > _MAX_PX:
+                    pts = np.clip(pts, -_MAX_PX, _MAX_PX)
+                ip = (pts * (1 << _SHIFT)).astype(np.int32).reshape(-1, 1, 2)
+                cv2.fillPoly(canvas, [ip], tuple(float(c) for c in cols[k]), cv2.LINE_8, _SHIFT)
+                box = [min(box[0], u0), min(box[1], vv0), max(box[2], u1), max(box[3], vv1)]
+            if o.hazard_index is not None and o.hazard.kind.value == "fire":
+                faces, _ = billboard_faces(o, cam_n, self.scene.light)
+                for f in faces:
+                    Pc = (f.verts * flip) @ M.T + t
+                    if Pc[:, 2].min() <= _NEAR:
+                        continue
+                    q = Pc @ K.T
+                    pts = q[:, :2] / q[:, 2:3] - off
+                    ip = np.round(np.clip(pts, -_MAX_PX, _MAX_PX) * (1 << _SHIFT)).astype(np.int32).reshape(-1, 1, 2)
+                    cv2.fillPoly(canvas, [ip], tuple(float(c) for c in f.colour), cv2.LINE_8, _SHIFT)
+                    u0, vv0 = pts.min(axis=0)
+                    u1, vv1 = pts.max(axis=0)
+                    box = [min(box[0], u0), min(box[1], vv0), max(box[2], u1), max(box[3], vv1)]
+        hw = H - v0w
+        u0, r0 = int(max(0, math.floor(box[0]))), int(max(0, math.floor(box[1])))
+        u1, r1 = int(min(W, math.ceil(box[2]) + 1)), int(min(hw, math.ceil(box[3]) + 4))
+        if u1 <= u0 or r1 <= r0:
+            return
+        src = canvas[r0:r1, u0:u1]
+        src = cv2.blur(src, (3, 7))                 # ripples smear reflections vertically
+        dst = img[v0w + r0:v0w + r1, u0:u1]
+        a = self._refl_alpha[r0:r1, u0:u1]
+        if self._ripple is not None:   # a (1 - 4 (r - 1)): ripples break the mirror image up
+            rr = self._ripple[r0:r1, u0:u1]
+            a = cv2.multiply(a, cv2.addWeighted(rr, -4.0, rr, 0.0, 5.0))
+            a = cv2.min(cv2.max(a, 0.0), 1.0)
+        a = np.ascontiguousarray(a, dtype=np.float32)
+        dst[:] = cv2.blendLinear(src, np.ascontiguousarray(dst), a, cv2.subtract(1.0, a) + 1e-6)
 
     def _object_boxes(self, proj, zmin, zmax, show, M, t, W, H):
         """Screen boxes (n_obj, 4) [u0, v0, u1, v1] of every object's visible faces (conservative)."""
@@ -544,28 +622,51 @@ class SceneRenderer:
         cv2.warpPerspective(texg, Hm, (roi.shape[1], roi.shape[0]), dst=roi, flags=cv2.INTER_LINEAR,
                             borderMode=cv2.BORDER_TRANSPARENT)
 
-    def _draw_blob(self, img, bl, M, t):
-        pc = M @ bl.centre + t
-        if pc[2] <= _NEAR + bl.radius:
-            return
+    def _draw_smoke(self, img, blobs, M, t, seed):
+        """Composite a soft smoke plume: puffs drawn at 1/4 scale, blurred, alpha-blended (premultiplied)."""
         K = self._pin.K
-        u = K[0, 0] * pc[0] / pc[2] + K[0, 1] * pc[1] / pc[2] + K[0, 2]
-        v = K[1, 1] * pc[1] / pc[2] + K[1, 2]
-        r = K[0, 0] * bl.radius / pc[2]
         H, W = img.shape[:2]
-        u0, v0, u1, v1 = int(u - r - 2), int(v - r - 2), int(u + r + 3), int(v + r + 3)
-        u0c, v0c, u1c, v1c = max(u0, 0), max(v0, 0), min(u1, W), min(v1, H)
-        if u1c <= u0c or v1c <= v0c or r < 0.5:
+        items = []
+        for bl in blobs:
+            pc = M @ bl.centre + t
+            if pc[2] <= _NEAR + bl.radius:
+                continue
+            u = K[0, 0] * pc[0] / pc[2] + K[0, 1] * pc[1] / pc[2] + K[0, 2]
+            v = K[1, 1] * pc[1] / pc[2] + K[1, 2]
+            items.append((u, v, K[0, 0] * bl.radius / pc[2], bl))
+        if not items:
             return
-        roi = img[v0c:v1c, u0c:u1c]
-        over = roi.copy()
-        cen = (int(round((u - u0c) * 16)), int(round((v - v0c) * 16)))
-        col = tuple(float(c) for c in bl.colour)
-        cv2.circle(over, cen, int(r * 16), col, -1, cv2.LINE_AA, 4)
-        cv2.addWeighted(over, bl.alpha * 0.6, roi, 1 - bl.alpha * 0.6, 0, dst=roi)
-        over = roi.copy()
-        cv2.circle(over, cen, int(r * 0.65 * 16), col, -1, cv2.LINE_AA, 4)
-        cv2.addWeighted(over, bl.alpha * 0.5, roi, 1 - bl.alpha * 0.5, 0, dst=roi)
+        rmax = max(r for _, _, r, _ in items)
+        pad = 0.6 * rmax + 4
+        u0 = int(max(0, min(u - r for u, _, r, _ in items) - pad))
+        v0 = int(max(0, min(v - r for _, v, r, _ in items) - pad))
+        u1 = int(min(W, max(u + r for u, _, r, _ in items) + pad))
+        v1 = int(min(H, max(v + r for _, v, r, _ in items) + pad))
+        if u1 - u0 < 2 or v1 - v0 < 2:
+            return
+        s = 0.25
+        w, h = max(2, int((u1 - u0) * s)), max(2, int((v1 - v0) * s))
+        A = np.zeros((h, w), np.float32)
+        P = np.zeros((h, w, 3), np.float32)
+        for u, v, r, bl in sorted(items, key=lambda it: it[3].alpha):
+            c = (int(round((u - u0) * s * 16)), int(round((v - v0) * s * 16)))
+            rr = max(1, int(round(r * s * 16)))
+            cv2.circle(A, c, rr, float(bl.alpha), -1, cv2.LINE_AA, 4)
+            cv2.circle(P, c, rr, tuple(float(x) * bl.alpha for x in bl.colour), -1, cv2.LINE_AA, 4)
+        sigma = max(0.8, 0.3 * float(np.median([r for _, _, r, _ in items])) * s)
+        A = cv2.GaussianBlur(A, (0, 0), sigma)
+        P = cv2.GaussianBlur(P, (0, 0), sigma)
+        # billowing: a seeded low-frequency modulation of the density
+        rng = np.random.default_rng(seed)
+        n = cv2.resize(rng.random((7, 7)).astype(np.float32), (w, h), interpolation=cv2.INTER_CUBIC)
+        mod = np.clip(0.65 + 0.6 * n, 0.4, 1.25)
+        A = np.clip(A * mod, 0, 0.92)
+        P = P * mod[..., None]
+        A = cv2.resize(A, (u1 - u0, v1 - v0), interpolation=cv2.INTER_LINEAR)
+        P = cv2.resize(P, (u1 - u0, v1 - v0), interpolation=cv2.INTER_LINEAR)
+        roi = img[v0:v1, u0:u1]
+        out = roi.astype(np.float32) * (1.0 - A[..., None]) + P
+        roi[:] = np.clip(out, 0, 255).astype(np.uint8)
 
     def _hazard_records(self, pose, labels, bboxes):
         out = []

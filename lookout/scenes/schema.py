@@ -15,7 +15,7 @@ Top-level keys (see ``docs/scenes.md`` for the full reference)::
     camera: default                     # or a calibration path relative to the scene, or a mapping
     pose: [0.0, 0.0, 0.0]               # default vessel pose [N, E, heading_deg]  (required)
     sky: {zenith: [r,g,b], horizon: [r,g,b]}
-    water: {colour: [r,g,b], ripple_amplitude: 0.12, ripple_scale_m: 1.5, ripple_heading_deg: 0}
+    water: {colour: [r,g,b], ripple_amplitude: 0.12, ripple_scale_m: 1.5, ripple_heading_deg: 0, reflections: 0.35}
     light: {sun_elevation_deg: 35, sun_azimuth_deg: 200, brightness: 1.0, ambient: 0.45}
     haze: {colour: [r,g,b], visibility_m: 1500}
     skyline: {distance_m: 700, height_m: 25, colour: [r,g,b]}   # optional distant hills
@@ -98,6 +98,7 @@ class Water:
     ripple_scale_m: float = 1.5         # typical ripple wavelength [m]
     ripple_heading: float = 0.0         # direction of wave travel in {n} [rad]
     reflectivity: float = 1.0           # scales the fresnel sky reflection
+    reflections: float = 0.35           # strength of mirrored quays, buildings and boats (0: none)
 
 
 @dataclass(frozen=True)
@@ -398,12 +399,13 @@ def scene_from_dict(data: Mapping[str, Any], source: str = "<memory>", base_dir=
     water = Water()
     if "water" in data:
         m = c.mapping(data["water"], "water", {"colour", "ripple_amplitude", "ripple_scale_m", "ripple_heading_deg",
-                                               "reflectivity"})
+                                               "reflectivity", "reflections"})
         water = Water(colour=c.colour(m, "colour", "water.", water.colour),
                       ripple_amplitude=c.num(m, "ripple_amplitude", "water.", water.ripple_amplitude, min_value=0, max_value=1),
                       ripple_scale_m=c.num(m, "ripple_scale_m", "water.", water.ripple_scale_m, positive=True),
                       ripple_heading=c.angle(m, "ripple_heading_deg", "water.", 0.0),
-                      reflectivity=c.num(m, "reflectivity", "water.", water.reflectivity, min_value=0, max_value=2))
+                      reflectivity=c.num(m, "reflectivity", "water.", water.reflectivity, min_value=0, max_value=2),
+                      reflections=c.num(m, "reflections", "water.", water.reflections, min_value=0, max_value=1))
     light = Light()
     if "light" in data:
         m = c.mapping(data["light"], "light", {"sun_elevation_deg", "sun_azimuth_deg", "brightness", "ambient"})
