@@ -107,7 +107,8 @@ def test_connection_loop_through_feedthrough_blocks_is_rejected(tmp_path_factory
     sc, src, fmus, _ = _scenario("dp_hold", tmp_path_factory, duration=20.0)
     system = scenario_system(sc, fmus, "native", "gauss-seidel", src)
     import dataclasses
-    comps = (system.components[0], dataclasses.replace(system.components[0], name="control2"))
+    ctl = system.component("control")
+    comps = (ctl, dataclasses.replace(ctl, name="control2"))
     loop = (Connection(("control", "thrust_cmd[1]"), ("control2", "eta[1]")),
             Connection(("control2", "thrust_cmd[1]"), ("control", "eta[1]")))
     bad = dataclasses.replace(system, components=comps, connections=loop, observe=())
@@ -141,3 +142,41 @@ def test_cosim_command_bad_scenario_exits_2(tmp_path):
                           capture_output=True, text=True, cwd=ROOT)
     assert proc.returncode == 2
     assert "bad.yaml" in proc.stderr and "duration_s" in proc.stderr
+
+
+def test_supervisor_fmu_alert_latency_and_order_in_the_three_block_system(tmp_path):
+    """demo_harbour cut at 60 s: the alert at 48 s holds station, the decision becomes
+    active at t_alert + 8 s and reaches MotionControl as a new order."""
+    import dataclasses
+
+    from fmpy.validation import validate_fmu
+
+    from hil.cosim.master import MemoryObserver
+    from hil.cosim.scenario import load_cosim_scenario
+
+    data = yaml.safe_load((ROOT / "scenarios" / "demo_harbour.yaml").read_text())
+    data["duration_s"] = 60.0
+    data["scene"] = str((ROOT / "scenarios" / data["scene"]).resolve())
+    src = tmp_path / "demo60.yaml"
+    src.write_text(yaml.safe_dump(data))
+    sc = load_cosim_scenario(src)
+    fmus = tmp_path / "fmus"
+    build_scenario_fmus(sc, src, fmus, "native")
+    assert validate_fmu(str(fmus / "Supervisor.fmu")) == []
+    system = scenario_system(sc, fmus, "native", "gauss-seidel", src)
+    watch = ("order", "order_id", "supervisor_order", "choice_id", "t_decision", "mode")
+    system = dataclasses.replace(system, observe=tuple(("supervisor", v) for v in watch)
+                                 + (("control", "U_d"), ("control", "motion_mode")))
+    obs = MemoryObserver()
+    master = Master(system)
+    assert master.order == ["supervisor", "control", "vessel"]
+    master.run([obs])
+    col = {c.split(".", 1)[1]: obs.column(c) for c in obs.columns}
+    t = obs.array[:, 0]
+    before, hold, after = t < 48.0 - 1e-9, (t > 48.0 + 1e-9) & (t < 56.0 - 1e-9), t > 56.0 + 1e-9
+    assert np.all(col["order_id"][before] == 0) and np.all(col["mode"][before] == 0)
+    assert np.all(col["order"][hold] == 1) and np.all(col["supervisor_order"][hold] == 1)
+    assert np.all(col["t_decision"][hold] == pytest.approx(56.0))
+    assert np.all(col["choice_id"][hold] == -1) and np.all(col["choice_id"][after] >= 0)
+    assert np.all(col["order_id"][after] == 2) and np.all(col["mode"][after] == 1)
+    assert np.all(col["motion_mode"][1:][hold[:-1]] == 1)  # MotionControl holds station meanwhile

@@ -10,8 +10,8 @@ from hil.cli import UsageError
 def register(subparsers) -> None:
     p = subparsers.add_parser(
         "cosim", help="run a scenario as an FMU co-simulation (fmpy master or libcosim)",
-        description="Builds MotionControl.fmu and the plant FMU for SCENARIO, wires them "
-                    "(control -> vessel -> control) and runs them on our fixed-step fmpy master or on "
+        description="Builds Supervisor.fmu, MotionControl.fmu and the plant FMU for SCENARIO, "
+                    "wires them (supervisor -> control <-> vessel) and runs them on our fixed-step fmpy master or on "
                     "libcosim (OSP). Writes OUT/log.csv and OUT/summary.json in the layout of "
                     "'simulate', OUT/system.yaml (the system description it ran), OUT/fmus/ and, for "
                     "libcosim, OUT/osp/OspSystemStructure.xml with the FMUs.")
@@ -25,18 +25,20 @@ def register(subparsers) -> None:
                         "as libcosim does, one macro step of command delay)")
     p.add_argument("--realtime", type=float, default=None, metavar="FACTOR",
                    help="pace the fmpy run to FACTOR x real time (1 = real time)")
+    p.add_argument("--no-supervisor", action="store_true",
+                   help="two blocks only (MotionControl keeps the scenario's order); default: three blocks "
+                        "with Supervisor.fmu")
     p.add_argument("--out", required=True, type=Path, help="output folder")
     p.set_defaults(func=_run)
 
 
 def _run(args) -> int:
     from hil.cosim.osp import libcosim_available
-    from hil.cosim.scenario import build_scenario_fmus, run_scenario, scenario_system
+    from hil.cosim.scenario import build_scenario_fmus, load_cosim_scenario, run_scenario, scenario_system
     from hil.fmu import BuildError
     from hil.log import summarize, write_results
-    from hil.scenario import Scenario
 
-    scenario = Scenario.from_yaml(args.scenario)
+    scenario = load_cosim_scenario(args.scenario)
     if args.engine == "libcosim" and args.algorithm == "gauss-seidel":
         raise UsageError("--algorithm gauss-seidel: libcosim's fixedStep algorithm always couples as jacobi")
     if args.engine == "libcosim" and args.realtime:
@@ -53,7 +55,8 @@ def _run(args) -> int:
     except BuildError as exc:
         print(f"semantic-lookout cosim: error: {exc}", file=sys.stderr)
         return 1
-    system = scenario_system(scenario, fmu_dir.resolve(), args.fmu_kind, algorithm, args.scenario)
+    system = scenario_system(scenario, fmu_dir.resolve(), args.fmu_kind, algorithm, args.scenario,
+                             supervisor=not args.no_supervisor)
     out.mkdir(parents=True, exist_ok=True)
     _write_system(system, out / "system.yaml")
     log, info = run_scenario(scenario, system, args.engine, osp_dir=out / "osp",
@@ -63,7 +66,7 @@ def _run(args) -> int:
                         n_thrusters=scenario.params().thrusters.n)
     summary["cosim"] = {
         "engine": args.engine, "algorithm": algorithm, "fmu_kind": args.fmu_kind,
-        "plant_fmu": system.component("vessel").fmu, "control_fmu": system.component("control").fmu,
+        "fmus": [c.fmu for c in system.components],
         "macro_step_s": system.step_size,
         "command_delay_steps": 1 if algorithm == "jacobi" else 0,
         "system": "system.yaml",

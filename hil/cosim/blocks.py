@@ -225,7 +225,8 @@ class FmuBlock(Block):
 #: classes are the pythonfmu slaves of :mod:`hil.fmu.slaves` (and those of
 #: the control and supervisor blocks), driven without FMI.
 CORES: dict = {"plant": "hil.fmu.slaves:VesselPythonSlave",
-                "motion_control": "hil.fmu.control:MotionControlSlave"}
+                "motion_control": "hil.fmu.control:MotionControlSlave",
+                "supervisor": "hil.fmu.supervisor:SupervisorSlave"}
 
 
 def register_core(name: str, target: str) -> None:

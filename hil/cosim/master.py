@@ -8,7 +8,7 @@ Algorithms (per macro step ``[t, t + h]``):
     to depend on their inputs (``ModelStructure/Outputs`` ``dependencies``:
     MotionControl and Supervisor sample their inputs at the step start and
     hold their outputs over the step) go first, in topological order of
-    their connections; blocks whose outputs are states (the plant:
+    the connections into those inputs; blocks whose outputs are states (the plant:
     ``dependencies=""``) go after them. So the plant integrates
     ``[t, t + h]`` with the commands computed from its own state at ``t``:
     exactly the plain closed loop, no added delay. A cycle among the
@@ -257,12 +257,16 @@ class Master:
         ft = [n for n in names if self.blocks[n].feedthrough]
         edges = defaultdict(set)
         via = {}
+        deps = {n: {d for p in self.blocks[n].ports.values() if p.causality == "output" and p.depends
+                    for d in p.depends} for n in ft}
         for c in self.system.connections:
             a, b = c.src[0], c.dst[0]
-            if a in ft and b in ft and a != b:
+            if a not in ft or b not in ft or c.dst[1] not in deps[b]:
+                continue  # b's outputs do not depend on this input within the step
+            if a != b:
                 edges[a].add(b)
                 via[(a, b)] = c
-            elif a == b and a in ft:
+            else:
                 raise CosimError(a, "ordering connections",
                                  f"connection loop: {'.'.join(c.src)} -> {'.'.join(c.dst)} feeds itself "
                                  "through a direct-feedthrough output", c.dst[1])

@@ -33,7 +33,19 @@ from .master import Master, MemoryObserver
 from .system import Component, Connection, SystemDescription
 
 __all__ = ["scenario_system", "run_scenario", "log_from_observations", "PLANT_FMUS", "LOG_MAP",
-           "build_scenario_fmus"]
+           "build_scenario_fmus", "load_cosim_scenario"]
+
+
+def load_cosim_scenario(path):
+    """The :class:`hil.scenario.Scenario` of a scenario file; a demo scenario (with ``scene:``)
+    is loaded by :func:`hil.demo.load_demo` (its alert and scene go to the Supervisor)."""
+    from hil.scenario import Scenario
+    from vessel_model.config import load_yaml
+
+    if "scene" in load_yaml(path):
+        from hil.demo import load_demo
+        return load_demo(path).scenario
+    return Scenario.from_yaml(path)
 
 #: FMU file per ``--fmu-kind``.
 PLANT_FMUS = {"native": "Vessel.fmu", "python": "VesselPython.fmu"}
@@ -79,8 +91,13 @@ def _alpha0(scenario) -> np.ndarray:
 
 
 def scenario_system(scenario, fmu_dir, fmu_kind: str = "native", algorithm: str = "gauss-seidel",
-                    scenario_file=None) -> SystemDescription:
-    """The two-block system (``control`` -> ``vessel`` -> ``control``) of ``scenario``.
+                    scenario_file=None, supervisor: bool = True) -> SystemDescription:
+    """The system of ``scenario``: ``supervisor`` -> ``control`` <-> ``vessel``.
+
+    With ``supervisor`` (default) the three blocks: the supervisor's order
+    (path / station) feeds MotionControl's order inputs, it reads the
+    estimate (``control.eta_hat``) and the true pose (``vessel.eta``).
+    Without it, MotionControl keeps the scenario's order (its start values).
 
     Components carry both the FMU file and the core name, so
     ``.with_kind("core")`` runs the same system on the plain Python cores.
@@ -102,6 +119,16 @@ def scenario_system(scenario, fmu_dir, fmu_kind: str = "native", algorithm: str 
     comps = (Component("control", "MotionControl.fmu", "motion_control", {}, opts),
              Component("vessel", PLANT_FMUS[fmu_kind], "plant", start, vessel_opts))
     conns = []
+    if supervisor:
+        from hil.fmu.control import MAX_WAYPOINTS
+        comps = (Component("supervisor", "Supervisor.fmu", "supervisor", {}, opts),) + comps
+        order = ["order", "order_id", "path_n"] + [f"station[{i}]" for i in range(1, 4)]
+        order += [f"path_north[{i}]" for i in range(1, MAX_WAYPOINTS + 1)]
+        order += [f"path_east[{i}]" for i in range(1, MAX_WAYPOINTS + 1)]
+        order += [f"path_speed[{i}]" for i in range(1, MAX_WAYPOINTS)]
+        conns += [Connection(("supervisor", v), ("control", v)) for v in order]
+        conns += [Connection(("control", f"eta_hat[{i}]"), ("supervisor", f"pose[{i}]")) for i in range(1, 4)]
+        conns += [Connection(("vessel", f"eta[{i}]"), ("supervisor", f"pose_true[{i}]")) for i in range(1, 4)]
     for g in ("eta", "nu"):
         conns += [Connection(("vessel", f"{g}[{i}]"), ("control", f"{g}[{i}]")) for i in range(1, 4)]
     conns += [Connection(("control", f"thrust_cmd[{i}]"), ("vessel", f"thrust[{i}]")) for i in range(1, n + 1)]
@@ -143,10 +170,10 @@ def log_from_observations(obs: np.ndarray, columns: list, scenario, n_rows: int 
 
 
 def build_scenario_fmus(scenario, scenario_file, fmu_dir, fmu_kind: str = "native") -> dict:
-    """Build the plant (``fmu_kind``) and ``MotionControl.fmu`` for ``scenario`` into ``fmu_dir``."""
+    """Build the plant (``fmu_kind``), ``MotionControl.fmu`` and ``Supervisor.fmu`` for ``scenario``."""
     from hil.fmu import build_fmus
 
-    kinds = ["native" if fmu_kind == "native" else "python", "control"]
+    kinds = ["native" if fmu_kind == "native" else "python", "control", "supervisor"]
     return build_fmus(fmu_dir, kinds, params_file=scenario.vessel_file, n_sub=scenario.plant_substeps,
                       scenario_file=scenario_file)
 

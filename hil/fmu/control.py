@@ -48,11 +48,17 @@ DIAGNOSTICS = (("feasible", None), ("alloc_ok", None), ("motion_mode", None), ("
 
 def load_bundled_scenario(resources, config: dict):
     """The scenario bundled in ``resources/`` (or named in the build config)."""
+    from hil.demo import DEMO_KEYS
     from hil.scenario import Scenario
+    from vessel_model.config import load_yaml
 
-    if resources and (FilePath(resources) / SCENARIO_FILE).is_file():
-        return Scenario.from_yaml(FilePath(resources) / SCENARIO_FILE)
-    return Scenario.from_yaml(config.get("scenario", DEFAULT_SCENARIO))
+    path = FilePath(resources) / SCENARIO_FILE
+    if not (resources and path.is_file()):
+        path = FilePath(config.get("scenario", DEFAULT_SCENARIO))
+    data = load_yaml(path)
+    for k in DEMO_KEYS:  # a demo scenario: its extra sections are the supervisor's business
+        data.pop(k, None)
+    return Scenario.from_dict(data, source=path)
 
 
 def control_table(scenario, n_thr: int, model_name: str = "MotionControl") -> VariableTable:
@@ -138,7 +144,7 @@ class MotionControlSlave(TableSlave):
         for base in ("eta_hat", "nu_hat", "tau_m", "tau_d", "tau_alloc", "station_sp"):
             self.put(base, np.full(3, math.nan))
 
-    def _apply_order(self) -> None:
+    def _apply_order(self, nav) -> None:
         key = (int(self.values["order"]), int(self.values["order_id"]))
         if key == self._order_key:
             return
@@ -146,7 +152,7 @@ class MotionControlSlave(TableSlave):
         motion = self.core.motion
         if key[0] == ORDER_STATION:
             st = self.group("station")
-            motion.set_station(st[:2], float(st[2]))
+            motion.set_station(st[:2], float(st[2]), eta=nav["eta"], nu=nav["nu"])
         elif key[0] == ORDER_PATH:
             from guidance.path import Path
 
@@ -165,9 +171,9 @@ class MotionControlSlave(TableSlave):
         if abs(dt - loop.dt) > 1e-9 * max(1.0, loop.dt):
             raise ValueError(f"communication step {dt} s differs from the control step dt_s = {loop.dt} s "
                              f"of scenario {self.scenario.name}")
-        self._apply_order()
         loop.plant_out = {"x": np.concatenate([self.group("eta"), self.group("nu")])}
         nav = loop.sense(t)
+        self._apply_order(nav)  # as the demo loop does: after sensing, before the controller
         ctl = loop.control(t, nav)
         ctx = {"t": t, "plant": loop.plant_out, "nav": nav, "control": ctl}
         tau_d = np.asarray(loop.arbitrate(t, ctl["tau"], ctx), dtype=float)
@@ -236,7 +242,8 @@ def _bundle_scenario(src: FilePath, dst: FilePath) -> None:
     from vessel_model.config import load_yaml
 
     data = load_yaml(src)
-    if isinstance(data.get("vessel"), str) and not FilePath(data["vessel"]).is_absolute():
-        data["vessel"] = str((FilePath(src).parent / data["vessel"]).resolve())
+    for key in ("vessel", "scene"):
+        if isinstance(data.get(key), str) and not FilePath(data[key]).is_absolute():
+            data[key] = str((FilePath(src).parent / data[key]).resolve())
     dst.write_text(yaml.safe_dump(data, sort_keys=False))
 

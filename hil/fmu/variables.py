@@ -120,13 +120,23 @@ class VariableTable:
                 return v
         raise KeyError(name)
 
+    def _group_index(self) -> dict:
+        idx = self.__dict__.get("_groups")
+        if idx is None or idx[0] != len(self.variables):
+            groups: dict = {}
+            for v in self.variables:
+                if "[" in v.name:
+                    groups.setdefault(v.name.split("[", 1)[0], []).append(v)
+            idx = self.__dict__["_groups"] = (len(self.variables), groups)
+        return idx[1]
+
     def names(self, base: str) -> list:
         """Names of the group ``base[1..n]`` in order."""
-        return [v.name for v in self.variables if v.name.startswith(base + "[")]
+        return [v.name for v in self._group_index().get(base, ())]
 
     def vrs(self, base: str) -> list:
         """Value references of the group ``base[1..n]`` in order."""
-        return [v.vr for v in self.variables if v.name.startswith(base + "[")]
+        return [v.vr for v in self._group_index().get(base, ())]
 
     def by_causality(self, causality: str) -> list:
         return [v for v in self.variables if v.causality == causality]
