@@ -80,6 +80,14 @@ def test_full_evaluation_with_model_and_judge(tmp_path, dataset):
     assert strip(after) == strip(before)
     run = json.loads((out / "run.json").read_text())
     assert run["calls_made"] == 0 and run["cache_hits"] == 24
+    # the judge prompt is a versioned data file; its hash is recorded with the run
+    import hashlib
+
+    from lookout.evaluation.awareness import JUDGE_PROMPT_DIR
+
+    sha = hashlib.sha256((JUDGE_PROMPT_DIR / "judge.v1.txt").read_bytes()).hexdigest()
+    assert run["judge_prompt_id"] == "judge.v1" and run["judge_prompt_sha256"] == sha
+    assert sha in (out / "report.md").read_text()
 
     assert len(sel_reqs) == 4 * 3 and len(judge_reqs) == 4 * 3 and n_first == 24
     assert sorted(r.body["seed"] for r in sel_reqs) == [0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2]

@@ -3,7 +3,7 @@
 Model calls are made one by one (not through :meth:`VLMSelector.select`) so
 that each one can be cached and rate-limited; the pieces are the selector's
 own: its prompt, its chat client (hard deadline, structured output with
-fallback), its strict reply parser (``VLMSelector._record``) and its FB-n
+fallback), its strict reply parser (``VLMSelector.call_record``) and its FB-n
 vote (:func:`lookout.selector.voting.aggregate_calls`). Call ``i`` of a
 decision has seed ``seed + i``, exactly as :class:`VLMSelector` sends.
 
@@ -403,7 +403,7 @@ class _Runner:
             return user_message(prompt_text, encode_image_data_url(scene.overlay_path, sel.image_format))
 
         result, _ = await self._cached_call(sel.client, request, messages, seed, schema, "fallback_choice")
-        rec = VLMSelector._record(result, K)
+        rec = VLMSelector.call_record(result, K)
         if not rec.valid and rec.reason in _CACHEABLE_FAILURES:
             self.out.calls_failed += 1
         self._tick()
