@@ -414,7 +414,6 @@ def _demo_figures(loop, setup, events, decision, plan_before, plan_after) -> dic
     blend_err = float(np.abs(td - ((1 - a)[:, None] * tm + (0.5 + 0.5 * a)[:, None] * th)).max()) if len(log) else 0.0
     active = log["joystick_active"] > 0.5
     wh = log["human_weight"]
-    ev = {e["event"]: e for e in reversed(events)}  # first occurrence wins
     first = {}
     for e in events:
         first.setdefault(e["event"], e)
@@ -450,7 +449,6 @@ def _demo_figures(loop, setup, events, decision, plan_before, plan_after) -> dic
     dock = setup.operator.get("dock")
     if dock is not None and len(log):
         out["final_distance_to_dock_m"] = float(np.hypot(log["north"][-1] - dock[0], log["east"][-1] - dock[1]))
-    del ev
     return out
 
 

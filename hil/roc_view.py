@@ -163,23 +163,28 @@ def plot_map(loop, setup, supervisor, events, path) -> None:
     marks = {"alert": "alert", "decision": "decision", "override_started": "override",
              "released": "released", "autonomy_resumed": "autonomy back"}
     done = set()
+    offsets = [(-62, 6), (10, -22), (10, 10), (-62, -24), (-62, 10)]
     for e in events:
         lab = marks.get(e["event"])
         if lab is None or e["event"] in done:
             continue
-        done.add(e["event"])
         k = min(int(round(e["t"] / loop.dt)), n - 1)
+        off = offsets[len(done) % len(offsets)]
+        done.add(e["event"])
         ax.plot(east[k], north[k], "o", color="k", ms=5, zorder=7)
-        ax.annotate(f"{lab}\n{e['t']:.0f} s", (east[k], north[k]), xytext=(-52, 4), textcoords="offset points",
+        ax.annotate(f"{lab}\n{e['t']:.0f} s", (east[k], north[k]), xytext=off, textcoords="offset points",
                     fontsize=7.5, zorder=8, bbox=dict(boxstyle="round,pad=0.2", fc="white", ec="0.6", alpha=0.85))
     pts = [np.column_stack([east, north])]
     pts += [np.array([[hz.position[1], hz.position[0]]]) for hz in scene.hazards]
     pts.append(wp[:, ::-1])
     allp = np.vstack(pts)
     lo, hi = allp.min(axis=0) - 25, allp.max(axis=0) + 25
-    ax.set_xlim(lo[0], hi[0])
-    ax.set_ylim(lo[1], hi[1])
+    centre, half = 0.5 * (lo + hi), 0.5 * float(np.max(hi - lo))
+    ax.set_xlim(centre[0] - half, centre[0] + half)  # a square window: equal axes fill the figure
+    ax.set_ylim(centre[1] - half, centre[1] + half)
     ax.set_aspect("equal", adjustable="box")
+    if p is not None:
+        _fallback_inset(ax, loop, supervisor, p)
     ax.set_xlabel("east [m]")
     ax.set_ylabel("north [m]")
     sel_name = p.decision.selector if p is not None else "none"
@@ -189,6 +194,34 @@ def plot_map(loop, setup, supervisor, events, path) -> None:
     fig.tight_layout()
     _save_fig(fig, path)
     plt.close(fig)
+
+
+def _fallback_inset(ax, loop, supervisor, p) -> None:
+    """Zoom on the alert: frozen candidates, the choice and the track around it."""
+    log = loop.log
+    ins = ax.inset_axes([0.02, 0.60, 0.38, 0.38])
+    for cid, poly in p.plan.paths.items():
+        ins.plot(poly[:, 1], poly[:, 0], "-", color="0.6", lw=0.7)
+        ins.annotate(str(cid), (poly[-1, 1], poly[-1, 0]), fontsize=6, color="0.35")
+    if supervisor.fallback is not None:
+        fw = supervisor.fallback.waypoints
+        ins.plot(fw[:, 1], fw[:, 0], "-", color="tab:purple", lw=3.0, alpha=0.8)
+    sp = p.plan.station_point
+    ins.plot(sp[1], sp[0], "P", color="tab:purple", ms=9)
+    t = log["t"]
+    codes = log["hmi_mode"].astype(int)
+    for t0, t1, c in _mode_spans(t, codes):
+        sel = (t >= t0) & (t <= t1)
+        ins.plot(log["east"][sel], log["north"][sel], "-", color=_mpl(MODE_COLOURS[MODE_NAMES[c]]), lw=2.0)
+    pts = np.vstack([np.asarray(v) for v in p.plan.paths.values()] + [sp[None]])
+    lo, hi = pts.min(axis=0) - 6, pts.max(axis=0) + 6
+    c, half = 0.5 * (lo + hi), 0.5 * float(np.max(hi - lo))
+    ins.set_xlim(c[1] - half, c[1] + half)
+    ins.set_ylim(c[0] - half, c[0] + half)
+    ins.set_aspect("equal", adjustable="box")
+    ins.tick_params(labelsize=6)
+    ins.set_title(f"at the alert: K = {p.candidates.K}, choice {p.decision.choice_id}", fontsize=7)
+    ins.grid(alpha=0.3)
 
 
 def plot_hmi(loop, setup, events, path) -> None:
