@@ -132,9 +132,9 @@ class NavigationFilter:
 
     Notes
     -----
-    ``step(t, dt, {"gnss": (2,) | None, "compass": float | None})`` predicts
-    over ``dt`` (not on the very first call) and then fuses the measurements
-    that are present. Returns ``{"eta": (3,), "nu": (3,), "P_diag": (6,)}``.
+    ``step(t, dt, {"gnss": (2,) | None, "compass": float | None})`` fuses
+    the measurements present at ``t`` (predicting from the last fusion) and
+    returns ``{"eta": (3,), "nu": (3,), "P_diag": (6,)}`` at ``t``.
     """
 
     def __init__(self, sensors: SensorConfig | None = None, config: FilterConfig | None = None, eta0=None):
@@ -153,60 +153,83 @@ class NavigationFilter:
         self.H_gnss[0, 0] = self.H_gnss[1, 1] = 1.0
         self.H_compass = np.zeros((1, 6))
         self.H_compass[0, 2] = 1.0
-        self._dt = None
+        self.H_both = np.vstack([self.H_gnss, self.H_compass])
+        self.R_both = np.diag([sp * sp, sp * sp, spsi * spsi])
+        self._models = {}
+        self._t_fused = None
+        self._t = 0.0
         self._init_pos = eta0 is not None
         self._init_psi = eta0 is not None
         if eta0 is not None:
             kf.x = np.array([eta0[0], eta0[1], eta0[2], 0.0, 0.0, 0.0], dtype=float).reshape(6, 1)
-        self._started = False
+            self._t_fused = 0.0
 
     def _set_dt(self, dt: float) -> None:
         from filterpy.common import Q_discrete_white_noise
-        F = np.eye(6)
-        F[0, 3] = F[1, 4] = F[2, 5] = dt
-        c = self.config
-        q_p = Q_discrete_white_noise(2, dt, c.accel_std_m_s2 ** 2)
-        q_y = Q_discrete_white_noise(2, dt, c.yaw_accel_std_rad_s2 ** 2)
-        Q = np.zeros((6, 6))
-        for i, q in ((0, q_p), (1, q_p), (2, q_y)):
-            Q[np.ix_([i, i + 3], [i, i + 3])] = q
-        self.kf.F = F
-        self.kf.Q = Q
-        self._dt = dt
+        key = round(dt, 9)
+        cached = self._models.get(key)
+        if cached is None:
+            F = np.eye(6)
+            F[0, 3] = F[1, 4] = F[2, 5] = dt
+            c = self.config
+            q_p = Q_discrete_white_noise(2, dt, c.accel_std_m_s2 ** 2)
+            q_y = Q_discrete_white_noise(2, dt, c.yaw_accel_std_rad_s2 ** 2)
+            Q = np.zeros((6, 6))
+            for i, q in ((0, q_p), (1, q_p), (2, q_y)):
+                Q[np.ix_([i, i + 3], [i, i + 3])] = q
+            cached = self._models[key] = (F, Q)
+        self.kf.F, self.kf.Q = cached
 
     def step(self, t: float, dt: float, inputs: dict) -> dict:
+        """Fuse the measurements present at ``t``; returns :meth:`estimate` at ``t``.
+
+        The filter runs (filterpy ``predict`` over the time since the last
+        fusion, then ``update``) only when a measurement arrives; between
+        measurements the constant-velocity mean is extrapolated exactly,
+        ``s(t) = F(t - t_f) s(t_f)``, which is what per-step predictions
+        would give for the mean (the covariance is not needed in between).
+        """
         kf = self.kf
-        if self._started:
-            if dt != self._dt:
-                self._set_dt(dt)
-            kf.predict()
-        self._started = True
         z = inputs.get("gnss")
-        if z is not None:
-            if not self._init_pos:
-                kf.x[0, 0], kf.x[1, 0] = float(z[0]), float(z[1])
-                kf.P[0, 0] = kf.P[1, 1] = self.R_gnss[0, 0]
-                self._init_pos = True
-            else:
-                kf.update(np.asarray(z, dtype=float).reshape(2, 1), R=self.R_gnss, H=self.H_gnss)
         zpsi = inputs.get("compass")
+        if z is None and zpsi is None:
+            self._t = t
+            return self.estimate()
+        if self._t_fused is not None and t > self._t_fused:
+            self._set_dt(t - self._t_fused)
+            kf.predict()
+        self._t_fused = t
+        self._t = t
+        if z is not None and not self._init_pos:
+            kf.x[0, 0], kf.x[1, 0] = float(z[0]), float(z[1])
+            kf.P[0, 0] = kf.P[1, 1] = self.R_gnss[0, 0]
+            self._init_pos = True
+            z = None
+        if zpsi is not None and not self._init_psi:
+            kf.x[2, 0] = float(zpsi)
+            kf.P[2, 2] = self.R_compass[0, 0]
+            self._init_psi = True
+            zpsi = None
         if zpsi is not None:
-            if not self._init_psi:
-                kf.x[2, 0] = float(zpsi)
-                kf.P[2, 2] = self.R_compass[0, 0]
-                self._init_psi = True
-            else:
-                # Wrapped innovation: bring the measurement within pi of the prediction.
-                zz = kf.x[2, 0] + wrap_angle(float(zpsi) - kf.x[2, 0])
-                kf.update(np.array([[zz]]), R=self.R_compass, H=self.H_compass)
-            kf.x[2, 0] = wrap_angle(kf.x[2, 0])
+            # Wrapped innovation: bring the measurement within pi of the prediction.
+            zpsi = kf.x[2, 0] + wrap_angle(float(zpsi) - kf.x[2, 0])
+        if z is not None and zpsi is not None:       # both at once: one 3-D update
+            kf.update(np.array([[float(z[0])], [float(z[1])], [zpsi]]), R=self.R_both, H=self.H_both)
+        elif z is not None:
+            kf.update(np.asarray(z, dtype=float).reshape(2, 1), R=self.R_gnss, H=self.H_gnss)
+        elif zpsi is not None:
+            kf.update(np.array([[zpsi]]), R=self.R_compass, H=self.H_compass)
+        kf.x[2, 0] = wrap_angle(kf.x[2, 0])
         return self.estimate()
 
     def estimate(self) -> dict:
-        """Current estimate: ``eta`` (3,) [m, m, rad] in {n}, ``nu`` (3,) [m/s, m/s, rad/s] in {b}."""
-        x = self.kf.x[:, 0]
-        psi = float(x[2])
+        """Estimate at the last ``step`` time: ``eta`` (3,) [m, m, rad] in {n}, ``nu`` (3,)
+        [m/s, m/s, rad/s] in {b}, ``P_diag`` (6,) the covariance diagonal at the last fusion."""
+        n, e, psi, nd, ed, r = self.kf.x[:, 0].tolist()
+        h = 0.0 if self._t_fused is None else self._t - self._t_fused
+        if h > 0.0:
+            n, e, psi = n + h * nd, e + h * ed, wrap_angle(psi + h * r)
         c, s = math.cos(psi), math.sin(psi)
-        eta = np.array([x[0], x[1], psi])
-        nu = np.array([c * x[3] + s * x[4], -s * x[3] + c * x[4], x[5]])
-        return {"eta": eta, "nu": nu, "P_diag": np.diag(self.kf.P).copy()}
+        eta = np.array([n, e, psi])
+        nu = np.array([c * nd + s * ed, -s * nd + c * ed, r])
+        return {"eta": eta, "nu": nu, "P_diag": self.kf.P.diagonal().copy()}
