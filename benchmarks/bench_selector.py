@@ -2,14 +2,20 @@
 
 - ``fb3_over_slowest_call``: wall time of one FB-3 decision divided by the
   slowest of its three calls, against the local scripted chat server
-  sleeping 0.30 / 0.40 / 0.50 s (target <= 1.3: the calls run concurrently).
-- ``overhead_ms``: the selector's own work around the model call for a
-  1280x720 overlay PNG, three votes: data-URL encoding, prompt rendering,
+  sleeping 0.30 / 0.40 / 0.50 s (target <= 1.3: the calls run concurrently);
+  ``fb3_over_fb1_slowest_s``: the same FB-3 wall time over a whole FB-1
+  decision whose one call sleeps 0.50 s.
+- ``overhead_ms``: the selector's own work around the model call for the
+  1280x720 overlay of a rendered scene (render-scene + candidates; a
+  synthetic one if those are missing), three votes: data-URL encoding, prompt rendering,
   parsing the three replies and voting (target <= 30 ms); also
   ``select_minus_call_ms``: a whole FB-3 decision against a server that
-  answers at once, minus its slowest call.
+  answers at once, minus its slowest call; ``overhead_ms_worst_png``: the
+  same work for a 1.75 MB PNG of noise.
 - ``anomaly_score_ms``: scoring one caption against the shipped nominal
-  cache with the MiniLM model already loaded (target <= 50 ms).
+  cache with the MiniLM model already loaded (target <= 50 ms); also its
+  CPU time (``anomaly_score_cpu_ms``, single-threaded, so wall time above it
+  is other jobs on the machine).
 
 Ratios within one run; medians of repeated runs (shared, noisy machine).
 
@@ -53,6 +59,24 @@ def _overlay_png(path: Path) -> Path:
     return path
 
 
+def _real_overlay(tmp: Path):
+    """Overlay and candidates of a rendered harbour scene (render-scene + candidates), or None."""
+    scene = ROOT / "scenarios" / "scenes" / "fire_boat_starboard.yaml"
+    if not scene.is_file():
+        return None
+    try:
+        from hil.cli import main as cli
+
+        if cli(["render-scene", str(scene), "--out", str(tmp / "frame")]) != 0:
+            return None
+        if cli(["candidates", str(tmp / "frame" / "image.png"), "--camera", str(tmp / "frame" / "camera.yaml"),
+                "--water-mask", str(tmp / "frame" / "water_mask.png"), "--out", str(tmp / "cands")]) != 0:
+            return None
+    except Exception:  # noqa: BLE001 - the synthetic overlay still measures the selector
+        return None
+    return tmp / "cands" / "overlay.png"
+
+
 def bench_fb3(overlay: Path, repeats: int = 5) -> dict:
     delays = [0.30, 0.40, 0.50]
     ratios, walls = [], []
@@ -66,8 +90,18 @@ def bench_fb3(overlay: Path, repeats: int = 5) -> dict:
             assert d.choice_id == 2, d.to_dict()
             ratios.append(wall / max(c.latency_s for c in d.calls))
             walls.append(wall)
+    # the slowest call alone: FB-1 against the same server answering after the longest delay
+    singles = []
+    with ChatServer([Reply(selection_json(choice_id=2), delay_s=max(delays))]) as srv:
+        sel = get_selector("vlm", base_url=srv.url, model="bench", votes=1, timeout_s=10.0)
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            sel.select(FAN, overlay)
+            singles.append(time.perf_counter() - t0)
     return {"fb3_over_slowest_call": round(statistics.median(ratios), 3),
-            "fb3_wall_s": round(statistics.median(walls), 3), "server_delays_s": delays}
+            "fb3_over_fb1_slowest_s": round(statistics.median(walls) / statistics.median(singles), 3),
+            "fb3_wall_s": round(statistics.median(walls), 3), "fb1_slowest_wall_s": round(statistics.median(singles), 3),
+            "server_delays_s": delays}
 
 
 def bench_overhead(overlay: Path, repeats: int = 30) -> dict:
@@ -114,21 +148,33 @@ def bench_anomaly(repeats: int = 50) -> dict:
     calib_s = time.perf_counter() - t0
     caption = "Thick black smoke rises from a burning motorboat moored at the quay on the right."
     mon.score(caption)
-    times = []
+    times, cpu = [], []
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         mon.score(caption)
         times.append(time.perf_counter() - t0)
-    return {"anomaly_score_ms": round(1e3 * statistics.median(times), 2), "model_load_s": round(load_s, 2),
+        cpu.append(time.process_time() - c0)
+    return {"anomaly_score_ms": round(1e3 * statistics.median(times), 2),
+            "anomaly_score_cpu_ms": round(1e3 * statistics.median(cpu), 2), "model_load_s": round(load_s, 2),
             "calibrate_s": round(calib_s, 2), "nominal_captions": len(nominal)}
 
 
 def main() -> None:
+    import contextlib
+    import io
+
     with tempfile.TemporaryDirectory() as tmp:
-        overlay = _overlay_png(Path(tmp) / "overlay.png")
+        with contextlib.redirect_stdout(io.StringIO()):
+            real = _real_overlay(Path(tmp))
+        noisy = _overlay_png(Path(tmp) / "noisy_overlay.png")
         out = {"benchmark": "selector"}
-        out.update(bench_fb3(overlay))
-        out.update(bench_overhead(overlay))
+        out.update(bench_fb3(real or noisy))
+        out.update(bench_overhead(real or noisy))
+        out["overlay"] = "rendered scene fire_boat_starboard" if real else "synthetic"
+        if real:  # worst case: a 1.75 MB PNG of noise
+            worst = bench_overhead(noisy, repeats=15)
+            out["overhead_ms_worst_png"] = worst["overhead_ms"]
+            out["worst_png_kb"] = worst["overlay_png_kb"]
         out.update(bench_anomaly())
     out["targets"] = {"fb3_over_slowest_call": 1.3, "overhead_ms": 30.0, "anomaly_score_ms": 50.0}
     out["meets_targets"] = bool(out["fb3_over_slowest_call"] <= 1.3 and out["overhead_ms"] <= 30.0

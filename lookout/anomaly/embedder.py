@@ -230,6 +230,12 @@ class MiniLMEmbedder:
         # pre-transpose the dense weights once: y = x W^T + b
         self._dense = {k: np.ascontiguousarray(v.T) for k, v in self.w.items()
                        if k.endswith(".weight") and v.ndim == 2 and k.startswith("encoder.")}
+        # query, key and value of a layer as one (384, 1152) product
+        for i in range(self.n_layers):
+            p = f"encoder.layer.{i}.attention.self"
+            self._dense[f"{p}.qkv.weight"] = np.ascontiguousarray(
+                np.concatenate([self._dense[f"{p}.{n}.weight"] for n in ("query", "key", "value")], axis=1))
+            self.w[f"{p}.qkv.bias"] = np.concatenate([self.w[f"{p}.{n}.bias"] for n in ("query", "key", "value")])
 
     @staticmethod
     def _version() -> str:
@@ -259,9 +265,8 @@ class MiniLMEmbedder:
             def heads(t):
                 return t.reshape(B, L, H, dh).transpose(0, 2, 1, 3)
 
-            q = heads(self._lin(x, f"{p}.attention.self.query"))
-            k = heads(self._lin(x, f"{p}.attention.self.key"))
-            v = heads(self._lin(x, f"{p}.attention.self.value"))
+            qkv = self._lin(x, f"{p}.attention.self.qkv")
+            q, k, v = (heads(qkv[..., j * self.dim:(j + 1) * self.dim]) for j in range(3))
             s = q @ k.transpose(0, 1, 3, 2) / np.float32(np.sqrt(dh)) + bias      # (B, H, L, L)
             s = np.exp(s - s.max(-1, keepdims=True))
             a = s / s.sum(-1, keepdims=True)
