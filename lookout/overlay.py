@@ -44,7 +44,7 @@ def _sizes(img) -> dict:
     h, w = img.shape[:2]
     s = min(w / 1280.0, h / 720.0)
     return {"line": max(2, int(round(3 * s))), "halo": max(4, int(round(6 * s))),
-            "radius": max(12, int(round(18 * s))), "font": max(0.45, 0.75 * s),
+            "radius": max(13, int(round(18 * s))), "font": max(0.5, 0.75 * s),
             "text": max(1, int(round(2 * s))), "s": s}
 
 

@@ -76,7 +76,18 @@ def iou(a, b) -> float:
 
 
 # ------------------------------------------------------------------ small ONNX graphs (onnx.helper)
-def build_colour_segmenter_onnx(path, input_shape=(1, 3, 384, 512), out_stride=4, n_classes=3):
+def textured(image, water, seed=0, noise=10.0, streaks=0.12):
+    """The frame with photo-like texture on the water: grey-level noise and horizontal wave streaks."""
+    r = np.random.default_rng(seed)
+    h, w = water.shape
+    streak = cv2.resize(r.normal(0, 1, (h // 4, 12)), (w, h))
+    out = image.astype(float) * (1 + streaks * streak[..., None]) + r.normal(0, noise, image.shape)
+    out = np.clip(out, 0, 255).astype(np.uint8)
+    out[~water] = image[~water]
+    return out
+
+
+def build_colour_segmenter_onnx(path, input_shape=(1, 3, 384, 512), out_stride=4, n_classes=3, dynamic=False):
     """A tiny segmentation-like ONNX model: average pooling then a 1x1 convolution.
 
     On the normalised input x (RGB / 255, ImageNet mean / std) it outputs the
@@ -95,6 +106,10 @@ def build_colour_segmenter_onnx(path, input_shape=(1, 3, 384, 512), out_stride=4
         b[2] = -10.0
     n, c, h, wd = input_shape
     out_shape = [n, n_classes, h // out_stride, wd // out_stride]
+    in_shape = list(input_shape)
+    if dynamic:
+        in_shape = ["batch", 3, "height", "width"]
+        out_shape = ["batch", n_classes, "oh", "ow"]
     nodes = [
         helper.make_node("AveragePool", ["image"], ["pooled"], kernel_shape=[out_stride, out_stride],
                          strides=[out_stride, out_stride]),
@@ -102,7 +117,7 @@ def build_colour_segmenter_onnx(path, input_shape=(1, 3, 384, 512), out_stride=4
     ]
     graph = helper.make_graph(
         nodes, "colour_segmenter",
-        [helper.make_tensor_value_info("image", TensorProto.FLOAT, list(input_shape))],
+        [helper.make_tensor_value_info("image", TensorProto.FLOAT, in_shape)],
         [helper.make_tensor_value_info("logits", TensorProto.FLOAT, out_shape)],
         initializer=[numpy_helper.from_array(w, "W"), numpy_helper.from_array(b, "B")])
     model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", 13)])

@@ -175,6 +175,7 @@ BAD = {
     "unknown segmenter": (lambda d, i: [i["image"], "--camera", i["camera"], "--segmenter", "magic"],
                           "expected 'classical' or 'onnx:PATH'"),
     "negative k": (lambda d, i: [i["image"], "--camera", i["camera"], "--k", "-1"], "--k must be >= 0"),
+    "negative d-min": (lambda d, i: [i["image"], "--camera", i["camera"], "--d-min", "-3"], "--d-min must be"),
 }
 
 
@@ -201,6 +202,13 @@ def test_bad_input_exits_2_with_one_message_and_no_output(case, bad_dir, inputs,
     assert message in err
     assert err.count("error:") == 1 and len(err.strip().splitlines()) == 1
     assert not out.exists()
+
+
+def test_out_that_is_a_file(inputs, tmp_path, capsys):
+    target = tmp_path / "taken"
+    target.write_text("x")
+    rc, _, err = run_cli([inputs["image"], "--camera", inputs["camera"], "--out", target], capsys)
+    assert rc == 2 and "not a directory" in err and target.read_text() == "x"
 
 
 def test_console_script_runs(inputs, tmp_path):

@@ -11,7 +11,7 @@ from lookout.scenes import load_scene
 from lookout.segmentation import IMAGENET_MEAN, IMAGENET_STD
 from vessel_model.config import ConfigError
 
-from perception_fixtures import (build_classifier_onnx, build_colour_segmenter_onnx, draw_harbour, iou)
+from perception_fixtures import build_classifier_onnx, build_colour_segmenter_onnx, draw_harbour, iou, textured
 
 
 @pytest.fixture(scope="session")
@@ -22,6 +22,7 @@ def onnx_models(tmp_path_factory):
         "seg_full": build_colour_segmenter_onnx(d / "seg_full.onnx", out_stride=1),
         "wrong_input": build_colour_segmenter_onnx(d / "wrong_input.onnx", input_shape=(1, 3, 224, 224)),
         "two_classes": build_colour_segmenter_onnx(d / "two.onnx", n_classes=2),
+        "dynamic": build_colour_segmenter_onnx(d / "dynamic.onnx", dynamic=True),
         "classifier": build_classifier_onnx(d / "classifier.onnx"),
         "dir": d,
     }
@@ -60,6 +61,14 @@ def test_onnx_preprocessing_is_imagenet_normalisation(onnx_models):
     np.testing.assert_allclose(logits[..., 1], x[..., 2] - x[..., 0] + 0.1, atol=1e-4)
     np.testing.assert_allclose(logits[..., 0], x[..., 0] - x[..., 2], atol=1e-4)
     np.testing.assert_array_equal(seg.water_mask(img), np.argmax(logits, axis=2) == 1)
+
+
+def test_onnx_model_with_dynamic_dimensions_is_fed_384x512(onnx_models):
+    seg = OnnxSegmenter(onnx_models["dynamic"])
+    assert seg.input_shape == ["batch", 3, "height", "width"]
+    truth = np.zeros((300, 400), bool)
+    truth[120:] = True
+    assert iou(seg.water_mask(split_image()), truth) > 0.97
 
 
 @pytest.mark.parametrize("name, match", [
@@ -110,6 +119,15 @@ def test_classical_on_drawn_harbours(variant):
     # nothing above the horizon is water
     rows = np.arange(720)[:, None]
     assert not (mask & (rows < DEFAULT_CAMERA.horizon_row()[None, :])).any()
+
+
+@pytest.mark.parametrize("variant", range(3))
+def test_classical_on_textured_water(variant):
+    """Photo-like noise and wave streaks on the water: the fill tolerance adapts to the water's texture."""
+    img, truth = draw_harbour(DEFAULT_CAMERA, seed=variant, variant=variant)
+    seg = ClassicalSegmenter(DEFAULT_CAMERA)
+    assert iou(seg.water_mask(textured(img, truth, seed=variant)), truth) >= 0.9
+    assert seg.last_flood_tolerance > 3.0
 
 
 def test_classical_is_deterministic_and_scales():

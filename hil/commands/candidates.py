@@ -62,6 +62,8 @@ def run(args) -> int:
         raise UsageError(f"--k must be >= 0, got {args.k}")
     if not (args.d_min >= 0 and np.isfinite(args.d_min)):
         raise UsageError(f"--d-min must be a finite number >= 0 [px], got {args.d_min}")
+    if Path(args.out).exists() and not Path(args.out).is_dir():
+        raise UsageError(f"--out {args.out}: exists and is not a directory")
     camera = Camera.from_yaml(args.camera)
     image = load_image_rgb(args.image)
     w, h = camera.image_size
