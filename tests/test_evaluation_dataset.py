@@ -33,7 +33,6 @@ def test_loads_a_valid_scene(tmp_path):
     ({}, [], "no raters"),
     ({}, [{"accept": [1]}], "missing 'best'"),
     ({}, [{"accept": "1", "best": 1}], "expected a list of integer ids"),
-    ({}, [{"accept": [1], "best": 1, "score": 3}], "unknown key 'score'"),
     ({"category": "whale"}, None, "category 'whale' is not one of"),
     ({"hazard": (1.0,)}, None, "hazard_body_m"),
 ])
@@ -44,6 +43,24 @@ def test_bad_scene_is_skipped_with_reason(tmp_path, kwargs, raters, reason):
     assert [s.scene_id for s in ds.scenes] == ["good"]
     assert len(ds.skipped) == 1 and ds.skipped[0].scene_id == "bad"
     assert reason in ds.skipped[0].reason
+
+
+def test_unknown_keys_are_warnings_not_errors(tmp_path):
+    write_scene(tmp_path, "s", raters=[{"accept": [1], "best": 1, "score": 3}], extra_meta={"weather": "fog"})
+    ds = load_dataset(tmp_path)
+    (s,) = ds.scenes
+    assert not ds.skipped
+    assert any("'score'" in w for w in s.warnings) and any("'weather'" in w for w in s.warnings)
+
+
+def test_a_jpeg_under_the_png_name_is_read_with_a_warning(tmp_path):
+    import cv2
+
+    d = write_scene(tmp_path, "j")
+    img = cv2.imread(str(d / "image.png"))
+    (d / "image.png").write_bytes(cv2.imencode(".jpg", img)[1].tobytes())
+    (s,) = load_dataset(tmp_path).scenes
+    assert s.image_size == (160, 90) and "not a PNG" in s.warnings[0]
 
 
 def test_not_json_and_size_mismatch(tmp_path):
@@ -59,7 +76,7 @@ def test_not_json_and_size_mismatch(tmp_path):
     reasons = {s.scene_id: s.reason for s in ds.skipped}
     assert "ratings.json is not valid JSON" in reasons["a"]
     assert "160x90 but camera.yaml says 320x180" in reasons["b"]
-    assert "not a PNG" in reasons["c"]
+    assert "not a PNG file and cannot be decoded" in reasons["c"]
     assert len(ds) == 0
 
 

@@ -291,6 +291,13 @@ def _report(res: EvaluationResult, cfg: EvalConfig, info: dict) -> str:
     else:
         L.append("None.")
 
+    warned = [(s.scene_id, w) for s in scenes for w in s.warnings]
+    if warned:
+        L.append("\n## Warnings (scenes evaluated)\n")
+        L.append("| scene | warning |\n|---|---|")
+        for sid, w in warned:
+            L.append(f"| {sid} | {w.replace('|', '/')} |")
+
     L.append("\n## Run\n")
     L.append(f"Model calls made: {info['calls_made']}, answered from the cache: {info['cache_hits']}, "
              f"without a reply (retried on a rerun): {info['calls_without_reply']}. "
