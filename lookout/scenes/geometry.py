@@ -211,6 +211,7 @@ def build_objects(scene: Scene) -> list[SceneObject]:
     for b in scene.buildings:
         objs.append(_building(b))
 
+    pier_objs = []
     for p in scene.piers:
         d = p.end - p.start
         L = float(np.linalg.norm(d))
@@ -220,19 +221,20 @@ def build_objects(scene: Scene) -> list[SceneObject]:
         faces = [_wall(rect[i], rect[(i + 1) % 4], 0.0, -p.height_m, side) for i in range(4)]
         faces.append(_flat(rect, -p.height_m, p.colour))
         objs.append(SceneObject("pier", Layer.WATER, rect, faces))
+        pier_objs.append((p.height_m, objs[-1]))
 
     boat_objs = []
     for b in scene.boats:
         o = _boat(b)
         objs.append(o)
-        boat_objs.append((b, o))
+        boat_objs.append((b.freeboard_m, o))
 
     for b in scene.buoys:
         faces = _prism(_circle(b.position, b.radius_m, 10), 0.0, -b.height_m, b.colour, np.asarray(b.colour) * 1.1)
         objs.append(SceneObject("buoy", Layer.WATER, _circle(b.position, b.radius_m, 6), faces))
 
     for i, h in enumerate(scene.hazards):
-        objs.append(_hazard(scene, i, h, boat_objs, rng))
+        objs.append(_hazard(scene, i, h, boat_objs + pier_objs, rng))
 
     # shade static faces once (they do not depend on the pose)
     for o in objs:
@@ -342,14 +344,15 @@ def _boat(b) -> SceneObject:
     return SceneObject("boat", Layer.WATER, hull, faces)
 
 
-def _hazard(scene: Scene, idx: int, h: Hazard, boat_objs, rng) -> SceneObject:
+def _hazard(scene: Scene, idx: int, h: Hazard, carriers, rng) -> SceneObject:
+    """A hazard object; fires and signs standing on a boat, pier or quay take its deck height."""
     pos = np.asarray(h.position, float)
     on_quay = next((q for q in scene.quays if _inside(q.polygon, pos)), None)
-    on_boat = next(((b, o) for b, o in boat_objs if _inside(o.footprint, pos)), None)
+    on_boat = next(((hgt, o) for hgt, o in carriers if _inside(o.footprint, pos)), None)
     elev = h.elevation_m
     if h.kind in (HazardKind.FIRE, HazardKind.SIGN) and elev == 0.0:
         if on_boat is not None:
-            elev = on_boat[0].freeboard_m
+            elev = on_boat[0]
         elif on_quay is not None:
             elev = on_quay.height_m
     layer = Layer.LAND if on_quay is not None else Layer.WATER

@@ -107,9 +107,15 @@ def _ripple_texture(seed: int, n: int, texel_m: float, wavelength_m: float) -> n
     kx = np.fft.fftfreq(n, d=texel_m)[None, :]
     ky = np.fft.fftfreq(n, d=texel_m)[:, None]
     k0 = 1.0 / wavelength_m
-    # energy around k0 along the wave direction; narrow across it: long crests
-    spec = np.exp(-((np.abs(kx) - k0) / (0.45 * k0)) ** 2 - (ky / (0.35 * k0)) ** 2)
-    spec += 0.35 * np.exp(-((np.abs(kx) - 2.2 * k0) / (0.6 * k0)) ** 2 - (ky / (0.8 * k0)) ** 2)
+    # wind ripples: energy around k0 in a fan of directions about the wave heading (short-crested
+    # sea), plus a weaker band of shorter capillary ripples in all directions
+    spec = np.zeros((n, n))
+    for ang, w in ((0.0, 1.0), (0.6, 0.55), (-0.6, 0.55)):
+        kp = kx * math.cos(ang) + ky * math.sin(ang)
+        kq = -kx * math.sin(ang) + ky * math.cos(ang)
+        spec += w * np.exp(-((np.abs(kp) - k0) / (0.45 * k0)) ** 2 - (kq / (0.45 * k0)) ** 2)
+    kr = np.hypot(kx, ky)
+    spec += 0.25 * np.exp(-((kr - 2.5 * k0) / (0.8 * k0)) ** 2)
     field = np.real(np.fft.ifft2(np.fft.fft2(noise) * spec))
     field /= 2.5 * field.std() + 1e-12
     return np.clip(field, -1, 1).astype(np.float32)

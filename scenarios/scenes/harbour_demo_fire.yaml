@@ -44,8 +44,8 @@ piers:
   end: [60, -65]
   width_m: 2.5
   height_m: 0.6
-- start: [160, 100]
-  end: [160, 40]
+- start: [158, 100]
+  end: [158, 40]
   width_m: 3.0
   height_m: 0.6
 buildings:

@@ -5,7 +5,7 @@ description: 'A restricted-area sign on the port-side quay of the canal. Basin: 
   E -30..30 m); light: evening.'
 seed: 42
 camera: default
-pose: [60, -8, 0]
+pose: [70, -14, -5]
 sky:
   zenith: [70, 92, 150]
   horizon: [238, 190, 150]
@@ -137,7 +137,7 @@ piers: []
 hazards:
 - kind: sign
   position: [118, -32.5]
-  size_m: 4.0
+  size_m: 5.0
   text: 'RESTRICTED
 
     AREA'

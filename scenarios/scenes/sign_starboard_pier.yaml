@@ -5,7 +5,7 @@ description: 'A keep-out sign on a pier head to starboard. Basin: Nyhavna-like m
   m); light: midday.'
 seed: 41
 camera: default
-pose: [150, 10, 10]
+pose: [150, 10, 22]
 sky:
   zenith: [78, 128, 196]
   horizon: [196, 214, 232]
