@@ -385,9 +385,15 @@ class ClassicalSegmenter(Segmenter):
 
 
 def make_segmenter(spec: str, camera: Camera | None = None) -> Segmenter:
-    """A segmenter from a command-line spec: ``classical`` or ``onnx:PATH``."""
+    """A segmenter from a command-line spec: ``classical`` or ``onnx:PATH``.
+
+    Raises
+    ------
+    ConfigError
+        An unknown spec, or an ONNX file that cannot be used.
+    """
     if spec == "classical":
         return ClassicalSegmenter(camera)
-    if spec.startswith("onnx:") and len(spec) > 5:
-        return OnnxSegmenter(spec[5:])
-    raise ValueError(f"unknown segmenter '{spec}'; expected 'classical' or 'onnx:PATH'")
+    if spec.startswith("onnx:") and len(spec) > len("onnx:"):
+        return OnnxSegmenter(spec[len("onnx:"):])
+    raise ConfigError("--segmenter", None, f"unknown segmenter '{spec}'; expected 'classical' or 'onnx:PATH'")

@@ -56,7 +56,7 @@ def run(args) -> int:
     from lookout.camera import Camera, undistort_image
     from lookout.candidates import generate_candidates
     from lookout.overlay import draw_overlay
-    from lookout.segmentation import ClassicalSegmenter, OnnxSegmenter, load_image_rgb, load_mask
+    from lookout.segmentation import load_image_rgb, load_mask, make_segmenter
 
     if args.k < 0:
         raise UsageError(f"--k must be >= 0, got {args.k}")
@@ -71,15 +71,6 @@ def run(args) -> int:
         raise ConfigError(args.image, None, f"image is {image.shape[1]}x{image.shape[0]} px but the calibration "
                           f"{args.camera} is for {w}x{h} px; expected the same size")
     user_mask = load_mask(args.water_mask, (w, h)) if args.water_mask else None
-    if args.water_mask is None:
-        spec = args.segmenter
-        if spec == "classical":
-            segmenter = None  # built below for the rectified camera
-        elif spec.startswith("onnx:") and len(spec) > len("onnx:"):
-            segmenter = OnnxSegmenter(spec[len("onnx:"):])
-        else:
-            raise UsageError(f"--segmenter: unknown segmenter '{spec}'; expected 'classical' or 'onnx:PATH'")
-
     undistorted = not camera.rectified
     image, cam = undistort_image(image, camera)
     if user_mask is not None:
@@ -87,11 +78,8 @@ def run(args) -> int:
         mask = mask > 127
         seg_name = f"mask-file:{args.water_mask}"
     else:
-        if segmenter is None:
-            segmenter = ClassicalSegmenter(cam)
-            seg_name = "classical"
-        else:
-            seg_name = f"onnx:{segmenter.path}"
+        segmenter = make_segmenter(args.segmenter, cam)  # the classical one uses the rectified camera
+        seg_name = args.segmenter
         mask = segmenter.water_mask(image)
 
     cset = generate_candidates(mask, cam, k=args.k, d_min_px=float(args.d_min))
