@@ -205,3 +205,20 @@ def test_prompt_variants_state_k_and_rules(variant):
     assert len(p.sha256) == 64 and p.version >= 1
     with pytest.raises(ValueError):
         p.render()
+
+
+def test_http_400_for_another_cause_does_not_disable_structured_output(chat_server, overlay):
+    # every request fails with 400 (say the image is too large): the plain retry fails too
+    srv = chat_server([Reply(status=400)])
+    sel = get_selector("vlm", base_url=srv.url, model="m", timeout_s=5.0)
+    d = sel.select(FAN, overlay)
+    assert d.fallback_reason is FallbackReason.HTTP_ERROR and len(srv.requests) == 2
+    assert "structured-output request failed" in d.calls[0].error
+    sel.select(FAN, overlay)
+    assert "response_format" in srv.requests[2].body     # still asks for a schema next time
+
+
+def test_structured_output_on_never_falls_back(chat_server, overlay):
+    srv = chat_server([selection_json(choice_id=2)], reject_structured_output=True)
+    d = select(srv, overlay, structured_output="on")
+    assert d.fallback_reason is FallbackReason.HTTP_ERROR and len(srv.requests) == 1

@@ -17,7 +17,8 @@ carries ``response_format = {"type": "json_schema", ...}``. If the server
 answers such a request with HTTP 400, 404, 415, 422 or 501 (how servers
 without that feature reject it), the same call is sent once more without
 ``response_format`` (plain JSON, as the prompt asks) inside the same
-deadline, and the client remembers not to ask that server again.
+deadline; when that plain request is answered, the client stops asking
+that server for schemas.
 ``"on"`` never falls back; ``"off"`` never asks.
 
 Failures never raise: every call returns a :class:`ChatResult` whose
@@ -303,14 +304,16 @@ class ChatClient:
             http, messages, seed, schema if use_schema else None, schema_name, remaining, messages_json)
         if (use_schema and reason is FallbackReason.HTTP_ERROR and status in _REJECTS_RESPONSE_FORMAT
                 and self.config.structured_output is StructuredOutput.AUTO):
-            self._structured_supported = False
             remaining = self.config.timeout_s - (time.perf_counter() - t0)
             first_error = error
             content, reason, error, status = await self._attempt(
                 http, messages, seed, None, schema_name, remaining, messages_json)
             use_schema = False
+            if reason is not FallbackReason.HTTP_ERROR:
+                # plain JSON got through where the schema did not: stop asking this server for schemas
+                self._structured_supported = False
             if error is not None:
-                error = f"{error} (after structured output was rejected: {first_error})"
+                error = f"{error} (after the structured-output request failed: {first_error})"
         elif use_schema and reason is None:
             self._structured_supported = True
         return content, reason, error, status, use_schema
