@@ -102,17 +102,20 @@ def summarise_relief(method: str, choices, horizons_s=HORIZONS_S, times_s=CURVE_
     hz = np.asarray(horizons_s, dtype=float)
     tt = np.asarray(times_s, dtype=float)
     speed = anomaly_speed_m_s() if speed_m_s is None else float(speed_m_s)
-    rows_h, rows_c, per_scene = [], [], {}
+    ids, anchors, ends, hazards = [], [], [], []
     for scene_id, cset, cid, hazard in choices:
-        allt = np.concatenate([hz, tt])
-        d = relief_curve(cset, cid, hazard, allt, speed)
-        rows_h.append(d[: hz.size])
-        rows_c.append(d[hz.size:])
-        per_scene[scene_id] = d[: hz.size]
-    n = len(rows_h)
+        a, p = maneuver_segment(cset, cid)
+        ids.append(scene_id)
+        anchors.append(a)
+        ends.append(p)
+        hazards.append(np.asarray(hazard, dtype=float).reshape(2))
+    n = len(ids)
     if n == 0:
         nan_h, nan_c = np.full(hz.size, np.nan), np.full(tt.size, np.nan)
         return RiskSummary(method, 0, hz, nan_h, nan_h, nan_h, tt, nan_c, nan_c, nan_c, {})
-    H, C = np.vstack(rows_h), np.vstack(rows_c)
+    # one broadcast call over all scenes: (n, H + T)
+    d = np.asarray(separation_change(np.array(anchors), np.array(ends), np.array(hazards),
+                                     np.concatenate([hz, tt]), speed), dtype=float)
+    H, C = d[:, : hz.size], d[:, hz.size:]
     return RiskSummary(method, n, hz, H.mean(0), H.min(0), H.max(0), tt, C.mean(0), C.min(0), C.max(0),
-                       per_scene)
+                       {sid: H[i] for i, sid in enumerate(ids)})
