@@ -24,7 +24,7 @@ top-level sections, loaded here and removed before the rest goes to
 :meth:`hil.scenario.Scenario.from_dict` (so every key is checked once)::
 
     scene: scenes/harbour_demo_fire.yaml   # relative to the scenario file
-    alert: {time_s: 48.0, clear_s: null}
+    alert: {time_s: 48.0, clear_s: null}   # or source: monitor with captions: [{time_s, text}]
     selector: {name: oracle}               # or vlm_url/model (see the CLI)
     supervisor: {latency_s: 8.0, segmentation: classical}
     blend: {transition_time_s: 3.0, threshold: 0.05, joystick_timeout_s: 0.5}
@@ -77,8 +77,8 @@ class HmiClosedLoop(ClosedLoop):
         Operator input (None: nobody at the joystick).
     supervisor : Supervisor, optional
         None: no alert handling (the voyage plan only; used for transients).
-    alert : callable ``t -> bool``, optional
-        The raw anomaly flag; default never.
+    alert : callable ``(t, x) -> bool``, optional
+        The raw anomaly flag at time ``t`` with the true state ``x``; default never.
     params, design, allocator
         As for :class:`ClosedLoop`.
     """
@@ -93,7 +93,7 @@ class HmiClosedLoop(ClosedLoop):
         self.arbiter = arbiter
         self.operator = operator if operator is not None else NullInput()
         self.supervisor = supervisor
-        self.alert = alert if alert is not None else (lambda t: False)
+        self.alert = alert if alert is not None else (lambda t, x=None: False)
         self._gated = (False, np.zeros(3), "silent")
         self._sup = {"alert_active": False, "order": Order.VOYAGE}
         self._hmi = None
@@ -102,7 +102,7 @@ class HmiClosedLoop(ClosedLoop):
         x = self.plant_out["x"]
         sample = self.operator.read(t, x)
         self._gated = self.arbiter.gate.step(t, sample)
-        alert = bool(self.alert(t))
+        alert = bool(self.alert(t, x))
         if self.supervisor is not None:
             sup = self.supervisor.step(t, self.dt, {
                 "alert": alert, "pose": nav["eta"], "pose_true": x[:3], "mode": self.arbiter.modes.mode,
@@ -148,13 +148,70 @@ class HmiClosedLoop(ClosedLoop):
 
 @dataclass(frozen=True)
 class AlertConfig:
-    """Scripted anomaly flag: raised at ``time_s``, cleared at ``clear_s`` (None: never) [s]."""
+    """The anomaly flag.
+
+    ``source: scripted``: raised at ``time_s``, cleared at ``clear_s`` (None:
+    never) [s]. ``source: monitor``: the fast anomaly monitor
+    (:mod:`lookout.anomaly`) scores one caption of the view at each of
+    ``captions`` (``(time_s, text)``; with a VLM the text is replaced by the
+    VLM's caption of the rendered view at that moment) and the first
+    anomalous caption raises the alert; ``embedder`` names the text embedder.
+    """
 
     time_s: float
     clear_s: Optional[float] = None
+    source: str = "scripted"
+    captions: tuple = ()
+    embedder: str = "minilm"
 
-    def __call__(self, t: float) -> bool:
+    def __call__(self, t: float, x=None) -> bool:
         return t >= self.time_s - 1e-9 and (self.clear_s is None or t < self.clear_s - 1e-9)
+
+
+class MonitorAlert:
+    """Alert from the fast anomaly monitor on captions of the view (a stateful callable ``(t, x) -> bool``).
+
+    Parameters
+    ----------
+    config : AlertConfig
+        ``source: monitor`` with its captions.
+    monitor : lookout.anomaly.AnomalyMonitor
+    captioner : object with ``caption(image) -> Caption``, optional
+        A VLM captioner; the scripted texts are used without one.
+    scene : Scene, optional
+        Rendered at the true pose for the captioner.
+    """
+
+    def __init__(self, config: AlertConfig, monitor, captioner=None, scene=None):
+        self.config = config
+        self.monitor = monitor
+        self.captioner = captioner
+        self.scene = scene
+        self.t_alert: Optional[float] = None
+        self.events: list[dict] = []
+        self._next = 0
+
+    def _text(self, k, x):
+        text = self.config.captions[k][1]
+        if self.captioner is None or x is None:
+            return text, "scripted"
+        from lookout.scenes import render_scene
+        cap = self.captioner.caption(render_scene(self.scene, np.asarray(x[:3], dtype=float)).image)
+        got = getattr(cap, "text", None)
+        return (got, "vlm") if got else (text, f"scripted (captioner: {getattr(cap, 'error', 'no caption')})")
+
+    def __call__(self, t: float, x=None) -> bool:
+        caps = self.config.captions
+        while self._next < len(caps) and t >= caps[self._next][0] - 1e-9:
+            text, origin = self._text(self._next, x)
+            sc = self.monitor.score(text)
+            self.events.append({"t": float(t), "event": "monitor_caption", "caption": text, "origin": origin,
+                                "score": float(sc.score), "threshold": float(sc.threshold),
+                                "anomalous": bool(sc.anomalous)})
+            if sc.anomalous and self.t_alert is None:
+                self.t_alert = float(t)
+            self._next += 1
+        return self.t_alert is not None and (self.config.clear_s is None or t < self.config.clear_s - 1e-9)
 
 
 @dataclass(frozen=True)
@@ -237,6 +294,61 @@ def _parse_operator(d, src):
     return {"model": "none"}
 
 
+def _parse_alert(a, src, duration_s) -> AlertConfig:
+    reject_unknown(a, ("source", "time_s", "clear_s", "captions", "embedder"), src, "alert.")
+    source = a.get("source", "scripted")
+    if source not in ("scripted", "monitor"):
+        raise ConfigError(src, "alert.source", f"expected 'scripted' or 'monitor', got {source!r}")
+    clear = as_float(a.get("clear_s"), "alert.clear_s", src, allow_none=True)
+    if source == "scripted":
+        if "time_s" not in a:
+            raise ConfigError(src, "alert.time_s", "missing required field")
+        for k in ("captions", "embedder"):
+            if k in a:
+                raise ConfigError(src, f"alert.{k}", "only with source: monitor")
+        t_alert = as_float(a["time_s"], "alert.time_s", src, min_value=0.0, max_value=duration_s)
+        if clear is not None and clear <= t_alert:
+            raise ConfigError(src, "alert.clear_s", f"expected a time after alert.time_s = {t_alert}, got {clear}")
+        return AlertConfig(t_alert, clear)
+    items = a.get("captions")
+    if not isinstance(items, list) or not items:
+        raise ConfigError(src, "alert.captions", "expected a non-empty list of {time_s, text}")
+    caps = []
+    for i, it in enumerate(items):
+        key = f"alert.captions[{i}]"
+        if not isinstance(it, dict):
+            raise ConfigError(src, key, f"expected a mapping, got {it!r}")
+        reject_unknown(it, ("time_s", "text"), src, key + ".")
+        ts = as_float(it.get("time_s"), key + ".time_s", src, min_value=0.0, max_value=duration_s)
+        text = it.get("text")
+        if not isinstance(text, str) or not text.strip():
+            raise ConfigError(src, key + ".text", f"expected a caption sentence, got {text!r}")
+        caps.append((ts, text.strip()))
+    caps.sort()
+    emb = a.get("embedder", "minilm")
+    if not isinstance(emb, str):
+        raise ConfigError(src, "alert.embedder", f"expected an embedder name, got {emb!r}")
+    return AlertConfig(time_s=caps[0][0], clear_s=clear, source="monitor", captions=tuple(caps), embedder=emb)
+
+
+def make_alert(setup: "DemoSetup"):
+    """The alert callable of a setup (scripted flag or the fast monitor)."""
+    cfg = setup.alert
+    if cfg.source == "scripted":
+        return cfg
+    from lookout.anomaly import NOMINAL_CAPTIONS, AnomalyMonitor, calibrate, get_embedder, read_captions
+    try:
+        embedder = get_embedder(cfg.embedder)
+    except Exception as exc:
+        raise ConfigError(setup.source, "alert.embedder", f"embedder {cfg.embedder!r} unavailable: {exc}") from None
+    monitor = AnomalyMonitor(calibrate(read_captions(NOMINAL_CAPTIONS), embedder), embedder)
+    captioner = None
+    if setup.selector.vlm_url:
+        from lookout.anomaly import Captioner
+        captioner = Captioner(setup.selector.vlm_url, setup.selector.model, timeout_s=setup.selector.timeout_s)
+    return MonitorAlert(cfg, monitor, captioner, setup.scene)
+
+
 def load_demo(path) -> DemoSetup:
     """Load a demo scenario (strict; errors name the file and the key)."""
     from lookout.scenes import load_scene
@@ -256,14 +368,7 @@ def load_demo(path) -> DemoSetup:
     if not sp.is_file():
         raise ConfigError(src, "scene", f"scene file {sp} not found")
     scene = load_scene(sp)
-    a = _section(mine, "alert", src)
-    reject_unknown(a, ("time_s", "clear_s"), src, "alert.")
-    if "time_s" not in a:
-        raise ConfigError(src, "alert.time_s", "missing required field")
-    t_alert = as_float(a["time_s"], "alert.time_s", src, min_value=0.0, max_value=scenario.duration_s)
-    clear = as_float(a.get("clear_s"), "alert.clear_s", src, allow_none=True)
-    if clear is not None and clear <= t_alert:
-        raise ConfigError(src, "alert.clear_s", f"expected a time after alert.time_s = {t_alert}, got {clear}")
+    alert = _parse_alert(_section(mine, "alert", src), src, scenario.duration_s)
     from vessel_model.config import from_mapping
     sel = from_mapping(SelectorConfig, _section(mine, "selector", src), src, "selector.")
     sup = SupervisorConfig.from_dict(_section(mine, "supervisor", src), src)
@@ -271,7 +376,7 @@ def load_demo(path) -> DemoSetup:
     roc = from_mapping(RocConfig, _section(mine, "roc", src), src, "roc.")
     op = _parse_operator(_section(mine, "operator", src), src)
     cand = _section(mine, "candidates", src)
-    return DemoSetup(scenario=scenario, scene=scene, scene_path=str(sp), alert=AlertConfig(t_alert, clear),
+    return DemoSetup(scenario=scenario, scene=scene, scene_path=str(sp), alert=alert,
                      selector=sel, supervisor=sup, blend=blend, operator=op, roc=roc, candidates=dict(cand),
                      source=src)
 
@@ -362,7 +467,8 @@ def run_demo(setup: DemoSetup, out_dir, progress: bool = True, frames: bool = Tr
     plan_before = np.array(voyage.waypoints, dtype=float).tolist()
     supervisor = Supervisor(setup.scene, voyage, selector=selector, selector_name=setup.selector.name,
                             config=setup.supervisor, params=params, candidate_params=setup.candidates)
-    loop = HmiClosedLoop(setup.scenario, arbiter, operator=operator, supervisor=supervisor, alert=setup.alert,
+    alert = make_alert(setup)
+    loop = HmiClosedLoop(setup.scenario, arbiter, operator=operator, supervisor=supervisor, alert=alert,
                          params=params)
     complete, error = True, None
     try:
@@ -373,7 +479,7 @@ def run_demo(setup: DemoSetup, out_dir, progress: bool = True, frames: bool = Tr
         if hasattr(operator, "close"):
             operator.close()
     plan_after = np.array(voyage.waypoints, dtype=float).tolist()
-    events = _merge_events(supervisor.events, arbiter.events)
+    events = _merge_events(list(getattr(alert, "events", [])) + supervisor.events, arbiter.events)
     d = supervisor.perception.decision if supervisor.perception is not None else None
     atomic_write_text(out / "log.csv", loop.csv_text())
     ev_doc = {"events": events, "voyage_plan_before": plan_before, "voyage_plan_after": plan_after,
@@ -397,6 +503,7 @@ def run_demo(setup: DemoSetup, out_dir, progress: bool = True, frames: bool = Tr
         summary["plot_error"] = f"{type(exc).__name__}: {exc}"
     summary["outputs"] = {k: str(v) for k, v in plots.items()}
     summary["demo_wall_time_s"] = float(time.perf_counter() - t_wall)
+    summary["run_complete"] = bool(complete)
     summary["complete"] = bool(complete and summary.get("event_order_ok", False))
     if not summary["event_order_ok"] and complete:
         summary["incomplete_reason"] = "not every required event happened in order"

@@ -118,3 +118,25 @@ def test_cli_rejects_bad_arguments(tmp_path, capsys):
     assert main(["demo", "--out", str(tmp_path / "d"), "--scenario", str(bad)]) == 2
     err = capsys.readouterr().err
     assert "bad.yaml" in err and "rock" in err
+
+
+def test_demo_alert_from_the_fast_anomaly_monitor(tmp_path):
+    """source: monitor: captions scored by the real monitor (MiniLM weights); the anomalous one raises the alert."""
+    import yaml
+    data = yaml.safe_load((ROOT / "scenarios" / "demo_harbour_monitor.yaml").read_text())
+    data["scene"] = str(ROOT / "scenarios" / "scenes" / "harbour_demo_fire.yaml")
+    data["duration_s"] = 70.0
+    path = tmp_path / "mon.yaml"
+    path.write_text(yaml.safe_dump(data))
+    out = tmp_path / "out"
+    rc = main(["demo", "--out", str(out), "--scenario", str(path), "--no-frames"])
+    assert rc == 1  # no operator in 70 s: the run is marked incomplete, the outputs are still written
+    doc = json.loads((out / "events.json").read_text())
+    caps = [e for e in doc["events"] if e["event"] == "monitor_caption"]
+    assert [c["anomalous"] for c in caps] == [False, False, True]
+    assert all(c["origin"] == "scripted" for c in caps)
+    alert = [e for e in doc["events"] if e["event"] == "alert"][0]
+    assert alert["t"] == pytest.approx(caps[2]["t"])
+    assert [e["event"] for e in doc["events"]].count("decision") == 1
+    s = json.loads((out / "summary.json").read_text())
+    assert s["complete"] is False and "incomplete_reason" in s
