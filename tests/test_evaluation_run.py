@@ -171,6 +171,15 @@ def test_interrupted_run_continues_and_rerun_makes_no_call(tmp_path):
     assert float(rows[("vlm:m", "all")]["best_at_1"]) == 1.0
 
 
+def test_output_folder_inside_the_dataset_is_not_a_scene(tmp_path):
+    root = tmp_path / "ds"
+    make_dataset(root)
+    cfg = EvalConfig(methods=parse_methods("keep-station"))
+    evaluate(root, cfg, root / "results", plots=False)
+    res = evaluate(root, cfg, root / "results", plots=False)
+    assert [s.scene_id for s in res.skipped] == ["zz_broken"]
+
+
 def test_no_usable_scene_exits_2(tmp_path, capsys):
     root = tmp_path / "ds"
     write_scene(root, "a", image=False)

@@ -460,8 +460,11 @@ def load_scene(scene_dir, generate_missing: bool = True) -> Scene:
                  image_size=(w, h), warnings=tuple(warnings))
 
 
-def load_dataset(root, generate_missing: bool = True, progress: bool = False) -> Dataset:
+def load_dataset(root, generate_missing: bool = True, progress: bool = False, exclude=()) -> Dataset:
     """Load every scene folder under ``root`` (sorted by name; hidden folders ignored).
+
+    ``exclude``: folders that are not scenes even if they sit in ``root``
+    (the evaluation's own output folder).
 
     Raises
     ------
@@ -472,7 +475,9 @@ def load_dataset(root, generate_missing: bool = True, progress: bool = False) ->
     root = Path(root)
     if not root.is_dir():
         raise ConfigError(root, None, "dataset folder not found (expected one sub-folder per scene)")
-    dirs = sorted(p for p in root.iterdir() if p.is_dir() and not p.name.startswith((".", "_")))
+    skip = {Path(e).resolve() for e in exclude}
+    dirs = sorted(p for p in root.iterdir()
+                  if p.is_dir() and not p.name.startswith((".", "_")) and p.resolve() not in skip)
     scenes, skipped = [], []
     it = dirs
     if progress:

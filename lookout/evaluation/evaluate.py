@@ -101,7 +101,8 @@ def evaluate(dataset, cfg: EvalConfig, out_dir, cache_path=None, progress: bool 
     t_start = time.perf_counter()
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    ds = dataset if isinstance(dataset, Dataset) else load_dataset(dataset, generate_missing, progress)
+    ds = (dataset if isinstance(dataset, Dataset)
+          else load_dataset(dataset, generate_missing, progress, exclude=(out_dir,)))
     if not ds.scenes:
         write_json(out_dir / "skipped.json", [s.to_dict() for s in ds.skipped])
         first = "; ".join(f"{s.scene_id}: {s.reason}" for s in ds.skipped[:3])
