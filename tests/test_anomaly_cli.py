@@ -95,3 +95,16 @@ def test_bad_arguments_exit_2(argv, small_captions, tmp_path, monkeypatch):
     assert main(argv) == 2
     assert not (tmp_path / "c.npz").exists()
     np.testing.assert_equal(cache.exists(), True)
+
+
+def test_calibrate_plot(small_captions, tmp_path, capsys):
+    anomalous = tmp_path / "anom.txt"
+    anomalous.write_text("zebra quantum xylophone\nfire smoke flames burning\n")
+    png = tmp_path / "hist.png"
+    assert main(["anomaly", "calibrate", str(small_captions), "--out", str(tmp_path / "c.npz"), "--embedder", "hashing",
+                 "--plot", str(png), "--anomalous", str(anomalous)]) == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert summary["plot"] == str(png) and 0.0 <= summary["anomalous_above_threshold"] <= 1.0
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert main(["anomaly", "calibrate", str(small_captions), "--out", str(tmp_path / "d.npz"), "--embedder",
+                 "hashing", "--anomalous", str(anomalous)]) == 2

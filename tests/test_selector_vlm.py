@@ -222,3 +222,18 @@ def test_structured_output_on_never_falls_back(chat_server, overlay):
     srv = chat_server([selection_json(choice_id=2)], reject_structured_output=True)
     d = select(srv, overlay, structured_output="on")
     assert d.fallback_reason is FallbackReason.HTTP_ERROR and len(srv.requests) == 1
+
+
+def test_select_from_inside_a_running_event_loop(chat_server, overlay):
+    import asyncio
+
+    srv = chat_server([selection_json(choice_id=4)])
+    sel = get_selector("vlm", base_url=srv.url, model="m")
+
+    async def inside():
+        sync = sel.select(FAN, overlay)              # runs on a helper thread, the loop is not blocked forever
+        native = await sel.aselect(FAN, overlay)
+        return sync, native
+
+    sync, native = asyncio.run(inside())
+    assert sync.choice_id == native.choice_id == 4

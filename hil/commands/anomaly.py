@@ -3,6 +3,7 @@
 ::
 
     semantic-lookout anomaly calibrate CAPTIONS.txt --out CACHE.npz [--alpha 0.95] [--embedder minilm]
+                                       [--plot PNG [--anomalous FILE]]
     semantic-lookout anomaly score CACHE.npz (--caption TEXT | --captions FILE |
                                               --image IMG --vlm-url URL --model NAME)
 
@@ -36,6 +37,9 @@ def register(subparsers) -> None:
     c.add_argument("--alpha", type=float, default=0.95, help="quantile level of the threshold (default 0.95)")
     c.add_argument("--embedder", choices=["minilm", "hashing"], default="minilm",
                    help="text embedder (default minilm; hashing is a model-free test embedder)")
+    c.add_argument("--plot", metavar="PNG", help="also draw the score histogram with the threshold")
+    c.add_argument("--anomalous", metavar="FILE",
+                   help="with --plot: anomalous captions (one a line) scored against the new cache and drawn too")
     c.set_defaults(func=run_calibrate)
 
     s = sub.add_parser("score", help="score captions against a cache (one JSON line each)",
@@ -67,10 +71,24 @@ def run_calibrate(args) -> int:
         embedder = get_embedder(args.embedder)
     except EmbedderUnavailable as exc:
         raise UsageError(str(exc)) from None
+    if args.anomalous and not args.plot:
+        raise UsageError("--anomalous is for --plot")
+    anomalous = read_captions(args.anomalous) if args.anomalous else None
     cache = calibrate(captions, embedder, alpha=args.alpha)
     cache.save(args.out)
-    print(json.dumps({"out": str(args.out), "captions": len(captions), "alpha": cache.alpha,
-                      "threshold": round(cache.threshold, 6), "embedder": cache.embedder_id}))
+    summary = {"out": str(args.out), "captions": len(captions), "alpha": cache.alpha,
+               "threshold": round(cache.threshold, 6), "embedder": cache.embedder_id}
+    if args.plot:
+        from lookout.anomaly import AnomalyMonitor
+        from lookout.anomaly.plots import score_histogram
+
+        scores = None
+        if anomalous:
+            scores = [r.score for r in AnomalyMonitor(cache, embedder).score_many(anomalous)]
+            summary["anomalous_above_threshold"] = round(sum(s > cache.threshold for s in scores) / len(scores), 4)
+        score_histogram(args.plot, cache.loo_scores, cache.threshold, scores, alpha=cache.alpha)
+        summary["plot"] = str(args.plot)
+    print(json.dumps(summary))
     return 0
 
 
