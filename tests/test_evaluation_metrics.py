@@ -176,3 +176,30 @@ def test_risk_relief_summary_head_on_and_station():
     assert_allclose(st.mean_m, 0.0, atol=1e-12)
     assert_allclose(st.curve_max_m, 0.0, atol=1e-12)
     assert summarise_relief("none", []).n == 0
+
+
+# ----------------------------------------------------------------------------- judge replies
+
+def test_parse_judgement_strict_grades():
+    from lookout.evaluation import parse_judgement
+
+    ok = parse_judgement('{"hazard_score": 1, "implication_score": 0.25, "action_score": "0.75", "notes": "x"}')
+    assert ok.valid and ok.awareness == pytest.approx(0.5 + 0.0625 + 0.1875)
+    fenced = parse_judgement('Here:\n```json\n{"hazard_score": 0, "implication_score": 0, "action_score": 0.5}\n```')
+    assert fenced.valid and fenced.awareness == pytest.approx(0.125)
+    assert not parse_judgement('{"hazard_score": 0.6, "implication_score": 1, "action_score": 1}').valid
+    assert not parse_judgement('{"hazard_score": 1, "implication_score": 1}').valid
+    assert not parse_judgement('{"hazard_score": true, "implication_score": 1, "action_score": 1}').valid
+    assert not parse_judgement("great job").valid and not parse_judgement("").valid
+
+
+def test_judge_prompt_is_versioned_data():
+    from lookout.evaluation import load_judge_prompt
+
+    p = load_judge_prompt()
+    assert p.id == "judge.v1" and len(p.sha256) == 64
+    msgs = p.messages("POLICY TEXT", "a fire", "", "move away")
+    assert msgs[0]["role"] == "system" and "hazard_score" in msgs[0]["content"]
+    user = msgs[1]["content"]
+    assert "POLICY TEXT" in user and "see: a fire" in user and "implications: (empty)" in user
+    assert "{policy}" not in user

@@ -14,7 +14,8 @@ written to every judgement and to the report.
 
 Reading the judge's reply: one JSON object (the selector's recovery rule
 applies: text around a single ``{...}`` is tolerated), with the three score
-keys, each exactly one of the five grades (an integer 0 or 1 is fine);
+keys, each exactly one of the five grades (an integer 0 or 1 is fine, and
+so is a number written as a string, ``"0.75"``);
 ``notes`` optional. Anything else makes the judgement invalid; an invalid
 judgement is left out of the means and counted in the report.
 """
@@ -106,6 +107,11 @@ class JudgeScores:
 
 
 def _grade(v):
+    if isinstance(v, str):        # some servers quote numbers: "0.75"
+        try:
+            v = float(v.strip())
+        except ValueError:
+            return None
     if isinstance(v, bool) or not isinstance(v, (int, float)):
         return None
     for g in GRADES:
