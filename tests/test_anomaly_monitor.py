@@ -81,7 +81,7 @@ def test_caption_files_ship_enough_data():
 
 
 def test_threshold_separates_held_out_captions(caption_embeddings):
-    nom, e_nom, anom, e_anom = caption_embeddings
+    nom, e_nom, _, e_anom = caption_embeddings
     fprs, tprs = [], []
     for seed in range(3):
         cal, held = split(len(nom), 350, seed)

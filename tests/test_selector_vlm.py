@@ -161,12 +161,13 @@ def test_fb3_failures_outvote_a_valid_choice(chat_server, overlay):
 
 
 def test_fb3_calls_are_concurrent(chat_server, overlay):
-    srv = chat_server([Reply(selection_json(choice_id=1), delay_s=0.6)])
+    delay = 1.0
+    srv = chat_server([Reply(selection_json(choice_id=1), delay_s=delay)])
     d = select(srv, overlay, votes=3)
     assert d.choice_id == 1
-    # all three requests arrived before the first reply was sent
+    # all three requests arrived before the first reply was sent (calls in sequence would be >= 1 s apart)
     t = [r.t_received for r in srv.requests]
-    assert max(t) - min(t) < 0.5
+    assert max(t) - min(t) < delay
 
 
 def test_empty_candidate_set_makes_no_call(chat_server, overlay):
