@@ -15,7 +15,6 @@ from lookout import DEFAULT_CAMERA, Camera
 
 from perception_fixtures import build_classifier_onnx, build_colour_segmenter_onnx, draw_harbour, iou
 
-ROOT = Path(__file__).resolve().parents[1]
 
 
 def write_rgb(path, img):
@@ -214,16 +213,16 @@ def test_out_that_is_a_file(inputs, tmp_path, capsys):
 def test_console_script_runs(inputs, tmp_path):
     """The installed ``semantic-lookout`` entry point, as a user runs it."""
     exe = Path(sys.executable).with_name("semantic-lookout")
-    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
     out = tmp_path / "out"
     res = subprocess.run([str(exe), "candidates", str(inputs["image"]), "--camera", str(inputs["camera"]),
                           "--water-mask", str(inputs["mask"]), "--out", str(out)],
-                         capture_output=True, text=True, env=env, cwd=ROOT, timeout=120)
+                         capture_output=True, text=True, env=env, cwd=tmp_path, timeout=120)
     assert res.returncode == 0, res.stderr
     assert (out / "candidates.json").is_file()
     res = subprocess.run([str(exe), "candidates", str(inputs["image"]), "--camera", str(inputs["camera"]),
                           "--water-mask", str(inputs["mask"]), "--k", "3", "--d-min", "nan", "--out", str(out / "x")],
-                         capture_output=True, text=True, env=env, cwd=ROOT, timeout=120)
+                         capture_output=True, text=True, env=env, cwd=tmp_path, timeout=120)
     assert res.returncode == 2 and "--d-min" in res.stderr and not (out / "x").exists()
     loaded = Camera.from_yaml(inputs["camera"])
     assert loaded.image_size == (1280, 720)
