@@ -64,11 +64,17 @@ def plot_track(log, scenario, params, path):
     h = params.hull
     n_rows = len(log)
     if n_rows:
-        span = max(np.ptp(log["north"]), np.ptp(log["east"]), 1.0)
+        # Outlines at intervals of time, skipping those that would overlap the last one drawn.
         every = max(1, n_rows // 12)
+        picks, last = [], None
         for k in list(range(0, n_rows, every)) + [n_rows - 1]:
+            p = (log["north"][k], log["east"][k])
+            if last is None or k == n_rows - 1 or math.hypot(p[0] - last[0], p[1] - last[1]) > 0.8 * h.length_m:
+                picks.append(k)
+                last = p
+        for k in picks:
             o = vessel_outline(log["north"][k], log["east"][k], log["psi"][k], h.length_m, h.beam_m)
-            ax.plot(o[:, 0], o[:, 1], color="tab:blue", lw=0.8, alpha=0.7 if span > 20 else 0.4)
+            ax.plot(o[:, 0], o[:, 1], color="tab:blue", lw=0.8, alpha=0.6)
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("east [m]")
     ax.set_ylabel("north [m]")
