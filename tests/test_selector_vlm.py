@@ -238,3 +238,24 @@ def test_select_from_inside_a_running_event_loop(chat_server, overlay):
 
     sync, native = asyncio.run(inside())
     assert sync.choice_id == native.choice_id == 4
+
+
+#: released prompt files never change; a new wording is a new version (the hashes are logged in decisions)
+RELEASED_PROMPTS = {
+    ("conservative", 1): "c8421f4b34c5bf923cbb42840fae0e906755245b8bce92606b4ea4a4642fadef",
+    ("neutral", 1): "dea55032af5371a632a59385704b5b247acf6f909b4c5d3c0733fdf39d084544",
+    ("proactive", 1): "15360957e1bce8b70f960de09ca894f01e6a3dfa6011afb694adf69cc5c360c9",
+    ("caption", 1): "4465d512d8fecec9d30cfdfe4adea705e5135bc9a24c8cd9c84e1b69e12d5b20",
+}
+
+
+@pytest.mark.parametrize("key", sorted(RELEASED_PROMPTS))
+def test_released_prompt_files_are_unchanged(key):
+    assert load_prompt(key[0], key[1]).sha256 == RELEASED_PROMPTS[key]
+
+
+def test_unknown_prompt_or_version():
+    with pytest.raises(ValueError, match="unknown prompt"):
+        load_prompt("aggressive")
+    with pytest.raises(ValueError, match="no version 99"):
+        load_prompt("neutral", 99)
