@@ -48,6 +48,7 @@ from hil.hmi import (Arbiter, BlendConfig, DockingOperator, Mode, NullInput, Scr
                      UdpJoystick)
 from hil.log import INT_COLUMNS, Log, atomic_write_text, summarize
 from hil.scenario import Scenario
+from hil.supervisor import ORDER_CODE as ORDER_CODES
 from hil.supervisor import Order, Supervisor, SupervisorConfig
 from vessel_model.config import ConfigError, as_array, as_float, load_yaml, reject_unknown
 
@@ -55,8 +56,6 @@ __all__ = ["MODE_CODES", "ORDER_CODES", "HMI_COLUMNS", "HmiClosedLoop", "DemoSet
            "transient_runs", "REQUIRED_EVENTS"]
 
 MODE_CODES = {Mode.AUTONOMY: 0, Mode.FALLBACK: 1, Mode.SHARED: 2, Mode.MANUAL: 3}
-ORDER_CODES = {Order.VOYAGE: 0, Order.HOLD_AT_ALERT: 1, Order.FALLBACK_PATH: 2, Order.FALLBACK_STATION: 3,
-               Order.HOLD_AT_RELEASE: 4}
 HMI_COLUMNS = ("alpha", "hmi_mode", "tau_h_x", "tau_h_y", "tau_h_n", "joystick_active", "human_weight",
                "autonomy_weight", "order", "alert_active")
 #: log.csv header renames (in-memory name -> file name)

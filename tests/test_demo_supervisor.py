@@ -71,6 +71,10 @@ def test_one_decision_frozen_path_and_operator_handover(scene):
     out = _step(sup, 3.0, True, [80.5, 0.0, 0.0], mode=Mode.FALLBACK)
     d = out["decision"]
     assert d is not None and d.choice_id >= 1 and sel.calls == 1
+    from hil.supervisor import FLAT_OUTPUTS, flat_outputs
+    flat = flat_outputs(out)
+    assert tuple(flat) == FLAT_OUTPUTS and flat["order"] == 2.0 and flat["choice_id"] == d.choice_id
+    assert flat["path_end_north"] == out["path"].waypoints[-1, 0] and np.isnan(flat["station_north"])
     assert out["order"] is Order.FALLBACK_PATH
     path = out["path"]
     assert path is not voyage
