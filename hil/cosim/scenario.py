@@ -207,10 +207,12 @@ def run_scenario(scenario, system: SystemDescription, engine: str = "fmpy", osp_
     -------
     log : hil.log.Log
     info : dict
-        ``engine``, ``algorithm``, ``wall_time_s``, ``complete``, ``error``.
+        ``engine``, ``algorithm``, ``wall_time_s``, ``cpu_time_s`` (this process),
+        ``complete``, ``error``.
     """
     obs = MemoryObserver()
     t0 = time.perf_counter()
+    c0 = time.process_time()
     error = None
     try:
         if engine == "fmpy":
@@ -224,6 +226,7 @@ def run_scenario(scenario, system: SystemDescription, engine: str = "fmpy", osp_
     except CosimError as exc:
         error = str(exc)
     wall = time.perf_counter() - t0
+    cpu = time.process_time() - c0
     a = obs.array
     if engine == "libcosim" and a.size:
         a = np.vstack([_initial_plant_row(system, obs.columns), a])
@@ -231,7 +234,7 @@ def run_scenario(scenario, system: SystemDescription, engine: str = "fmpy", osp_
         a = _initial_plant_row(system, obs.columns)[None, :]
     log = log_from_observations(a, obs.columns, scenario)
     return log, {"engine": engine, "algorithm": "jacobi" if engine == "libcosim" else system.algorithm,
-                 "wall_time_s": wall, "complete": error is None, "error": error}
+                 "wall_time_s": wall, "cpu_time_s": cpu, "complete": error is None, "error": error}
 
 
 
