@@ -52,7 +52,8 @@ __all__ = ["MethodKind", "MethodSpec", "parse_methods", "EvalConfig", "SceneDeci
 
 #: the geometry baselines, always evaluated beside the models when listed
 BASELINES = ("keep-station", "keep-course", "keep-starboard", "forward", "clearance")
-_CACHEABLE_FAILURES = (FallbackReason.TIMEOUT, FallbackReason.HTTP_ERROR)
+#: outcomes without a reply from the server: not stored, retried by the next run
+_UNCACHED_FAILURES = (FallbackReason.TIMEOUT, FallbackReason.HTTP_ERROR)
 
 
 class MethodKind(str, Enum):
@@ -378,7 +379,7 @@ class _Runner:
             result = await client.acomplete(messages, seed=seed, schema=schema, schema_name=schema_name,
                                             http=ep.http)
         self.out.calls_made += 1
-        if result.reason not in _CACHEABLE_FAILURES:
+        if result.reason not in _UNCACHED_FAILURES:
             self.cache.put(key, _chat_result_to_dict(result), request)
         return result, False
 
@@ -404,7 +405,7 @@ class _Runner:
 
         result, _ = await self._cached_call(sel.client, request, messages, seed, schema, "fallback_choice")
         rec = VLMSelector.call_record(result, K)
-        if not rec.valid and rec.reason in _CACHEABLE_FAILURES:
+        if not rec.valid and rec.reason in _UNCACHED_FAILURES:
             self.out.calls_failed += 1
         self._tick()
         return rec
