@@ -198,6 +198,8 @@ def test_no_usable_scene_exits_2(tmp_path, capsys):
     (["--methods", "vlm:m"], "need --vlm-url"),
     (["--methods", "keep-station", "--judge-url", "http://x"], "both --judge-url and --judge-model"),
     (["--methods", "keep-station", "--votes", "0"], "votes"),
+    (["--methods", "keep-station", "--risk-categories", "fire,lava"], "unknown ['lava']"),
+    (["--methods", "vlm:"], "needs a model name"),
 ])
 def test_bad_arguments_exit_2(tmp_path, capsys, dataset, argv, message):
     rc = main(["evaluate", str(dataset), *argv, "--out", str(tmp_path / "o")])
