@@ -202,3 +202,17 @@ def test_render_from_path_and_cache():
     c = render_scene(s)
     np.testing.assert_array_equal(a.image, b.image)
     np.testing.assert_array_equal(b.image, c.image)
+
+
+def test_scene_camera_block_matches_render_scene():
+    from lookout.scenes import SceneCamera
+    s = scene_from_dict(wall_scene(hazards=[{"kind": "mob", "position": [18.0, 2.0]}]))
+    cam = SceneCamera(s)
+    x = np.array([1.0, -0.5, math.radians(4.0), 0.5, 0.0, 0.0])
+    out = cam.step(0.0, 0.05, {"x": x})
+    ref = render_scene(s, x[:3])
+    np.testing.assert_array_equal(out["image"], ref.image)
+    np.testing.assert_array_equal(out["water_mask"], ref.water_mask)
+    assert out["hazards"][0]["position_body"] == pytest.approx(list(world_to_body(np.array([[18.0, 2.0]]), x[:3])[0]))
+    with pytest.raises(ConfigError, match="inputs"):
+        cam.step(0.0, 0.05, {})

@@ -8,9 +8,10 @@ Public API::
 """
 from .schema import (HAZARD_KINDS, PALETTE, GroundTruth, Hazard, HazardKind, SafeSide, Scene, load_scene,
                      parse_colour, scene_from_dict)
-from .render import SceneRender, SceneRenderer, camera_world_position, hazard_ground_truth, render_scene
+from .render import (SceneCamera, SceneRender, SceneRenderer, camera_world_position, hazard_ground_truth,
+                     render_scene)
 from .ground_truth import scene_json, write_render
 
 __all__ = ["Scene", "Hazard", "HazardKind", "SafeSide", "GroundTruth", "HAZARD_KINDS", "PALETTE", "load_scene",
-           "scene_from_dict", "parse_colour", "SceneRender", "SceneRenderer", "render_scene",
+           "scene_from_dict", "parse_colour", "SceneRender", "SceneRenderer", "SceneCamera", "render_scene",
            "hazard_ground_truth", "camera_world_position", "scene_json", "write_render"]

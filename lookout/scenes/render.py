@@ -43,7 +43,8 @@ from .geometry import Layer, billboard_faces, build_objects
 from .ordering import FootprintSet, draw_order
 from .schema import Scene, load_scene
 
-__all__ = ["SceneRender", "SceneRenderer", "render_scene", "hazard_ground_truth", "camera_world_position"]
+__all__ = ["SceneRender", "SceneRenderer", "SceneCamera", "render_scene", "hazard_ground_truth",
+           "camera_world_position"]
 
 _NEAR = 0.1          # near plane [m] in front of the camera
 _MAX_PX = 4.0e6      # clamp for projected coordinates before fillPoly
@@ -753,3 +754,43 @@ def hazard_ground_truth(scene: Scene, pose=None, camera: Camera | None = None) -
                     "bearing": float(math.atan2(pb[1], pb[0])), "in_view": bool(valid),
                     "pixel": [float(pix[0]), float(pix[1])] if bool(valid) else None})
     return out
+
+
+class SceneCamera:
+    """The synthetic camera as a closed-loop block: ``step(t, dt, {"x": state}) -> frame``.
+
+    A pure core in the project's block convention: no file access; the frame
+    is a function of the scene and the vessel pose only, so ``t`` and ``dt``
+    are accepted and ignored.
+
+    Parameters
+    ----------
+    scene : Scene
+    camera : Camera, optional
+        Overrides the scene's calibration.
+    """
+
+    def __init__(self, scene: Scene, camera: Camera | None = None):
+        self.renderer = SceneRenderer(scene, camera)
+
+    @property
+    def camera(self) -> Camera:
+        return self.renderer.camera
+
+    def step(self, t: float, dt: float, inputs: dict) -> dict:
+        """Render the frame for ``inputs["x"]`` (state [N, E, psi, ...]) or ``inputs["pose"]`` ([N, E, psi]).
+
+        Returns
+        -------
+        dict
+            ``image`` (H, W, 3) uint8, ``water_mask`` (H, W) bool, ``hazards`` (tuple of dict),
+            ``frame`` (the :class:`SceneRender`).
+        """
+        if "pose" in inputs:
+            pose = inputs["pose"]
+        elif "x" in inputs:
+            pose = np.asarray(inputs["x"], dtype=float)[:3]
+        else:
+            raise ConfigError("SceneCamera.step", "inputs", "expected 'x' (state [N, E, psi, u, v, r]) or 'pose'")
+        frame = self.renderer.render(pose)
+        return {"image": frame.image, "water_mask": frame.water_mask, "hazards": frame.hazards, "frame": frame}
