@@ -469,11 +469,11 @@ def run_demo(setup: DemoSetup, out_dir, progress: bool = True, frames: bool = Tr
     alert = make_alert(setup)
     loop = HmiClosedLoop(setup.scenario, arbiter, operator=operator, supervisor=supervisor, alert=alert,
                          params=params)
-    complete, error = True, None
+    complete, error, cause = True, None, None
     try:
         loop.run(progress=progress)
     except ClosedLoopError as exc:
-        complete, error = False, str(exc)
+        complete, error, cause = False, str(exc), exc.__cause__
     finally:
         if hasattr(operator, "close"):
             operator.close()
@@ -507,6 +507,8 @@ def run_demo(setup: DemoSetup, out_dir, progress: bool = True, frames: bool = Tr
     if not summary["event_order_ok"] and complete:
         summary["incomplete_reason"] = "not every required event happened in order"
     _write_json(out / "summary.json", summary)
+    if isinstance(cause, ConfigError):
+        raise cause  # bad input met during the run (e.g. a scene the selector cannot use): exit 2
     return summary
 
 

@@ -1,7 +1,7 @@
 """Operator inputs: UDP on a real loopback socket, pygame with the SDL dummy driver, scripted and model operators."""
-import json
 import math
 import os
+import select
 import socket
 import time
 
@@ -159,3 +159,47 @@ def test_pygame_joystick_absent_device_is_hands_off(caplog):
         assert any("not present" in r.getMessage() for r in caplog.records)
     finally:
         joy.close()
+
+
+def test_udp_joystick_drives_the_closed_loop(caplog):
+    """A ROC console over UDP on loopback steers the real closed loop; garbage and silence are hands-off."""
+    from hil.demo import HmiClosedLoop
+    from hil.scenario import Scenario
+
+    scen = Scenario.from_dict({
+        "name": "udp_loop", "duration_s": 40.0, "dt_s": 0.1,
+        "initial": {"north_m": 0.0, "east_m": 0.0, "heading_deg": 0.0, "u_m_s": 0.5},
+        "control": {"mode": "path", "waypoints": [[0.0, 0.0], [200.0, 0.0]], "speed_kn": 1.0}})
+    arb = Arbiter(BlendConfig(transition_time_s=1.0, joystick_timeout_s=0.5))
+    joy = UdpJoystick(arb.full_scale)
+    tx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    try:
+        loop = HmiClosedLoop(scen, arb, operator=joy)
+        seq = 0
+        with caplog.at_level("WARNING", logger="hil.hmi"):
+            for k in range(scen.n_steps):
+                t = k * scen.dt_s
+                if 5.0 <= t < 12.0:  # the console pushes sideways to starboard at 10 Hz
+                    seq += 1
+                    tx.sendto(encode_datagram(seq, axes=[0.0, 0.3, 0.0], source="roc"), joy.address)
+                    if abs(t - 8.0) < 1e-9:
+                        tx.sendto(b'{"seq": 99999, "axes": [NaN, 0, 0]}', joy.address)
+                    # loopback is asynchronous: wait until the datagram is readable before the step
+                    select.select([joy.sock], [], [], 1.0)
+                loop.step()
+    finally:
+        tx.close()
+        joy.close()
+    log = loop.log
+    t = log["t"]
+    active = log["joystick_active"] > 0.5
+    assert active[(t >= 5.2) & (t < 12.0)].all()
+    assert not active[t < 5.0].any() and not active[t > 12.6].any()  # silence -> stale after the timeout
+    assert log["alpha"][np.argmin(np.abs(t - 7.0))] == 1.0
+    assert log["east"].max() > 1.0  # it did move the vessel to starboard
+    assert log["alpha"][-1] == 0.0  # autonomy back
+    assert joy.rejected == 1 and any("malformed" in r.getMessage() for r in caplog.records)
+    names = [e["event"] for e in arb.events]
+    assert names == ["override_started", "full_override", "released", "autonomy_resumed"]
+    a = log["alpha"]
+    np.testing.assert_allclose(log["tau_d_y"], (1 - a) * log["tau_m_y"] + (0.5 + 0.5 * a) * log["tau_h_y"], atol=1e-9)
