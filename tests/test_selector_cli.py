@@ -104,6 +104,9 @@ def test_empty_set_and_missing_overlay(tmp_path, chat_server):
     ["--selector", "keep-course", "--votes", "0"],
     ["--vlm-url", "http://127.0.0.1:9/v1", "--model", "m", "--timeout", "0"],
     ["--selector", "oracle", "--hazard-body-m", "3"],
+    ["--selector", "oracle", "--hazard-body-m", "3,4", "--pose", "0,0,0"],
+    ["--selector", "keep-course", "--hazard-body-m", "3,4"],
+    ["--vlm-url", "http://127.0.0.1:9/v1", "--model", "m", "--scene-json", "scene.json"],
 ])
 def test_unusable_arguments_exit_2(cdir, tmp_path, extra, capsys):
     out = tmp_path / "d.json"

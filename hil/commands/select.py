@@ -64,6 +64,8 @@ def _pair(text: str, flag: str, n: int = 2) -> list:
 
 
 def _oracle_hazards(args) -> list:
+    if args.pose and not args.scene_json:
+        raise UsageError("--pose is for --scene-json (hazard world positions moved into {b} at that pose)")
     hazards = [_pair(h, "--hazard-body-m") for h in args.hazard_body_m]
     if args.scene_json:
         from lookout.selector.scene_hazards import hazards_from_scene
@@ -96,8 +98,8 @@ def _build_selector(args):
         kw = {}
         if name == "oracle":
             kw["hazards_body_m"] = _oracle_hazards(args)
-        elif args.hazard_body_m or args.scene_json:
-            raise UsageError("--hazard-body-m and --scene-json are for --selector oracle only")
+        elif args.hazard_body_m or args.scene_json or args.pose:
+            raise UsageError("--hazard-body-m, --scene-json and --pose are for --selector oracle only")
         if args.votes != 1:
             print(f"semantic-lookout select: note: --votes ignored by offline selector {name}", file=sys.stderr)
         try:
@@ -106,6 +108,8 @@ def _build_selector(args):
             raise UsageError(f"--selector: {exc}") from None
     if not args.vlm_url or not args.model:
         raise UsageError("give --vlm-url URL and --model NAME (or --selector NAME)")
+    if args.hazard_body_m or args.scene_json or args.pose:
+        raise UsageError("--hazard-body-m, --scene-json and --pose are for --selector oracle only")
     try:
         return get_selector("vlm", base_url=args.vlm_url, model=args.model, votes=args.votes, prompt=args.prompt,
                             timeout_s=args.timeout, seed=args.seed, structured_output=args.structured_output)
