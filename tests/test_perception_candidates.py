@@ -244,14 +244,15 @@ def reference_fpt(points, K, delta=0.0):
         return []
     if n <= K and delta == 0:
         return list(range(n))
-    d2 = np.array([[float(np.sum((u[i] - u[j]) ** 2)) for j in range(n)] for i in range(n)])
+    diff = u[:, None, :] - u[None, :, :]
+    d2 = diff[..., 0] ** 2 + diff[..., 1] ** 2          # d2_ij = |u_i - u_j|^2
     np.fill_diagonal(d2, np.inf)
-    i1 = int(np.argmax(d2.min(axis=1)))
+    i1 = int(np.argmax(d2.min(axis=1)))                # most isolated
     selected = [i1]
     remaining = [i for i in range(n) if i != i1]
     while len(selected) < K and remaining:
-        m = [min(d2[i, j] for j in selected) for i in remaining]
-        j = int(np.argmax(m))
+        m = d2[np.ix_(remaining, selected)].min(axis=1)  # m_i = min_{j in I} d2_ij
+        j = int(np.argmax(m))                            # farthest from the selected set
         if delta > 0 and m[j] < delta ** 2:
             break
         selected.append(remaining.pop(j))
