@@ -69,7 +69,7 @@ class ProfileRun:
     t_release: float | None
 
 
-def make_profile(name: str, T: float, fs: np.ndarray, rng: np.random.Generator):
+def make_profile(name: str, T: float, fs: np.ndarray, rng: np.random.Generator, threshold: float = 0.05):
     """Return ``(demand(t) -> tuple | None | NaNs, duration [s], t_touch, t_release)`` for a profile."""
     push = tuple(STICK * fs)
     zero = (0.0, 0.0, 0.0)
@@ -97,7 +97,7 @@ def make_profile(name: str, T: float, fs: np.ndarray, rng: np.random.Generator):
             key = round(t, 9)
             if key not in _cache:
                 _cache[key] = 1.0 + rng.uniform(-0.15, 0.15)
-            return tuple(_cache[key] * FLICKER_LEVEL[0] * fs * STICK / np.linalg.norm(STICK))
+            return tuple(_cache[key] * threshold * fs * STICK / np.linalg.norm(STICK))
 
         return demand, t0 + 7 * T, t0, t0 + 4 * T
     if name == "loss_of_signal":
@@ -106,18 +106,15 @@ def make_profile(name: str, T: float, fs: np.ndarray, rng: np.random.Generator):
     raise ValueError(f"unknown profile {name!r}; expected one of {PROFILES}")
 
 
-FLICKER_LEVEL = [0.05]  # set to the configured threshold by run_profiles
-
-
 def run_profiles(config: BlendConfig, rate_hz: float, params=None, seed: int = 0) -> dict:
     """Drive the arbiter with every profile at ``rate_hz``; return name -> :class:`ProfileRun`."""
     dt = 1.0 / rate_hz
     rng = np.random.default_rng(seed)
-    FLICKER_LEVEL[0] = config.threshold
     out = {}
     for name in PROFILES:
         arb = Arbiter(config, params)
-        demand, duration, t_touch, t_rel = make_profile(name, config.transition_time_s, arb.full_scale, rng)
+        demand, duration, t_touch, t_rel = make_profile(name, config.transition_time_s, arb.full_scale, rng,
+                                                        config.threshold)
         n = int(round(duration / dt)) + 1
         rec = {k: [] for k in ("t", "alpha", "active", "wh", "tm", "th", "td", "status")}
         for k in range(n):
@@ -314,8 +311,7 @@ def shared_heading_analysis(params=None, speed_m_s: float | None = None, human_g
     C_m = hc.kp + hc.ki / s + hc.kd * s / (Tf * s + 1)
     fs = joystick_full_scale(p) if full_scale is None else np.asarray(full_scale, dtype=float)
     if human_gain is None:
-        probe = DockingOperator(dock=np.zeros(2), full_scale=fs, start_s=0.0)
-        human_gain = probe.heading_gain * float(fs[2])
+        human_gain = DockingOperator.heading_gain * float(fs[2])
     num, den = control.pade(reaction_delay_s, 2)
     C_h = (float(human_gain) + float(human_rate_gain) * s / (Tf * s + 1)) * control.tf(num, den)
     grid = np.linspace(0.0, 1.0, 11) if alphas is None else np.asarray(alphas, dtype=float)

@@ -70,13 +70,12 @@ def run(args) -> int:
     from hil.hmi import DockingOperator
 
     fs = cfg.full_scale()
-    probe = DockingOperator(dock=fs[:2] * 0, full_scale=fs, start_s=0.0)
     analyses = {
         "proportional steerer": timing.shared_heading_analysis(
             reaction_delay_s=args.reaction_delay, full_scale=fs),
         "proportional + yaw-rate damping": timing.shared_heading_analysis(
             reaction_delay_s=args.reaction_delay, full_scale=fs,
-            human_rate_gain=probe.yaw_rate_gain * float(fs[2])),
+            human_rate_gain=DockingOperator.yaw_rate_gain * float(fs[2])),
     }
     timing.plot_linear(analyses, out / "shared_loop_margins.png")
     report["linear_analysis"] = analyses

@@ -107,16 +107,14 @@ class BlendConfig:
 def joystick_full_scale(params: VesselParams | None = None) -> np.ndarray:
     """Default wrench of a full joystick deflection, shape (3,) [N, N, N m].
 
-    Half of the largest wrench the thrusters give in each axis alone: surge
-    and sway ``0.5 n f_max``, yaw ``0.5 f_max sum_i |r_i|`` (every thruster
-    perpendicular to its lever arm). Half, so that a full deflection stays
-    inside what the allocator can deliver while it also steers.
+    Half of :func:`guidance.controllers.wrench_capacity` (the largest wrench
+    the thrusters give in each axis alone: surge and sway ``n f_max``, yaw
+    ``f_max sum_i |r_i|``). Half, so that a full deflection stays inside what
+    the allocator can deliver while it also steers.
     """
-    p = params or milliampere()
-    f_max = float(p.thrusters.thrust_max_n)
-    levers = np.linalg.norm(p.thrusters.positions, axis=1)
-    n = p.thrusters.n
-    return np.array([0.5 * n * f_max, 0.5 * n * f_max, 0.5 * f_max * float(levers.sum())])
+    from guidance.controllers import wrench_capacity
+
+    return 0.5 * np.asarray(wrench_capacity(params or milliampere()), dtype=float)
 
 
 class BlendPhase(enum.Enum):
