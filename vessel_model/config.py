@@ -52,7 +52,8 @@ def load_yaml(path: str | Path) -> dict:
     if not path.is_file():
         raise ConfigError(path, None, "file not found (expected a YAML file)")
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+        # the C loader when available: the pure-Python one costs ~0.3 s per scene file
+        data = yaml.load(path.read_text(encoding="utf-8"), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
     except yaml.YAMLError as exc:
         raise ConfigError(path, None, f"not valid YAML: {exc}") from None
     if data is None:
