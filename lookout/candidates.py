@@ -130,6 +130,23 @@ class CandidateParams:
                 raise TypeError(f"unrecognized keyword: {key} (expected one of {sorted(names)})")
         return cls(**kwargs)
 
+    @classmethod
+    def from_record(cls, params: dict) -> "CandidateParams":
+        """The parameters stored in a ``CandidateSet.params`` / ``candidates.json`` record.
+
+        Informational entries (``phi_max_deg``, counts, ``segmenter``, ...) are
+        skipped; regenerate with ``generate_candidates(mask, camera, **vars_of_this)``.
+        """
+        names = {f.name for f in dataclasses.fields(cls)}
+        kw = {k: v for k, v in dict(params).items() if k in names}
+        if "anchor_body_m" in kw:
+            kw["anchor_body_m"] = tuple(kw["anchor_body_m"])
+        return cls(**kw)
+
+    def to_kwargs(self) -> dict:
+        """Keyword arguments of :func:`generate_candidates` for these parameters."""
+        return {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+
     def to_dict(self, image_height: int | None = None) -> dict:
         """JSON-ready parameters (``phi_max_deg`` added for readers; band resolved if the height is known)."""
         d = dataclasses.asdict(self)

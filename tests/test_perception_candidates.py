@@ -316,3 +316,13 @@ def test_undistort_image_moves_points_to_the_pinhole_projection():
         assert patch.mean() > 200  # the blob moved to the rectified projection
     same, cam2 = undistort_image(img, DEFAULT_CAMERA)
     assert same is img and cam2 is DEFAULT_CAMERA
+
+
+def test_parameters_round_trip_through_the_record(harbour):
+    _, water = harbour
+    first = generate_candidates(water, DEFAULT_CAMERA, k=6, d_min_px=30.0, n_raw=1000, n_line=40, delta_px=5.0)
+    params = CandidateParams.from_record(first.params)
+    assert params.k == 6 and params.d_min_px == 30.0 and params.bottom_band_px == 14
+    again = generate_candidates(water, DEFAULT_CAMERA, **params.to_kwargs())
+    assert again.ids == first.ids
+    np.testing.assert_array_equal([c.endpoint_px for c in again], [c.endpoint_px for c in first])
