@@ -88,3 +88,20 @@ def test_controller_without_orders_holds_where_it_is(params):
     assert rows[0][1]["mode"] is MotionMode.STATION_KEEPING
     np.testing.assert_allclose(rows[0][1]["station"], [3.0, -2.0, 1.0])
     assert math.hypot(x[0] - 3.0, x[1] + 2.0) < 0.01
+
+
+def test_orders_can_change_mid_run(params):
+    """Station keeping, then a frozen fallback path, then station keeping again (the HMI demo's use)."""
+    mc = MotionController(params, 0.05)
+    mc.set_station([0.0, 0.0], 0.0)
+    x, rows = run(mc, np.zeros(6), 5.0)
+    path = Path([[x[0], x[1]], [x[0] + 30.0, x[1] + 10.0]], 0.5144)
+    mc.set_path(path)
+    x, rows = run(mc, x, 120.0)
+    assert rows[0][1]["mode"] is MotionMode.PATH_FOLLOWING
+    assert rows[0][1]["U_d"] == pytest.approx(0.5144)
+    assert rows[-1][1]["mode"] is MotionMode.STATION_KEEPING        # reached the end and holds
+    assert math.hypot(x[0] - path.end[0], x[1] - path.end[1]) < 0.5
+    mc.set_station(x[:2], float(x[2]))
+    out = mc.step(0.0, 0.05, {"eta": x[:3], "nu": x[3:]})
+    assert out["mode"] is MotionMode.STATION_KEEPING and out["alloc_mode"] == "dp"

@@ -39,9 +39,13 @@ def run(args) -> int:
     from hil.log import write_results
     from hil.scenario import Scenario
 
+    from hil.cli import UsageError
+
     scenario = Scenario.from_yaml(args.scenario)      # ConfigError -> exit 2, nothing written
-    loop = ClosedLoop(scenario)
     out = Path(args.out)
+    if out.exists() and not out.is_dir():
+        raise UsageError(f"--out {out}: exists and is not a directory")
+    loop = ClosedLoop(scenario)
     try:
         loop.run(progress=not args.quiet)
     except ClosedLoopError as exc:
