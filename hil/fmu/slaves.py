@@ -76,6 +76,52 @@ class TableSlave(Fmi2Slave):
                 raise RuntimeError(f"{self.modelName}: value reference of {v.name} is {var.value_reference}, "
                                    f"the table says {v.vr}")
         self.core = None
+        self._name_of = {v.vr: v.name for v in self.table.variables}
+        self._vr_type = {v.vr: v.type for v in self.table.variables}
+        self._groups = {}
+
+    # pythonfmu's accessors check the type of every variable on every call;
+    # these check against the table once per value reference and read the dict
+    def _names_typed(self, vrs, type_):
+        names = []
+        for vr in vrs:
+            if self._vr_type.get(vr) != type_:
+                raise TypeError(f"Variable with valueReference={vr} is not of type {type_}!")
+            names.append(self._name_of[vr])
+        return names
+
+    def get_real(self, vrs):
+        vals = self.values
+        return [float(vals[n]) for n in self._names_typed(vrs, "Real")]
+
+    def set_real(self, vrs, values):
+        vals = self.values
+        for n, x in zip(self._names_typed(vrs, "Real"), values):
+            vals[n] = x
+
+    def get_integer(self, vrs):
+        vals = self.values
+        return [int(vals[n]) for n in self._names_typed(vrs, "Integer")]
+
+    def set_integer(self, vrs, values):
+        vals = self.values
+        for n, x in zip(self._names_typed(vrs, "Integer"), values):
+            vals[n] = int(x)
+
+    def get_boolean(self, vrs):
+        vals = self.values
+        return [bool(vals[n]) for n in self._names_typed(vrs, "Boolean")]
+
+    def set_boolean(self, vrs, values):
+        vals = self.values
+        for n, x in zip(self._names_typed(vrs, "Boolean"), values):
+            vals[n] = bool(x)
+
+    def _group_names(self, base: str) -> list:
+        g = self._groups.get(base)
+        if g is None:
+            g = self._groups[base] = self.table.names(base)
+        return g
 
     def _set(self, name, value):
         self.values[name] = value
@@ -85,11 +131,12 @@ class TableSlave(Fmi2Slave):
 
     def group(self, base: str) -> np.ndarray:
         """Values of the variable group ``base[1..n]`` as a float array."""
-        return np.array([self.values[n] for n in self.table.names(base)], dtype=float)
+        return np.array([self.values[n] for n in self._group_names(base)], dtype=float)
 
     def put(self, base: str, values) -> None:
-        for n, x in zip(self.table.names(base), np.asarray(values, dtype=float).ravel()):
-            self.values[n] = float(x)
+        vals = self.values
+        for n, x in zip(self._group_names(base), np.asarray(values, dtype=float).ravel().tolist()):
+            vals[n] = x
 
     def exit_initialization_mode(self):
         self.core = self.start()
