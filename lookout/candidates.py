@@ -313,7 +313,7 @@ def generate_candidates(water_mask, camera: Camera, *, clearance=None, **params)
     CandidateSet
         Up to K candidates with ids 1..K in thinning order (possibly none),
         ``params`` holding every generation parameter and the counts
-        ``n_visible`` and ``n_survivors``.
+        ``n_visible_endpoints`` and ``n_survivors`` (lines that passed the gate).
 
     Raises
     ------
