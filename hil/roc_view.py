@@ -472,7 +472,7 @@ def annotate_frame(render, row: dict, corridor=None, beam: float = 2.8, label: s
 
 def write_roc_frames(out, loop, setup, supervisor, events) -> dict:
     """Render and annotate the ROC frames; write PNGs and an animated GIF."""
-    import imageio.v2 as imageio
+    import imageio.v3 as iio
 
     from lookout.overlay import draw_choice
     from lookout.scenes import render_scene
@@ -538,7 +538,8 @@ def write_roc_frames(out, loop, setup, supervisor, events) -> dict:
     fd, tmp = tempfile.mkstemp(prefix=".roc.", suffix=".gif", dir=out)
     os.close(fd)
     try:
-        imageio.mimsave(tmp, gif_frames, format="GIF", duration=setup.roc.frame_s, loop=0)
+        iio.imwrite(tmp, np.stack(gif_frames), extension=".gif", duration=int(round(1000 * setup.roc.frame_s)),
+                    loop=0)
         os.replace(tmp, gif)
     finally:
         if os.path.exists(tmp):

@@ -99,9 +99,11 @@ def test_summary_and_plots(demo_out):
         assert (demo_out / name).stat().st_size > 20_000, name
     frames = sorted((demo_out / "roc").glob("*.png"))
     assert 5 <= len(frames) <= 14
-    import imageio.v2 as imageio
-    gif = imageio.mimread(demo_out / "roc.gif")
-    assert len(gif) == len(frames)
+    from PIL import Image
+    with Image.open(demo_out / "roc.gif") as gif:
+        assert gif.n_frames == len(frames)
+        gif.seek(1)
+        assert gif.info["duration"] == 1200  # ms per frame (roc.frame_s)
     assert not list(demo_out.rglob("*.tmp")) and not list(demo_out.rglob(".*.png"))
 
 
