@@ -30,7 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from vessel_model import VesselParams, wrap_angle
-from vessel_model.config import ConfigError, as_array, as_float
+from vessel_model.config import as_array, as_float
 from vessel_model.dynamics import hull_derivatives, hull_vector
 
 __all__ = ["LoopDesign", "ReferenceDesign", "natural_frequency", "pid_gains", "pi_speed_gains",

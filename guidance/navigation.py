@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from vessel_model import wrap_angle
-from vessel_model.config import ConfigError, as_float
+from vessel_model.config import ConfigError
 
 __all__ = ["SensorConfig", "SensorSuite", "NavigationFilter", "FilterConfig"]
 
