@@ -216,3 +216,36 @@ def test_scene_camera_block_matches_render_scene():
     assert out["hazards"][0]["position_body"] == pytest.approx(list(world_to_body(np.array([[18.0, 2.0]]), x[:3])[0]))
     with pytest.raises(ConfigError, match="inputs"):
         cam.step(0.0, 0.05, {})
+
+
+def _colour_at(fr, point_b):
+    (u, v), ok = DEFAULT_CAMERA.project_body(np.asarray(point_b, float))
+    assert ok
+    return fr.image[int(round(v)), int(round(u))].astype(float)
+
+
+def test_painter_order_fire_in_front_of_building():
+    """A fire at the quay edge in front of a tall warehouse is drawn over the warehouse."""
+    data = wall_scene(n_wall=50.0, hazards=[{"kind": "fire", "position": [51.0, -20.0], "size_m": 4.0}],
+                      extra={"buildings": [{"polygon": [[53, -45], [90, -45], [90, -5], [53, -5]], "height_m": 12,
+                                            "colour": "navy"}]})
+    fr = render_scene(scene_from_dict(data))
+    h = fr.hazards[0]
+    assert h["visible"] and h["visible_px"] > 300
+    r, g, b = _colour_at(fr, [51.0, -20.0, -1.6 - 1.0])     # 1 m above the quay inside the flames
+    assert r > 180 and r > 1.5 * b                           # flame colours, not the navy wall
+
+
+@pytest.mark.parametrize("east, boat_in_front", [(6.5, True), (14.5, False)])
+def test_painter_order_boat_alongside_pier(east, boat_in_front):
+    """A boat moored on the near side of a pier hides it; on the far side the pier hides its hull."""
+    data = wall_scene(n_wall=120.0, extra={
+        "piers": [{"start": [10.0, 10.0], "end": [70.0, 10.0], "width_m": 3.0, "height_m": 1.0, "colour": "wood"}],
+        "boats": [{"position": [35.0, east], "heading_deg": 0.0, "length_m": 9, "beam_m": 3, "freeboard_m": 0.9,
+                   "hull_colour": "red", "cabin_height_m": 0.0}]})
+    fr = render_scene(scene_from_dict(data))
+    side = east - 1.5                                         # the boat's side facing the camera
+    # near the gunwale when in front (where the pier's far part is seen behind it), low when behind
+    r, g, b = _colour_at(fr, [35.0, side, -0.8 if boat_in_front else -0.25])
+    is_red = r > 1.8 * g and r > 1.8 * b
+    assert is_red == boat_in_front
