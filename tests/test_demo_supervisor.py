@@ -12,7 +12,7 @@ from hil.cli import main
 from hil.hmi import BlendPhase, Mode
 from hil.supervisor import Order, Supervisor, SupervisorConfig, fallback_path
 from lookout.scenes import load_scene
-from lookout.selector import Decision, get_selector
+from lookout.selector import get_selector
 
 sys.path.insert(0, str(Path(__file__).parent))
 from chat_server import chat_server, refused_url, selection_json  # noqa: E402,F401

@@ -103,7 +103,6 @@ class JoystickGate:
         self.status = GateStatus.SILENT
         self.warnings = 0
         self._ever = False
-        self._zero = np.zeros(3)
 
     def step(self, t: float, sample: Optional[JoystickSample]) -> tuple[bool, np.ndarray, str]:
         """Return ``(active, tau_h, status)`` at loop time ``t`` [s].
@@ -130,7 +129,7 @@ class JoystickGate:
         if status == GateStatus.ACTIVE:
             self._ever = True
             return True, np.array(tau, dtype=float), status
-        return False, self._zero, status
+        return False, np.zeros(3), status
 
     def _report(self, t, status, sample):
         if status in (GateStatus.STALE, GateStatus.INVALID) or (
