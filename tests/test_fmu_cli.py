@@ -54,3 +54,36 @@ def test_realtime_pacing_holds_the_run_back(fmu_dir):
     # 1 s simulated at 4x real time takes at least 0.25 s of wall time
     assert time.perf_counter() - t0 >= 0.24
     assert res.steps == 20 and obs.complete
+
+
+def _surge_description(folder, fmu_dir, observe='["vessel.nu[1]", "vessel.eta[1]"]'):
+    import shutil
+    shutil.copy2(fmu_dir / "Vessel.fmu", folder / "Vessel.fmu")
+    p = folder / "surge.yaml"
+    p.write_text("name: surge\nstep_size: 0.05\nstop_time: 5.0\ncomponents:\n"
+                 "  - name: vessel\n    fmu: Vessel.fmu\n"
+                 '    start: {"thrust[1]": 100.0, "thrust[2]": 100.0, "thrust[3]": 100.0, "thrust[4]": 100.0}\n'
+                 f"observe: {observe}\n")
+    return p
+
+
+@pytest.mark.parametrize("engine", ["fmpy", "libcosim"])
+def test_cosim_runs_a_system_description(fmu_dir, tmp_path, engine):
+    from hil.cosim.osp import libcosim_available
+    if engine == "libcosim" and not libcosim_available():
+        pytest.skip("libcosimpy does not load here")
+    desc = _surge_description(tmp_path, fmu_dir)
+    proc = _cli("cosim", str(desc), "--out", str(tmp_path / "out"), "--engine", engine)
+    assert proc.returncode == 0, proc.stderr
+    lines = (tmp_path / "out" / "observer.csv").read_text().splitlines()
+    assert lines[0] == "time,vessel.nu[1],vessel.eta[1]"
+    t, u, n = map(float, lines[-1].split(","))
+    assert t == pytest.approx(5.0) and 0.0 < u < 1.64 and n > 0.0
+    assert json.loads((tmp_path / "out" / "status.json").read_text())["complete"] is True
+
+
+def test_cosim_system_description_with_unknown_variable_exits_2(fmu_dir, tmp_path):
+    desc = _surge_description(tmp_path, fmu_dir, observe='["vessel.nu[7]"]')
+    proc = _cli("cosim", str(desc), "--out", str(tmp_path / "out"))
+    assert proc.returncode == 2
+    assert "vessel" in proc.stderr and "nu[7]" in proc.stderr and "no variable named" in proc.stderr

@@ -15,7 +15,9 @@ def register(subparsers) -> None:
                     "libcosim (OSP). Writes OUT/log.csv and OUT/summary.json in the layout of "
                     "'simulate', OUT/system.yaml (the system description it ran), OUT/fmus/ and, for "
                     "libcosim, OUT/osp/OspSystemStructure.xml with the FMUs.")
-    p.add_argument("scenario", type=Path, help="scenario YAML (as for simulate)")
+    p.add_argument("scenario", type=Path, metavar="SCENARIO.yaml",
+                   help="scenario YAML (as for simulate), or a system description (a file with "
+                        "'components:', see docs/cosim.md) to run as it is")
     p.add_argument("--engine", choices=("fmpy", "libcosim"), default="fmpy",
                    help="co-simulation engine (default fmpy: our Gauss-Seidel master)")
     p.add_argument("--fmu-kind", choices=("native", "python"), default="native",
@@ -33,6 +35,57 @@ def register(subparsers) -> None:
 
 
 def _run(args) -> int:
+    from vessel_model.config import load_yaml
+
+    if "components" in load_yaml(args.scenario):
+        return _run_system(args)
+    return _run_scenario(args)
+
+
+def _run_system(args) -> int:
+    """Run a system description file; writes OUT/observer.csv and OUT/system.yaml."""
+    import json
+
+    from hil.cosim.blocks import CosimError
+    from hil.cosim.master import CsvObserver, Master
+    from hil.cosim.osp import libcosim_available, run_libcosim
+    from hil.cosim.system import load_system
+
+    system = load_system(args.scenario)
+    if args.algorithm is not None:
+        import dataclasses
+        system = dataclasses.replace(system, algorithm=args.algorithm)
+    out = args.out
+    out.mkdir(parents=True, exist_ok=True)
+    obs = CsvObserver(out / "observer.csv")
+    if args.engine == "libcosim":
+        if not libcosim_available():
+            raise UsageError("--engine libcosim: libcosimpy (with its bundled libcosim) does not load here")
+        try:
+            res = run_libcosim(system, out / "osp", [obs])
+        except CosimError as exc:
+            print(f"semantic-lookout cosim: error: {exc}", file=sys.stderr)
+            return 1
+        info = {"engine": "libcosim", "steps": res["steps"], "wall_time_s": res["wall_s"]}
+    else:
+        try:
+            master = Master(system, realtime_factor=args.realtime)
+        except CosimError as exc:  # the description does not fit the FMUs: bad input
+            raise UsageError(str(exc)) from None
+        try:
+            res = master.run([obs], progress=True)
+        except CosimError as exc:
+            print(f"semantic-lookout cosim: error: {exc} (partial log: {obs.written_path})", file=sys.stderr)
+            return 1
+        info = {"engine": "fmpy", "algorithm": system.algorithm, "steps": res.steps,
+                "wall_time_s": res.wall_s, "order": res.order}
+    system.write(out / "system.yaml")
+    (out / "status.json").write_text(json.dumps(dict(info, complete=True, log="observer.csv"), indent=1))
+    print(f"{system.name}: {info['engine']}, {info['steps']} steps -> {out / 'observer.csv'}")
+    return 0
+
+
+def _run_scenario(args) -> int:
     from hil.cosim.osp import libcosim_available
     from hil.cosim.scenario import build_scenario_fmus, load_cosim_scenario, run_scenario, scenario_system
     from hil.fmu import BuildError

@@ -14,9 +14,9 @@ File format (YAML or JSON, our own; see ``docs/cosim.md``)::
         start:               # start values of parameters and inputs
           "current[1]": 0.1
     connections:
-      - from: control.thrust_cmd[1]
-        to: vessel.thrust[1]
-    observe: [vessel.eta[1], vessel.eta[2]]   # optional; default: every output
+      - from: "control.thrust_cmd[1]"   # quote names with [ ] in YAML
+        to: "vessel.thrust[1]"
+    observe: ["vessel.eta[1]", "vessel.eta[2]"]   # optional; default: every output
 
 A component has ``fmu``, ``core`` (the same block as a pure Python core,
 stepped without FMI) or both; with both the FMU runs, and
