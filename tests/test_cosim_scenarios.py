@@ -180,3 +180,25 @@ def test_supervisor_fmu_alert_latency_and_order_in_the_three_block_system(tmp_pa
     assert np.all(col["choice_id"][hold] == -1) and np.all(col["choice_id"][after] >= 0)
     assert np.all(col["order_id"][after] == 2) and np.all(col["mode"][after] == 1)
     assert np.all(col["motion_mode"][1:][hold[:-1]] == 1)  # MotionControl holds station meanwhile
+
+
+@pytest.mark.skipif(not libcosim_available(), reason="libcosimpy does not load here")
+def test_cosim_command_libcosim_and_core_with_the_same_delay(tmp_path_factory, tmp_path):
+    sc, src, _, ref = _scenario("dp_hold", tmp_path_factory, duration=20.0)
+    runs = {}
+    for tag, extra in (("libcosim", ["--engine", "libcosim"]),
+                       ("core", ["--fmu-kind", "core", "--algorithm", "jacobi"])):
+        out = tmp_path / tag
+        proc = subprocess.run([sys.executable, "-m", "hil", "cosim", str(src), "--out", str(out), *extra],
+                              capture_output=True, text=True, cwd=ROOT)
+        assert proc.returncode == 0, proc.stderr
+        summary = json.loads((out / "summary.json").read_text())
+        assert summary["complete"] and summary["cosim"]["command_delay_steps"] == 1
+        runs[tag] = np.genfromtxt(out / "log.csv", delimiter=",", names=True)
+    assert (tmp_path / "libcosim" / "osp" / "OspSystemStructure.xml").is_file()
+    a, b = runs["libcosim"], runs["core"]
+    assert np.max(np.hypot(a["north"] - b["north"], a["east"] - b["east"])) <= POS_TOL_M
+    bad = subprocess.run([sys.executable, "-m", "hil", "cosim", str(src), "--out", str(tmp_path / "x"),
+                          "--engine", "libcosim", "--algorithm", "gauss-seidel"],
+                         capture_output=True, text=True, cwd=ROOT)
+    assert bad.returncode == 2 and "jacobi" in bad.stderr

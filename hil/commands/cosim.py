@@ -20,8 +20,10 @@ def register(subparsers) -> None:
                         "'components:', see docs/cosim.md) to run as it is")
     p.add_argument("--engine", choices=("fmpy", "libcosim"), default="fmpy",
                    help="co-simulation engine (default fmpy: our Gauss-Seidel master)")
-    p.add_argument("--fmu-kind", choices=("native", "python"), default="native",
-                   help="plant FMU: native Vessel.fmu (C, default) or VesselPython.fmu (pythonfmu)")
+    p.add_argument("--fmu-kind", choices=("native", "python", "core"), default="native",
+                   help="plant FMU: native Vessel.fmu (C, default) or VesselPython.fmu (pythonfmu); "
+                        "'core' runs the same system on the plain Python cores, without FMUs (fmpy engine "
+                        "only; with --algorithm jacobi it is the plain loop with libcosim's coupling delay)")
     p.add_argument("--algorithm", choices=("gauss-seidel", "jacobi"), default=None,
                    help="fmpy master coupling (default gauss-seidel: no added delay; jacobi couples "
                         "as libcosim does, one macro step of command delay)")
@@ -100,18 +102,24 @@ def _run_scenario(args) -> int:
         raise UsageError(f"--realtime: expected a factor > 0, got {args.realtime}")
     if args.engine == "libcosim" and not libcosim_available():
         raise UsageError("--engine libcosim: libcosimpy (with its bundled libcosim) does not load here")
+    if args.engine == "libcosim" and args.fmu_kind == "core":
+        raise UsageError("--fmu-kind core: libcosim runs FMUs only; use --engine fmpy")
     algorithm = args.algorithm or ("jacobi" if args.engine == "libcosim" else "gauss-seidel")
     out = args.out
     fmu_dir = out / "fmus"
-    try:
-        build_scenario_fmus(scenario, args.scenario, fmu_dir, args.fmu_kind)
-    except BuildError as exc:
-        print(f"semantic-lookout cosim: error: {exc}", file=sys.stderr)
-        return 1
-    system = scenario_system(scenario, fmu_dir.resolve(), args.fmu_kind, algorithm, args.scenario,
-                             supervisor=not args.no_supervisor)
+    core = args.fmu_kind == "core"
+    if not core:
+        try:
+            build_scenario_fmus(scenario, args.scenario, fmu_dir, args.fmu_kind)
+        except BuildError as exc:
+            print(f"semantic-lookout cosim: error: {exc}", file=sys.stderr)
+            return 1
+    system = scenario_system(scenario, fmu_dir.resolve(), "native" if core else args.fmu_kind, algorithm,
+                             args.scenario, supervisor=not args.no_supervisor)
     out.mkdir(parents=True, exist_ok=True)
     _write_system(system, out / "system.yaml")
+    if core:
+        system = system.with_kind("core")
     log, info = run_scenario(scenario, system, args.engine, osp_dir=out / "osp",
                              realtime_factor=args.realtime, progress=True)
     summary = summarize(log, scenario, scenario.params(), wall_time_s=info["wall_time_s"],
@@ -119,7 +127,7 @@ def _run_scenario(args) -> int:
                         n_thrusters=scenario.params().thrusters.n)
     summary["cosim"] = {
         "engine": args.engine, "algorithm": algorithm, "fmu_kind": args.fmu_kind,
-        "fmus": [c.fmu for c in system.components],
+        "fmus": [] if core else [c.fmu for c in system.components],
         "macro_step_s": system.step_size,
         "command_delay_steps": 1 if algorithm == "jacobi" else 0,
         "system": "system.yaml",
