@@ -155,3 +155,28 @@ def test_log_is_a_structured_array():
     assert data.dtype.names[:4] == ("t", "north", "east", "psi")
     np.testing.assert_allclose(data["t"], np.arange(10) * scen.dt_s)
     assert data["north"][0] == pytest.approx(5.0)
+
+
+def test_step_order_replays_through_the_plant():
+    """Row k holds the plant state at t_k and the commands computed from it; stepping a fresh
+    Plant from row k with row k's commands gives row k+1 (what a co-simulation must reproduce)."""
+    from vessel_model import Plant
+    scen = Scenario.from_yaml(SCEN / "los_transit.yaml")
+    loop = ClosedLoop(scen)
+    for _ in range(300):
+        loop.step()
+    L = loop.log
+    n = loop.n_thr
+    for k in range(0, 299, 37):
+        x = np.array([L[c][k] for c in ("north", "east", "psi", "u", "v", "r")])
+        plant = Plant(loop.params, x0=x, current=scen.current.velocity_n,
+                      alpha0=np.array([L[f"a{i}"][k] for i in range(1, n + 1)]))
+        plant.state.f = np.array([L[f"f{i}"][k] for i in range(1, n + 1)])
+        out = plant.step(L["t"][k], scen.dt_s, {
+            "f_cmd": np.array([L[f"f_cmd{i}"][k] for i in range(1, n + 1)]),
+            "alpha_cmd": np.array([L[f"a_cmd{i}"][k] for i in range(1, n + 1)]),
+            "current": scen.current.velocity_n})
+        x_next = np.array([L[c][k + 1] for c in ("north", "east", "psi", "u", "v", "r")])
+        np.testing.assert_allclose(out["x"], x_next, rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(out["f"], [L[f"f{i}"][k + 1] for i in range(1, n + 1)], atol=1e-12)
+        np.testing.assert_allclose(out["tau"], [L[f"tau_{a}"][k + 1] for a in "xyn"], atol=1e-9)
