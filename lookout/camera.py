@@ -211,12 +211,16 @@ class Camera:
             In front of the camera (p_c[2] > 0) and inside the image.
         """
         p = np.asarray(points_b, dtype=float)
-        pc = (p - self.r_cb) @ self.R_cb.T
+        # p_c = R_cb (p_b - r_cb), row-wise
+        return self._pixels(p @ self.R_cb.T - self.R_cb @ self.r_cb)
+
+    def _pixels(self, pc) -> tuple[np.ndarray, np.ndarray]:
+        """Pixels and visibility of camera-frame points ``pc`` (..., 3)."""
         z = pc[..., 2]
         front = z > 1e-6
-        with np.errstate(divide="ignore", invalid="ignore"):
-            xn = np.where(front, pc[..., 0] / z, np.nan)
-            yn = np.where(front, pc[..., 1] / z, np.nan)
+        inv_z = np.divide(1.0, z, out=np.full(z.shape, np.nan), where=front)
+        xn = pc[..., 0] * inv_z
+        yn = pc[..., 1] * inv_z
         if not self.rectified:
             k1, k2, p1, p2, k3 = self.distortion
             r2 = xn * xn + yn * yn
@@ -225,9 +229,14 @@ class Camera:
             yd = yn * radial + p1 * (r2 + 2 * yn * yn) + 2 * p2 * xn * yn
             xn, yn = xd, yd
         K = self.K
-        u = K[0, 0] * xn + K[0, 1] * yn + K[0, 2]
-        v = K[1, 1] * yn + K[1, 2]
-        pix = np.stack([u, v], axis=-1)
+        pix = np.empty(z.shape + (2,))
+        u, v = pix[..., 0], pix[..., 1]
+        np.multiply(xn, K[0, 0], out=u)
+        if K[0, 1] != 0.0:
+            u += K[0, 1] * yn
+        u += K[0, 2]
+        np.multiply(yn, K[1, 1], out=v)
+        v += K[1, 2]
         with np.errstate(invalid="ignore"):
             inside = front & (u >= 0) & (u <= self.width - 1) & (v >= 0) & (v <= self.height - 1)
         return pix, inside
@@ -245,8 +254,8 @@ class Camera:
         pixels, valid : as :meth:`project_body`.
         """
         p = np.asarray(points_body_xy, dtype=float)
-        p3 = np.concatenate([p, np.zeros(p.shape[:-1] + (1,))], axis=-1)
-        return self.project_body(p3)
+        # z = 0: p_c = R_cb[:, :2] p_xy - R_cb r_cb
+        return self._pixels(p @ self.R_cb[:, :2].T - self.R_cb @ self.r_cb)
 
     def rays_body(self, pixels) -> np.ndarray:
         """Unit viewing rays in {b} for (undistorted) pixels, shape (..., 3)."""
