@@ -41,18 +41,10 @@ AXES = ("surge", "sway", "yaw")
 def linearize_hull(vessel: Vessel, x0, tau0, current=None):
     """Jacobians (A, B) of the hull dynamics at (x0, tau0), shapes (6, 6), (6, 3).
 
-    Built from :meth:`vessel_model.Vessel.casadi_function` with
-    ``casadi.jacobian`` (the same CasADi function as ``Vessel.linearize``).
+    A thin alias of :meth:`vessel_model.Vessel.linearize` (CasADi Jacobians of
+    :meth:`vessel_model.Vessel.casadi_function`), kept for the tuning API.
     """
-    import casadi as ca
-    f = vessel.casadi_function()
-    x = ca.SX.sym("x", 6)
-    tau = ca.SX.sym("tau", 3)
-    vc = vessel.current if current is None else np.asarray(current, dtype=float)
-    expr = f(x, tau, vc, vessel.p)
-    jac = ca.Function("hull_jacobians", [x, tau], [ca.jacobian(expr, x), ca.jacobian(expr, tau)])
-    A, B = jac(np.asarray(x0, dtype=float), np.asarray(tau0, dtype=float))
-    return np.array(A), np.array(B)
+    return vessel.linearize(x0, tau0, current)
 
 
 def hull_statespace(params: VesselParams, x0=None, tau0=None):

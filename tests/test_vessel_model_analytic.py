@@ -42,8 +42,6 @@ def test_steady_surge_speed_helper(params, X):
     assert Vessel(params).steady_surge_speed(X) == pytest.approx(u_ref, rel=1e-9)
 
 
-@pytest.mark.xfail(reason="Vessel.steady_surge_speed flips the sign of the nonlinear terms for X < 0 "
-                          "(reported to the lead: np.roots([-Xuuu, -Xuu, -Xu, -|X|]) for both signs)")
 def test_steady_surge_speed_helper_astern(params):
     h = params.hull
     u_ref = brentq(lambda w: d11(h, w) * w + 150.0, -5.0, 5.0, xtol=1e-14)
