@@ -188,6 +188,13 @@ class MaskFileSegmenter(Segmenter):
 
 
 # --------------------------------------------------------------------------------------- classical
+_DENOISE = {
+    "median": lambda img: cv2.medianBlur(img, 3),
+    "bilateral": lambda img: cv2.bilateralFilter(img, 5, 20, 3),
+    None: lambda img: img,
+}
+
+
 class ClassicalSegmenter(Segmenter):
     """Offline water segmentation without learned weights.
 
@@ -228,6 +235,29 @@ class ClassicalSegmenter(Segmenter):
     ----------
     camera : Camera, optional
         Calibration of the frames (its attitude gives the horizon).
+    work_width : int
+        Columns of the working resolution [px] (320).
+    n_clusters : int
+        k of the k-means (6).
+    lightness_weight : float
+        Weight of Lab L against a, b in the clustering (0.5).
+    seed_share : float
+        Share of the seed patch a cluster must hold to be a water colour (0.12).
+    max_hole_fraction : float
+        Holes up to this fraction of the frame are filled (2e-4).
+    flood_tolerance : float
+        Smallest per-channel neighbour step of the fill [Lab units] (3).
+    cluster_reach_px : int or None
+        Working pixels from the filled region within which water-coloured
+        cluster pixels join (2; None = anywhere).
+    adaptive_tolerance : bool
+        Raise the tolerance to the seed patch's texture (True).
+    max_flood_tolerance : float
+        Cap of the adaptive tolerance [Lab units] (8).
+    denoise : {"median", "bilateral", None}
+        Edge-preserving filter before the fill ("median", 3x3).
+    seed : int
+        Seed of the k-means initialisation (0).
     """
 
     name = "classical"
@@ -249,6 +279,10 @@ class ClassicalSegmenter(Segmenter):
         self.max_flood_tolerance = float(max_flood_tolerance)
         self.last_flood_tolerance = None
         self._horizon_cache = {}
+        if denoise not in _DENOISE:
+            raise ValueError(f"denoise must be one of {sorted(map(str, _DENOISE))}, got {denoise!r}")
+        if self.work_width < 8 or self.n_clusters < 1:
+            raise ValueError(f"expected work_width >= 8 and n_clusters >= 1, got {work_width}, {n_clusters}")
         self.denoise = denoise
         self.seed = int(seed)
 
@@ -264,11 +298,7 @@ class ClassicalSegmenter(Segmenter):
         return np.full(w, k + 0.5)
 
     def _denoise(self, small):
-        if self.denoise == "median":
-            return cv2.medianBlur(small, 3)
-        if self.denoise == "bilateral":
-            return cv2.bilateralFilter(small, 5, 20, 3)
-        return small
+        return _DENOISE[self.denoise](small)
 
     @staticmethod
     def _texture(lab, seed) -> float:

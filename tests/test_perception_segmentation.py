@@ -181,3 +181,10 @@ def test_candidates_from_the_classical_mask_stay_on_true_water(scene, rendered):
         cols = np.rint(c.polyline_px[:, 0]).astype(int)
         rows = np.rint(c.polyline_px[:, 1]).astype(int)
         assert truth[rows, cols].all(), f"candidate {c.id} leaves the true water"
+
+
+def test_classical_rejects_unknown_options():
+    with pytest.raises(ValueError, match="denoise must be one of"):
+        ClassicalSegmenter(denoise="gaussian")
+    with pytest.raises(TypeError):
+        ClassicalSegmenter(DEFAULT_CAMERA, tolerance=3)
