@@ -94,6 +94,8 @@ class OnnxSegmenter(Segmenter):
         (dynamic batch / spatial dimensions allowed: the frame is resized to
         384x512) and an output of shape (1, 3, h, w): per-pixel logits of
         obstacle, water, sky at any resolution.
+    providers : list of str, optional
+        onnxruntime execution providers (default ``["CPUExecutionProvider"]``).
 
     Raises
     ------
