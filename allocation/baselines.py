@@ -138,5 +138,6 @@ class SLSQPAllocator(AzimuthAllocator):
                 rho = step * self.options.trust_region ** k
                 lb[n:2 * n] = np.maximum(lbz[n:2 * n], z[n:2 * n] - rho)
                 ub[n:2 * n] = np.minimum(ubz[n:2 * n], z[n:2 * n] + rho)
-            z, lam = self._solve_one(h, g, A, b, lb, ub, z)
-        return np.asarray(q.post(self._raw, z, lbz, ubz)).ravel()
+            z_raw, lam = self._solve_one(h, g, A, b, lb, ub, z)
+            z = np.clip(z_raw, lbz, ubz)
+        return np.asarray(q.post(self._raw, z_raw, lbz, ubz)).ravel()

@@ -58,16 +58,16 @@ _BOUND_TOL = 1e-4
 
 #: Conic plugins in order of preference (fastest reliable first, measured with
 #: ``benchmarks/bench_allocation.py``). ``daqp`` is a dual active-set solver for
-#: small dense strictly convex QPs, which is exactly this problem.
-SOLVER_PREFERENCE = ("daqp", "qpoases", "qrqp", "proxqp", "osqp", "highs")
+#: small dense strictly convex QPs, which is exactly this problem. Left out on
+#: purpose: ``qrqp`` (returned points far outside the bounds on about a third of a
+#: benchmark sequence) and ``highs`` (far too slow per call for 20 Hz control).
+SOLVER_PREFERENCE = ("daqp", "qpoases", "proxqp", "osqp")
 
 _PLUGIN_OPTIONS = {
     "daqp": {},
     "qpoases": {"printLevel": "none", "sparse": False},
-    "qrqp": {"print_iter": False, "print_header": False, "print_info": False},
     "proxqp": {},
     "osqp": {"osqp": {"verbose": False, "eps_abs": 1e-9, "eps_rel": 1e-9, "max_iter": 20000}},
-    "highs": {"highs": {"output_flag": False}},
 }
 
 
@@ -401,8 +401,12 @@ class AzimuthAllocator:
                 lb = ca.vertcat(lbz[:n], ca.fmax(lbz[n:2 * n], z[n:2 * n] - rho), lbz[2 * n:])
                 ub = ca.vertcat(ubz[:n], ca.fmin(ubz[n:2 * n], z[n:2 * n] + rho), ubz[2 * n:])
             sol = self._conic(h=ca.diag(h), g=g, a=A, lba=b, uba=b, lbx=lb, ubx=ub)
-            z, lam = sol["x"], sol["lam_a"]
-        self._solve_fn = ca.Function("azimuth_allocation", [r], [q.post(r, z, lbz, ubz)], ["r"], ["out"])
+            # the next linearisation starts from the iterate clipped into the bounds, so its
+            # trust region always intersects them; the raw last iterate goes to ``post``,
+            # which reports any bound violation (a failed solve)
+            z_raw, lam = sol["x"], sol["lam_a"]
+            z = ca.fmin(ca.fmax(z_raw, lbz), ubz)
+        self._solve_fn = ca.Function("azimuth_allocation", [r], [q.post(r, z_raw, lbz, ubz)], ["r"], ["out"])
         self._buf, self._trigger = self._solve_fn.buffer()
         self._buf.set_arg(0, memoryview(self._raw))
         self._buf.set_res(0, memoryview(self._out))
