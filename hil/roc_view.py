@@ -424,7 +424,7 @@ def annotate_frame(render, row: dict, corridor=None, beam: float = 2.8, label: s
             u0, v0, u1, v1 = [int(round(v)) for v in hz["bbox"]]
             cv2.rectangle(img, (u0 - 4, v0 - 4), (u1 + 4, v1 + 4), (255, 40, 40), max(2, int(2 * s)), cv2.LINE_AA)
             tx = int(np.clip(u0 - 60 * s, 5, W - 520 * s))
-            ty = int(np.clip(v1 + 30 * s, 130 * s, H - 70 * s))
+            ty = int(np.clip(v0 - 16 * s, 40 * s, H - 70 * s))  # above the box: the sky is free of candidates
             _text(img, text, (tx, ty), 0.62 * s, (255, 210, 200), max(1, int(2 * s)), box=True)
         else:
             # out of view: arrow at the image edge pointing toward it
