@@ -245,24 +245,29 @@ def build_objects(scene: Scene) -> list[SceneObject]:
 
 
 def _skyline(scene: Scene, rng) -> list[SceneObject]:
+    """Two rings of distant hills around the basin: a far, higher, paler ridge and the given one."""
     sk = scene.skyline
     pts = [q.polygon for q in scene.quays] + [scene.pose[None, :2]]
     centre = np.concatenate(pts).mean(axis=0)
+    haze = np.asarray(scene.haze.colour if scene.haze.colour is not None else scene.sky.horizon, float)
     n = 96
     az = np.linspace(0, 2 * np.pi, n + 1)
-    # smooth random hill profile: a few low harmonics with seeded phases
-    prof = np.zeros(n + 1)
-    for k, amp in ((1, 0.35), (2, 0.25), (3, 0.2), (5, 0.12), (9, 0.08), (17, 0.05)):
-        prof += amp * np.cos(k * az + rng.uniform(0, 2 * np.pi))
-    heights = sk.height_m * np.clip(0.55 + prof, 0.15, 1.3)
-    ring = np.column_stack([centre[0] + sk.distance_m * np.cos(az), centre[1] + sk.distance_m * np.sin(az)])
     objs = []
-    for i in range(n):
-        p0, p1 = ring[i], ring[i + 1]
-        v = np.array([[p0[0], p0[1], -heights[i]], [p1[0], p1[1], -heights[i + 1]],
-                      [p1[0], p1[1], 5.0], [p0[0], p0[1], 5.0]])
-        col = np.asarray(sk.colour) * (0.92 + 0.16 * rng.random())
-        objs.append(SceneObject("skyline", Layer.SKYLINE, np.array([p0, p1]), [Face(v, col, None, False)]))
+    for dist_k, height_k, pale in ((1.8, 1.5, 0.45), (1.0, 1.0, 0.0)):
+        # smooth random hill profile: a few low harmonics with seeded phases
+        prof = np.zeros(n + 1)
+        for k, amp in ((1, 0.35), (2, 0.25), (3, 0.2), (5, 0.12), (9, 0.08), (17, 0.05), (31, 0.025)):
+            prof += amp * np.cos(k * az + rng.uniform(0, 2 * np.pi))
+        heights = sk.height_m * height_k * np.clip(0.55 + prof, 0.15, 1.3)
+        R = sk.distance_m * dist_k
+        ring = np.column_stack([centre[0] + R * np.cos(az), centre[1] + R * np.sin(az)])
+        base = np.asarray(sk.colour, float) * (1 - pale) + haze * pale
+        for i in range(n):
+            p0, p1 = ring[i], ring[i + 1]
+            v = np.array([[p0[0], p0[1], -heights[i]], [p1[0], p1[1], -heights[i + 1]],
+                          [p1[0], p1[1], 5.0], [p0[0], p0[1], 5.0]])
+            col = base * (0.94 + 0.12 * rng.random())
+            objs.append(SceneObject("skyline", Layer.SKYLINE, np.array([p0, p1]), [Face(v, col, None, False)]))
     return objs
 
 
