@@ -202,3 +202,29 @@ def test_demo_with_an_unreachable_vlm_keeps_station(tmp_path):
     assert dec["choice_id"] == 0 and dec["fallback_reason"] in ("http_error", "timeout")
     fb = [e for e in doc["events"] if e["event"] == "fallback_started"][0]
     assert fb["order"] == "fallback_station"
+
+
+def test_demo_voyage_resumes_only_after_alert_clear_and_release(tmp_path):
+    """Alert clears during the manual phase: the voyage plan comes back only once the operator lets go."""
+    data_alert = {"time_s": 48.0, "clear_s": 95.0}
+    scen = _short_demo(tmp_path, alert=data_alert)
+    out = tmp_path / "clear"
+    rc = main(["demo", "--out", str(out), "--scenario", str(scen), "--selector", "keep-station", "--no-frames"])
+    assert rc == 0
+    doc = json.loads((out / "events.json").read_text())
+    ev = {}
+    for e in doc["events"]:
+        ev.setdefault(e["event"], e["t"])
+    assert ev["override_started"] < ev["alert_cleared"] < ev["voyage_resumed"]
+    # released is the release time, voyage_resumed follows the operator letting go (never while active)
+    assert ev["voyage_resumed"] >= ev["released"] - 1e-9
+    import csv
+    with open(out / "log.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    t = np.array([float(r["t"]) for r in rows])
+    order = np.array([int(r["order"]) for r in rows])
+    active = np.array([int(r["joystick_active"]) for r in rows]) > 0
+    mode = np.array([int(r["mode"]) for r in rows])
+    assert not np.any((order == 0) & active & (t > ev["alert"]))  # no voyage order while the human steers
+    assert order[-1] == 0 and mode[-1] == 0  # AUTONOMY on the voyage plan at the end
+    assert doc["voyage_plan_before"] == doc["voyage_plan_after"]
