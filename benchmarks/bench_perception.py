@@ -13,7 +13,9 @@ over --repeat runs, milliseconds; on a shared machine the CPU time is the steadi
 - ``onnx_segmentation``: :class:`lookout.OnnxSegmenter` on a small convolutional
   graph of eWaSR's input size 1x3x384x512 (three stride-2 3x3 convolutions, 16/32/64
   channels, 1x1 head; built here with ``onnx.helper``), pre- and post-processing included;
-- ``overlay``: :func:`lookout.draw_overlay`.
+- ``overlay``: :func:`lookout.draw_overlay`;
+- ``reference_numpy``: a fixed numpy workload, so that runs on differently loaded
+  machines compare through ``relative_to_reference`` (CPU time / reference CPU time).
 
 The frame is the first scene of ``scenarios/scenes/`` rendered by ``lookout.render_scene``
 (its ground-truth water mask feeds the candidate timings).
@@ -98,6 +100,12 @@ def main(argv=None) -> int:
         onnx_seg = OnnxSegmenter(model)
         res["onnx_segmentation"] = _timeit(lambda: onnx_seg.water_mask(img), max(5, args.repeat // 3))
         res["onnx_segmentation"]["model"] = "3x conv3x3 stride 2 (16/32/64) + 1x1 head, input 1x3x384x512"
+    ref_a = np.random.default_rng(0).random(300_000)
+    res["reference_numpy"] = _timeit(lambda: np.cumsum(np.sort(ref_a) * 1.5 + 1.0), args.repeat)
+    res["reference_numpy"]["what"] = "sort + arithmetic of 300k float64 (single thread): a machine-speed yardstick"
+    res["relative_to_reference"] = {k: round(res[k]["cpu_median_ms"] / res["reference_numpy"]["cpu_median_ms"], 3)
+                                    for k in ("candidates", "clearance", "classical_segmentation",
+                                              "onnx_segmentation", "overlay")}
     res["targets_ms"] = {"candidates": 20.0, "classical_segmentation": 50.0}
     res["ratios"] = {"candidates_over_target": round(res["candidates"]["median_ms"] / 20.0, 3),
                      "classical_over_target": round(res["classical_segmentation"]["median_ms"] / 50.0, 3),
