@@ -2,7 +2,7 @@
 
 Public API::
 
-    scene = load_scene("scenarios/scenes/nyhavna_fire_boat_starboard.yaml")
+    scene = load_scene("scenarios/scenes/fire_boat_starboard.yaml")
     frame = render_scene(scene, pose=[N, E, psi])     # SceneRender: image, water_mask, hazards, ...
     hazard_ground_truth(scene, pose)                  # world/body positions without rendering
 """

@@ -82,6 +82,11 @@ class SceneObject:
     sort_bias: float = 0.0
     occludes_water: bool = True
     group: int | None = None      # objects of one group are ordered by distance only (quay walls: -1)
+    # hazards only
+    hazard: Hazard | None = None
+    elevation: float = 0.0        # base height above the waterline [m]
+    rng_seed: int = 0             # flame and smoke shapes
+    extent: tuple = (0.0, 0.0)    # (horizontal radius, top above the waterline) [m] for screen boxes
 
 
 # ------------------------------------------------------------------ helpers
@@ -387,9 +392,7 @@ def _hazard(scene: Scene, idx: int, h: Hazard, carriers, rng) -> SceneObject:
         ring = _circle(pos, 0.55 * h.size_m / 0.45, 14)
         obj.faces = [Face(np.column_stack([ring, np.full(len(ring), -0.01)]), np.array([205.0, 215, 220]),
                           np.array([0.0, 0, -1]), True)]
-    elif h.kind is HazardKind.FIRE:
-        # scorched, dark base where the fire sits
-        obj.faces = []
+    # fire: billboards only (billboard_faces)
     return obj
 
 

@@ -2,7 +2,7 @@
 
 ``scene.json`` (written by :func:`write_render` and the ``render-scene`` command)::
 
-    {"scene": "nyhavna_fire_boat_starboard", "source": "scenarios/scenes/....yaml",
+    {"scene": "fire_boat_starboard", "source": "scenarios/scenes/....yaml",
      "pose": [N, E, psi_deg], "image_size": [w, h], "synthetic": true,
      "hazards": [{"kind": "fire", "position": [N, E], "position_body": [x, y],
                   "visible": true, "pixel": [u, v] | null, "visible_px": 812,

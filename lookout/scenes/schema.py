@@ -9,7 +9,7 @@ inside the :class:`Scene` object they are radians.
 
 Top-level keys (see ``docs/scenes.md`` for the full reference)::
 
-    name: nyhavna_fire_starboard        # required
+    name: fire_boat_starboard        # required
     description: free text              # optional
     seed: 7                             # ripples, flame shapes, skyline
     camera: default                     # or a calibration path relative to the scene, or a mapping
