@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import json
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -10,7 +11,9 @@ import numpy as np
 import pytest
 import yaml
 
+from cosim_fixtures import built_fmus
 from hil.closed_loop import ClosedLoop
+from hil.fmu import build_fmus
 from hil.cosim.blocks import CosimError
 from hil.cosim.master import Master
 from hil.cosim.osp import libcosim_available
@@ -38,7 +41,9 @@ def _scenario(name, tmp_path_factory, duration=None):
             src.write_text(yaml.safe_dump(data))
         sc = Scenario.from_yaml(src)
         fmus = tmp_path_factory.mktemp(f"fmus_{name}_{duration}")
-        build_scenario_fmus(sc, src, fmus, "native")
+        # the plant FMU does not depend on the scenario: build it once per session
+        shutil.copy2(built_fmus(tmp_path_factory, ("native",)) / "Vessel.fmu", fmus / "Vessel.fmu")
+        build_fmus(fmus, ["control", "supervisor"], scenario_file=src)
         ref = ClosedLoop(sc).run(progress=False)
         _CACHE[key] = (sc, src, fmus, ref)
     return _CACHE[key]

@@ -4,9 +4,13 @@
   C by CasADi plus our own FMI wrapper (:mod:`hil.fmu.native`), no Python.
 - ``VesselPython.fmu``: pythonfmu over :class:`vessel_model.Plant`.
 - ``MotionControl.fmu``: pythonfmu over the controller side of the plain
-  closed loop (sensors, navigation filter, motion controller, allocator).
+  closed loop (sensors, navigation filter, motion controller, allocator),
+  :mod:`hil.fmu.control`.
+- ``Supervisor.fmu``: pythonfmu over :class:`hil.supervisor.Supervisor`,
+  :mod:`hil.fmu.supervisor`.
 
-All plant builds share one variable table (:mod:`hil.fmu.variables`).
+Every FMU's variables come from one table (:mod:`hil.fmu.variables`), which
+also writes its ``modelDescription.xml``; see ``docs/cosim.md``.
 """
 from __future__ import annotations
 
@@ -46,9 +50,10 @@ def build_fmus(out_dir, kinds=KINDS, params_file=None, n_sub: int = 1, scenario_
     n_sub : int
         RK4 sub-steps per communication step of the plant.
     scenario_file : path, optional
-        Scenario bundled into ``MotionControl.fmu`` (sensors, seed, step,
-        tuning, start path); default ``scenarios/los_transit.yaml`` layout
-        defaults of :class:`hil.scenario.Scenario`.
+        Scenario bundled into ``MotionControl.fmu`` and ``Supervisor.fmu``
+        (sensors, seed, control step, tuning, start order; a demo scenario
+        also brings its scene, alert and selector); default
+        ``scenarios/los_transit.yaml``.
     """
     from vessel_model.params import load_params, milliampere
 
