@@ -182,7 +182,9 @@ def test_blend_invariants_over_random_joystick_histories(segments, dt, T, alert)
     # every 'released' is followed by phase-out only after T
     for ev in arb.events:
         if ev["event"] == "released":
-            assert ev["phase_out_start_s"] - ev["t"] == pytest.approx(T, abs=1e-6)
+            # the first sample at or after t_c + T (exactly T when dt divides T)
+            delay = ev["phase_out_start_s"] - ev["t"]
+            assert T - 1e-6 <= delay < T + dt - 1e-6 or delay == pytest.approx(T, abs=1e-6)
 
 
 def test_loss_of_signal_reverts_to_autonomy_through_phase_out(caplog):
