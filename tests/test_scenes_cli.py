@@ -95,3 +95,19 @@ def test_out_is_a_file(tmp_path, capsys):
     f.write_text("x")
     assert main(["render-scene", str(SCENE), "--out", str(f)]) == 2
     assert f.read_text() == "x"
+
+
+def test_unwritable_out_dir_exit_2(tmp_path, capsys):
+    import os
+    if os.geteuid() == 0:
+        # root ignores directory permissions: make --out's parent a file instead
+        parent = tmp_path / "plain_file"
+        parent.write_text("x")
+        out = parent / "sub"
+    else:
+        locked = tmp_path / "locked"
+        locked.mkdir()
+        locked.chmod(0o500)
+        out = locked / "sub"
+    assert main(["render-scene", str(SCENE), "--out", str(out)]) == 2
+    assert "--out" in capsys.readouterr().err

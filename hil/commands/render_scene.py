@@ -49,7 +49,10 @@ def _run(args) -> int:
         raise UsageError(f"--out: {out} exists and is not a directory")
     scene = load_scene(args.scene)
     frame = render_scene(scene, pose)
-    paths = write_render(scene, frame, out)
+    try:
+        paths = write_render(scene, frame, out)
+    except OSError as exc:
+        raise UsageError(f"--out: cannot write the outputs into {out}: {exc}") from None
     n_vis = sum(1 for h in frame.hazards if h["visible"])
     print(f"rendered {scene.name} at pose [{frame.pose[0]:.1f}, {frame.pose[1]:.1f}, "
           f"{math.degrees(frame.pose[2]):.1f} deg]: {len(frame.hazards)} hazard(s), {n_vis} visible; "
