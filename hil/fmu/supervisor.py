@@ -28,7 +28,6 @@ then only publishes the station of the scenario.
 """
 from __future__ import annotations
 
-import math
 from pathlib import Path as FilePath
 
 import numpy as np
