@@ -84,7 +84,7 @@ class PseudoInverseAllocator:
         slack = tau - achieved
         self.f, self.alpha = f, alpha
         return AllocationResult(f=f, alpha=alpha, tau=achieved, slack=slack,
-                                feasible=bool(np.abs(slack).max() <= self.feasibility_tol), ok=True)
+                                feasible=bool(np.linalg.norm(slack) <= self.feasibility_tol), ok=True)
 
 
 class SLSQPAllocator(AzimuthAllocator):

@@ -96,8 +96,8 @@ class AllocationResult:
         Shortfall ``tau_d - tau`` [N, N, N m]: the part of the desired wrench
         the command does not produce (zero when feasible).
     feasible : bool
-        True when the command meets the desired wrench (every component of
-        ``slack`` within the allocator's tolerance, 1e-3 N / N m by default).
+        True when the command meets the desired wrench (the Euclidean norm of
+        ``slack`` within the allocator's tolerance, 1e-3 by default).
     ok : bool
         True when the solver returned a valid answer; False when this is the
         last valid command repeated after a failure.
@@ -115,7 +115,10 @@ class AllocationResult:
 
     def __post_init__(self):
         for name in ("f", "alpha", "tau", "slack"):
-            arr = np.array(getattr(self, name), dtype=float)
+            arr = getattr(self, name)
+            if type(arr) is np.ndarray and arr.dtype == np.float64 and not arr.flags.writeable:
+                continue  # already a read-only float array (the allocators' fast path)
+            arr = np.array(arr, dtype=float)
             arr.flags.writeable = False
             object.__setattr__(self, name, arr)
 

@@ -127,7 +127,7 @@ class AllocatorOptions:
         Linearisation k >= 1 may move each azimuth by at most
         ``trust_region**k * rate * dt`` from the previous iterate (in (0, 1]).
     feasibility_tol : float
-        A wrench counts as met (``feasible``) when every component of
+        A wrench counts as met (``feasible``) when the Euclidean norm of
         ``tau_d - B(alpha) f`` is within this [N, N m].
     thrust_weight : float
         ``w_f``, weight on ``(f / f_max)^2`` (power).
@@ -374,6 +374,7 @@ class AzimuthAllocator:
         self.problem = QPProblem(th, self.options)
         self._mode_block = {m: QPProblem.mode_block(self._limits[m], m is AllocationMode.DP)
                             for m in AllocationMode}
+        self._tol2 = self.options.feasibility_tol ** 2
         self._raw = np.zeros(self.problem.n_raw)
         self._out = np.zeros(self.problem.n_out)
         self._lay = self.problem.raw_layout()
@@ -463,7 +464,11 @@ class AzimuthAllocator:
         raw[lay["tau"]] = tau
         raw[lay["alpha0"]] = self.alpha
         raw[lay["f0"]] = self.f
-        raw[lay["step"]] = self.rate_max * (self.dt if dt is None else float(dt))
+        if dt is None:
+            dt = self.dt
+        elif not (isinstance(dt, (int, float, np.floating)) and np.isfinite(dt) and dt > 0):
+            raise ValueError(f"dt: expected a positive step in s, got {dt!r}")
+        raw[lay["step"]] = self.rate_max * dt
         raw[lay["mode"]] = self._mode_block[mode]
         try:
             out = self._qp()
@@ -477,15 +482,19 @@ class AzimuthAllocator:
             return self._failure(mode, "QP solver returned non-finite values")
         if out[2 * n + 3] > _BOUND_TOL:
             return self._failure(mode, f"QP solver returned a point {out[2 * n + 3]:.3g} outside the bounds")
-        f = out[0:n].copy()
-        alpha = wrap_angle(out[n:2 * n])
+        o = out.copy()
+        o.flags.writeable = False
+        f, tau = o[0:n], o[2 * n:2 * n + 3]  # read-only views, shared by the result and the state
+        alpha = wrap_angle(o[n:2 * n])
         # np.mod rounding lets wrap_angle return +pi for inputs a hair below -pi
         alpha[alpha >= np.pi] -= 2.0 * np.pi
-        tau = out[2 * n:2 * n + 3]
+        alpha.flags.writeable = False
         slack = self._raw[0:3] - tau
+        slack.flags.writeable = False
         self.f, self.alpha, self.mode = f, alpha, mode
+        # |tau_d - tau| (Euclidean) within the tolerance
         return AllocationResult(f=f, alpha=alpha, tau=tau, slack=slack,
-                                feasible=bool(np.abs(slack).max() <= self.options.feasibility_tol), ok=True)
+                                feasible=bool(slack @ slack <= self._tol2), ok=True)
 
     def _failure(self, mode, why: str) -> AllocationResult:
         log.warning("thrust allocation (%s): %s; repeating the last valid command", mode.value, why)

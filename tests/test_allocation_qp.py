@@ -118,7 +118,7 @@ def test_random_wrenches_never_violate_a_bound(alloc, params, rng):
         r = alloc.allocate(tau)
         check(prev, r)
         assert r.ok
-        assert r.feasible == bool(np.abs(r.slack).max() <= 1e-3)
+        assert r.feasible == bool(np.linalg.norm(r.slack) <= 1e-3)
 
 
 # --------------------------------------------------------------------------- transit
@@ -309,6 +309,13 @@ def test_mode_strings_and_enum(alloc):
 def test_bad_tau_is_rejected(alloc, tau):
     with pytest.raises(ValueError, match="tau"):
         alloc.allocate(tau)
+
+
+def test_bad_step_is_rejected(alloc):
+    with pytest.raises(ValueError, match="dt"):
+        alloc.allocate([0.0, 0.0, 0.0], dt=-0.05)
+    with pytest.raises(ValueError, match="dt"):
+        alloc.step(0.0, float("nan"), {"tau": np.zeros(3)})
 
 
 def test_bad_construction_is_rejected(params):
