@@ -207,3 +207,26 @@ def test_cosim_command_libcosim_and_core_with_the_same_delay(tmp_path_factory, t
                           "--engine", "libcosim", "--algorithm", "gauss-seidel"],
                          capture_output=True, text=True, cwd=ROOT)
     assert bad.returncode == 2 and "jacobi" in bad.stderr
+
+
+def test_fmu_error_mid_run_keeps_the_partial_log_marked_incomplete(tmp_path_factory, tmp_path):
+    import dataclasses
+
+    from hil.log import summarize, write_results
+
+    sc, src, fmus, ref = _scenario("dp_hold", tmp_path_factory, duration=20.0)
+    system = scenario_system(sc, fmus, "native", "gauss-seidel", src)
+    # a surge mass of 1 kg makes the RK4 step unstable: the state blows up after a few steps
+    comps = tuple(dataclasses.replace(c, start=dict(c.start, m11=1.0)) if c.name == "vessel" else c
+                  for c in system.components)
+    log, info = run_scenario(sc, dataclasses.replace(system, components=comps), "fmpy")
+    assert info["complete"] is False
+    assert "component 'vessel'" in info["error"] and "fmi2DoStep" in info["error"] and "t = " in info["error"]
+    assert 0 < len(log) < sc.n_steps
+    np.testing.assert_allclose(log["north"][:1], ref["north"][:1])
+    summary = summarize(log, sc, sc.params(), wall_time_s=info["wall_time_s"], complete=False,
+                        error=info["error"], n_thrusters=4)
+    paths = write_results(tmp_path, log, summary)
+    written = json.loads(paths["summary"].read_text())
+    assert written["complete"] is False and "fmi2DoStep" in written["error"]
+    assert len(paths["log"].read_text().splitlines()) == 1 + len(log)

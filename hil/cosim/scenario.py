@@ -224,7 +224,7 @@ def run_scenario(scenario, system: SystemDescription, engine: str = "fmpy", osp_
         else:
             raise ValueError(f"engine: expected 'fmpy' or 'libcosim', got {engine!r}")
     except CosimError as exc:
-        error = str(exc)
+        error = obs.error or str(exc)  # the observer's text adds the time and step
     wall = time.perf_counter() - t0
     cpu = time.process_time() - c0
     a = obs.array
