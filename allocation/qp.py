@@ -155,8 +155,8 @@ class AllocatorOptions:
     n_iter: int = 3
     trust_region: float = 0.25
     thrust_weight: float = 1.0
-    azimuth_weight: float = 0.1
-    pull_weight: float = 0.5
+    azimuth_weight: float = 3.0
+    pull_weight: float = 1.0
     slack_l1: float = 1.0e3
     slack_l2: float = 1.0e2
     slack_dof_weights: tuple = (1.0, 1.0, 1.0)

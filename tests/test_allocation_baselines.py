@@ -50,9 +50,10 @@ def test_pseudo_inverse_saturates_and_reports(params):
 
 @pytest.mark.parametrize("tau", [[150.0, 40.0, 60.0], [-200.0, 120.0, -80.0], [0.0, 0.0, 250.0]])
 def test_qp_converges_to_the_pseudo_inverse_on_easy_wrenches(params, tau):
-    # with no bound active the power-optimal allocation is the extended-thrust minimum-norm one
+    # with no bound active the power-optimal allocation is the extended-thrust minimum-norm one;
+    # the azimuth-change penalty makes the QP approach it over a couple of minutes
     qp = AzimuthAllocator(params, DT)
-    for _ in range(600):
+    for _ in range(2400):
         rq = qp.allocate(tau)
     rp = PseudoInverseAllocator(params).allocate(tau)
     assert rq.feasible and rp.feasible

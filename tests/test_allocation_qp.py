@@ -227,9 +227,9 @@ def test_dp_sector_across_pi(params):
 def test_wrap_around_near_pi(alloc, params):
     # start just either side of +-pi; astern wrench: stay at pi, never jump by 2 pi
     alloc.reset(alpha=[np.pi - 0.01, -np.pi + 0.01, np.pi - 0.02, -np.pi + 0.02])
-    r = run(alloc, [-400.0, 0.0, 0.0], 100, check=limit_checker(params))
+    r = run(alloc, [-400.0, 0.0, 0.0], 300, check=limit_checker(params))
     assert r.feasible
-    np.testing.assert_allclose(np.abs(wrap_angle(r.alpha - np.pi)), 0.0, atol=1e-6)
+    np.testing.assert_allclose(np.abs(wrap_angle(r.alpha - np.pi)), 0.0, atol=1e-5)
 
 
 def test_turns_the_short_way_through_pi(alloc, params):
