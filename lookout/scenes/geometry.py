@@ -267,12 +267,14 @@ def _skyline(scene: Scene, rng) -> list[SceneObject]:
         R = sk.distance_m * dist_k
         ring = np.column_stack([centre[0] + R * np.cos(az), centre[1] + R * np.sin(az)])
         base = np.asarray(sk.colour, float) * (1 - pale) + haze * pale
-        for i in range(n):
-            p0, p1 = ring[i], ring[i + 1]
-            v = np.array([[p0[0], p0[1], -heights[i]], [p1[0], p1[1], -heights[i + 1]],
-                          [p1[0], p1[1], 5.0], [p0[0], p0[1], 5.0]])
+        per = 8     # one strip polygon (its top follows the profile) per 8 segments (30 deg)
+        for i0 in range(0, n, per):
+            idx = np.arange(i0, i0 + per + 1)
+            top = np.column_stack([ring[idx], -heights[idx]])
+            bottom = np.column_stack([ring[idx[::-1]], np.full(len(idx), 5.0)])
             col = base * (0.94 + 0.12 * rng.random())
-            objs.append(SceneObject("skyline", Layer.SKYLINE, np.array([p0, p1]), [Face(v, col, None, False)]))
+            objs.append(SceneObject("skyline", Layer.SKYLINE, ring[[i0, i0 + per]],
+                                    [Face(np.vstack([top, bottom]), col, None, False)]))
     return objs
 
 

@@ -122,6 +122,20 @@ def _ripple_texture(seed: int, n: int, texel_m: float, wavelength_m: float) -> n
     return np.clip(field, -1, 1).astype(np.float32)
 
 
+def _remap_wrapped(tex: np.ndarray, mx: np.ndarray, my: np.ndarray) -> np.ndarray:
+    """Bilinear lookup of a tileable 256 x 256 texture at arbitrary (large) texel coordinates.
+
+    The maps are converted to OpenCV's fixed-point form (integer part + 1/32 texel) and the integer
+    parts wrapped with a bit mask (256 is a power of two), which is several times faster than
+    letting ``BORDER_WRAP`` handle coordinates far outside the texture.
+    """
+    np.clip(mx, -32000.0, 32000.0, out=mx)
+    np.clip(my, -32000.0, 32000.0, out=my)
+    m1, m2 = cv2.convertMaps(mx, my, cv2.CV_16SC2)
+    np.bitwise_and(m1, 255, out=m1)
+    return cv2.remap(tex, m1, m2, cv2.INTER_LINEAR, borderMode=cv2.BORDER_WRAP)
+
+
 def _clip_near(P: np.ndarray, near: float):
     """Sutherland-Hodgman clip of a camera-frame polygon (n, 3) to z >= near."""
     out = []
@@ -359,10 +373,9 @@ class SceneRenderer:
             x, y = self._water_x, self._water_y
             along = cv2.addWeighted(x, a_x, y, a_y, a_0)
             across = cv2.addWeighted(x, -a_y, y, a_x, b_0)
-            r = cv2.remap(self._tex_fine, along, across, cv2.INTER_LINEAR, borderMode=cv2.BORDER_WRAP)
+            r = _remap_wrapped(self._tex_fine, along, across)
             r = cv2.multiply(r, self._amp_fine)
-            r2 = cv2.remap(self._tex_coarse, cv2.multiply(along, 0.25), cv2.multiply(across, 0.25),
-                           cv2.INTER_LINEAR, borderMode=cv2.BORDER_WRAP)
+            r2 = _remap_wrapped(self._tex_coarse, cv2.multiply(along, 0.25), cv2.multiply(across, 0.25))
             r = cv2.add(r, cv2.multiply(r2, self._amp_coarse))
             r = cv2.add(r, 1.0)
             r = cv2.resize(r, (W, H - v0), interpolation=cv2.INTER_LINEAR)
@@ -413,6 +426,11 @@ class SceneRenderer:
         fog = 1.0 - np.exp(-d / self.scene.haze.visibility_m)
         fog = np.where(self._emissive, fog * 0.3, fog)
         cols = self._colours * (1 - fog[:, None]) + self._haze[None] * fog[:, None]
+        col_t = [tuple(c) for c in cols.tolist()]
+        # fixed-point pixel coordinates of every vertex in front of the near plane (1/16 px)
+        okv = np.isfinite(proj).all(axis=1)
+        ipa = np.zeros((len(proj), 2), np.int32)
+        ipa[okv] = np.round(np.clip(proj[okv], -_MAX_PX, _MAX_PX) * (1 << _SHIFT))
 
         # distance key: nearest footprint point to the camera
         p = cam_n[:2]
@@ -447,8 +465,17 @@ class SceneRenderer:
                     continue
                 a, n = self._starts[k], self._counts[k]
                 if zmin[k] > _NEAR:
-                    pts = proj[a:a + n]
-                    self._fill(img, labels, pts, cols[k], oid if o.occludes_water else 0, box, fb[k])
+                    ip = ipa[a:a + n].reshape(-1, 1, 2)
+                    cv2.fillPoly(img, [ip], col_t[k], cv2.LINE_AA, _SHIFT)
+                    if o.occludes_water:
+                        cv2.fillPoly(labels, [ip], oid, cv2.LINE_8, _SHIFT)
+                        bu0, bv0, bu1, bv1 = fb[k]
+                        box[0] = min(box[0], max(0, int(bu0)))
+                        box[1] = min(box[1], max(0, int(bv0)))
+                        box[2] = max(box[2], min(W - 1, int(math.ceil(bu1))))
+                        box[3] = max(box[3], min(H - 1, int(math.ceil(bv1))))
+                    if f.texture is not None:
+                        self._draw_texture(img, f, proj[a:a + n], cols[k] / np.maximum(f.colour, 1.0))
                 else:
                     clipped = _clip_near(Vc[a:a + n], _NEAR)
                     if clipped is None:
@@ -456,8 +483,6 @@ class SceneRenderer:
                     q = clipped @ K.T
                     pts = q[:, :2] / q[:, 2:3]
                     self._fill(img, labels, pts, cols[k], oid if o.occludes_water else 0, box)
-                if f.texture is not None and zmin[k] > _NEAR:
-                    self._draw_texture(img, f, pts, cols[k] / np.maximum(f.colour, 1.0))
             if o.hazard_index is not None:
                 faces, blobs = billboard_faces(o, cam_n, light)
                 for f in faces:
@@ -500,24 +525,28 @@ class SceneRenderer:
         box = [W, H, -1, -1]
         off = np.array([0.0, float(v0w)])
         fidx = self._face_index
+        okv = np.isfinite(proj).all(axis=1)
+        ipa = np.zeros((len(proj), 2), np.int32)
+        ipa[okv] = np.round(np.clip(proj[okv] - off, -_MAX_PX, _MAX_PX) * (1 << _SHIFT))
+        col_t = [tuple(c) for c in cols.tolist()]
+        with np.errstate(invalid="ignore"):
+            fbm = np.column_stack([np.fmin.reduceat(proj[:, 0], self._starts), np.fmin.reduceat(proj[:, 1], self._starts),
+                                   np.fmax.reduceat(proj[:, 0], self._starts), np.fmax.reduceat(proj[:, 1], self._starts)])
+        fbm[:, 1] -= off[1]
+        fbm[:, 3] -= off[1]
+        show &= (fbm[:, 3] >= 0) & (fbm[:, 2] >= 0) & (fbm[:, 0] <= W - 1) & (fbm[:, 1] <= H - 1)
         for oi in order:
             o = self._objects[oi]
-            if o.layer == Layer.LAND_TOP:
+            # quay tops face away from their mirror image; the skyline's reflection lies behind the quays
+            if o.layer == Layer.LAND_TOP or o.layer == Layer.SKYLINE:
                 continue
             for fi in range(len(o.faces)):
                 k = fidx[(oi, fi)]
                 if not show[k]:
                     continue
                 a, n = self._starts[k], self._counts[k]
-                pts = proj[a:a + n] - off
-                u0, vv0 = pts.min(axis=0)
-                u1, vv1 = pts.max(axis=0)
-                if vv1 < 0 or u1 < 0 or u0 > W - 1 or vv0 > H - 1:
-                    continue
-                if min(u0, vv0) < -_MAX_PX or max(u1, vv1) > _MAX_PX:
-                    pts = np.clip(pts, -_MAX_PX, _MAX_PX)
-                ip = (pts * (1 << _SHIFT)).astype(np.int32).reshape(-1, 1, 2)
-                cv2.fillPoly(canvas, [ip], tuple(float(c) for c in cols[k]), cv2.LINE_8, _SHIFT)
+                cv2.fillPoly(canvas, [ipa[a:a + n].reshape(-1, 1, 2)], col_t[k], cv2.LINE_8, _SHIFT)
+                u0, vv0, u1, vv1 = fbm[k]
                 box = [min(box[0], u0), min(box[1], vv0), max(box[2], u1), max(box[3], vv1)]
             if o.hazard_index is not None and o.hazard.kind.value == "fire":
                 faces, _ = billboard_faces(o, cam_n, self.scene.light)
