@@ -354,3 +354,40 @@ def test_other_conic_plugin_agrees(params, rng):
         ra, rb = a.allocate(tau), b.allocate(tau)
         np.testing.assert_allclose(rb.f, ra.f, atol=1e-3)
         np.testing.assert_allclose(wrap_angle(rb.alpha - ra.alpha), 0.0, atol=1e-5)
+
+
+def test_rate_limit_follows_the_step_given_per_call(params):
+    alloc = AzimuthAllocator(params, DT)
+    # fore pair at 0 must walk towards its transit sector at pi: at the full rate, over dt = 0.2 s
+    r = alloc.allocate([100.0, 0.0, 0.0], mode="transit", dt=0.2)
+    fore = np.cos(np.asarray(params.thrusters.transit_angles_rad)) < 0
+    np.testing.assert_allclose(np.abs(r.alpha[fore]), params.thrusters.azimuth_rate_max_rad_s * 0.2, rtol=1e-6)
+
+
+hypothesis = pytest.importorskip("hypothesis")
+from hypothesis import given, settings, strategies as st  # noqa: E402
+
+_angles = st.lists(st.floats(-np.pi, np.pi, allow_nan=False), min_size=4, max_size=4)
+_thrusts = st.lists(st.floats(0.0, 300.0, allow_nan=False), min_size=4, max_size=4)
+_wrench = st.lists(st.floats(-3000.0, 3000.0, allow_nan=False), min_size=3, max_size=3)
+
+
+@settings(max_examples=150, derandomize=True, deadline=None)
+@given(alpha0=_angles, f0=_thrusts, tau=_wrench, transit=st.booleans())
+def test_any_state_and_wrench_gives_a_valid_command(alpha0, f0, tau, transit):
+    params = milliampere()
+    alloc = _PROPERTY_ALLOC.setdefault("a", AzimuthAllocator(params, DT))
+    mode = "transit" if transit else "dp"
+    lim = alloc.limits(mode)
+    alloc.reset(alpha=alpha0, f=np.clip(f0, lim.f_lo, lim.f_hi) if not transit else -np.asarray(f0))
+    prev = alloc.alpha.copy()
+    r = alloc.allocate(tau, mode=mode)
+    assert r.ok
+    assert np.all(np.isfinite(r.f)) and np.all(np.isfinite(r.alpha)) and np.all(np.isfinite(r.tau))
+    assert np.all(r.f >= lim.f_lo - 1e-9) and np.all(r.f <= lim.f_hi + 1e-9)
+    assert np.all(np.abs(wrap_angle(r.alpha - prev)) <= rate_step(params) * (1 + 1e-9))
+    np.testing.assert_allclose(r.tau, thrust_matrix(r.alpha, params.thrusters.positions) @ r.f, atol=1e-8)
+    np.testing.assert_allclose(r.slack, np.asarray(tau) - r.tau, atol=1e-8)
+
+
+_PROPERTY_ALLOC = {}
