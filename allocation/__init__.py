@@ -8,6 +8,17 @@ from .baselines import PseudoInverseAllocator, SLSQPAllocator
 from .core import AllocationMode, AllocationResult, ModeLimits, extended_thrust_matrix, mode_limits
 from .qp import SOLVER_PREFERENCE, AllocatorOptions, AzimuthAllocator, Formulation, pick_conic_plugin
 
-__all__ = ["AllocationMode", "AllocationResult", "ModeLimits", "mode_limits", "extended_thrust_matrix",
-           "AllocatorOptions", "AzimuthAllocator", "Formulation", "SOLVER_PREFERENCE", "pick_conic_plugin",
-           "PseudoInverseAllocator", "SLSQPAllocator"]
+__all__ = [
+           "SOLVER_PREFERENCE",
+           "AllocationMode",
+           "AllocationResult",
+           "AllocatorOptions",
+           "AzimuthAllocator",
+           "Formulation",
+           "ModeLimits",
+           "PseudoInverseAllocator",
+           "SLSQPAllocator",
+           "extended_thrust_matrix",
+           "mode_limits",
+           "pick_conic_plugin",
+]

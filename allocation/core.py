@@ -10,7 +10,9 @@ satisfies ``|d| <= rate * dt``. An allowed sector (centre ``c``, half-width
 ``h``) adds ``-h - delta <= d <= h - delta`` with ``delta = wrap(alpha0 - c)``.
 When ``alpha0`` lies outside its sector (after a mode switch) the two intervals
 do not meet; the thruster then walks towards the sector centre, the shorter
-way round, at the rate limit (``d = clip(-delta, -rate dt, rate dt)``).
+way round, at the rate limit (``d = clip(-delta, -rate dt, rate dt)``). These
+bounds are computed inside the compiled allocation step
+(:meth:`allocation.qp.QPProblem.prep`), the one place that holds them.
 """
 from __future__ import annotations
 
@@ -23,9 +25,17 @@ from vessel_model.angles import wrap_angle
 from vessel_model.config import as_array
 from vessel_model.dynamics import thrust_matrix
 
-__all__ = ["AllocationMode", "AllocationResult", "parse_mode", "check_tau", "ModeLimits",
-           "mode_limits", "azimuth_step_bounds", "RATE_MARGIN", "extended_thrust_matrix",
-           "exact_wrench"]
+__all__ = [
+    "RATE_MARGIN",
+    "AllocationMode",
+    "AllocationResult",
+    "ModeLimits",
+    "check_tau",
+    "exact_wrench",
+    "extended_thrust_matrix",
+    "mode_limits",
+    "parse_mode",
+]
 
 #: Fraction of the rate limit actually used, so that a command never exceeds
 #: the limit by a rounding error after wrapping.
@@ -198,36 +208,6 @@ def mode_limits(thrusters, mode: AllocationMode, dp_sectors=None) -> ModeLimits:
     f_lo = np.where(reversed_, -hi, lo)
     f_hi = np.where(reversed_, -lo, hi)
     return ModeLimits(f_lo, f_hi, centre, half, np.where(reversed_, -1.0, 1.0))
-
-
-def azimuth_step_bounds(alpha0, limits: ModeLimits, step: float) -> tuple[np.ndarray, np.ndarray]:
-    """Bounds on the azimuth change ``d = alpha - alpha0`` for one step.
-
-    Parameters
-    ----------
-    alpha0 : ndarray, shape (n,)
-        Previous azimuth command [rad].
-    limits : ModeLimits
-    step : float
-        Largest change allowed by the rate limit, ``rate * dt`` [rad].
-
-    Returns
-    -------
-    d_lo, d_hi : ndarray, shape (n,)
-        ``d_lo <= d <= d_hi`` [rad]; equal when the thruster walks back into its sector.
-    """
-    step = step * RATE_MARGIN
-    delta = wrap_angle(alpha0 - limits.sector_centre)
-    half = limits.sector_half_width
-    free = half >= np.pi
-    lo = np.where(free, -step, np.maximum(-step, -half - delta))
-    hi = np.where(free, step, np.minimum(step, half - delta))
-    outside = lo > hi
-    if outside.any():
-        walk = np.clip(-delta, -step, step)
-        lo = np.where(outside, walk, lo)
-        hi = np.where(outside, walk, hi)
-    return lo, hi
 
 
 def exact_wrench(f, alpha, positions) -> np.ndarray:

@@ -1,7 +1,8 @@
 """Thrust allocation for four azimuth thrusters as a QP solved through CasADi's ``conic``.
 
-Linearised-azimuth formulation (one QP per linearisation, iterated a fixed
-number of times inside one CasADi ``Function``). Decision variables, scaled::
+Linearised-azimuth formulation: one QP per linearisation, ``n_iter`` of them
+unrolled inside one CasADi ``Function`` that is built once. Decision
+variables, scaled::
 
     z = [f_hat (n), d (n), s_plus (3), s_minus (3)]
     f = f_max * f_hat                 thrust [N]
@@ -25,10 +26,14 @@ towards the direction of the power-optimal extended-thrust solution
 optimum the linearised QP converges to, and it breaks the saddle of a
 thruster pointing exactly away from where it is needed. Where the previous
 thrust is zero the linearisation uses ``f_floor`` (with the mode's sign) so a
-thruster can still learn which way to turn.
+thruster can still learn which way to turn. Later linearisations expand
+exactly around the previous iterate, inside a shrinking trust region on ``d``,
+and add the convex part of the Lagrangian's curvature in ``d`` (from the
+previous QP's equality multipliers), so a saturated thruster does not overshoot.
 
 Bounds: thrust per mode (:func:`allocation.core.mode_limits`), azimuth change
-per step from the rate limit and sectors (:func:`allocation.core.azimuth_step_bounds`).
+per step from the rate limit and sectors (:meth:`QPProblem.prep`, described in
+:mod:`allocation.core`).
 """
 from __future__ import annotations
 
@@ -40,15 +45,29 @@ import casadi as ca
 import numpy as np
 
 from vessel_model.angles import wrap_angle
+from vessel_model.config import as_array
 from vessel_model.dynamics import thrust_matrix
 
-from vessel_model.config import as_array
+from .core import (
+    RATE_MARGIN,
+    AllocationMode,
+    AllocationResult,
+    check_tau,
+    exact_wrench,
+    extended_thrust_matrix,
+    mode_limits,
+    parse_mode,
+)
 
-from .core import (RATE_MARGIN, AllocationMode, AllocationResult, check_tau, exact_wrench,
-                   extended_thrust_matrix, mode_limits, parse_mode)
-
-__all__ = ["AzimuthAllocator", "AllocatorOptions", "Formulation", "QPProblem", "SOLVER_PREFERENCE",
-           "pick_conic_plugin", "wrap_sym"]
+__all__ = [
+    "SOLVER_PREFERENCE",
+    "AllocatorOptions",
+    "AzimuthAllocator",
+    "Formulation",
+    "QPProblem",
+    "pick_conic_plugin",
+    "wrap_sym",
+]
 
 log = logging.getLogger(__name__)
 
@@ -391,7 +410,7 @@ class AzimuthAllocator:
                                {"h": ca.Sparsity.diag(q.nz), "a": ca.Sparsity.dense(3, q.nz)}, opts)
         r = ca.MX.sym("r", q.n_raw)
         p, lbz, ubz = q.prep(r)
-        z = None
+        z = lam = z_raw = None
         for k in range(self.options.n_iter):
             h, g, A, b = q.data0(p) if k == 0 else q.data(p, z, lam)
             lb, ub = lbz, ubz

@@ -21,7 +21,7 @@ import time
 
 import numpy as np
 
-from allocation import AzimuthAllocator, PseudoInverseAllocator, SLSQPAllocator, SOLVER_PREFERENCE
+from allocation import SOLVER_PREFERENCE, AzimuthAllocator, PseudoInverseAllocator, SLSQPAllocator
 from vessel_model import milliampere, wrap_angle
 
 DT = 0.05

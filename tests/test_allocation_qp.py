@@ -365,7 +365,8 @@ def test_rate_limit_follows_the_step_given_per_call(params):
 
 
 hypothesis = pytest.importorskip("hypothesis")
-from hypothesis import given, settings, strategies as st  # noqa: E402
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 _angles = st.lists(st.floats(-np.pi, np.pi, allow_nan=False), min_size=4, max_size=4)
 _thrusts = st.lists(st.floats(0.0, 300.0, allow_nan=False), min_size=4, max_size=4)
