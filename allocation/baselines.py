@@ -96,6 +96,9 @@ class SLSQPAllocator(AzimuthAllocator):
     """
 
     def __init__(self, params, dt: float, ftol: float = 1e-14, maxiter: int = 500, **options):
+        if str(options.get("formulation", "linearised")).lower().startswith("ext") or \
+                getattr(options.get("formulation"), "value", "") == "extended":
+            raise ValueError("SLSQPAllocator: expected formulation 'linearised' (the only one it solves)")
         self._ftol = float(ftol)
         self._maxiter = int(maxiter)
         super().__init__(params, dt, **options)

@@ -93,7 +93,8 @@ _PLUGIN_OPTIONS = {
 class Formulation(str, enum.Enum):
     """QP formulation of the allocation problem."""
 
-    LINEARISED = "linearised"  #: thrust and azimuth change, azimuths linearised
+    LINEARISED = "linearised"  #: thrust and azimuth change, azimuths linearised (iterated)
+    EXTENDED = "extended"      #: force components per thruster, exact wrench, one QP
 
 
 def _parse_formulation(value) -> Formulation:
@@ -135,7 +136,12 @@ class AllocatorOptions:
     Attributes
     ----------
     formulation : Formulation or str
-        ``"linearised"`` (the only one so far).
+        ``"linearised"`` (default: thrust and azimuth change, iterated
+        linearisation) or ``"extended"`` (force components per thruster, the
+        wrench exact and linear, one QP per call; see :mod:`allocation.extended`).
+        In the extended form ``n_iter``, ``trust_region`` and
+        ``linearisation_floor`` are unused and ``azimuth_weight`` weighs the
+        force component across the previous direction, ``(f/f_max)^2 sin^2(dalpha)``.
     solver : str
         Conic plugin, or ``"auto"`` for the first available in :data:`SOLVER_PREFERENCE`.
     n_iter : int
@@ -408,6 +414,21 @@ class AzimuthAllocator:
         opts["error_on_fail"] = False
         self._conic = ca.conic("azimuth_qp", self.plugin,
                                {"h": ca.Sparsity.diag(q.nz), "a": ca.Sparsity.dense(3, q.nz)}, opts)
+        if self.options.formulation is Formulation.EXTENDED:
+            from .extended import ExtendedQPProblem
+
+            if self.rate_max * self.dt > np.pi / 4:
+                raise ValueError("formulation 'extended': expected azimuth_rate_max_rad_s * dt <= pi/4 "
+                                 f"(a convex wedge), got {self.rate_max * self.dt:.3g} rad")
+
+            def factory(h_sp, a_sp):
+                return ca.conic("azimuth_qp_ext", self.plugin, {"h": h_sp, "a": a_sp}, opts)
+
+            self.extended = ExtendedQPProblem(q)
+            self._solve_fn = self.extended.step_function(factory)
+            self._conic = self.extended.conic
+            self._attach_buffers()
+            return
         r = ca.MX.sym("r", q.n_raw)
         p, lbz, ubz = q.prep(r)
         z = lam = z_raw = None
@@ -427,6 +448,10 @@ class AzimuthAllocator:
             z_raw, lam = sol["x"], sol["lam_a"]
             z = ca.fmin(ca.fmax(z_raw, lbz), ubz)
         self._solve_fn = ca.Function("azimuth_allocation", [r], [q.post(r, z_raw, lbz, ubz)], ["r"], ["out"])
+        self._attach_buffers()
+
+    def _attach_buffers(self):
+        """Fast call path: CasADi's buffer interface on the preallocated ``_raw`` and ``_out``."""
         self._buf, self._trigger = self._solve_fn.buffer()
         self._buf.set_arg(0, memoryview(self._raw))
         self._buf.set_res(0, memoryview(self._out))
@@ -487,6 +512,9 @@ class AzimuthAllocator:
             dt = self.dt
         elif not (isinstance(dt, (int, float, np.floating)) and np.isfinite(dt) and dt > 0):
             raise ValueError(f"dt: expected a positive step in s, got {dt!r}")
+        elif self.options.formulation is Formulation.EXTENDED and self.rate_max * dt > np.pi / 4:
+            raise ValueError(f"dt: expected azimuth_rate_max_rad_s * dt <= pi/4 for the extended "
+                             f"formulation, got dt = {dt!r} s")
         raw[lay["step"]] = self.rate_max * dt
         raw[lay["mode"]] = self._mode_block[mode]
         try:
