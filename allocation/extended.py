@@ -6,7 +6,7 @@ reversed thruster (the fore pair in transit). The wrench is then linear and
 exact, ``tau = B_ext u``, so one QP per step suffices (no linearisation).
 Scaled variables ``z = [u / f_max (2n), s_plus (3), s_minus (3)]``::
 
-    min  w_f |u/f_max|^2 + w_d sum_i (m_i' u_i / f_max)^2 + slack terms (as linearised)
+    min  w_f |u/f_max|^2 + TURN_GAIN w_d sum_i (m_i' u_i / f_max)^2 + slack terms (as linearised)
     s.t. S^-1 B_ext u + s_plus - s_minus = S^-1 tau_d
          l_i' u_i >= 0,  h_i' u_i >= 0                  direction inside the wedge
          mag_lo cos(w_i) <= c_i' u_i <= mag_hi cos(w_i)  magnitude
@@ -20,10 +20,11 @@ step (rate limit and sector, exactly the bounds of the linearised form);
 magnitude bound safe: ``|u_i| <= mag_hi`` everywhere in the wedge. The wedge is
 convex because ``rate * dt <= pi / 4`` (checked at construction).
 
-A thruster with (almost) no force has no direction in the QP; it turns
-towards the direction of the minimum-norm solution ``B_ext^+ tau_d`` (DP, as
-the pull of the linearised form) by at most the step bounds, which costs
-nothing and keeps it ready.
+A thruster with (almost) no force has no direction in the QP. In DP it turns
+towards the direction of the minimum-norm solution ``B_ext^+ tau_d`` by the
+step the linearised form's pull and azimuth penalty alone would take,
+``w_p d_ref / (w_p + w_d)``, within the step bounds. That costs no wrench and
+keeps the thruster ready.
 """
 from __future__ import annotations
 
@@ -36,6 +37,12 @@ __all__ = ["ExtendedQPProblem"]
 
 #: Scaled force below which a thruster counts as idle (its QP direction is meaningless).
 _IDLE = 1e-6
+
+#: Factor on ``azimuth_weight`` for the cross-direction force penalty
+#: ``(m' u / f_max)^2 ~ (f/f_max)^2 dalpha^2``: that term is small for small
+#: thrusts, so without the factor the azimuths chase a noisy DP demand (replay of
+#: the ``dp_hold`` demand: 1 -> 5 % of steps missed, 30 -> 1.6 %, 300 ill-conditioned).
+TURN_GAIN = 30.0
 
 
 class ExtendedQPProblem:
@@ -58,6 +65,7 @@ class ExtendedQPProblem:
         opts = base.opts
         q = np.asarray(opts.slack_dof_weights)
         self.h_slack = np.tile(2.0 * opts.slack_l2 * q, 2)
+        self.turn_gain = TURN_GAIN
         self.g_slack = np.tile(opts.slack_l1 * q, 2)
         B_ext = np.zeros((3, 2 * n))
         lx, ly = self.positions[:, 0], self.positions[:, 1]
@@ -95,7 +103,8 @@ class ExtendedQPProblem:
         eq = ca.horzcat(ca.DM(s_inv @ self.B_ext * self.f_max), ca.DM.eye(3), -ca.DM.eye(3))
         for i in range(n):
             m = ca.vertcat(-ca.sin(beta0[i]), ca.cos(beta0[i]))  # normal of the previous direction
-            h_blocks.append(2.0 * opts.thrust_weight * ca.DM.eye(2) + 2.0 * opts.azimuth_weight * ca.mtimes(m, m.T))
+            h_blocks.append(2.0 * opts.thrust_weight * ca.DM.eye(2)
+                            + 2.0 * opts.azimuth_weight * self.turn_gain * ca.mtimes(m, m.T))
             lo, hi = beta0[i] + d_lo[i], beta0[i] + d_hi[i]
             mid, half = 0.5 * (lo + hi), 0.5 * (hi - lo)
             n_lo = ca.horzcat(-ca.sin(lo), ca.cos(lo))      # inward normal of the lower edge
@@ -124,7 +133,8 @@ class ExtendedQPProblem:
         mag = ca.sqrt(ux * ux + uy * uy)
         idle = mag < _IDLE
         d_qp = ca.atan2(ca.sin(ca.atan2(uy, ux) - beta0), ca.cos(ca.atan2(uy, ux) - beta0))
-        d_idle = ca.if_else(w_pull > 0, d_ref, 0.0)
+        # idle thruster: the step the linearised form's pull and azimuth penalty would take alone
+        d_idle = w_pull * d_ref / (w_pull + self.base.opts.azimuth_weight + 1e-12)
         d = ca.if_else(idle, d_idle, d_qp)
         # the QP keeps u inside the wedge up to solver tolerance: report how far, then clip
         active = ca.if_else(idle, 0.0, 1.0)

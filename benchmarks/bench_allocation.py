@@ -1,5 +1,7 @@
 """Benchmark: thrust allocation solve time, CasADi conic QP vs scipy SLSQP vs pseudo-inverse.
 
+The QP is timed in both formulations (linearised, the default; extended).
+
 All three allocate the same seeded sequence of wrenches. SLSQP solves exactly
 the QP of :class:`allocation.AzimuthAllocator` and is reset to the QP's state
 before every call, so each timed call is the same problem. Prints one JSON
@@ -120,6 +122,9 @@ def main(argv=None) -> int:
     pinv = PseudoInverseAllocator(params)
     t_pi, r_pi = time_allocator(pinv, taus)
 
+    ext = AzimuthAllocator(params, DT, formulation="extended")
+    t_ex, r_ex = time_allocator(ext, taus)
+
     plugins = {}
     if not args.no_plugins:
         for name in SOLVER_PREFERENCE:
@@ -152,6 +157,9 @@ def main(argv=None) -> int:
                    max_residual_when_feasible=resid, all_ok=bool(all(r.ok for r in r_qp))),
         "slsqp": dict(s_sl, max_thrust_diff_vs_qp_n=round(agree_f, 6),
                       max_azimuth_diff_vs_qp_rad=round(agree_a, 8)),
+        "qp_extended": dict(_stats(t_ex), plugin=ext.plugin,
+                            feasible_fraction=round(float(np.mean([r.feasible for r in r_ex])), 4),
+                            all_ok=bool(all(r.ok for r in r_ex))),
         "pseudo_inverse": dict(s_pi, feasible_fraction=round(float(np.mean([r.feasible for r in r_pi])), 4)),
         "ratio_qp_over_slsqp_median": round(s_qp["median_us"] / s_sl["median_us"], 5),
         "speedup_slsqp_over_qp_median": round(s_sl["median_us"] / s_qp["median_us"], 1),
