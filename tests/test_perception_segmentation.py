@@ -188,3 +188,15 @@ def test_classical_rejects_unknown_options():
         ClassicalSegmenter(denoise="gaussian")
     with pytest.raises(TypeError):
         ClassicalSegmenter(DEFAULT_CAMERA, tolerance=3)
+
+
+@pytest.mark.parametrize("scene", [p.stem for p in SCENES[1::4]])
+def test_classical_iou_from_other_poses(scene):
+    """The closed loop renders from wherever the vessel is: moved and turned from the scene's pose."""
+    sc = load_scene(next(p for p in SCENES if p.stem == scene))
+    base = np.asarray(render_scene(sc).pose, float)
+    r = np.random.default_rng(len(scene))
+    for _ in range(2):
+        pose = base + [r.uniform(-6, 6), r.uniform(-6, 6), np.deg2rad(r.uniform(-25, 25))]
+        frame = render_scene(sc, pose)
+        assert iou(ClassicalSegmenter(frame.camera).water_mask(frame.image), frame.water_mask) >= 0.9
