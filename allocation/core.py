@@ -17,6 +17,7 @@ bounds are computed inside the compiled allocation step
 from __future__ import annotations
 
 import enum
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -56,6 +57,9 @@ class AllocationMode(str, enum.Enum):
     TRANSIT = "transit"
 
 
+_MODE_LOOKUP = {m.value: m for m in AllocationMode}
+
+
 def parse_mode(mode) -> AllocationMode:
     """Return the :class:`AllocationMode` for an Enum member or its string value.
 
@@ -64,8 +68,12 @@ def parse_mode(mode) -> AllocationMode:
     ValueError
         For anything else, naming the accepted values.
     """
-    if isinstance(mode, AllocationMode):
-        return mode
+    try:
+        hit = _MODE_LOOKUP.get(mode)  # fast path: a member or its exact value
+    except TypeError:  # unhashable
+        hit = None
+    if hit is not None:
+        return hit
     if isinstance(mode, str):
         try:
             return AllocationMode(mode.lower())
@@ -84,9 +92,9 @@ def check_tau(tau) -> np.ndarray:
     vessel_model.config.ConfigError
         (a ``ValueError``) naming ``tau`` and what was expected.
     """
-    if type(tau) is np.ndarray and tau.shape == (3,) and tau.dtype == np.float64:
-        if np.isfinite(tau).all():
-            return tau
+    # fast path (the sum is not finite if any entry is not; a huge finite one takes the slow path)
+    if type(tau) is np.ndarray and tau.shape == (3,) and tau.dtype == np.float64 and math.isfinite(tau.sum()):
+        return tau
     return as_array(tau, "tau (desired wrench [X, Y, N] in N, N, N m)", (3,))
 
 

@@ -33,6 +33,8 @@ import numpy as np
 
 from vessel_model.dynamics import thrust_matrix
 
+from .qp import wrap_sym
+
 __all__ = ["ExtendedQPProblem"]
 
 #: Scaled force below which a thruster counts as idle (its QP direction is meaningless).
@@ -144,9 +146,7 @@ class ExtendedQPProblem:
         f_lo, f_hi = lbz[0:n] * self.f_max, ubz[0:n] * self.f_max
         viol_f = ca.mmax(ca.vertcat(f_lo - f_raw, f_raw - f_hi)) / self.f_max
         f = ca.fmin(ca.fmax(f_raw, f_lo), f_hi)
-        # wrap as vessel_model.angles.wrap_angle does
-        alpha = alpha0 + d
-        alpha = alpha - 2.0 * np.pi * ca.floor((alpha + np.pi) / (2.0 * np.pi))
+        alpha = wrap_sym(alpha0 + d)
         tau = ca.mtimes(thrust_matrix(alpha, self.positions, ca), f)
         return ca.vertcat(f, alpha, tau, ca.fmax(viol_d, viol_f))
 

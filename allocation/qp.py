@@ -39,6 +39,7 @@ from __future__ import annotations
 
 import enum
 import logging
+import math
 from dataclasses import dataclass, fields
 
 import casadi as ca
@@ -208,8 +209,11 @@ class AllocatorOptions:
 
 
 def wrap_sym(x):
-    """CasADi twin of :func:`vessel_model.angles.wrap_angle` (same formula, to [-pi, pi))."""
-    return x - 2.0 * np.pi * ca.floor((x + np.pi) / (2.0 * np.pi))
+    """CasADi twin of :func:`vessel_model.angles.wrap_angle` (same formula, to [-pi, pi)),
+    with the rounding at the ends folded back so the result is never +pi or below -pi."""
+    w = x - 2.0 * np.pi * ca.floor((x + np.pi) / (2.0 * np.pi))
+    w = ca.if_else(w >= np.pi, w - 2.0 * np.pi, w)
+    return ca.if_else(w < -np.pi, w + 2.0 * np.pi, w)
 
 
 class QPProblem:
@@ -400,6 +404,7 @@ class AzimuthAllocator:
         self._mode_block = {m: QPProblem.mode_block(self._limits[m], m is AllocationMode.DP)
                             for m in AllocationMode}
         self._tol2 = self.options.feasibility_tol ** 2
+        self._raw_key = None  # (mode, dt) whose step and mode block are in self._raw
         self._raw = np.zeros(self.problem.n_raw)
         self._out = np.zeros(self.problem.n_out)
         self._lay = self.problem.raw_layout()
@@ -508,6 +513,10 @@ class AzimuthAllocator:
         raw[lay["tau"]] = tau
         raw[lay["alpha0"]] = self.alpha
         raw[lay["f0"]] = self.f
+        if dt is not None and dt == self.dt:
+            dt = None
+        if (mode, dt) == self._raw_key:  # step and mode block already in place
+            return self._solve_and_accept(mode)
         if dt is None:
             dt = self.dt
         elif not (isinstance(dt, (int, float, np.floating)) and np.isfinite(dt) and dt > 0):
@@ -517,6 +526,10 @@ class AzimuthAllocator:
                              f"formulation, got dt = {dt!r} s")
         raw[lay["step"]] = self.rate_max * dt
         raw[lay["mode"]] = self._mode_block[mode]
+        self._raw_key = (mode, None if dt == self.dt else dt)  # dt is a validated float here
+        return self._solve_and_accept(mode)
+
+    def _solve_and_accept(self, mode) -> AllocationResult:
         try:
             out = self._qp()
         except Exception as exc:  # a solver that raises is treated like one that fails
@@ -525,17 +538,14 @@ class AzimuthAllocator:
 
     def _accept(self, out, mode) -> AllocationResult:
         n = self.n
-        if out.shape != (self.problem.n_out,) or not np.isfinite(out).all():
+        if out.shape != (self.problem.n_out,) or not math.isfinite(out.sum()):
             return self._failure(mode, "QP solver returned non-finite values")
         if out[2 * n + 3] > _BOUND_TOL:
             return self._failure(mode, f"QP solver returned a point {out[2 * n + 3]:.3g} outside the bounds")
         o = out.copy()
         o.flags.writeable = False
         f, tau = o[0:n], o[2 * n:2 * n + 3]  # read-only views, shared by the result and the state
-        alpha = wrap_angle(o[n:2 * n])
-        # np.mod rounding lets wrap_angle return +pi for inputs a hair below -pi
-        alpha[alpha >= np.pi] -= 2.0 * np.pi
-        alpha.flags.writeable = False
+        alpha = o[n:2 * n]  # wrapped to [-pi, pi) by wrap_sym inside the step
         slack = self._raw[0:3] - tau
         slack.flags.writeable = False
         self.f, self.alpha, self.mode = f, alpha, mode
