@@ -23,9 +23,12 @@ def wrap_angle(angle):
     float or ndarray
         Wrapped angle(s) [rad], same shape as the input.
     """
+    # (a + pi) mod 2 pi can round up to 2 pi for a just below -pi: fold that onto -pi
     if isinstance(angle, (float, int)):
-        return (float(angle) + math.pi) % _TWO_PI - math.pi
+        out = (float(angle) + math.pi) % _TWO_PI - math.pi
+        return out - _TWO_PI if out >= math.pi else out
     wrapped = np.mod(np.asarray(angle, dtype=float) + np.pi, 2.0 * np.pi) - np.pi
+    wrapped = np.where(wrapped >= np.pi, wrapped - 2.0 * np.pi, wrapped)
     if np.ndim(wrapped) == 0:
         return float(wrapped)
     return wrapped
