@@ -148,6 +148,30 @@ def _rms(x) -> float | None:
     return float(np.sqrt(np.mean(x * x))) if x.size else None
 
 
+def _infeasible_details(log: Log, tp, n: int, dt: float, feas, scenario) -> dict:
+    """Infeasible allocation steps by mode and whether an actuator limit was active (see :func:`summarize`)."""
+    rows = len(log)
+    infeas = ~feas
+    transit = log["alloc_mode"] == ALLOC_CODES["transit"]
+    at_limit = np.zeros(rows, dtype=bool)
+    step_max = 0.99 * tp.azimuth_rate_max_rad_s * dt
+    edge = float(tp.transit_sector_half_width_rad) - 1e-3
+    a0 = scenario.initial.azimuth_deg
+    for i in range(1, n + 1):
+        at_limit |= np.abs(log[f"f_cmd{i}"]) >= 0.999 * tp.thrust_max_n
+        a = log[f"a_cmd{i}"]
+        if rows:
+            a_init = math.radians(a0[i - 1]) if a0 is not None else tp.transit_angles_rad[i - 1]
+            da = np.abs(wrap_angle(np.diff(a, prepend=a_init)))
+            at_limit |= da >= step_max
+            at_limit |= transit & (np.abs(wrap_angle(a - tp.transit_angles_rad[i - 1])) >= edge)
+    res = np.sqrt(sum((log[f"tau_alloc_{a}"] - log[f"tau_d_{a}"]) ** 2 for a in "xyn"))
+    return {"allocation_infeasible_transit_steps": int((infeas & transit).sum()),
+            "allocation_infeasible_dp_steps": int((infeas & ~transit).sum()),
+            "allocation_infeasible_at_limit_steps": int((infeas & at_limit).sum()),
+            "allocation_shortfall_max": float(res[infeas].max()) if infeas.any() else 0.0}
+
+
 def summarize(log: Log, scenario, params, *, wall_time_s: float, complete: bool = True,
               error: str | None = None, n_thrusters: int | None = None) -> dict:
     """Figures of one run (keys :data:`SUMMARY_KEYS` plus details).
@@ -165,7 +189,25 @@ def summarize(log: Log, scenario, params, *, wall_time_s: float, complete: bool 
       the waypoints reached (the start one included) of all waypoints, and
       the RMS of the LOS cross-track error of the active leg while path
       following; ``path_deviation_rms_m`` is the RMS of the true distance
-      to the polyline over the same steps.
+      to the polyline over the same steps;
+    - ``path_finished_at_s`` (path scenarios): the first time the path
+      follower finished its active path by itself, i.e. reached the last
+      waypoint and switched to station keeping there (a station-keeping row
+      whose ``waypoints_reached`` is ``wp_index + 1``: every waypoint of the
+      path, the last one included). Station keeping ordered from outside in
+      the middle of a path (e.g. the demo's hold at an alert) is not a
+      finished path; null if no path was finished. In a plain closed-loop run
+      the active path is the voyage plan; in the demo it can be a fallback path;
+    - ``allocation_infeasible_steps``: steps where the allocated wrench misses
+      ``tau_d`` by more than the allocator's tolerance (``feasible`` = 0),
+      split by allocation mode (``allocation_infeasible_transit_steps``,
+      ``allocation_infeasible_dp_steps``); ``allocation_infeasible_at_limit_steps``
+      counts those with an actuator limit active in that step (a thrust command
+      within 0.1 % of ``thrust_max_n``, an azimuth command step of at least 99 %
+      of ``azimuth_rate_max_rad_s * dt``, or in transit an azimuth at the edge
+      of its virtual-rudder sector), i.e. the wrench was out of reach rather
+      than missed; ``allocation_shortfall_max`` is the largest
+      |tau_alloc - tau_d| (Euclidean) over the infeasible steps [N, N m mixed].
     """
     tp = params.thrusters
     n = tp.n if n_thrusters is None else n_thrusters
@@ -225,10 +267,13 @@ def summarize(log: Log, scenario, params, *, wall_time_s: float, complete: bool 
             out["path_deviation_max_m"] = float(dev.max())
             out["cross_track_max_m"] = float(np.nanmax(np.abs(log["cross_track_m"][follow])))
         out["path_finished_at_s"] = None
-        done = np.flatnonzero(log["mode"] == MODE_CODES["station_keeping"])
+        wp = log["wp_index"]
+        done = np.flatnonzero((log["mode"] == MODE_CODES["station_keeping"]) & (wp >= 1)
+                              & (log["waypoints_reached"] == wp + 1))
         if done.size:
             out["path_finished_at_s"] = float(log["t"][done[0]])
     out["allocation_infeasible_steps"] = int((~feas).sum())
+    out.update(_infeasible_details(log, tp, n, dt, feas, scenario))
     out["allocation_failures"] = int((log["alloc_ok"] < 0.5).sum())
     out["steps"] = rows
     out["dt_s"] = dt
