@@ -553,9 +553,63 @@ def _demo_figures(loop, setup, events, decision, plan_before, plan_after) -> dic
         if ta is not None:
             k = int(round(ta / loop.dt))
             out["hazard_distance_at_alert_m"] = float(dist[min(k, len(dist) - 1)])
+        out.update(_fallback_figures(loop, first, dist))
     dock = setup.operator.get("dock")
     if dock is not None and len(log):
         out["final_distance_to_dock_m"] = float(np.hypot(log["north"][-1] - dock[0], log["east"][-1] - dock[1]))
+    return out
+
+
+#: Steps after the fallback path starts that are left out of its speed and cross-track figures: the
+#: vessel accelerates from station keeping and turns onto the path [s].
+FALLBACK_SETTLE_S = 10.0
+
+
+def _fallback_figures(loop, first: dict, dist) -> dict:
+    """How the autonomy followed the frozen fallback path (alone, before any override).
+
+    ``fallback_path_followed_s``: time with the order ``fallback_path``, the
+    motion controller path following, nobody at the joystick and alpha = 0
+    (the autonomy alone on the frozen path). Over those steps from
+    :data:`FALLBACK_SETTLE_S` after the start: ``fallback_speed_mean_m_s``
+    (speed over ground in {b}, sqrt(u^2 + v^2)), ``fallback_cross_track_rms_m``
+    and ``_max_m`` (LOS cross-track error of the fallback path).
+    ``fallback_path_finished_at_s``: when the path follower reached the end of
+    the fallback path (the rule of ``path_finished_at_s``, null if the
+    operator took over first); ``hazard_distance_*``: true distance from the
+    nearest hazard [m] at the decision, at the override and its minimum
+    between the alert and the override.
+    """
+    log = loop.log
+    t = log["t"]
+    order = log["order"]
+    on_path = order == ORDER_CODES[Order.FALLBACK_PATH]
+    follow = (on_path & (log["mode"] == 0) & (log["joystick_active"] < 0.5) & (log["alpha"] == 0.0))
+    out = {"fallback_path_followed_s": float(follow.sum() * loop.dt),
+           "fallback_path_finished_at_s": None, "fallback_speed_mean_m_s": None,
+           "fallback_cross_track_rms_m": None, "fallback_cross_track_max_m": None}
+    if "fallback_started" in first and follow.any():
+        settled = follow & (t >= first["fallback_started"]["t"] + FALLBACK_SETTLE_S)
+        if settled.any():
+            out["fallback_speed_mean_m_s"] = float(np.mean(np.hypot(log["u"][settled], log["v"][settled])))
+            e = np.abs(log["cross_track_m"][settled])
+            out["fallback_cross_track_rms_m"] = float(np.sqrt(np.mean(e * e)))
+            out["fallback_cross_track_max_m"] = float(e.max())
+    wp = log["wp_index"]
+    done = np.flatnonzero(on_path & (log["mode"] == 1) & (wp >= 1) & (log["waypoints_reached"] == wp + 1)
+                          & (log["alpha"] == 0.0))
+    if done.size:
+        out["fallback_path_finished_at_s"] = float(t[done[0]])
+    n = len(dist)
+    for key, ev in (("hazard_distance_at_decision_m", "decision"), ("hazard_distance_at_override_m",
+                                                                      "override_started")):
+        if ev in first:
+            out[key] = float(dist[min(int(round(first[ev]["t"] / loop.dt)), n - 1)])
+    if "alert" in first:
+        k0 = int(round(first["alert"]["t"] / loop.dt))
+        k1 = int(round(first["override_started"]["t"] / loop.dt)) if "override_started" in first else n
+        if k1 > k0:
+            out["hazard_distance_min_before_override_m"] = float(dist[k0:k1].min())
     return out
 
 

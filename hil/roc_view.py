@@ -184,7 +184,7 @@ def plot_map(loop, setup, supervisor, events, path) -> None:
     ax.set_ylim(centre[1] - half, centre[1] + half)
     ax.set_aspect("equal", adjustable="box")
     if p is not None:
-        _fallback_inset(ax, loop, supervisor, p)
+        _fallback_inset(ax, loop, setup, supervisor, p)
     ax.set_xlabel("east [m]")
     ax.set_ylabel("north [m]")
     sel_name = p.decision.selector if p is not None else "none"
@@ -196,10 +196,30 @@ def plot_map(loop, setup, supervisor, events, path) -> None:
     plt.close(fig)
 
 
-def _fallback_inset(ax, loop, supervisor, p) -> None:
-    """Zoom on the alert: frozen candidates, the choice and the track around it."""
+def _fallback_inset(ax, loop, setup, supervisor, p) -> None:
+    """Zoom on the alert: frozen candidates, the choice, the hazards and the track around them."""
+    from matplotlib.patches import Circle, Polygon
+
+    from hil.plots import vessel_outline
+
     log = loop.log
-    ins = ax.inset_axes([0.02, 0.60, 0.38, 0.38])
+    scene = setup.scene
+    ins = ax.inset_axes([0.07, 0.58, 0.40, 0.40])
+    for pr in scene.piers:
+        s, e = np.asarray(pr.start), np.asarray(pr.end)
+        d = (e - s) / max(np.linalg.norm(e - s), 1e-9)
+        nrm = np.array([-d[1], d[0]]) * pr.width_m / 2
+        poly = np.array([s + nrm, e + nrm, e - nrm, s - nrm])
+        ins.add_patch(Polygon(poly[:, ::-1], closed=True, fc=(0.62, 0.5, 0.38), ec="0.4", lw=0.6, zorder=1))
+    for b in scene.boats:
+        o = vessel_outline(b.position[0], b.position[1], b.heading, b.length_m, b.beam_m)
+        ins.fill(o[:, 0], o[:, 1], color="0.6", zorder=2)
+    avoid = scene.ground_truth.avoid_radius_m
+    for h in scene.hazards:
+        ins.plot(h.position[1], h.position[0], marker="*", ms=13, color="tab:red", mec="k", zorder=6)
+        if avoid:
+            ins.add_patch(Circle((h.position[1], h.position[0]), avoid, fill=False, ls=":", ec="tab:red", lw=0.8))
+    ins.plot(p.pose[1], p.pose[0], "o", color="k", ms=4, zorder=7)
     for cid, poly in p.plan.paths.items():
         ins.plot(poly[:, 1], poly[:, 0], "-", color="0.6", lw=0.7)
         ins.annotate(str(cid), (poly[-1, 1], poly[-1, 0]), fontsize=6, color="0.35")
@@ -213,7 +233,8 @@ def _fallback_inset(ax, loop, supervisor, p) -> None:
     for t0, t1, c in _mode_spans(t, codes):
         sel = (t >= t0) & (t <= t1)
         ins.plot(log["east"][sel], log["north"][sel], "-", color=_mpl(MODE_COLOURS[MODE_NAMES[c]]), lw=2.0)
-    pts = np.vstack([np.asarray(v) for v in p.plan.paths.values()] + [sp[None]])
+    pts = np.vstack([np.asarray(v) for v in p.plan.paths.values()] + [sp[None]]
+                    + [np.asarray(h.position, dtype=float)[None] for h in scene.hazards])
     lo, hi = pts.min(axis=0) - 6, pts.max(axis=0) + 6
     c, half = 0.5 * (lo + hi), 0.5 * float(np.max(hi - lo))
     ins.set_xlim(c[1] - half, c[1] + half)
@@ -330,7 +351,7 @@ def frame_times(events, duration_s: float, dt: float) -> list:
     for e in events:
         first.setdefault(e["event"], e["t"])
     want = [("alert", 0.0, "alert: candidates"), ("decision", 0.0, "decision"),
-            ("fallback_started", 12.0, "fallback maneuver"), ("override_started", 0.5, "operator touches"),
+            ("fallback_started", 1.0, "fallback path ahead"), ("fallback_started", 16.0, "fallback maneuver"), ("override_started", 0.5, "operator touches"),
             ("full_override", 1.0, "full override"), ("released", -6.0, "manual approach"),
             ("released", 0.0, "released"), ("autonomy_resumed", 1.0, "autonomy back")]
     out = [(min(5.0, duration_s), "nominal transit")]
@@ -376,20 +397,27 @@ def _corridor(img, camera, poly_n, pose, half_width, colour):
     left_b = world_to_body(dense + nrm, pose)
     right_b = world_to_body(dense - nrm, pose)
     centre_b = world_to_body(dense, pose)
-    lp, lv = camera.project(left_b)
-    rp, rv = camera.project(right_b)
-    cp, cv = camera.project(centre_b)
-    ok = lv & rv & (left_b[:, 0] > 1.0) & (right_b[:, 0] > 1.0)
+    lp, _ = camera.project(left_b)
+    rp, _ = camera.project(right_b)
+    cp, _ = camera.project(centre_b)
+    # Points on the water ahead of the camera project to finite pixels even outside the image: draw the
+    # band from all of them (OpenCV clips), so the part beside or below the frame still shapes it.
+    h, w = img.shape[:2]
+    lim = np.array([[-4.0 * w, -4.0 * h], [5.0 * w, 5.0 * h]])
+    x_near = float(camera.r_cb[0]) + 1.0  # 1 m ahead of the camera
+    ok = (left_b[:, 0] > x_near) & (right_b[:, 0] > x_near) & np.isfinite(lp).all(1) & np.isfinite(rp).all(1)
     if ok.sum() >= 2:
-        poly_px = np.vstack([lp[ok], rp[ok][::-1]]).astype(np.int32)
+        lpx = np.clip(lp[ok], lim[0], lim[1]).astype(np.int32)
+        rpx = np.clip(rp[ok], lim[0], lim[1]).astype(np.int32)
         layer = img.copy()
-        cv2.fillPoly(layer, [poly_px], colour, cv2.LINE_AA)
+        cv2.fillPoly(layer, [np.vstack([lpx, rpx[::-1]])], colour, cv2.LINE_AA)
         cv2.addWeighted(layer, 0.35, img, 0.65, 0, dst=img)
-        cv2.polylines(img, [lp[ok].astype(np.int32)], False, colour, 2, cv2.LINE_AA)
-        cv2.polylines(img, [rp[ok].astype(np.int32)], False, colour, 2, cv2.LINE_AA)
-    okc = cv & (centre_b[:, 0] > 1.0)
+        cv2.polylines(img, [lpx], False, colour, 2, cv2.LINE_AA)
+        cv2.polylines(img, [rpx], False, colour, 2, cv2.LINE_AA)
+    okc = (centre_b[:, 0] > x_near) & np.isfinite(cp).all(1)
     if okc.sum() >= 2:
-        cv2.polylines(img, [cp[okc].astype(np.int32)], False, (255, 255, 255), 1, cv2.LINE_AA)
+        cv2.polylines(img, [np.clip(cp[okc], lim[0], lim[1]).astype(np.int32)], False, (255, 255, 255), 1,
+                      cv2.LINE_AA)
 
 
 def annotate_frame(render, row: dict, corridor=None, beam: float = 2.8, label: str = "") -> np.ndarray:

@@ -142,3 +142,68 @@ def test_demo_alert_from_the_fast_anomaly_monitor(tmp_path):
     assert [e["event"] for e in doc["events"]].count("decision") == 1
     s = json.loads((out / "summary.json").read_text())
     assert s["complete"] is False and "incomplete_reason" in s
+
+
+def test_default_demo_decides_a_maneuver_and_follows_its_frozen_path(demo_out):
+    """The offline oracle picks a path (not station keeping) and the autonomy alone follows it at 1 kn by LOS."""
+    from lookout.risk import min_standoff
+    from vessel_model.params import milliampere
+
+    doc = json.loads((demo_out / "events.json").read_text())
+    ev = {}
+    for e in doc["events"]:
+        ev.setdefault(e["event"], e)
+    # the hazard is close, on the starboard bow and in view at the alert
+    (hz,) = ev["alert"]["hazards"]
+    assert hz["kind"] == "fire" and hz["range_m"] < 25.0 and 15.0 < hz["bearing_deg"] < 35.0
+    dec, fb = ev["decision"], ev["fallback_started"]
+    assert dec["selector"] == "oracle" and dec["choice_id"] >= 1
+    assert fb["order"] == "fallback_path" and fb["choice_id"] == dec["choice_id"]
+    # the path is the frozen candidate (anchor -> endpoint in {n}), at the anomaly speed
+    U = milliampere().speeds.anomaly_m_s
+    assert fb["speed_m_s"] == pytest.approx(U, rel=1e-9)
+    frozen = np.asarray(doc["fallback_plan"]["paths"][str(dec["choice_id"])])
+    wp = np.asarray(fb["path"])
+    np.testing.assert_allclose(wp, frozen[[0, -1]], rtol=0, atol=1e-3)
+    # honest by the oracle's own rule: more standoff after 30 s at 1 kn than keeping station at the anchor
+    h = np.asarray(hz["position_n"])[None]
+    moved = min_standoff(wp[0], wp[1][None], h, 30.0, U)[0]
+    stay = min_standoff(wp[0], wp[0][None], h, 30.0, U)[0]
+    assert moved > stay + 0.5
+    for other in doc["fallback_plan"]["paths"].values():
+        poly = np.asarray(other)
+        assert min_standoff(poly[0], poly[-1][None], h, 30.0, U)[0] <= moved + 1e-3  # paths rounded to 0.1 mm
+
+    header, d = _read_log(demo_out / "log.csv")
+    col = {c: d[:, i] for i, c in enumerate(header)}
+    t = col["t"]
+    t_fb, t_ov = fb["t"], ev["override_started"]["t"]
+    # the autonomy alone on the frozen path: order 2, HMI FALLBACK, LOS path following, nobody at the stick
+    follow = ((col["order"] == 2) & (col["mode"] == 1) & (col["motion_mode"] == 0) & (col["alpha"] == 0.0)
+              & (col["joystick_active"] == 0) & (t >= t_fb) & (t < t_ov))
+    assert follow.sum() * 0.05 >= 20.0  # a good while before the operator touches the joystick
+    assert np.all(col["U_d"][follow] == pytest.approx(U, rel=1e-9))
+    settled = follow & (t >= t_fb + 10.0)
+    assert settled.sum() * 0.05 >= 10.0
+    speed = np.hypot(col["u"][settled], col["v"][settled])
+    assert np.mean(speed) == pytest.approx(U, abs=0.1)
+    assert np.abs(col["cross_track_m"][settled]).max() < 1.0
+    # true distance to the frozen segment stays small, and the vessel makes way along it
+    a, b = wp
+    seg = (b - a) / np.linalg.norm(b - a)
+    rel = np.column_stack([col["north"][settled], col["east"][settled]]) - a
+    along = rel @ seg
+    across = np.abs(rel[:, 0] * seg[1] - rel[:, 1] * seg[0])
+    assert across.max() < 1.0
+    assert along.max() - along.min() > 8.0
+    # the fallback started after the decision's latency and before any operator input
+    assert np.all(col["joystick_active"][t < t_ov] == 0)
+    s = json.loads((demo_out / "summary.json").read_text())
+    assert s["choice_id"] == dec["choice_id"]
+    assert s["fallback_path_followed_s"] == pytest.approx(follow.sum() * 0.05, abs=1e-9)
+    assert s["fallback_speed_mean_m_s"] == pytest.approx(U, abs=0.1)
+    assert s["fallback_cross_track_max_m"] < 1.0
+    # station keeping at the alert is not a finished path: the first finished path is the fallback path
+    assert s["path_finished_at_s"] is None or s["path_finished_at_s"] > t_fb
+    if s["fallback_path_finished_at_s"] is not None:
+        assert t_fb < s["fallback_path_finished_at_s"] < t_ov
