@@ -28,7 +28,7 @@ top-level sections, loaded here and removed before the rest goes to
     selector: {name: oracle}               # or vlm_url/model (see the CLI)
     supervisor: {latency_s: 8.0, segmentation: classical}
     blend: {transition_time_s: 3.0, threshold: 0.05, joystick_timeout_s: 0.5}
-    operator: {model: dock, start_s: 100.0, dock: [N, E], ...}
+    operator: {model: dock, start_s: 92.0, dock: [N, E], ...}
     roc: {width: 1280, gif_width: 640, frame_s: 1.2}
 """
 from __future__ import annotations
