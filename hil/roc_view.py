@@ -429,7 +429,8 @@ def annotate_frame(render, row: dict, corridor=None, beam: float = 2.8, label: s
         Frame (``image`` may already carry the candidate overlay).
     row : dict
         ``t``, ``mode`` (code), ``alpha``, ``human_weight``, ``autonomy_weight``,
-        ``joystick_active``, ``order`` (code), ``speed_m_s``, ``choice_id``.
+        ``joystick_active``, ``order`` (code), ``speed_m_s``, ``choice_id``, optional
+        ``motion_mode`` (the motion controller's code: 1 = station keeping).
     corridor : ndarray (n, 2), optional
         Chosen world polyline [N, E] to draw as a corridor.
     """
@@ -478,6 +479,8 @@ def annotate_frame(render, row: dict, corridor=None, beam: float = 2.8, label: s
     order = ORDER_TEXT.get(int(row["order"]), "")
     if int(row["order"]) == 2 and row.get("choice_id") is not None:
         order = f"fallback path {row['choice_id']} at 1 kn"
+        if row.get("motion_mode") == 1:  # the path follower reached its end and holds station there
+            order = f"fallback path {row['choice_id']} done: holding its end"
     _text(canvas, f"autonomy: {order}", (int(270 * s), int(70 * s)), 0.6 * s, (220, 220, 220), max(1, int(2 * s)))
     _text(canvas, f"t = {row['t']:6.1f} s   {row['speed_m_s'] / 0.5144:.1f} kn", (int(W - 300 * s), int(38 * s)),
           0.7 * s, (255, 255, 255), max(1, int(2 * s)))
@@ -530,6 +533,7 @@ def write_roc_frames(out, loop, setup, supervisor, events) -> dict:
         row["joystick_active"] = bool(log["joystick_active"][k] > 0.5)
         row["speed_m_s"] = float(np.hypot(log["u"][k], log["v"][k]))
         row["choice_id"] = choice
+        row["motion_mode"] = int(log["mode"][k])
         if t >= first.get("decision", math.inf) - 1e-9:
             d = p.decision
             txt = f"decision: {'keep station (0)' if choice == 0 else f'path {choice}'} by {d.selector}, " \
