@@ -68,6 +68,9 @@ class MotionDesign:
     ----------
     lookahead_m, acceptance_radius_m : float
         LOS lookahead Delta and acceptance radius R [m] (paper: 10 m, 7.5 m).
+        LOS switches waypoints at each :class:`guidance.Path`'s own radius;
+        ``acceptance_radius_m`` is the radius for paths built from bare
+        waypoints (e.g. the MotionControl FMU's path inputs).
     heading : LoopDesign
         Heading loop (bandwidth [rad/s], damping).
     heading_reference : ReferenceDesign
@@ -177,11 +180,11 @@ class MotionController:
 
     # --- orders -------------------------------------------------------------
     def set_path(self, path: Path) -> None:
-        """Follow ``path`` (LOS) from now on."""
+        """Follow ``path`` (LOS) from now on, switching waypoints at the path's own acceptance radius."""
         if not isinstance(path, Path):
             raise TypeError(f"path: expected a guidance.Path, got {type(path).__name__}")
         self.path = path
-        self.los = LOSGuidance(path, self.design.lookahead_m, self.design.acceptance_radius_m)
+        self.los = LOSGuidance(path, self.design.lookahead_m, path.acceptance_radius)
         self.mode = MotionMode.PATH_FOLLOWING
         self._reset_autopilots = True
         self._last_los = None

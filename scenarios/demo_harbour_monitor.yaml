@@ -10,12 +10,12 @@ duration_s: 240.0
 dt_s: 0.05
 plant_substeps: 1
 seed: 5
-initial: {north_m: 30.0, east_m: 0.0, heading_deg: 0.0, u_m_s: 1.03}
+initial: {north_m: 104.25, east_m: 32.0, heading_deg: 0.0, u_m_s: 1.03}
 current: {speed_m_s: 0.05, from_deg: 45.0}
 sensors: {gnss_rate_hz: 5.0, gnss_noise_std_m: 0.05, compass_rate_hz: 10.0, compass_noise_std_deg: 0.2}
 control:
   mode: path
-  waypoints: [[30.0, 0.0], [280.0, 0.0]]
+  waypoints: [[104.25, 32.0], [280.0, 32.0]]   # the same lane as demo_harbour.yaml
   speed_kn: 2.0
   acceptance_radius_m: 7.5
   lookahead_m: 10.0
@@ -30,5 +30,5 @@ alert:
 selector: {name: oracle}
 supervisor: {latency_s: 8.0, segmentation: classical}
 blend: {transition_time_s: 3.0, threshold: 0.05, joystick_timeout_s: 0.5}
-operator: {model: dock, start_s: 100.0, dock: [100.0, -92.0], approach_speed_m_s: 0.9, release_radius_m: 4.0,
-           release_s: 215.0}
+operator: {model: dock, start_s: 92.0, dock: [172.0, -92.0], approach_speed_m_s: 1.1, release_radius_m: 4.0,
+           release_s: 225.0}
