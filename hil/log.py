@@ -26,13 +26,15 @@ import json
 import math
 import os
 import tempfile
+from contextlib import contextmanager
 from pathlib import Path as FilePath
 
 import numpy as np
 
 from vessel_model import wrap_angle
 
-__all__ = ["Log", "base_columns", "summarize", "write_results", "atomic_write_text", "MODE_CODES",
+__all__ = ["Log", "base_columns", "summarize", "write_results", "atomic_write_text", "atomic_path",
+           "MODE_CODES",
            "ALLOC_CODES", "INT_COLUMNS", "SUMMARY_KEYS", "DP_WINDOW_S"]
 
 MODE_CODES = {"path_following": 0, "station_keeping": 1}
@@ -126,6 +128,23 @@ class Log:
             lines.append(",".join(
                 ("nan" if not math.isfinite(v) else (f % v)) for f, v in zip(fmt, row.tolist())))
         return "\n".join(lines) + "\n"
+
+
+@contextmanager
+def atomic_path(path):
+    """Yield a temporary file name beside ``path`` (same suffix); renamed onto ``path`` if the block succeeds.
+
+    The temporary file is removed if the block raises, so nothing half-written is left under either name.
+    """
+    path = FilePath(path)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=path.suffix, dir=path.parent)
+    os.close(fd)
+    try:
+        yield tmp
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
 
 
 def atomic_write_text(path, text: str) -> None:

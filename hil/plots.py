@@ -6,14 +6,14 @@ All figures use matplotlib's Agg backend and are written atomically
 from __future__ import annotations
 
 import math
-import os
-import tempfile
 from pathlib import Path as FilePath
 
 import numpy as np
 
+from hil.log import atomic_path
+
 __all__ = ["write_plots", "plot_track", "plot_speeds", "plot_thrusters", "plot_wrench",
-           "vessel_outline"]
+           "vessel_outline", "save_figure"]
 
 
 def _plt():
@@ -33,16 +33,10 @@ def vessel_outline(north: float, east: float, psi: float, length: float, beam: f
     return np.column_stack([e, n])
 
 
-def _save(fig, path) -> None:
-    path = FilePath(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=".png", dir=path.parent)
-    os.close(fd)
-    try:
-        fig.savefig(tmp, dpi=110)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+def save_figure(fig, path) -> None:
+    """Save ``fig`` as a PNG at ``path`` (110 dpi) through a temporary file in the same directory and a rename."""
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=110, format="png")
 
 
 def plot_track(log, scenario, params, path):
@@ -82,7 +76,7 @@ def plot_track(log, scenario, params, path):
     ax.grid(True, alpha=0.3)
     ax.legend(loc="best", fontsize=8)
     fig.tight_layout()
-    _save(fig, path)
+    save_figure(fig, path)
     plt.close(fig)
 
 
@@ -113,7 +107,7 @@ def plot_speeds(log, scenario, path):
         a.legend(loc="upper right", fontsize=8)
     axs[0].set_title(f"{scenario.name}: speeds, heading, errors")
     fig.tight_layout()
-    _save(fig, path)
+    save_figure(fig, path)
     plt.close(fig)
 
 
@@ -136,7 +130,7 @@ def plot_thrusters(log, params, path):
         a.grid(True, alpha=0.3)
         a.legend(loc="upper right", fontsize=8, ncol=4)
     fig.tight_layout()
-    _save(fig, path)
+    save_figure(fig, path)
     plt.close(fig)
 
 
@@ -154,7 +148,7 @@ def plot_wrench(log, path):
         a.legend(loc="upper right", fontsize=8)
     axs[-1].set_xlabel("t [s]")
     fig.tight_layout()
-    _save(fig, path)
+    save_figure(fig, path)
     plt.close(fig)
 
 

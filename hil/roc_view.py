@@ -22,13 +22,13 @@ thrusters (:func:`hil.plots.plot_thrusters`).
 from __future__ import annotations
 
 import math
-import os
-import tempfile
 from pathlib import Path as FilePath
 
 import cv2
 import numpy as np
 
+from hil.log import atomic_path
+from hil.plots import _plt, plot_thrusters, save_figure, vessel_outline
 from lookout.camera import world_to_body
 
 __all__ = ["MODE_COLOURS", "write_demo_plots", "write_roc_frames", "plot_transients", "annotate_frame",
@@ -42,36 +42,10 @@ ORDER_TEXT = {0: "voyage plan", 1: "holding station: selector deciding", 2: "fal
               3: "fallback: station keeping", 4: "holding where the operator released"}
 
 
-def _plt():
-    import matplotlib
-    matplotlib.use("Agg", force=False)
-    import matplotlib.pyplot as plt
-    return plt
-
-
-def _save_fig(fig, path) -> None:
-    path = FilePath(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=".png", dir=path.parent)
-    os.close(fd)
-    try:
-        fig.savefig(tmp, dpi=110)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-
-
 def _save_png(path, rgb) -> None:
-    path = FilePath(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=".png", dir=path.parent)
-    os.close(fd)
-    try:
+    with atomic_path(path) as tmp:
         if not cv2.imwrite(tmp, cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR)):
             raise OSError(f"could not write {path}")
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
 
 
 def _mpl(c):
@@ -98,7 +72,6 @@ def plot_map(loop, setup, supervisor, events, path) -> None:
     plt = _plt()
     from matplotlib.patches import Circle, Polygon
 
-    from hil.plots import vessel_outline
 
     log = loop.log
     scene = setup.scene
@@ -192,7 +165,7 @@ def plot_map(loop, setup, supervisor, events, path) -> None:
     ax.grid(alpha=0.3)
     ax.legend(loc="lower right", fontsize=7.5, framealpha=0.9)
     fig.tight_layout()
-    _save_fig(fig, path)
+    save_figure(fig, path)
     plt.close(fig)
 
 
@@ -200,7 +173,6 @@ def _fallback_inset(ax, loop, setup, supervisor, p) -> None:
     """Zoom on the alert: frozen candidates, the choice, the hazards and the track around them."""
     from matplotlib.patches import Circle, Polygon
 
-    from hil.plots import vessel_outline
 
     log = loop.log
     scene = setup.scene
@@ -296,14 +268,12 @@ def plot_hmi(loop, setup, events, path) -> None:
     axs[0].set_title(f"Override blend (T = {setup.blend.transition_time_s:g} s): "
                      "shading AUTONOMY green, FALLBACK amber, SHARED blue, MANUAL red", fontsize=9)
     fig.tight_layout()
-    _save_fig(fig, path)
+    save_figure(fig, path)
     plt.close(fig)
 
 
 def write_demo_plots(out, loop, setup, supervisor, events) -> dict:
     """Write map.png, hmi_wrenches.png and thrusters.png; returns name -> path."""
-    from hil.plots import plot_thrusters
-
     out = FilePath(out)
     paths = {"map": out / "map.png", "hmi_wrenches": out / "hmi_wrenches.png", "thrusters": out / "thrusters.png"}
     plot_map(loop, setup, supervisor, events, paths["map"])
@@ -339,7 +309,7 @@ def plot_transients(logs: dict, config, path) -> None:
     axs[0].set_title(f"LOS transit at 1 kn while the blend switches (T = {config.transition_time_s:g} s)",
                      fontsize=10)
     fig.tight_layout()
-    _save_fig(fig, path)
+    save_figure(fig, path)
     plt.close(fig)
 
 
@@ -567,15 +537,9 @@ def write_roc_frames(out, loop, setup, supervisor, events) -> dict:
         gif_frames.append(cv2.resize(img, (gw, int(round(img.shape[0] * gw / img.shape[1]))),
                                      interpolation=cv2.INTER_AREA))
     gif = out / "roc.gif"
-    fd, tmp = tempfile.mkstemp(prefix=".roc.", suffix=".gif", dir=out)
-    os.close(fd)
-    try:
+    with atomic_path(gif) as tmp:
         iio.imwrite(tmp, np.stack(gif_frames), extension=".gif", duration=int(round(1000 * setup.roc.frame_s)),
                     loop=0)
-        os.replace(tmp, gif)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
     res = {f"roc_frame_{i:02d}": pth for i, pth in enumerate(paths)}
     res["roc_gif"] = gif
     return res

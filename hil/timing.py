@@ -350,13 +350,10 @@ def shared_heading_analysis(params=None, speed_m_s: float | None = None, human_g
 def write_json_atomic(path, obj) -> None:
     """Write ``obj`` as JSON to ``path`` through a temporary name and a rename."""
     import json
-    import os
-    from pathlib import Path as _P
 
-    path = _P(path)
-    tmp = path.with_name(path.name + ".partial")
-    tmp.write_text(json.dumps(obj, indent=2, default=_json_default) + "\n", encoding="utf-8")
-    os.replace(tmp, path)
+    from hil.log import atomic_write_text
+
+    atomic_write_text(path, json.dumps(obj, indent=2, default=_json_default) + "\n")
 
 
 def _json_default(o):
@@ -371,22 +368,11 @@ def _json_default(o):
     raise TypeError(f"not JSON serialisable: {type(o).__name__}")
 
 
-def savefig_atomic(fig, path) -> None:
-    """Save a matplotlib figure as PNG through a temporary name and a rename."""
-    import os
-    from pathlib import Path as _P
-
-    path = _P(path)
-    tmp = path.with_name(path.stem + ".partial.png")
-    fig.savefig(tmp, dpi=110)
-    os.replace(tmp, path)
-
-
 def plot_profiles(runs: dict, config: BlendConfig, path) -> None:
     """Alpha, human weight and one wrench axis per profile (one panel each)."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from hil.plots import _plt, save_figure
+
+    plt = _plt()
 
     T = config.transition_time_s
     names = list(runs)
@@ -415,15 +401,15 @@ def plot_profiles(runs: dict, config: BlendConfig, path) -> None:
     fig.suptitle(f"Override blend against joystick profiles (T = {T:g} s, threshold {config.threshold:g})",
                  fontsize=10)
     fig.tight_layout()
-    savefig_atomic(fig, path)
+    save_figure(fig, path)
     plt.close(fig)
 
 
 def plot_linear(analyses: dict, path) -> None:
     """Phase margin, gain margin and slowest closed-loop pole vs alpha, per operator model."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from hil.plots import _plt, save_figure
+
+    plt = _plt()
 
     fig, axes = plt.subplots(1, 3, figsize=(12, 3.6))
     for label, an in analyses.items():
@@ -445,5 +431,5 @@ def plot_linear(analyses: dict, path) -> None:
     fig.suptitle("Heading loop under shared control: (1-a) PID + (0.5+0.5a) operator, reaction delay "
                  f"{next(iter(analyses.values()))['reaction_delay_s']:g} s", fontsize=10)
     fig.tight_layout()
-    savefig_atomic(fig, path)
+    save_figure(fig, path)
     plt.close(fig)

@@ -88,22 +88,12 @@ def run_dp(args) -> int:
 
 
 def _plots(out, loops, np):
-    import os
-    import tempfile
+    from hil.plots import _plt, save_figure
 
-    import matplotlib
-    matplotlib.use("Agg", force=False)
-    import matplotlib.pyplot as plt
+    plt = _plt()
 
     def save(fig, name):
-        fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".png", dir=out)
-        os.close(fd)
-        try:
-            fig.savefig(tmp, dpi=110)
-            os.replace(tmp, out / name)
-        finally:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
+        save_figure(fig, out / name)
         plt.close(fig)
 
     fig, (am, ap) = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
