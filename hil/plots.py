@@ -25,12 +25,11 @@ def _plt():
 
 def vessel_outline(north: float, east: float, psi: float, length: float, beam: float) -> np.ndarray:
     """Closed hull outline in {n} [east, north] for plotting, shape (6, 2) (a pointed box)."""
+    from lookout.camera import body_to_world
+
     L, B = length / 2.0, beam / 2.0
     body = np.array([[L, 0.0], [0.6 * L, B], [-L, B], [-L, -B], [0.6 * L, -B], [L, 0.0]])  # (x, y) in {b}
-    c, s = math.cos(psi), math.sin(psi)
-    n = north + c * body[:, 0] - s * body[:, 1]
-    e = east + s * body[:, 0] + c * body[:, 1]
-    return np.column_stack([e, n])
+    return body_to_world(body, (north, east, psi))[:, ::-1]
 
 
 def save_figure(fig, path) -> None:

@@ -38,7 +38,7 @@ import numpy as np
 
 from vessel_model.config import ConfigError, as_array
 
-from ..camera import Camera, world_to_body
+from ..camera import Camera, body_to_world, world_to_body
 from .geometry import Layer, billboard_faces, build_objects
 from .ordering import FootprintSet, draw_order
 from .schema import Scene, load_scene
@@ -87,9 +87,8 @@ class SceneRender:
 
 def camera_world_position(camera: Camera, pose) -> np.ndarray:
     """Camera centre in {n} [m] (z down) for vessel ``pose`` = [N, E, psi]."""
-    c, s = math.cos(pose[2]), math.sin(pose[2])
     r = camera.r_cb
-    return np.array([pose[0] + c * r[0] - s * r[1], pose[1] + s * r[0] + c * r[1], r[2]])
+    return np.append(body_to_world(r[:2], pose)[0], r[2])
 
 
 def _world_to_camera(camera: Camera, pose):
