@@ -67,11 +67,25 @@ def _mode_spans(t, codes):
     return spans
 
 
+def _draw_piers_and_boats(ax, scene) -> None:
+    """Piers (widened centre lines) and moored boats (hull outlines) of ``scene`` on a map axis (east, north)."""
+    from matplotlib.patches import Polygon
+
+    for pr in scene.piers:
+        s, e = np.asarray(pr.start), np.asarray(pr.end)
+        d = (e - s) / max(np.linalg.norm(e - s), 1e-9)
+        nrm = np.array([-d[1], d[0]]) * pr.width_m / 2
+        poly = np.array([s + nrm, e + nrm, e - nrm, s - nrm])
+        ax.add_patch(Polygon(poly[:, ::-1], closed=True, fc=(0.62, 0.5, 0.38), ec="0.4", lw=0.6, zorder=1))
+    for b in scene.boats:
+        o = vessel_outline(b.position[0], b.position[1], b.heading, b.length_m, b.beam_m)
+        ax.fill(o[:, 0], o[:, 1], color="0.6", zorder=2)
+
+
 def plot_map(loop, setup, supervisor, events, path) -> None:
     """Map in {n}: voyage plan, candidates, fallback path, track by mode, hazards, quays, dock."""
     plt = _plt()
     from matplotlib.patches import Circle, Polygon
-
 
     log = loop.log
     scene = setup.scene
@@ -79,15 +93,7 @@ def plot_map(loop, setup, supervisor, events, path) -> None:
     for q in scene.quays:
         poly = np.asarray(q.polygon)
         ax.add_patch(Polygon(poly[:, ::-1], closed=True, fc="0.82", ec="0.55", lw=0.8, zorder=1))
-    for p in scene.piers:
-        s, e = np.asarray(p.start), np.asarray(p.end)
-        d = (e - s) / max(np.linalg.norm(e - s), 1e-9)
-        nrm = np.array([-d[1], d[0]]) * p.width_m / 2
-        poly = np.array([s + nrm, e + nrm, e - nrm, s - nrm])
-        ax.add_patch(Polygon(poly[:, ::-1], closed=True, fc=(0.62, 0.5, 0.38), ec="0.4", lw=0.6, zorder=1))
-    for b in scene.boats:
-        o = vessel_outline(b.position[0], b.position[1], b.heading, b.length_m, b.beam_m)
-        ax.fill(o[:, 0], o[:, 1], color="0.6", zorder=2)
+    _draw_piers_and_boats(ax, scene)
     avoid = scene.ground_truth.avoid_radius_m
     for h in scene.hazards:
         ax.plot(h.position[1], h.position[0], marker="*", ms=18, color="tab:red", mec="k", zorder=6)
@@ -171,21 +177,12 @@ def plot_map(loop, setup, supervisor, events, path) -> None:
 
 def _fallback_inset(ax, loop, setup, supervisor, p) -> None:
     """Zoom on the alert: frozen candidates, the choice, the hazards and the track around them."""
-    from matplotlib.patches import Circle, Polygon
-
+    from matplotlib.patches import Circle
 
     log = loop.log
     scene = setup.scene
     ins = ax.inset_axes([0.07, 0.58, 0.40, 0.40])
-    for pr in scene.piers:
-        s, e = np.asarray(pr.start), np.asarray(pr.end)
-        d = (e - s) / max(np.linalg.norm(e - s), 1e-9)
-        nrm = np.array([-d[1], d[0]]) * pr.width_m / 2
-        poly = np.array([s + nrm, e + nrm, e - nrm, s - nrm])
-        ins.add_patch(Polygon(poly[:, ::-1], closed=True, fc=(0.62, 0.5, 0.38), ec="0.4", lw=0.6, zorder=1))
-    for b in scene.boats:
-        o = vessel_outline(b.position[0], b.position[1], b.heading, b.length_m, b.beam_m)
-        ins.fill(o[:, 0], o[:, 1], color="0.6", zorder=2)
+    _draw_piers_and_boats(ins, scene)
     avoid = scene.ground_truth.avoid_radius_m
     for h in scene.hazards:
         ins.plot(h.position[1], h.position[0], marker="*", ms=13, color="tab:red", mec="k", zorder=6)
