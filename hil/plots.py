@@ -38,6 +38,16 @@ def save_figure(fig, path) -> None:
         fig.savefig(tmp, dpi=110, format="png")
 
 
+def _finish(fig, axes, path, **legend) -> None:
+    """Grid and legend (font size 8, ``legend`` keywords) on each of ``axes``, then lay out, save and close."""
+    for a in axes:
+        a.grid(True, alpha=0.3)
+        a.legend(fontsize=8, **legend)
+    fig.tight_layout()
+    save_figure(fig, path)
+    _plt().close(fig)
+
+
 def plot_track(log, scenario, params, path):
     """Track in {n} (east right, north up, equal axes) over waypoints/set-point, hull outlines."""
     plt = _plt()
@@ -72,11 +82,7 @@ def plot_track(log, scenario, params, path):
     ax.set_xlabel("east [m]")
     ax.set_ylabel("north [m]")
     ax.set_title(f"{scenario.name}: track in {{n}}")
-    ax.grid(True, alpha=0.3)
-    ax.legend(loc="best", fontsize=8)
-    fig.tight_layout()
-    save_figure(fig, path)
-    plt.close(fig)
+    _finish(fig, [ax], path, loc="best")
 
 
 def plot_speeds(log, scenario, path):
@@ -101,13 +107,8 @@ def plot_speeds(log, scenario, path):
         axs[3].plot(t, log["cross_track_m"], label="cross-track (active leg)")
     axs[3].set_ylabel("[m]")
     axs[3].set_xlabel("t [s]")
-    for a in axs:
-        a.grid(True, alpha=0.3)
-        a.legend(loc="upper right", fontsize=8)
     axs[0].set_title(f"{scenario.name}: speeds, heading, errors")
-    fig.tight_layout()
-    save_figure(fig, path)
-    plt.close(fig)
+    _finish(fig, axs, path, loc="upper right")
 
 
 def plot_thrusters(log, params, path):
@@ -125,12 +126,7 @@ def plot_thrusters(log, params, path):
     axs[0].set_ylabel("thrust [N] (dotted: command)")
     axs[1].set_ylabel("azimuth [deg]")
     axs[1].set_xlabel("t [s]")
-    for a in axs:
-        a.grid(True, alpha=0.3)
-        a.legend(loc="upper right", fontsize=8, ncol=4)
-    fig.tight_layout()
-    save_figure(fig, path)
-    plt.close(fig)
+    _finish(fig, axs, path, loc="upper right", ncol=4)
 
 
 def plot_wrench(log, path):
@@ -143,12 +139,8 @@ def plot_wrench(log, path):
         a.plot(t, log[f"tau_alloc_{key}"], "--", label="allocated")
         a.plot(t, log[f"tau_{key}"], ":", label="acting (thruster state)")
         a.set_ylabel(unit)
-        a.grid(True, alpha=0.3)
-        a.legend(loc="upper right", fontsize=8)
     axs[-1].set_xlabel("t [s]")
-    fig.tight_layout()
-    save_figure(fig, path)
-    plt.close(fig)
+    _finish(fig, axs, path, loc="upper right")
 
 
 def write_plots(out_dir, log, scenario, params) -> dict:
