@@ -31,7 +31,7 @@ from .slaves import TableSlave
 from .variables import VariableTable
 
 __all__ = ["MotionControlSlave", "control_table", "MAX_WAYPOINTS", "build_control_fmus",
-           "SCENARIO_FILE", "load_bundled_scenario"]
+           "SCENARIO_FILE", "load_bundled_scenario", "padded_path"]
 
 #: Waypoint slots of the path inputs.
 MAX_WAYPOINTS = 8
@@ -44,6 +44,42 @@ ORDER_PATH, ORDER_STATION = 0, 1
 DIAGNOSTICS = (("feasible", None), ("alloc_ok", None), ("motion_mode", None), ("alloc_mode", None),
                ("psi_d", "rad"), ("U_d", "m/s"), ("cross_track", "m"), ("wp_index", None),
                ("waypoints_reached", None), ("compass", "rad"))
+
+
+def padded_path(path, fill_speed_m_s: float = 0.5):
+    """A path in the fixed order layout: its waypoints and leg speeds padded to :data:`MAX_WAYPOINTS` slots.
+
+    Parameters
+    ----------
+    path : guidance path or None
+        ``waypoints`` (n, 2) [m] in {n}, ``speeds_m_s`` (n - 1,) [m/s]; None gives an empty layout.
+    fill_speed_m_s : float
+        Speed written into the unused leg slots [m/s].
+
+    Returns
+    -------
+    n : int
+        Valid waypoints (0 without a path).
+    waypoints : ndarray, shape (MAX_WAYPOINTS, 2)
+        North, east [m]; unused rows zero.
+    speeds : ndarray, shape (MAX_WAYPOINTS - 1,)
+        Leg speeds [m/s].
+
+    Raises
+    ------
+    ValueError
+        If the path has more than :data:`MAX_WAYPOINTS` waypoints.
+    """
+    wp = np.zeros((MAX_WAYPOINTS, 2))
+    sp = np.full(MAX_WAYPOINTS - 1, float(fill_speed_m_s))
+    if path is None:
+        return 0, wp, sp
+    n = path.waypoints.shape[0]
+    if n > MAX_WAYPOINTS:
+        raise ValueError(f"path of {n} waypoints; the MotionControl order layout holds at most {MAX_WAYPOINTS}")
+    wp[:n] = path.waypoints
+    sp[: n - 1] = path.speeds_m_s
+    return n, wp, sp
 
 
 def load_bundled_scenario(resources, config: dict):
@@ -74,15 +110,7 @@ def control_table(scenario, n_thr: int, model_name: str = "MotionControl") -> Va
         t.add(f"nu[{i + 1}]", causality="input", start=0.0, unit=u, description=f"true {n} (from the plant)")
     c = scenario.control
     path = c.path
-    wp = np.zeros((MAX_WAYPOINTS, 2))
-    sp = np.full(MAX_WAYPOINTS - 1, 0.5)
-    n_wp = 0
-    if path is not None:
-        n_wp = path.waypoints.shape[0]
-        if n_wp > MAX_WAYPOINTS:
-            raise ValueError(f"scenario path has {n_wp} waypoints; MotionControl takes at most {MAX_WAYPOINTS}")
-        wp[:n_wp] = path.waypoints
-        sp[: n_wp - 1] = path.speeds_m_s
+    n_wp, wp, sp = padded_path(path)
     station = c.setpoint if c.setpoint is not None else (0.0, 0.0, 0.0)
     t.add("order", type="Integer", causality="input", variability="discrete",
           start=ORDER_PATH if path is not None else ORDER_STATION,

@@ -30,9 +30,9 @@ from __future__ import annotations
 
 from pathlib import Path as FilePath
 
-import numpy as np
-
-from .control import MAX_WAYPOINTS, ORDER_PATH, ORDER_STATION, SCENARIO_FILE, DEFAULT_SCENARIO, _bundle_scenario
+from .control import (
+    DEFAULT_SCENARIO, MAX_WAYPOINTS, ORDER_PATH, ORDER_STATION, SCENARIO_FILE, _bundle_scenario, padded_path,
+)
 from .slaves import TableSlave
 from .variables import VariableTable
 
@@ -81,13 +81,7 @@ def supervisor_table(scenario, setup=None, model_name: str = "Supervisor") -> Va
           start=float(a.clear_s) if a is not None and a.clear_s is not None else -1.0, unit="s",
           description="scripted alert end [s] (negative: never)")
     path = scenario.path
-    wp = np.zeros((MAX_WAYPOINTS, 2))
-    sp = np.full(MAX_WAYPOINTS - 1, 0.5)
-    n_wp = 0
-    if path is not None:
-        n_wp = path.waypoints.shape[0]
-        wp[:n_wp] = path.waypoints
-        sp[: n_wp - 1] = path.speeds_m_s
+    n_wp, wp, sp = padded_path(path)
     st = scenario.control.setpoint if scenario.control.setpoint is not None else (0.0, 0.0, 0.0)
     t.add("order", type="Integer", causality="output", variability="discrete",
           start=ORDER_PATH if path is not None else ORDER_STATION, description="0 = path, 1 = station")
@@ -163,13 +157,7 @@ class SupervisorSlave(TableSlave):
             v["order_id"] = int(v["order_id"]) + 1
             if out["path"] is not None:
                 p = out["path"]
-                n = p.waypoints.shape[0]
-                if n > MAX_WAYPOINTS:
-                    raise ValueError(f"path of {n} waypoints; the order layout holds {MAX_WAYPOINTS}")
-                wp = np.zeros((MAX_WAYPOINTS, 2))
-                wp[:n] = p.waypoints
-                sp = np.full(MAX_WAYPOINTS - 1, float(p.speeds_m_s[-1]))
-                sp[: n - 1] = p.speeds_m_s
+                n, wp, sp = padded_path(p, fill_speed_m_s=p.speeds_m_s[-1])
                 v["order"], v["path_n"] = ORDER_PATH, int(n)
                 self.put("path_north", wp[:, 0])
                 self.put("path_east", wp[:, 1])
