@@ -239,7 +239,7 @@ class MotionController:
         x_cmd = max(x_cmd, d.steer_margin * abs(n_cmd) / self.steer_ratio, d.transit_min_surge_n)
         nan3 = np.full(3, np.nan)
         y_cmd = -d.sway_damping_n_s_m * v
-        return {"tau": np.array([x_cmd, y_cmd, n_cmd]), "alloc_mode": "transit",
+        return {"tau": np.array([x_cmd, y_cmd, n_cmd]), "alloc_mode": ALLOC_MODE[MotionMode.PATH_FOLLOWING],
                 "mode": MotionMode.PATH_FOLLOWING, "psi_d": psi_d, "psi_ref": psi_r,
                 "U_d": g["U_d"], "cross_track_m": g["cross_track_m"], "wp_index": g["wp_index"],
                 "waypoints_reached": g["waypoints_reached"], "finished": False,
@@ -249,7 +249,8 @@ class MotionController:
         o = self.dp.step(t, dt, {"eta": eta, "nu": nu})
         sp = self.dp.setpoint
         g = self._last_los
-        return {"tau": o["tau"], "alloc_mode": "dp", "mode": MotionMode.STATION_KEEPING,
+        return {"tau": o["tau"], "alloc_mode": ALLOC_MODE[MotionMode.STATION_KEEPING],
+                "mode": MotionMode.STATION_KEEPING,
                 "psi_d": sp[2], "psi_ref": float(o["eta_ref"][2]), "U_d": 0.0,
                 "cross_track_m": math.nan,
                 "wp_index": 0 if g is None else g["wp_index"],
