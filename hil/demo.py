@@ -45,11 +45,12 @@ import numpy as np
 from hil.closed_loop import ClosedLoop, ClosedLoopError
 from hil.hmi import (Arbiter, BlendConfig, DockingOperator, Mode, NullInput, ScriptedProfile,
                      UdpJoystick)
-from hil.log import INT_COLUMNS, Log, atomic_write_text, summarize
+from hil.log import INT_COLUMNS, Log, summarize
 from hil.scenario import Scenario
 from hil.supervisor import ORDER_CODE as ORDER_CODES
 from hil.supervisor import Order, Supervisor, SupervisorConfig
 from vessel_model.config import ConfigError, as_array, as_float, load_yaml, reject_unknown
+from vessel_model.files import atomic_write_text
 
 __all__ = ["MODE_CODES", "ORDER_CODES", "HMI_COLUMNS", "HmiClosedLoop", "DemoSetup", "load_demo", "run_demo",
            "transient_runs", "REQUIRED_EVENTS"]

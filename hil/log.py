@@ -24,17 +24,14 @@ from __future__ import annotations
 
 import json
 import math
-import os
-import tempfile
-from contextlib import contextmanager
 from pathlib import Path as FilePath
 
 import numpy as np
 
 from vessel_model import wrap_angle
+from vessel_model.files import atomic_write_text
 
-__all__ = ["Log", "base_columns", "summarize", "write_results", "atomic_write_text", "atomic_path",
-           "MODE_CODES",
+__all__ = ["Log", "base_columns", "summarize", "write_results", "atomic_write_text", "MODE_CODES",
            "ALLOC_CODES", "INT_COLUMNS", "SUMMARY_KEYS", "DP_WINDOW_S"]
 
 MODE_CODES = {"path_following": 0, "station_keeping": 1}
@@ -128,37 +125,6 @@ class Log:
             lines.append(",".join(
                 ("nan" if not math.isfinite(v) else (f % v)) for f, v in zip(fmt, row.tolist())))
         return "\n".join(lines) + "\n"
-
-
-@contextmanager
-def atomic_path(path):
-    """Yield a temporary file name beside ``path`` (same suffix); renamed onto ``path`` if the block succeeds.
-
-    The temporary file is removed if the block raises, so nothing half-written is left under either name.
-    """
-    path = FilePath(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=path.suffix, dir=path.parent)
-    os.close(fd)
-    try:
-        yield tmp
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-
-
-def atomic_write_text(path, text: str) -> None:
-    """Write ``text`` to ``path`` via a temporary file in the same directory and a rename."""
-    path = FilePath(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
 
 
 def _rms(x) -> float | None:

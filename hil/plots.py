@@ -10,7 +10,7 @@ from pathlib import Path as FilePath
 
 import numpy as np
 
-from hil.log import atomic_path
+from vessel_model.files import atomic_path
 
 __all__ = ["write_plots", "plot_track", "plot_speeds", "plot_thrusters", "plot_wrench",
            "vessel_outline", "save_figure"]

@@ -27,9 +27,9 @@ from pathlib import Path as FilePath
 import cv2
 import numpy as np
 
-from hil.log import atomic_path
 from hil.plots import _plt, plot_thrusters, save_figure, vessel_outline
 from lookout.camera import world_to_body
+from vessel_model.files import atomic_path
 
 __all__ = ["MODE_COLOURS", "write_demo_plots", "write_roc_frames", "plot_transients", "annotate_frame",
            "frame_times"]

@@ -351,7 +351,7 @@ def write_json_atomic(path, obj) -> None:
     """Write ``obj`` as JSON to ``path`` through a temporary name and a rename."""
     import json
 
-    from hil.log import atomic_write_text
+    from vessel_model.files import atomic_write_text
 
     atomic_write_text(path, json.dumps(obj, indent=2, default=_json_default) + "\n")
 

@@ -59,7 +59,7 @@ def run_dp(args) -> int:
     import numpy as np
 
     from guidance.tuning import analyse_dp
-    from hil.log import atomic_write_text
+    from vessel_model.files import atomic_write_text
     from vessel_model import milliampere
 
     design = _design(args)

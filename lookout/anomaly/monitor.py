@@ -15,8 +15,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
-import tempfile
 from dataclasses import dataclass
 from fractions import Fraction
 from pathlib import Path
@@ -24,6 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from vessel_model.config import ConfigError
+from vessel_model.files import atomic_path
 
 __all__ = ["anomaly_scores", "leave_one_out_scores", "quantile_threshold", "NominalCache", "AnomalyScore",
            "AnomalyMonitor", "calibrate", "read_captions", "DEFAULT_ALPHA", "NOMINAL_CAPTIONS",
@@ -113,16 +112,9 @@ class NominalCache:
         path.parent.mkdir(parents=True, exist_ok=True)
         meta = json.dumps({"threshold": self.threshold, "alpha": self.alpha, "embedder_id": self.embedder_id,
                            "format": "semantic-lookout nominal cache v1"})
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".part.npz", dir=path.parent)
-        os.close(fd)
-        try:
+        with atomic_path(path, suffix=".part.npz") as tmp:
             np.savez(tmp, embeddings=self.embeddings.astype(np.float32), captions=np.array(self.captions, dtype=str),
                      loo_scores=self.loo_scores, meta=np.array(meta))
-            os.chmod(tmp, 0o644)   # mkstemp makes 0600 files
-            os.replace(tmp, path)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
         return path
 
     @classmethod

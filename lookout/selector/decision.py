@@ -15,13 +15,12 @@ id the model actually wrote, if any, is kept under ``parsed``).
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 from dataclasses import dataclass, field
 from enum import Enum
 from pathlib import Path
 
 from vessel_model.config import ConfigError
+from vessel_model.files import atomic_path
 
 __all__ = ["FallbackReason", "CallRecord", "Decision", "REASON_PRECEDENCE"]
 
@@ -153,16 +152,9 @@ class Decision:
         """Write ``DECISION.json`` atomically (temporary file, then rename)."""
         path = Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".part", dir=path.parent)
-        try:
-            with os.fdopen(fd, "w", encoding="utf-8") as fh:
-                json.dump(self.to_dict(), fh, indent=1)
-                fh.write("\n")
-            os.chmod(tmp, 0o644)   # mkstemp makes 0600 files; a decision is for everyone to read
-            os.replace(tmp, path)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
+        with atomic_path(path, suffix=".part") as tmp, open(tmp, "w", encoding="utf-8") as fh:
+            json.dump(self.to_dict(), fh, indent=1)
+            fh.write("\n")
         return path
 
     @classmethod
