@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
 import struct
 from dataclasses import dataclass, field
 from enum import Enum
@@ -31,6 +30,7 @@ from pathlib import Path
 import numpy as np
 
 from vessel_model.config import ConfigError
+from vessel_model.files import atomic_path
 
 from ..camera import Camera
 from ..candidate_set import STATION_KEEPING_ID, CandidateSet
@@ -298,9 +298,8 @@ def png_size(path: Path) -> tuple[int, int]:
 # --------------------------------------------------------------------------- frozen artefacts
 
 def _atomic_write_bytes(path: Path, data: bytes) -> None:
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    tmp.write_bytes(data)
-    os.replace(tmp, path)
+    with atomic_path(path) as tmp:
+        Path(tmp).write_bytes(data)
 
 
 def read_rgb(path: Path) -> np.ndarray:

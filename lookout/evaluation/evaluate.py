@@ -225,7 +225,7 @@ def _report(res: EvaluationResult, cfg: EvalConfig, info: dict) -> str:
                  "the numbers measure agreement with a rule, not with people.")
     if n_gen:
         L.append(f"\n{n_gen} scenes had no candidates.json; it was generated with the defaults and frozen.")
-    L.append(f"\nMethods: " + ", ".join(labels[m.name] for m in cfg.methods)
+    L.append("\nMethods: " + ", ".join(labels[m.name] for m in cfg.methods)
              + ". Offline selectors decide from geometry (the oracle from the ground-truth hazard point) "
                "and never call a model.")
     if res.outcome.not_applicable:

@@ -19,6 +19,8 @@ from pathlib import Path
 
 import numpy as np
 
+from vessel_model.files import atomic_path
+
 from .alignment import ALL
 from .tables import pareto_front
 
@@ -37,9 +39,8 @@ def _plt():
 
 def _save(fig, path: Path) -> Path:
     path = Path(path)
-    tmp = path.with_name(f".{path.stem}.tmp{os.getpid()}.png")
-    fig.savefig(tmp, dpi=120, bbox_inches="tight")
-    os.replace(tmp, path)
+    with atomic_path(path, suffix=".png") as tmp:
+        fig.savefig(tmp, dpi=120, bbox_inches="tight")
     _plt().close(fig)
     return path
 

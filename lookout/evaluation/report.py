@@ -9,8 +9,9 @@ import csv
 import io
 import json
 import math
-import os
 from pathlib import Path
+
+from vessel_model.files import atomic_write_text
 
 from .alignment import ALL, AlignmentRow
 from .tables import AwarenessRow, LatencyRow
@@ -21,9 +22,7 @@ __all__ = ["write_text", "write_csv", "write_json", "fmt"]
 def write_text(path: Path, text: str) -> Path:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    tmp.write_text(text, encoding="utf-8")
-    os.replace(tmp, path)
+    atomic_write_text(path, text)
     return path
 
 

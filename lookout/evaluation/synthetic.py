@@ -78,6 +78,7 @@ from pathlib import Path
 import numpy as np
 
 from vessel_model.config import ConfigError
+from vessel_model.files import atomic_write_text
 
 from .dataset import CANDIDATE_DEFAULTS, CANDIDATES_FILE, META_FILE, OVERLAY_FILE, RATINGS_FILE, write_png
 
@@ -341,7 +342,5 @@ def make_dataset(out_dir, per_category: int = 10, seed: int = 0, n_raters: int =
                                 for k, v in RATER_PARAMS.items()},
                "rater_noise_m": RATER_NOISE_M, "rater_slip": RATER_SLIP, "candidates": dict(CANDIDATE_DEFAULTS),
                "scenes": written, "failed": failed}
-    tmp = out_dir / ".dataset.json.partial"
-    tmp.write_text(json.dumps(summary, indent=1) + "\n")
-    os.replace(tmp, out_dir / "dataset.json")
+    atomic_write_text(out_dir / "dataset.json", json.dumps(summary, indent=1) + "\n")
     return summary
