@@ -27,8 +27,13 @@ from pathlib import Path as FilePath
 import cv2
 import numpy as np
 
+from hil.demo import MODE_CODES
+from hil.log import MODE_CODES as MOTION_CODES
 from hil.plots import _plt, plot_thrusters, save_figure, vessel_outline
+from hil.supervisor import ORDER_CODE as ORDER_CODES
+from hil.supervisor import Order
 from lookout.camera import world_to_body
+from vessel_model import KNOT
 from vessel_model.files import atomic_path
 
 __all__ = ["MODE_COLOURS", "write_demo_plots", "write_roc_frames", "plot_transients", "annotate_frame",
@@ -37,9 +42,12 @@ __all__ = ["MODE_COLOURS", "write_demo_plots", "write_roc_frames", "plot_transie
 #: RGB colours of the modes (banner and plots)
 MODE_COLOURS = {"AUTONOMY": (40, 150, 70), "FALLBACK": (230, 150, 20), "SHARED": (40, 110, 210),
                 "MANUAL": (200, 40, 40)}
-MODE_NAMES = ("AUTONOMY", "FALLBACK", "SHARED", "MANUAL")  # by code
-ORDER_TEXT = {0: "voyage plan", 1: "holding station: selector deciding", 2: "fallback path at 1 kn",
-              3: "fallback: station keeping", 4: "holding where the operator released"}
+MODE_NAMES = tuple(m.value for m, _ in sorted(MODE_CODES.items(), key=lambda mc: mc[1]))  # by code
+ORDER_TEXT = {ORDER_CODES[Order.VOYAGE]: "voyage plan",
+              ORDER_CODES[Order.HOLD_AT_ALERT]: "holding station: selector deciding",
+              ORDER_CODES[Order.FALLBACK_PATH]: "fallback path at 1 kn",
+              ORDER_CODES[Order.FALLBACK_STATION]: "fallback: station keeping",
+              ORDER_CODES[Order.HOLD_AT_RELEASE]: "holding where the operator released"}
 
 
 def _save_png(path, rgb) -> None:
@@ -444,12 +452,12 @@ def annotate_frame(render, row: dict, corridor=None, beam: float = 2.8, label: s
     _text(canvas, f"OPERATOR {100 * hw:3.0f} %   AUTONOMY {100 * float(row['autonomy_weight']):3.0f} %",
           (int(270 * s), int(38 * s)), 0.75 * s, (255, 255, 255), max(1, int(2 * s)))
     order = ORDER_TEXT.get(int(row["order"]), "")
-    if int(row["order"]) == 2 and row.get("choice_id") is not None:
+    if int(row["order"]) == ORDER_CODES[Order.FALLBACK_PATH] and row.get("choice_id") is not None:
         order = f"fallback path {row['choice_id']} at 1 kn"
-        if row.get("motion_mode") == 1:  # the path follower reached its end and holds station there
+        if row.get("motion_mode") == MOTION_CODES["station_keeping"]:  # the path follower reached its end
             order = f"fallback path {row['choice_id']} done: holding its end"
     _text(canvas, f"autonomy: {order}", (int(270 * s), int(70 * s)), 0.6 * s, (220, 220, 220), max(1, int(2 * s)))
-    _text(canvas, f"t = {row['t']:6.1f} s   {row['speed_m_s'] / 0.5144:.1f} kn", (int(W - 300 * s), int(38 * s)),
+    _text(canvas, f"t = {row['t']:6.1f} s   {row['speed_m_s'] / KNOT:.1f} kn", (int(W - 300 * s), int(38 * s)),
           0.7 * s, (255, 255, 255), max(1, int(2 * s)))
     if label:
         _text(canvas, label, (int(W - 300 * s), int(70 * s)), 0.6 * s, (255, 235, 160), max(1, int(2 * s)))
