@@ -152,8 +152,8 @@ class MotionControlSlave(TableSlave):
         self.scenario = load_bundled_scenario(self.resources, self.config)
         self.n_thr = self.scenario.params().thrusters.n
         table = control_table(self.scenario, self.n_thr, self.config.get("model_name", "MotionControl"))
-        inputs = [v.name for v in table.variables if v.causality == "input"]
-        self.output_dependencies = {v.name: inputs for v in table.variables if v.causality == "output"}
+        inputs = [v.name for v in table.by_causality("input")]
+        self.output_dependencies = {v.name: inputs for v in table.by_causality("output")}
         return table
 
     def start(self):

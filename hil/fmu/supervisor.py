@@ -117,7 +117,7 @@ class SupervisorSlave(TableSlave):
     def make_table(self) -> VariableTable:
         self.scenario, self.setup = _setup(self.resources, self.config)
         table = supervisor_table(self.scenario, self.setup, self.config.get("model_name", "Supervisor"))
-        outs = [v.name for v in table.variables if v.causality == "output"]
+        outs = [v.name for v in table.by_causality("output")]
         self.output_dependencies = {o: list(SUPERVISOR_INPUT_DEPS) for o in outs}
         return table
 

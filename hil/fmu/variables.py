@@ -139,6 +139,7 @@ class VariableTable:
         return [v.vr for v in self._group_index().get(base, ())]
 
     def by_causality(self, causality: str) -> list:
+        """Variables of one ``causality`` (``"input"``, ``"output"``, ``"parameter"``, ...) in table order."""
         return [v for v in self.variables if v.causality == causality]
 
 
@@ -264,7 +265,7 @@ def model_description_xml(table: VariableTable, model_identifier: str, guid: str
         SubElement(sv, v.type, tattrs)
     ms = SubElement(root, "ModelStructure")
     deps = output_dependencies or {}
-    outs = [v for v in table.variables if v.causality == "output"]
+    outs = table.by_causality("output")
     if outs:
         o = SubElement(ms, "Outputs")
         for v in outs:
