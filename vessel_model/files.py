@@ -10,7 +10,7 @@ import tempfile
 from contextlib import contextmanager
 from pathlib import Path
 
-__all__ = ["atomic_path", "atomic_write_text"]
+__all__ = ["atomic_path", "atomic_write_text", "FILE_MODE"]
 
 #: Mode of a finished file: readable by everyone, as an ordinary ``open`` would leave it
 #: (``mkstemp`` creates 0600 files).

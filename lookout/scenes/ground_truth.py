@@ -24,6 +24,8 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from vessel_model.files import FILE_MODE
+
 from .render import SceneRender
 from .schema import Scene
 
@@ -76,6 +78,7 @@ def write_render(scene: Scene, frame: SceneRender, out_dir) -> dict:
         frame.camera.to_yaml(tmp["camera"])
         tmp["scene"].write_text(json.dumps(scene_json(scene, frame), indent=2) + "\n")
         for key, name in names.items():
+            os.chmod(tmp[key], FILE_MODE)  # mkstemp makes 0600 files
             os.replace(tmp[key], out / name)
     finally:
         for p in tmp.values():
