@@ -10,12 +10,13 @@ adds units, ``InitialUnknowns`` and output dependencies.
 from __future__ import annotations
 
 import json
-import os
 import shutil
 import tempfile
 import zipfile
 from pathlib import Path
 from xml.etree import ElementTree
+
+from vessel_model.files import atomic_path
 
 from .variables import model_description_xml
 
@@ -87,10 +88,9 @@ def build_python_fmu(model: str, base: str, out_dir, config: dict | None = None,
                                            generation_tool="semantic-lookout (pythonfmu)",
                                            default_step=0.05, output_dependencies=output_dependencies)
             target = out_dir / f"{model}.fmu"
-            partial = target.with_suffix(".fmu.part")
-            with zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED) as zout:
+            with atomic_path(target, suffix=".fmu.part") as partial, \
+                    zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED) as zout:
                 for item in zin.infolist():
                     data = xml.encode("utf-8") if item.filename == "modelDescription.xml" else zin.read(item)
                     zout.writestr(item.filename, data)
-        os.replace(partial, target)
     return target

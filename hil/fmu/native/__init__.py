@@ -28,6 +28,7 @@ import tempfile
 import zipfile
 from pathlib import Path
 
+from vessel_model.files import atomic_path
 from vessel_model.params import VesselParams, milliampere
 
 from ..variables import VariableTable, model_description_xml, plant_table
@@ -165,11 +166,10 @@ def build_native_vessel(out_dir, params: VesselParams | None = None, n_sub: int 
             raise BuildError(f"compiling {so.name} failed:\n{' '.join(cmd)}\n{proc.stderr}")
         (tmp / "modelDescription.xml").write_text(xml, encoding="utf-8")
         target = out_dir / f"{model_identifier}.fmu"
-        partial = target.with_suffix(".fmu.part")
-        with zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED) as zf:
+        with atomic_path(target, suffix=".fmu.part") as partial, \
+                zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED) as zf:
             zf.write(tmp / "modelDescription.xml", "modelDescription.xml")
             zf.write(so, f"binaries/linux64/{so.name}")
             for f in sorted(src.iterdir()):
                 zf.write(f, f"sources/{f.name}")
-        os.replace(partial, target)
     return target
