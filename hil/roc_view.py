@@ -45,7 +45,7 @@ MODE_COLOURS = {"AUTONOMY": (40, 150, 70), "FALLBACK": (230, 150, 20), "SHARED":
 MODE_NAMES = tuple(m.value for m, _ in sorted(MODE_CODES.items(), key=lambda mc: mc[1]))  # by code
 ORDER_TEXT = {ORDER_CODES[Order.VOYAGE]: "voyage plan",
               ORDER_CODES[Order.HOLD_AT_ALERT]: "holding station: selector deciding",
-              ORDER_CODES[Order.FALLBACK_PATH]: "fallback path at 1 kn",
+              ORDER_CODES[Order.FALLBACK_PATH]: "fallback path",
               ORDER_CODES[Order.FALLBACK_STATION]: "fallback: station keeping",
               ORDER_CODES[Order.HOLD_AT_RELEASE]: "holding where the operator released"}
 
@@ -405,7 +405,8 @@ def annotate_frame(render, row: dict, corridor=None, beam: float = 2.8, label: s
     row : dict
         ``t``, ``mode`` (code), ``alpha``, ``human_weight``, ``autonomy_weight``,
         ``joystick_active``, ``order`` (code), ``speed_m_s``, ``choice_id``, optional
-        ``motion_mode`` (the motion controller's code: 1 = station keeping).
+        ``motion_mode`` (the motion controller's code: 1 = station keeping),
+        ``fallback_speed_m_s`` (speed on the fallback path [m/s]; 1 kn if missing).
     corridor : ndarray (n, 2), optional
         Chosen world polyline [N, E] to draw as a corridor.
     """
@@ -452,10 +453,14 @@ def annotate_frame(render, row: dict, corridor=None, beam: float = 2.8, label: s
     _text(canvas, f"OPERATOR {100 * hw:3.0f} %   AUTONOMY {100 * float(row['autonomy_weight']):3.0f} %",
           (int(270 * s), int(38 * s)), 0.75 * s, (255, 255, 255), max(1, int(2 * s)))
     order = ORDER_TEXT.get(int(row["order"]), "")
-    if int(row["order"]) == ORDER_CODES[Order.FALLBACK_PATH] and row.get("choice_id") is not None:
-        order = f"fallback path {row['choice_id']} at 1 kn"
-        if row.get("motion_mode") == MOTION_CODES["station_keeping"]:  # the path follower reached its end
+    if int(row["order"]) == ORDER_CODES[Order.FALLBACK_PATH]:
+        kn = f"{row.get('fallback_speed_m_s', KNOT) / KNOT:.2g} kn"
+        if row.get("choice_id") is None:
+            order = f"fallback path at {kn}"
+        elif row.get("motion_mode") == MOTION_CODES["station_keeping"]:  # the path follower reached its end
             order = f"fallback path {row['choice_id']} done: holding its end"
+        else:
+            order = f"fallback path {row['choice_id']} at {kn}"
     _text(canvas, f"autonomy: {order}", (int(270 * s), int(70 * s)), 0.6 * s, (220, 220, 220), max(1, int(2 * s)))
     _text(canvas, f"t = {row['t']:6.1f} s   {row['speed_m_s'] / KNOT:.1f} kn", (int(W - 300 * s), int(38 * s)),
           0.7 * s, (255, 255, 255), max(1, int(2 * s)))
@@ -509,6 +514,7 @@ def write_roc_frames(out, loop, setup, supervisor, events) -> dict:
         row["speed_m_s"] = float(np.hypot(log["u"][k], log["v"][k]))
         row["choice_id"] = choice
         row["motion_mode"] = int(log["mode"][k])
+        row["fallback_speed_m_s"] = float(supervisor.fallback_speed_m_s)
         if t >= first.get("decision", math.inf) - 1e-9:
             d = p.decision
             txt = f"decision: {'keep station (0)' if choice == 0 else f'path {choice}'} by {d.selector}, " \
