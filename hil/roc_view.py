@@ -395,7 +395,7 @@ def _corridor(img, camera, poly_n, pose, half_width, colour):
                       cv2.LINE_AA)
 
 
-def annotate_frame(render, row: dict, corridor=None, beam: float = 2.8, label: str = "") -> np.ndarray:
+def annotate_frame(render, row: dict, corridor=None, beam: float | None = None, label: str = "") -> np.ndarray:
     """ROC annotations on one rendered frame (see the module docstring).
 
     Parameters
@@ -409,7 +409,14 @@ def annotate_frame(render, row: dict, corridor=None, beam: float = 2.8, label: s
         ``fallback_speed_m_s`` (speed on the fallback path [m/s]; 1 kn if missing).
     corridor : ndarray (n, 2), optional
         Chosen world polyline [N, E] to draw as a corridor.
+    beam : float, optional
+        Vessel beam [m] the corridor is widened by (default: milliAmpere1's hull).
+    label : str
+        Event label written in the banner.
     """
+    if beam is None:
+        from vessel_model import milliampere
+        beam = milliampere().hull.beam_m
     img = np.ascontiguousarray(render.image.copy())
     H, W = img.shape[:2]
     s = W / 1280.0
