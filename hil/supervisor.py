@@ -196,6 +196,7 @@ class Supervisor:
         self.fallback: Optional[Path] = None
         self.t_alert: Optional[float] = None
         self.t_decision: Optional[float] = None
+        self._latency: Optional[float] = None  # decision latency [s], set with t_decision
         self.decided = False
         self.overridden = False
         self.events: list[dict] = []

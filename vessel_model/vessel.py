@@ -198,8 +198,9 @@ def casadi_plant_step(params: VesselParams | None = None, n_sub: int = 1):
     Inputs: ``x`` (6), ``f`` (n), ``alpha`` (n), ``f_cmd`` (n), ``alpha_cmd`` (n),
     ``current`` (2), ``p`` (22 hull parameters), ``dt`` (1).
     Outputs: ``x_next`` (6), ``f_next`` (n), ``alpha_next`` (n).
-    The heading is wrapped with atan2, matching :func:`~vessel_model.angles.wrap_angle`
-    except exactly at +pi.
+    Heading and azimuths are wrapped with atan2 to (-pi, pi] (code generation
+    has no modulo); this equals :func:`~vessel_model.angles.wrap_angle` except
+    at exactly +pi, and :class:`Plant` re-wraps the heading with ``wrap_angle``.
     """
     import casadi as ca
 
