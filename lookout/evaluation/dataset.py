@@ -344,7 +344,7 @@ def freeze_candidates(scene_dir: Path, camera: Camera, image: np.ndarray | None 
 
 
 def _draw_and_freeze_overlay(scene_dir: Path, image: np.ndarray, cset: CandidateSet) -> None:
-    from ..overlay import draw_overlay  # H3's overlay
+    from ..overlay import draw_overlay
 
     write_png(scene_dir / OVERLAY_FILE, draw_overlay(image, cset))
 
