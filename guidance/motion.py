@@ -18,6 +18,17 @@ Mode logic
   starts from the current estimate, so the vessel glides onto the point.
 - Before either is called, the first ``step`` holds station at the pose it
   is given (a vessel without orders keeps its position).
+- **DP hand-over**: a path ordered while station keeping (e.g. a fallback
+  leg after the hold at the alert pose) is followed with ``"dp"`` (free
+  azimuth) allocation while the leg speed is at most
+  ``dp_handover_speed_ratio`` times the anomaly speed: LOS + heading and
+  speed autopilots as in transit, plus a PD cross-track force along the path
+  normal (sway authority), no crab compensation and no virtual-rudder surge
+  floor. The first faster leg ends it (transit allocation from then on). A
+  path ordered first (or from path following) is followed in transit, as
+  before. Why: leaving DP straight into transit, the azimuths first swing
+  into their sectors (up to pi / rate = 6.3 s) with little wrench, the
+  vessel turns late and slides (docs/guidance.md).
 
 Heading in path following: LOS gives a desired course chi_d; with
 ``crab_compensation`` the heading command is ``psi_d = chi_d - g beta_hat``,
@@ -42,7 +53,7 @@ from vessel_model import VesselParams, wrap_angle
 from vessel_model.config import as_array, as_float
 
 from .controllers import (DPController, DPDesign, HeadingController, LoopDesign, ReferenceDesign,
-                          SurgeSpeedController)
+                          SurgeSpeedController, pid_gains, wrench_capacity)
 from .los import LOSGuidance
 from .path import DEFAULT_ACCEPTANCE_RADIUS_M, DEFAULT_LOOKAHEAD_M, Path
 
@@ -99,6 +110,19 @@ class MotionDesign:
         Surge force kept per moment, relative to :func:`transit_steer_ratio`.
     transit_min_surge_n : float
         Smallest surge force commanded while path following [N].
+    dp_handover : bool
+        A path ordered while station keeping is followed with DP (free
+        azimuth) allocation while its commanded speed is low (see
+        ``dp_handover_speed_ratio``): the azimuths are not first swung from
+        their DP angles into the transit sectors (up to pi / rate = 6.3 s
+        without wrench), and a cross-track loop uses the sway authority.
+    dp_handover_speed_ratio : float
+        The DP hand-over lasts while the leg speed U_d is at most this ratio
+        times the vessel's anomaly speed (``params.speeds.anomaly_m_s``); the
+        first faster leg ends it for good (transit allocation from then on).
+    dp_handover_sway : LoopDesign
+        Cross-track loop of the DP hand-over (PD on the cross-track error
+        with the sway mass and damping; the integral share is not used).
     """
 
     lookahead_m: float = DEFAULT_LOOKAHEAD_M
@@ -117,6 +141,9 @@ class MotionDesign:
     sway_damping_n_s_m: float = 0.0
     steer_margin: float = 1.2
     transit_min_surge_n: float = 20.0
+    dp_handover: bool = True
+    dp_handover_speed_ratio: float = 1.2
+    dp_handover_sway: LoopDesign = LoopDesign(0.2)
 
 
 def transit_steer_ratio(params: VesselParams) -> float:
@@ -171,6 +198,11 @@ class MotionController:
         self.heading = HeadingController(params, d.heading, d.heading_reference,
                                          moment_limit=self.steer_ratio * self.speed.limit / d.steer_margin)
         self.dp = DPController(params, dt, d.dp)
+        h = params.hull
+        self.handover_speed_max = d.dp_handover_speed_ratio * params.speeds.anomaly_m_s
+        self.handover_kp, _, self.handover_kd = pid_gains(h.m22, -h.Yv, d.dp_handover_sway)
+        self.handover_force_max = float(d.dp.wrench_share * wrench_capacity(params)[1])
+        self._handover = False
         self.mode: MotionMode | None = None
         self.path: Path | None = None
         self.los: LOSGuidance | None = None
@@ -183,6 +215,8 @@ class MotionController:
         """Follow ``path`` (LOS) from now on, switching waypoints at the path's own acceptance radius."""
         if not isinstance(path, Path):
             raise TypeError(f"path: expected a guidance.Path, got {type(path).__name__}")
+        # DP hand-over: leaving station keeping, the azimuths stay free (module notes).
+        self._handover = bool(self.design.dp_handover and self.mode is MotionMode.STATION_KEEPING)
         self.path = path
         self.los = LOSGuidance(path, self.design.lookahead_m, path.acceptance_radius)
         self.mode = MotionMode.PATH_FOLLOWING
@@ -226,6 +260,10 @@ class MotionController:
         self._last_los = g
         if g["finished"]:
             return None
+        if self._handover and g["U_d"] > self.handover_speed_max:
+            self._handover = False
+        if self._handover:
+            return self._follow_dp(dt, g, psi, u, v, r)
         beta = 0.0
         if d.crab_compensation and u > d.crab_min_speed_m_s:
             beta = min(max(math.atan2(v, u), -d.crab_max_rad), d.crab_max_rad)
@@ -241,6 +279,29 @@ class MotionController:
         y_cmd = -d.sway_damping_n_s_m * v
         return {"tau": np.array([x_cmd, y_cmd, n_cmd]), "alloc_mode": ALLOC_MODE[MotionMode.PATH_FOLLOWING],
                 "mode": MotionMode.PATH_FOLLOWING, "psi_d": psi_d, "psi_ref": psi_r,
+                "U_d": g["U_d"], "cross_track_m": g["cross_track_m"], "wp_index": g["wp_index"],
+                "waypoints_reached": g["waypoints_reached"], "finished": False,
+                "station": nan3, "eta_ref": nan3}
+
+    def _follow_dp(self, dt, g, psi, u, v, r):
+        """Path following with DP (free-azimuth) allocation: the DP hand-over.
+
+        Heading autopilot on the LOS course (no crab compensation: the sway
+        loop removes the slide), surge-speed autopilot without the virtual
+        rudder's surge floor, and a PD force along the path normal,
+        ``F = -(Kp e + Kd e_dot)``, given in {b}.
+        """
+        n_cmd, psi_r, _ = self.heading.step(g["psi_d"], psi, r, dt)
+        x_cmd, _ = self.speed.step(g["U_d"], u, dt)
+        dpsi = psi - float(self.path.leg_angles[g["wp_index"] - 1])
+        sd, cd = math.sin(dpsi), math.cos(dpsi)
+        e_dot = u * sd + v * cd                     # rate of the cross-track error [m/s]
+        f = -(self.handover_kp * g["cross_track_m"] + self.handover_kd * e_dot)
+        f = min(max(f, -self.handover_force_max), self.handover_force_max)
+        nan3 = np.full(3, np.nan)
+        return {"tau": np.array([x_cmd + f * sd, f * cd, n_cmd]),
+                "alloc_mode": ALLOC_MODE[MotionMode.STATION_KEEPING],
+                "mode": MotionMode.PATH_FOLLOWING, "psi_d": g["psi_d"], "psi_ref": psi_r,
                 "U_d": g["U_d"], "cross_track_m": g["cross_track_m"], "wp_index": g["wp_index"],
                 "waypoints_reached": g["waypoints_reached"], "finished": False,
                 "station": nan3, "eta_ref": nan3}
