@@ -44,6 +44,7 @@ No file or network code here; a VLM selector is injected as an object.
 from __future__ import annotations
 
 import enum
+import logging
 import math
 import time
 from dataclasses import dataclass
@@ -57,6 +58,8 @@ from hil.hmi.modes import Mode
 from guidance.path import DEFAULT_ACCEPTANCE_RADIUS_M
 from vessel_model.config import ConfigError, from_mapping
 from vessel_model.params import VesselParams, milliampere
+
+_log = logging.getLogger("hil.supervisor")
 
 __all__ = ["Order", "SupervisorConfig", "Perception", "Supervisor", "fallback_path", "flat_outputs", "FLAT_OUTPUTS",
            "ORDER_CODE"]
@@ -237,11 +240,24 @@ class Supervisor:
 
         t0 = self.clock()
         render = render_scene(self.scene, pose=np.asarray(pose_true, dtype=float))
-        mask = self._segment(render)
-        cands = generate_candidates(mask, render.camera, **self.candidate_params)
-        overlay = draw_overlay(render.image, cands)
         selector = self._make_selector(render)
-        decision = selector.select(cands, overlay)
+        try:
+            mask = self._segment(render)
+            cands = generate_candidates(mask, render.camera, **self.candidate_params)
+            overlay = draw_overlay(render.image, cands)
+            decision = selector.select(cands, overlay)
+        except Exception as exc:  # noqa: BLE001 - the loop never stops on a perception fault
+            # a fault between the frame and the decision is a decision for station keeping,
+            # said as such: no candidates, the selector named, the error in the event log
+            from lookout.candidate_set import CandidateSet
+            from lookout.selector import Decision, FallbackReason
+            _log.warning("t=%.2f s: perception failed (%s: %s); keeping station", t, type(exc).__name__, exc)
+            self._event(t, "perception_failed", error=f"{type(exc).__name__}: {exc}")
+            mask = np.zeros(render.image.shape[:2], dtype=bool)
+            cands = CandidateSet(candidates=(), image_size=tuple(render.camera.image_size))
+            overlay = render.image
+            decision = Decision(choice_id=0, selector=getattr(selector, "name", self.selector_name), votes=(0,),
+                                fallback_reason=FallbackReason.NO_CANDIDATES)
         plan = freeze(cands, pose_est, t_alert=t)
         wall = self.clock() - t0
         return Perception(float(t), np.array(pose_est, dtype=float), render, mask, cands, overlay, plan,

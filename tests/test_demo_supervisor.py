@@ -228,3 +228,29 @@ def test_demo_voyage_resumes_only_after_alert_clear_and_release(tmp_path):
     assert not np.any((order == 0) & active & (t > ev["alert"]))  # no voyage order while the human steers
     assert order[-1] == 0 and mode[-1] == 0  # AUTONOMY on the voyage plan at the end
     assert doc["voyage_plan_before"] == doc["voyage_plan_after"]
+
+
+def test_a_perception_fault_is_a_named_station_keeping_decision(monkeypatch, tmp_path):
+    """A segmenter that raises at the alert must not stop the loop: decision 0, said why."""
+    import json
+
+    import lookout.segmentation as seg
+    from hil.demo import load_demo, run_demo
+
+    def broken(self, image):
+        raise RuntimeError("sensor frame corrupted")
+
+    monkeypatch.setattr(seg.ClassicalSegmenter, "water_mask", broken)
+    demo = load_demo("scenarios/demo_harbour.yaml")
+    run_demo(demo, tmp_path, progress=False, frames=False)
+    events = json.loads((tmp_path / "events.json").read_text())["events"]
+    names = [e["event"] for e in events]
+    assert "perception_failed" in names
+    failed = next(e for e in events if e["event"] == "perception_failed")
+    assert "sensor frame corrupted" in failed["error"]
+    decision = next(e for e in events if e["event"] == "decision")
+    assert decision["choice_id"] == 0
+    assert decision["selector"] == "oracle"
+    assert decision["fallback_reason"] == "no_candidates"
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["complete"] is True
