@@ -122,32 +122,18 @@ class VesselParams:
 def _thrusters_from(data, source) -> ThrusterParams:
     reject_unknown(data, ThrusterParams.__dataclass_fields__, source, "thrusters.")
     d = dict(data)
+    # the two array fields are checked for shape here; from_mapping checks the scalars
     pos = as_array(require(d, "positions_m", source, "thrusters."), "thrusters.positions_m", (None, 2), source)
     d["positions_m"] = tuple(map(tuple, pos.tolist()))
     if "transit_angles_rad" in d:
         ang = as_array(d["transit_angles_rad"], "thrusters.transit_angles_rad", (pos.shape[0],), source)
         d["transit_angles_rad"] = tuple(ang.tolist())
-    scalars = {k: v for k, v in d.items() if k not in ("positions_m", "transit_angles_rad")}
-    tmp = from_mapping(_ThrusterScalars, scalars, source, "thrusters.")
-    out = ThrusterParams(positions_m=d["positions_m"],
-                         transit_angles_rad=d.get("transit_angles_rad", ThrusterParams.transit_angles_rad),
-                         **{k: getattr(tmp, k) for k in scalars})
+    out = from_mapping(ThrusterParams, d, source, "thrusters.")
     if out.thrust_max_n <= out.thrust_min_n:
         raise ConfigError(source, "thrusters.thrust_max_n", "expected thrust_max_n > thrust_min_n")
     if out.azimuth_rate_max_rad_s <= 0 or out.thrust_time_constant_s <= 0:
         raise ConfigError(source, "thrusters", "expected positive azimuth_rate_max_rad_s and thrust_time_constant_s")
     return out
-
-
-@dataclass(frozen=True)
-class _ThrusterScalars:
-    thrust_min_n: float = 0.0
-    thrust_max_n: float = 300.0
-    thrust_curve_max_n: float = 425.0
-    thrust_curve_min_n: float = -330.0
-    azimuth_rate_max_rad_s: float = 0.5
-    thrust_time_constant_s: float = 0.3
-    transit_sector_half_width_rad: float = float(np.deg2rad(15.0))
 
 
 def load_params(path: str | Path) -> VesselParams:
