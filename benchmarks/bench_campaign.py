@@ -9,7 +9,9 @@ every one a fallback case (alert, decision, fallback path, override), on the lea
 The machine is shared, and its load drifts over minutes, so the three ways of running the same K cases
 are interleaved in R rounds and their times summed:
 
-- ``plain``: the runner called in a loop in this process (no Dask, no campaign machinery);
+- ``plain``: the runner called in a loop in a child process of its own (no Dask, no campaign machinery;
+  not in this process, which hosts the clusters' schedulers: their event-loop threads would take the GIL
+  and CPU from the loop, 1.0 s instead of 0.75 s of CPU and 1.8 s instead of 0.75 s of wall per case);
 - ``dask_1``: the campaign's Dask executor on a LocalCluster with 1 worker process;
 - ``dask_2``: the same on a LocalCluster with 2 worker processes.
 
@@ -36,6 +38,7 @@ import argparse
 import json
 import os
 import shutil
+import subprocess
 import sys
 import tempfile
 import time
@@ -56,6 +59,30 @@ def _spec(n: int):
                               metrics=["choice_id", "min_hazard_distance_m", "event_order_ok"])
 
 
+def _plain_child(batch: int) -> None:
+    """The ``plain`` way, run as ``bench_campaign.py --plain-child K``: JSON lines on stdout, one per round.
+
+    Reads rounds from stdin (one line each: ``go``), so the parent can interleave it with the clusters; the
+    child is warm (imports, CasADi, one case) before the first round.
+    """
+    from hil.campaign import prepare_cases
+    from hil.campaign.execute import jsonable
+    from hil.campaign.runners import run_demo_case, warm_demo
+
+    _, cases = prepare_cases(_spec(2 * batch))
+    cases = cases[:batch]
+    warm_demo()
+    run_demo_case(cases[0].scenario, None, False)
+    print(json.dumps({"ready": True}), flush=True)
+    for line in sys.stdin:
+        if line.strip() != "go":
+            break
+        s, c = time.perf_counter(), time.process_time()
+        res = [_strip(jsonable(run_demo_case(cs.scenario, None, False))) for cs in cases]
+        print(json.dumps({"wall_s": time.perf_counter() - s, "cpu_s": time.process_time() - c, "results": res}),
+              flush=True)
+
+
 def _strip(summary: dict) -> dict:
     from hil.campaign.execute import VOLATILE_KEYS
     return {k: v for k, v in summary.items() if k not in VOLATILE_KEYS}
@@ -65,11 +92,15 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--batch", type=int, default=4, help="cases per round and way (default 4)")
     ap.add_argument("--rounds", type=int, default=3, help="interleaved rounds (default 3)")
+    ap.add_argument("--plain-child", type=int, metavar="K", help=argparse.SUPPRESS)
     args = ap.parse_args()
+    if args.plain_child:
+        _plain_child(args.plain_child)
+        return
 
     from hil.campaign import prepare_cases, run_campaign
-    from hil.campaign.execute import _Dask, jsonable
-    from hil.campaign.runners import run_demo_case, warm_demo
+    from hil.campaign.execute import _Dask
+    from hil.campaign.runners import warm_demo
 
     ref = "hil.campaign.runners:run_demo_case"
     spec = _spec(2 * args.batch)
@@ -77,8 +108,11 @@ def main() -> None:
     batch = cases[: args.batch]
     load0 = os.getloadavg()[0]
 
+    env = dict(os.environ, OMP_NUM_THREADS="1", OPENBLAS_NUM_THREADS="1", MKL_NUM_THREADS="1")
+    child = subprocess.Popen([sys.executable, __file__, "--plain-child", str(args.batch)], stdin=subprocess.PIPE,
+                             stdout=subprocess.PIPE, text=True, env=env, cwd=str(ROOT))
+    assert json.loads(child.stdout.readline()).get("ready"), "the plain-loop child did not start"
     warm_demo()
-    run_demo_case(batch[0].scenario, None, False)           # this process warm too
     t = time.perf_counter()
     ex1 = _Dask(1, None, "hil.campaign.runners:warm_demo")
     t1 = time.perf_counter()
@@ -90,11 +124,12 @@ def main() -> None:
     results = {k: [] for k in wall}
     try:
         for _ in range(args.rounds):
-            s, c = time.perf_counter(), time.process_time()
-            for cs in batch:
-                results["plain"].append(_strip(jsonable(run_demo_case(cs.scenario, None, False))))
-            wall["plain"] += time.perf_counter() - s
-            plain_cpu += time.process_time() - c
+            child.stdin.write("go\n")
+            child.stdin.flush()
+            r = json.loads(child.stdout.readline())
+            wall["plain"] += r["wall_s"]
+            plain_cpu += r["cpu_s"]
+            results["plain"] += r["results"]
             for name, ex in (("dask_1", ex1), ("dask_2", ex2)):
                 s = time.perf_counter()
                 got = {case.case_id: res for case, res in ex.run(ref, batch, False, {})}
@@ -104,6 +139,8 @@ def main() -> None:
     finally:
         ex1.close()
         ex2.close()
+        child.stdin.close()
+        child.wait(timeout=60)
     n = args.batch * args.rounds
     scratch = Path(tempfile.mkdtemp(prefix="bench_campaign_"))
     s = time.perf_counter()
