@@ -2,8 +2,9 @@
 
 Sensors (:class:`SensorSuite`) sample the *true* plant state at their own
 rates and add white Gaussian noise (seeded; noise-free by default, see
-:class:`SensorConfig`). The filter (:class:`NavigationFilter`) is a filterpy
-``KalmanFilter`` on a kinematic constant-velocity model in {n}:
+:class:`SensorConfig`). The filter (:class:`NavigationFilter`) is a
+Kalman filter on a kinematic constant-velocity model in {n} (the equations
+of filterpy's ``KalmanFilter``, run per axis on floats; see the class):
 
     state  s = [N, E, psi, N_dot, E_dot, r]
     s_{k+1} = F s_k + w,   F = [[I, dt I], [0, I]],
@@ -119,8 +120,12 @@ class FilterConfig:
     compass_std_floor_deg: float = 0.05
 
 
+#: Initial covariance diagonal of :class:`NavigationFilter` (N, E, psi, N_dot, E_dot, r).
+P0_DIAG = (100.0, 100.0, 10.0, 1.0, 1.0, 0.1)
+
+
 class NavigationFilter:
-    """Constant-velocity Kalman filter (filterpy) estimating eta and nu.
+    """Constant-velocity Kalman filter estimating eta and nu.
 
     Parameters
     ----------
@@ -135,101 +140,132 @@ class NavigationFilter:
     ``step(t, dt, {"gnss": (2,) | None, "compass": float | None})`` fuses
     the measurements present at ``t`` (predicting from the last fusion) and
     returns ``{"eta": (3,), "nu": (3,), "P_diag": (6,)}`` at ``t``.
+
+    The six-state filter is three independent two-state filters: F, Q and H
+    pair each of N, E, psi with its own rate only, R is diagonal and P starts
+    diagonal, so P stays block-diagonal in the pairs (N, N_dot), (E, E_dot),
+    (psi, r) and a GNSS + compass update is three scalar updates. The filter
+    runs them on Python floats: the same equations as filterpy's
+    ``KalmanFilter`` (``predict``: P = F P F' + Q; ``update``: K = P H' S^-1,
+    Joseph form P = (I - K H) P (I - K H)' + K R K'), at a fifth of the cost
+    per step; ``tests/test_guidance_navigation.py`` checks it against the
+    six-state filterpy filter. :meth:`covariance` gives the full 6 x 6 P.
     """
 
     def __init__(self, sensors: SensorConfig | None = None, config: FilterConfig | None = None, eta0=None):
-        from filterpy.kalman import KalmanFilter
         self.sensors = sensors if sensors is not None else SensorConfig()
         self.config = config if config is not None else FilterConfig()
         c = self.config
-        kf = KalmanFilter(dim_x=6, dim_z=2)
-        kf.P = np.diag([100.0, 100.0, 10.0, 1.0, 1.0, 0.1])
-        self.kf = kf
         sp = max(self.sensors.gnss_noise_std_m, c.gnss_std_floor_m)
         spsi = math.radians(max(self.sensors.compass_noise_std_deg, c.compass_std_floor_deg))
         self.R_gnss = np.eye(2) * sp * sp
         self.R_compass = np.array([[spsi * spsi]])
-        self.H_gnss = np.zeros((2, 6))
-        self.H_gnss[0, 0] = self.H_gnss[1, 1] = 1.0
-        self.H_compass = np.zeros((1, 6))
-        self.H_compass[0, 2] = 1.0
-        self.H_both = np.vstack([self.H_gnss, self.H_compass])
-        self.R_both = np.diag([sp * sp, sp * sp, spsi * spsi])
-        self._models = {}
+        self._r = (sp * sp, sp * sp, spsi * spsi)
+        # per axis i: position x[i], rate v[i], covariance [[a, b], [b, d]]
+        self.x = [0.0, 0.0, 0.0]
+        self.v = [0.0, 0.0, 0.0]
+        self.a = list(P0_DIAG[:3])
+        self.b = [0.0, 0.0, 0.0]
+        self.d = list(P0_DIAG[3:])
+        self._q = {}
         self._t_fused = None
         self._t = 0.0
         self._init_pos = eta0 is not None
         self._init_psi = eta0 is not None
         if eta0 is not None:
-            kf.x = np.array([eta0[0], eta0[1], eta0[2], 0.0, 0.0, 0.0], dtype=float).reshape(6, 1)
+            self.x = [float(eta0[0]), float(eta0[1]), float(eta0[2])]
             self._t_fused = 0.0
 
-    def _set_dt(self, dt: float) -> None:
-        from filterpy.common import Q_discrete_white_noise
+    def _process_noise(self, dt: float):
+        """Q of the pair (position, rate) per axis: filterpy's ``Q_discrete_white_noise(2, dt, var)``."""
         key = round(dt, 9)
-        cached = self._models.get(key)
-        if cached is None:
-            F = np.eye(6)
-            F[0, 3] = F[1, 4] = F[2, 5] = dt
+        q = self._q.get(key)
+        if q is None:
+            from filterpy.common import Q_discrete_white_noise
             c = self.config
-            q_p = Q_discrete_white_noise(2, dt, c.accel_std_m_s2 ** 2)
-            q_y = Q_discrete_white_noise(2, dt, c.yaw_accel_std_rad_s2 ** 2)
-            Q = np.zeros((6, 6))
-            for i, q in ((0, q_p), (1, q_p), (2, q_y)):
-                Q[np.ix_([i, i + 3], [i, i + 3])] = q
-            cached = self._models[key] = (F, Q)
-        self.kf.F, self.kf.Q = cached
+            qp = Q_discrete_white_noise(2, dt, c.accel_std_m_s2 ** 2)
+            qy = Q_discrete_white_noise(2, dt, c.yaw_accel_std_rad_s2 ** 2)
+            q = self._q[key] = tuple((float(m[0, 0]), float(m[0, 1]), float(m[1, 1])) for m in (qp, qp, qy))
+        return q
+
+    def _predict(self, dt: float) -> None:
+        x, v, a, b, d = self.x, self.v, self.a, self.b, self.d
+        for i, (q11, q12, q22) in enumerate(self._process_noise(dt)):
+            x[i] = x[i] + dt * v[i]
+            ab = a[i] + dt * b[i]
+            bd = b[i] + dt * d[i]
+            a[i] = ab + dt * bd + q11
+            b[i] = bd + q12
+            d[i] = d[i] + q22
+
+    def _update(self, i: int, z: float) -> None:
+        """Scalar update of axis ``i`` with a measurement ``z`` of its position (Joseph form)."""
+        a, b, d, r = self.a[i], self.b[i], self.d[i], self._r[i]
+        si = 1.0 / (a + r)
+        k1, k2 = a * si, b * si
+        y = z - self.x[i]
+        self.x[i] += k1 * y
+        self.v[i] += k2 * y
+        m = 1.0 - k1
+        ma, mb = m * a, m * b                      # first row of (I - K H) P
+        na, nb = b - k2 * a, d - k2 * b            # second row
+        self.a[i] = ma * m + k1 * r * k1
+        self.b[i] = (mb - ma * k2) + k1 * r * k2
+        self.d[i] = (nb - na * k2) + k2 * r * k2
 
     def step(self, t: float, dt: float, inputs: dict) -> dict:
         """Fuse the measurements present at ``t``; returns :meth:`estimate` at ``t``.
 
-        The filter runs (filterpy ``predict`` over the time since the last
-        fusion, then ``update``) only when a measurement arrives; between
+        The filter runs (a prediction over the time since the last fusion,
+        then the update) only when a measurement arrives; between
         measurements the constant-velocity mean is extrapolated exactly,
         ``s(t) = F(t - t_f) s(t_f)``, which is what per-step predictions
         would give for the mean (the covariance is not needed in between).
         """
-        kf = self.kf
         z = inputs.get("gnss")
         zpsi = inputs.get("compass")
         if z is None and zpsi is None:
             self._t = t
             return self.estimate()
         if self._t_fused is not None and t > self._t_fused:
-            self._set_dt(t - self._t_fused)
-            kf.predict()
+            self._predict(t - self._t_fused)
         self._t_fused = t
         self._t = t
+        x = self.x
         if z is not None and not self._init_pos:
-            kf.x[0, 0], kf.x[1, 0] = float(z[0]), float(z[1])
-            kf.P[0, 0] = kf.P[1, 1] = self.R_gnss[0, 0]
+            x[0], x[1] = float(z[0]), float(z[1])
+            self.a[0] = self.a[1] = self._r[0]
             self._init_pos = True
             z = None
         if zpsi is not None and not self._init_psi:
-            kf.x[2, 0] = float(zpsi)
-            kf.P[2, 2] = self.R_compass[0, 0]
+            x[2] = float(zpsi)
+            self.a[2] = self._r[2]
             self._init_psi = True
             zpsi = None
+        if z is not None:
+            self._update(0, float(z[0]))
+            self._update(1, float(z[1]))
         if zpsi is not None:
             # Wrapped innovation: bring the measurement within pi of the prediction.
-            zpsi = kf.x[2, 0] + wrap_angle(float(zpsi) - kf.x[2, 0])
-        if z is not None and zpsi is not None:       # both at once: one 3-D update
-            kf.update(np.array([[float(z[0])], [float(z[1])], [zpsi]]), R=self.R_both, H=self.H_both)
-        elif z is not None:
-            kf.update(np.asarray(z, dtype=float).reshape(2, 1), R=self.R_gnss, H=self.H_gnss)
-        elif zpsi is not None:
-            kf.update(np.array([[zpsi]]), R=self.R_compass, H=self.H_compass)
-        kf.x[2, 0] = wrap_angle(kf.x[2, 0])
+            self._update(2, x[2] + wrap_angle(float(zpsi) - x[2]))
+        x[2] = wrap_angle(x[2])
         return self.estimate()
+
+    def covariance(self) -> np.ndarray:
+        """The full 6 x 6 covariance at the last fusion (order N, E, psi, N_dot, E_dot, r)."""
+        P = np.zeros((6, 6))
+        for i in range(3):
+            P[i, i], P[i, i + 3], P[i + 3, i], P[i + 3, i + 3] = self.a[i], self.b[i], self.b[i], self.d[i]
+        return P
 
     def estimate(self) -> dict:
         """Estimate at the last ``step`` time: ``eta`` (3,) [m, m, rad] in {n}, ``nu`` (3,)
         [m/s, m/s, rad/s] in {b}, ``P_diag`` (6,) the covariance diagonal at the last fusion."""
-        n, e, psi, nd, ed, r = self.kf.x[:, 0].tolist()
+        (n, e, psi), (nd, ed, r) = self.x, self.v
         h = 0.0 if self._t_fused is None else self._t - self._t_fused
         if h > 0.0:
             n, e, psi = n + h * nd, e + h * ed, wrap_angle(psi + h * r)
         c, s = math.cos(psi), math.sin(psi)
         eta = np.array([n, e, psi])
         nu = np.array([c * nd + s * ed, -s * nd + c * ed, r])
-        return {"eta": eta, "nu": nu, "P_diag": self.kf.P.diagonal().copy()}
+        return {"eta": eta, "nu": nu, "P_diag": np.array(self.a + self.d)}

@@ -5,7 +5,7 @@ step ``dt`` (the scenario's ``dt_s``):
 
     Plant (vessel_model.Plant, RK4 with ``plant_substeps``)
       -> SensorSuite (GNSS, compass; seeded noise)
-      -> NavigationFilter (filterpy KF: eta_hat, nu_hat)
+      -> NavigationFilter (Kalman filter: eta_hat, nu_hat)
       -> MotionController (LOS + autopilots | DP)        -> tau_m, alloc_mode
       -> arbitrate(t, tau_m, ctx)                        -> tau_d  (identity here)
       -> AzimuthAllocator.allocate(tau_d, alloc_mode)    -> f_cmd, alpha_cmd

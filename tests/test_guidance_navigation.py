@@ -88,3 +88,75 @@ def test_sensor_config_rejects_bad_values():
         SensorConfig(gnss_rate_hz=0.0)
     with pytest.raises(ConfigError):
         SensorConfig(compass_noise_std_deg=-1.0)
+
+
+def _filterpy_reference(config, rows_meas, dt):
+    """The six-state filter written with filterpy's ``KalmanFilter`` (what NavigationFilter implements per axis)."""
+    from filterpy.common import Q_discrete_white_noise
+    from filterpy.kalman import KalmanFilter
+
+    from guidance.navigation import P0_DIAG, FilterConfig
+    fc = FilterConfig()
+    sp = max(config.gnss_noise_std_m, fc.gnss_std_floor_m)
+    spsi = math.radians(max(config.compass_noise_std_deg, fc.compass_std_floor_deg))
+    kf = KalmanFilter(dim_x=6, dim_z=3)
+    kf.P = np.diag(P0_DIAG)
+    H = np.zeros((3, 6))
+    H[0, 0] = H[1, 1] = H[2, 2] = 1.0
+    R = np.diag([sp * sp, sp * sp, spsi * spsi])
+    out, t_f, init_p, init_psi = [], None, False, False
+    for t, meas in rows_meas:
+        z, zpsi = meas["gnss"], meas["compass"]
+        if z is not None or zpsi is not None:
+            if t_f is not None and t > t_f:
+                h = t - t_f
+                kf.F = np.eye(6)
+                kf.F[0, 3] = kf.F[1, 4] = kf.F[2, 5] = h
+                Q = np.zeros((6, 6))
+                for i, var in ((0, fc.accel_std_m_s2 ** 2), (1, fc.accel_std_m_s2 ** 2), (2, fc.yaw_accel_std_rad_s2 ** 2)):
+                    Q[np.ix_([i, i + 3], [i, i + 3])] = Q_discrete_white_noise(2, h, var)
+                kf.Q = Q
+                kf.predict()
+            t_f = t
+            if z is not None and not init_p:
+                kf.x[0, 0], kf.x[1, 0] = z
+                kf.P[0, 0] = kf.P[1, 1] = sp * sp
+                init_p, z = True, None
+            if zpsi is not None and not init_psi:
+                kf.x[2, 0] = zpsi
+                kf.P[2, 2] = spsi * spsi
+                init_psi, zpsi = True, None
+            rows = [i for i, m in ((0, z), (1, z), (2, zpsi)) if m is not None]
+            if rows:
+                zz = []
+                if z is not None:
+                    zz += [z[0], z[1]]
+                if zpsi is not None:
+                    zz.append(kf.x[2, 0] + wrap_angle(zpsi - kf.x[2, 0]))
+                kf.update(np.array(zz).reshape(-1, 1), R=R[np.ix_(rows, rows)], H=H[rows])
+            kf.x[2, 0] = wrap_angle(kf.x[2, 0])
+        out.append((kf.x[:, 0].copy(), kf.P.copy(), t_f))
+    return out
+
+
+@pytest.mark.parametrize("cfg", [SensorConfig(gnss_noise_std_m=0.5, compass_noise_std_deg=2.0),
+                                 SensorConfig(gnss_rate_hz=1.0, compass_rate_hz=3.0, gnss_noise_std_m=1.0),
+                                 SensorConfig()])
+def test_per_axis_filter_equals_the_six_state_filterpy_filter(cfg):
+    """The per-axis float filter is the six-state filterpy filter (same F, Q, H, R, Joseph update)."""
+    dt = 0.05
+    rows = run(cfg, seconds=90.0, dt=dt, seed=11)
+    ref = _filterpy_reference(cfg, [(t, m) for t, _, _, m in rows], dt)
+    kf = NavigationFilter(cfg)
+    worst = 0.0
+    for (t, _, _, meas), (x_ref, P_ref, _) in zip(rows, ref):
+        kf.step(t, dt, meas)
+        if meas["gnss"] is None and meas["compass"] is None:
+            continue
+        x = np.array(kf.x + kf.v)
+        dx = x - x_ref
+        dx[2] = wrap_angle(dx[2])
+        worst = max(worst, float(np.abs(dx).max()))
+        np.testing.assert_allclose(kf.covariance(), P_ref, rtol=1e-9, atol=1e-12)
+    assert worst < 1e-9
+    assert ref[-1][2] is not None          # the reference fused (the comparison is not vacuous)

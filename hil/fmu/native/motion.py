@@ -132,11 +132,9 @@ def params_header(loop, table, guid: str, max_step_s: float) -> str:
         raise BuildError("the navigation filter starts from a given pose; the native block starts from the "
                          "first measurements only")
     fc = nav.config
-    lines += [f"#define KF_P0_DIAG {_arr(nav.kf.P.diagonal())}", f"#define R_GNSS {_r(nav.R_gnss[0, 0])}",
+    lines += [f"#define KF_P0_DIAG {_arr(nav.covariance().diagonal())}", f"#define R_GNSS {_r(nav.R_gnss[0, 0])}",
               f"#define R_COMPASS {_r(nav.R_compass[0, 0])}", f"#define ACCEL_VAR {_r(fc.accel_std_m_s2 ** 2)}",
               f"#define YAW_VAR {_r(fc.yaw_accel_std_rad_s2 ** 2)}"]
-    if float(nav.R_both[0, 0]) != float(nav.R_gnss[0, 0]) or float(nav.R_both[2, 2]) != float(nav.R_compass[0, 0]):
-        raise BuildError("navigation filter: R_both is not diag(R_gnss, R_compass)")
     # motion controller
     m = loop.motion
     d = m.design
