@@ -383,9 +383,13 @@ class DPController:
         self.tau_max = d.wrench_share * wrench_capacity(params)
         ki_diag = np.diag(self.Ki)
         self.z_max = np.where(ki_diag > 0, d.integral_share * self.tau_max / np.maximum(ki_diag, 1e-12), 0.0)
+        for a in (self.M, self.DL, self.Kp, self.Kd, self.Ki, self.tau_max, self.z_max):
+            a.setflags(write=False)       # the step runs on float copies of these (below)
+        self._f = (self.M.tolist(), self.DL.tolist(), self.Kp.tolist(), self.Kd.tolist(), self.Ki.tolist(),
+                   self.tau_max.tolist(), self.z_max.tolist())
         self.ref = [ReferenceModel3(d.reference), ReferenceModel3(d.reference),
                     ReferenceModel3(d.heading_reference, angle=True)]
-        self.z = np.zeros(3)
+        self._z = [0.0, 0.0, 0.0]
         self.setpoint = None       # (north, east, psi)
         self._needs_reset = True
         self._w = None
@@ -424,8 +428,17 @@ class DPController:
         self.ref[1].reset(eta[1], e_dot)
         self.ref[2].reset(eta[2], nu[2])
         if not keep_integral:
-            self.z = np.zeros(3)
+            self._z = [0.0, 0.0, 0.0]
         self._needs_reset = False
+
+    @property
+    def z(self) -> np.ndarray:
+        """The integral state (3,) [m s, m s, rad s] (a copy)."""
+        return np.array(self._z)
+
+    @z.setter
+    def z(self, value) -> None:
+        self._z = [float(v) for v in as_array(value, "z", (3,))]
 
     def step(self, t: float, dt: float, inputs: dict) -> dict:
         """One DP step.
@@ -460,20 +473,32 @@ class DPController:
         psi = float(eta[2])
         c, s = math.cos(psi), math.sin(psi)
         dn, de = float(eta[0]) - nr, float(eta[1]) - er
-        e = np.array([c * dn + s * de, -s * dn + c * de, wrap_angle(psi - pr)])
-        nu_r = np.array([c * nr_d + s * er_d, -s * nr_d + c * er_d, pr_d])
-        nu_r_dot = np.array([c * nr_dd + s * er_dd, -s * nr_dd + c * er_dd, pr_dd])
-        e_d = np.asarray(nu, dtype=float) - nu_r
-        tau = self.M @ nu_r_dot + self.DL @ nu_r - self.Kp @ e - self.Kd @ e_d - self.Ki @ self.z
-        tau_ff = np.zeros(3)
+        e = (c * dn + s * de, -s * dn + c * de, wrap_angle(psi - pr))
+        nu_r = (c * nr_d + s * er_d, -s * nr_d + c * er_d, pr_d)
+        nu_r_dot = (c * nr_dd + s * er_dd, -s * nr_dd + c * er_dd, pr_dd)
+        u, v, r = float(nu[0]), float(nu[1]), float(nu[2])
+        e_d = (u - nu_r[0], v - nu_r[1], r - nu_r[2])
+        M, DL, Kp, Kd, Ki, tau_max, z_max = self._f
+        z = self._z
+        tau = [((M[i][0] * nu_r_dot[0] + M[i][1] * nu_r_dot[1] + M[i][2] * nu_r_dot[2])
+                + (DL[i][0] * nu_r[0] + DL[i][1] * nu_r[1] + DL[i][2] * nu_r[2])
+                - (Kp[i][0] * e[0] + Kp[i][1] * e[1] + Kp[i][2] * e[2])
+                - (Kd[i][0] * e_d[0] + Kd[i][1] * e_d[1] + Kd[i][2] * e_d[2])
+                - (Ki[i][0] * z[0] + Ki[i][1] * z[1] + Ki[i][2] * z[2])) for i in range(3)]
+        tau_ff = (0.0, 0.0, 0.0)
         wind = inputs.get("wind")
         if self._w is not None and wind is not None:
             from vessel_model.wind import wind_load
-            tau_ff = -np.array(wind_load(psi, float(nu[0]), float(nu[1]), float(wind[0]), float(wind[1]),
-                                         self._w))
-            tau = tau + tau_ff
-        sat = np.clip(tau, -self.tau_max, self.tau_max)
+            w = wind_load(psi, u, v, float(wind[0]), float(wind[1]), self._w)
+            tau_ff = (-float(w[0]), -float(w[1]), -float(w[2]))
+            tau = [tau[i] + tau_ff[i] for i in range(3)]
+        sat = [min(max(tau[i], -tau_max[i]), tau_max[i]) for i in range(3)]
         # Anti-windup: integrate an axis unless it saturates and its error pushes further.
-        free = ((sat == tau) | ((tau > 0) == (e > 0))) & bool(inputs.get("integrate", True))
-        self.z = np.clip(self.z + dt * e * free, -self.z_max, self.z_max)
-        return {"tau": sat, "eta_ref": np.array([nr, er, pr]), "error_b": e, "tau_ff": tau_ff}
+        integrate = bool(inputs.get("integrate", True))
+        for i in range(3):
+            if integrate and (sat[i] == tau[i] or (tau[i] > 0) == (e[i] > 0)):
+                z[i] = min(max(z[i] + dt * e[i], -z_max[i]), z_max[i])
+            else:
+                z[i] = min(max(z[i], -z_max[i]), z_max[i])
+        return {"tau": np.array(sat), "eta_ref": np.array([nr, er, pr]), "error_b": np.array(e),
+                "tau_ff": np.array(tau_ff)}
