@@ -6,6 +6,7 @@ azimuth commands in, state and achieved thrusts out.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -159,6 +160,7 @@ class Plant:
             alpha=np.zeros(n) if alpha0 is None else as_array(alpha0, "alpha0", (n,)).copy(),
         )
         self._positions = tp.positions
+        self._arms = [(float(px), float(py)) for px, py in np.asarray(tp.positions, dtype=float)]
         self._act = (tp.thrust_time_constant_s, tp.azimuth_rate_max_rad_s,
                      tp.thrust_curve_min_n, tp.thrust_curve_max_n)
         self._tau = thruster_wrench(self.state.f, self.state.alpha, self._positions)
@@ -179,6 +181,16 @@ class Plant:
             self._buf.set_arg(i, memoryview(a))
         for i, a in enumerate(self._res):
             self._buf.set_res(i, memoryview(a))
+
+    def _wrench(self, f, alpha) -> np.ndarray:
+        """:func:`thruster_wrench` on lists of floats (one step's thrusts and azimuths)."""
+        X = Y = N = 0.0
+        for fi, ai, (lx, ly) in zip(f, alpha, self._arms):
+            c, s = math.cos(ai), math.sin(ai)
+            X += c * fi
+            Y += s * fi
+            N += (lx * s - ly * c) * fi
+        return np.array([X, Y, N])
 
     def outputs(self) -> dict:
         """Current outputs: ``x`` (6,), ``f`` (n,) [N], ``alpha`` (n,) [rad], ``tau`` (3,) achieved wrench."""
@@ -210,7 +222,7 @@ class Plant:
             s.x[2] = wrap_angle(float(s.x[2]))
             s.f = f.copy()
             s.alpha = alpha.copy()
-            self._tau = thruster_wrench(s.f, s.alpha, self._positions)
+            self._tau = self._wrench(f.tolist(), alpha.tolist())
             return self.outputs()
         s.f, s.alpha = actuator_step(s.f, s.alpha, np.asarray(inputs["f_cmd"], dtype=float),
                                      np.asarray(inputs["alpha_cmd"], dtype=float), dt, *self._act)
