@@ -370,8 +370,26 @@ def load_scene(path) -> Scene:
         Naming the file, the key and what was expected.
     """
     path = Path(path)
-    data = load_yaml(path)
-    return scene_from_dict(data, source=str(path), base_dir=path.parent)
+    try:
+        st = path.stat()
+        key = (str(path.resolve()), str(path), st.st_mtime_ns, st.st_size)
+    except OSError:
+        key = None                          # load_yaml names the file and the problem
+    scene = _LOADED.get(key) if key is not None else None
+    if scene is None:
+        scene = scene_from_dict(load_yaml(path), source=str(path), base_dir=path.parent)
+        if key is not None:
+            # Scenes are frozen: the cases of a campaign on one worker share the file's Scene, and
+            # with it its prepared renderer (lookout.scenes.render keeps one per Scene object)
+            _LOADED[key] = scene
+            while len(_LOADED) > _LOADED_MAX:
+                _LOADED.pop(next(iter(_LOADED)))
+    return scene
+
+
+#: Scenes loaded from files, by (resolved path, path as given, mtime, size); a changed file is read again.
+_LOADED: dict = {}
+_LOADED_MAX = 32
 
 
 def scene_from_dict(data: Mapping[str, Any], source: str = "<memory>", base_dir=None) -> Scene:
