@@ -169,7 +169,7 @@ class Plant:
 
     def _setup_casadi(self, n: int) -> None:
         self._has_wind = self.params.wind is not None
-        fun = casadi_plant_step(self.params, self.n_sub, wind=self._has_wind)
+        fun = _plant_step_function(self.params, self.n_sub, self._has_wind)
         self._fun = fun  # keep the Function alive for the buffer
         self._buf, self._trigger = fun.buffer()
         self._in = [np.zeros(6), np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n),
@@ -231,6 +231,29 @@ class Plant:
         for _ in range(self.n_sub):
             s.x = self.vessel.step(s.x, tau, h, current, wind)
         return self.outputs()
+
+
+_STEP_FUNCTIONS: dict = {}
+
+
+def _plant_step_function(params: VesselParams, n_sub: int, wind: bool):
+    """:func:`casadi_plant_step`, built once per process for each set of the constants it bakes in.
+
+    The hull parameters are an input of the Function; what it holds as constants is the thruster set-up,
+    the wind coefficients and ``n_sub``: those are the key. (Building the graph costs some 40 ms, more
+    than simulating a minute; every :class:`Plant` calls the Function through a buffer of its own.)
+    """
+    tp = params.thrusters
+    key = (int(n_sub), bool(wind), np.asarray(tp.positions, dtype=float).tobytes(),
+           float(tp.thrust_time_constant_s), float(tp.azimuth_rate_max_rad_s), float(tp.thrust_curve_min_n),
+           float(tp.thrust_curve_max_n),
+           np.asarray(params.wind.vector(), dtype=float).tobytes() if (wind and params.wind is not None) else b"")
+    fun = _STEP_FUNCTIONS.get(key)
+    if fun is None:
+        fun = _STEP_FUNCTIONS[key] = casadi_plant_step(params, n_sub, wind=wind)
+        while len(_STEP_FUNCTIONS) > 16:
+            _STEP_FUNCTIONS.pop(next(iter(_STEP_FUNCTIONS)))
+    return fun
 
 
 def casadi_plant_step(params: VesselParams | None = None, n_sub: int = 1, wind: bool = False):
