@@ -59,6 +59,7 @@ from __future__ import annotations
 import enum
 import logging
 import math
+import pickle
 from dataclasses import dataclass, fields
 
 import casadi as ca
@@ -458,6 +459,10 @@ class QPProblem:
                                 ["r", "z", "lbz", "ubz"], ["out"])
 
 
+#: Compiled allocation steps by (thrusters, options, dt), shared by the allocators of one process.
+_BUILT: dict = {}
+
+
 class AzimuthAllocator:
     """Thrust allocation for the azimuth thrusters of :class:`~vessel_model.VesselParams`.
 
@@ -508,7 +513,9 @@ class AzimuthAllocator:
         self.rate_max = float(th.azimuth_rate_max_rad_s)
         self._limits = {m: mode_limits(th, m, self.options.dp_sectors if m is AllocationMode.DP else None)
                         for m in AllocationMode}
-        self.problem = QPProblem(th, self.options)
+        key = pickle.dumps((th, self.options, dt))
+        built = _BUILT.get(key)
+        self.problem = QPProblem(th, self.options) if built is None else built["problem"]
         self._mode_block = {m: QPProblem.mode_block(self._limits[m], m is AllocationMode.DP)
                             for m in AllocationMode}
         self._tol2 = self.options.feasibility_tol ** 2
@@ -516,7 +523,20 @@ class AzimuthAllocator:
         self._raw = np.zeros(self.problem.n_raw)
         self._out = np.zeros(self.problem.n_out)
         self._lay = self.problem.raw_layout()
-        self._build()
+        if built is None:
+            self._build()
+            _BUILT[key] = {"problem": self.problem, "plugin": self.plugin, "_conic": self._conic,
+                           "_solve_fn": self._solve_fn, **({"extended": self.extended} if hasattr(self, "extended")
+                                                            else {})}
+            while len(_BUILT) > 16:
+                _BUILT.pop(next(iter(_BUILT)))
+        else:
+            # the same thrusters, options and step as an allocator built before in this process: its
+            # compiled step is reused (building it costs some 15 ms); the buffers and the state are this one's
+            for name, value in built.items():
+                if name != "problem":
+                    setattr(self, name, value)
+            self._attach_buffers()
         self.reset()
 
     def _build(self):
