@@ -33,3 +33,14 @@ def run_flaky(scenario, case_dir, keep_logs):
 def check_flaky(scenario, source):
     from hil.campaign.runners import check_simulate
     check_simulate(scenario, source)
+
+
+def run_crashing(scenario, case_dir, keep_logs):
+    """The simulate runner, except that seed 2 kills its worker process while the file named by
+    ``$LOOKOUT_TEST_CRASH_MARKER`` exists: a lost worker, not an exception."""
+    import os
+    marker = os.environ.get("LOOKOUT_TEST_CRASH_MARKER")
+    if scenario.get("seed") == 2 and marker and Path(marker).exists():
+        os._exit(3)
+    from hil.campaign.runners import run_simulate
+    return run_simulate(scenario, case_dir, keep_logs)

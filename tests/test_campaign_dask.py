@@ -131,6 +131,61 @@ def _default_sigint():
     signal.signal(signal.SIGINT, signal.SIG_DFL)
 
 
+def test_a_lost_worker_leaves_its_case_incomplete_and_a_rerun_finishes_it(tmp_path, monkeypatch):
+    """A worker process that dies in a case (KilledWorker): that case is ``incomplete`` with the reason, the
+    others finish on the restarted workers, and rerunning the campaign runs only that case."""
+    import dask
+    import distributed  # noqa: F401  (loads the distributed.* configuration)
+
+    marker = tmp_path / "crash-while-this-exists"
+    marker.write_text("")
+    monkeypatch.setenv("LOOKOUT_TEST_CRASH_MARKER", str(marker))      # the worker processes inherit it
+    f = write_campaign(tmp_path / "c.yaml", runner="campaign_fixtures:run_crashing", set={"duration_s": 4.0},
+                       vary={"seed": [1, 2, 3]})
+    out = tmp_path / "out"
+    monkeypatch.setenv("PYTHONPATH", _env()["PYTHONPATH"])
+    with dask.config.set({"distributed.scheduler.allowed-failures": 0}):   # the scheduler runs in this process
+        res = run_campaign(load_campaign(f), out, workers=2, progress=False, report=False)
+    status = dict(zip(res.column("seed"), res.column("status")))
+    assert status == {1: "ok", 2: "incomplete", 3: "ok"}
+    lost = res.rows[1]
+    assert lost["error"].startswith("KilledWorker") and "\n" not in lost["error"]
+    assert res.status == "incomplete" and res.counts == {"ok": 2, "failed": 0, "incomplete": 1}
+    info = json.loads((out / "campaign.json").read_text())
+    assert info["status"] == "incomplete" and info["counts"]["incomplete"] == 1
+    assert not (out / "cases" / lost["case_id"] / "summary.json").exists()
+    row = {r["seed"]: r for r in _rows(out / "cases.csv")}["2"]
+    assert row["status"] == "incomplete" and row["error"].startswith("KilledWorker")
+    # the fault is gone: the rerun (resume) runs the lost case only
+    marker.unlink()
+    again = run_campaign(load_campaign(f), out, workers=2, progress=False, report=False)
+    assert again.ran == 1 and again.status == "complete" and again.counts["ok"] == 3
+
+
+def test_local_cluster_prints_its_dashboard_and_serves_it(tmp_path):
+    """With bokeh installed (the [dashboard] extra) the scheduler serves Dask's dashboard; the campaign prints
+    its address and records it in campaign.json."""
+    pytest.importorskip("bokeh")
+    import urllib.request
+
+    f = write_campaign(tmp_path / "c.yaml", set={"duration_s": 2.0}, vary={"seed": [1, 2]})
+    notes, seen = [], {}
+
+    def log(msg):
+        notes.append(msg)
+        if "Dask dashboard at " in msg:
+            url = msg.split("Dask dashboard at ", 1)[1].strip()
+            with urllib.request.urlopen(url, timeout=20) as resp:
+                seen["http"] = (url, resp.status, len(resp.read()))
+
+    res = run_campaign(load_campaign(f), tmp_path / "out", workers=2, progress=False, report=False, log=log)
+    assert res.status == "complete"
+    url, code, size = seen["http"]
+    assert url.startswith("http://127.0.0.1:") and code == 200 and size > 1000
+    info = json.loads((tmp_path / "out" / "campaign.json").read_text())
+    assert info["dashboard"] == url
+
+
 def test_resume_after_interrupt_runs_only_the_rest(tmp_path):
     f = write_campaign(tmp_path / "c.yaml", set={"duration_s": 30.0},
                        vary={"current.speed_m_s": [0.0, 0.1, 0.2, 0.3, 0.4]})
