@@ -5,6 +5,7 @@ import signal
 import subprocess
 import sys
 import textwrap
+import time
 
 import pytest
 
@@ -18,8 +19,8 @@ CHILD = textwrap.dedent("""
     x = ca.SX.sym("x", 6)
     f = ca.Function("f", [x], [ca.sin(x) * 2])
     n, t0 = 0, time.monotonic()
-    print("ready", flush=True)
     try:
+        print("ready", flush=True)     # inside the try: the signal may come before the first check
         while time.monotonic() - t0 < 60:
             interrupt.check()
             f(np.ones(6))
@@ -51,3 +52,22 @@ def test_check_raises_once_an_interrupt_was_recorded(monkeypatch):
     assert interrupt.pending()
     with pytest.raises(KeyboardInterrupt):
         interrupt.check()
+
+
+def test_deferred_mode_records_the_first_interrupt_and_raises_on_the_second(capsys):
+    """``deferred``: the first Ctrl-C is a note (the running unit finishes), the second stops at once; the
+    handler in place before comes back."""
+    import os
+
+    before = signal.getsignal(signal.SIGINT)
+    with interrupt.deferred("stopping after this unit"):
+        assert not interrupt.deferred_pending()
+        os.kill(os.getpid(), signal.SIGINT)
+        time.sleep(0.05)                       # the handler runs at the next bytecode boundary
+        assert interrupt.deferred_pending()
+        assert not interrupt.pending()         # not the per-step flag: a closed loop inside goes on
+        with pytest.raises(KeyboardInterrupt):
+            os.kill(os.getpid(), signal.SIGINT)
+            time.sleep(0.5)
+    assert signal.getsignal(signal.SIGINT) is before and not interrupt.deferred_pending()
+    assert "stopping after this unit" in capsys.readouterr().err

@@ -366,35 +366,16 @@ class _InProcess:
     def run(self, runner_ref, cases, keep_logs, options):
         # SIGINT stops after the running case: a KeyboardInterrupt raised inside a case can be lost (a C
         # extension that clears a pending error while it tries overloads, as SWIG wrappers do), so the
-        # first SIGINT sets a flag checked between cases; a second one raises at once.
-        import signal
-        import threading
+        # first SIGINT is recorded and checked between cases; a second one raises at once.
+        from vessel_model import interrupt
 
-        hits = []
-
-        def on_sigint(signum, frame):
-            hits.append(signum)
-            if len(hits) > 1:
-                raise KeyboardInterrupt
-            print("interrupt: stopping after the running case (Ctrl-C again to stop now)", file=sys.stderr)
-
-        old = None
-        if threading.current_thread() is threading.main_thread():
-            from vessel_model import interrupt
-
-            cur = signal.getsignal(signal.SIGINT)
-            if cur is signal.default_int_handler or cur is interrupt.on_sigint:
-                old = signal.signal(signal.SIGINT, on_sigint)
-        try:
+        with interrupt.deferred("interrupt: stopping after the running case (Ctrl-C again to stop now)"):
             for case in cases:
-                if hits:
+                if interrupt.deferred_pending():
                     raise KeyboardInterrupt
                 yield case, execute_case(runner_ref, case.case_id, case.scenario, keep_logs, options)
-            if hits:
+            if interrupt.deferred_pending():
                 raise KeyboardInterrupt
-        finally:
-            if old is not None:
-                signal.signal(signal.SIGINT, old)
 
     def close(self):
         pass
