@@ -222,6 +222,13 @@ class AllocatorOptions:
         the filtered demand rate [N/s, N m/s mixed] with a peak hold.
     activity_hold_s : float
         Decay time [s] of that peak hold.
+    compiled : {"auto", "on", "off"}
+        Run the step as machine code (:mod:`allocation.compiled`: CasADi's C
+        code of it, compiled once per machine; the same numbers at half the
+        cost): ``"auto"`` when a C compiler and DAQP are there (otherwise the
+        CasADi function, the reason in ``AzimuthAllocator.compiled_note``),
+        ``"on"`` or an error, ``"off"`` never. The linearised formulation on
+        the ``daqp`` solver only (other plugins generate no C).
     """
 
     formulation: Formulation | str = Formulation.LINEARISED
@@ -246,9 +253,12 @@ class AllocatorOptions:
     spread_angle_rad: float = float(np.pi / 2)
     activity_ref_n_s: float = 40.0
     activity_hold_s: float = 10.0
+    compiled: str = "auto"
 
     def __post_init__(self):
         object.__setattr__(self, "formulation", _parse_formulation(self.formulation))
+        if self.compiled not in ("auto", "on", "off"):
+            raise ValueError(f"compiled: expected 'auto', 'on' or 'off', got {self.compiled!r}")
         if int(self.n_iter) != self.n_iter or self.n_iter < 1:
             raise ValueError(f"n_iter: expected an integer >= 1, got {self.n_iter!r}")
         if not (0.0 < self.trust_region <= 1.0):
@@ -463,6 +473,15 @@ class QPProblem:
 _BUILT: dict = {}
 
 
+def release_shared_steps() -> None:
+    """Forget the allocation steps shared between allocators (the next allocator builds its own again).
+
+    For hosts that must not have CasADi objects alive at interpreter exit (a Python FMU in a C host:
+    ``hil.fmu.slaves``); allocators that exist keep theirs.
+    """
+    _BUILT.clear()
+
+
 class AzimuthAllocator:
     """Thrust allocation for the azimuth thrusters of :class:`~vessel_model.VesselParams`.
 
@@ -526,8 +545,9 @@ class AzimuthAllocator:
         if built is None:
             self._build()
             _BUILT[key] = {"problem": self.problem, "plugin": self.plugin, "_conic": self._conic,
-                           "_solve_fn": self._solve_fn, **({"extended": self.extended} if hasattr(self, "extended")
-                                                            else {})}
+                           "_solve_fn": self._solve_fn, "_step_fn": self._step_fn,
+                           "compiled_note": self.compiled_note,
+                           **({"extended": self.extended} if hasattr(self, "extended") else {})}
             while len(_BUILT) > 16:
                 _BUILT.pop(next(iter(_BUILT)))
         else:
@@ -558,7 +578,10 @@ class AzimuthAllocator:
                 return ca.conic("azimuth_qp_ext", self.plugin, {"h": h_sp, "a": a_sp}, opts)
 
             self.extended = ExtendedQPProblem(q)
-            self._solve_fn = self.extended.step_function(factory)
+            self._solve_fn = self._step_fn = self.extended.step_function(factory)
+            self.compiled_note = "not compiled: the extended formulation runs as a CasADi function"
+            if self.options.compiled == "on":
+                raise ValueError(f"compiled='on': {self.compiled_note}")
             self._conic = self.extended.conic
             self._attach_buffers()
             return
@@ -582,11 +605,31 @@ class AzimuthAllocator:
             z = ca.fmin(ca.fmax(z_raw, lbz), ubz)
         self._solve_fn = ca.Function("azimuth_allocation", [r], [ca.vertcat(q.post(r, z_raw, lbz, ubz), memory)],
                                      ["r"], ["out"])
+        self._compile()
         self._attach_buffers()
+
+    def _compile(self):
+        """``_step_fn``: the compiled ``_solve_fn`` (option ``compiled``), else ``_solve_fn`` itself."""
+        self._step_fn, self.compiled_note = self._solve_fn, "off (option compiled='off')"
+        if self.options.compiled == "off":
+            return
+        if self.plugin != "daqp":
+            why = f"not compiled: the {self.plugin!r} solver generates no C (daqp does)"
+        else:
+            from .compiled import CompileError, compile_step
+            try:
+                self._step_fn, self.compiled_note = compile_step(self._solve_fn), "compiled"
+                return
+            except CompileError as exc:
+                why = f"not compiled: {exc}"
+        if self.options.compiled == "on":
+            raise ValueError(f"compiled='on': {why}")
+        log.info("thrust allocation: %s; the CasADi function runs instead", why)
+        self.compiled_note = why
 
     def _attach_buffers(self):
         """Fast call path: CasADi's buffer interface on the preallocated ``_raw`` and ``_out``."""
-        self._buf, self._trigger = self._solve_fn.buffer()
+        self._buf, self._trigger = self._step_fn.buffer()
         self._buf.set_arg(0, memoryview(self._raw))
         self._buf.set_res(0, memoryview(self._out))
 

@@ -240,20 +240,26 @@ def _plant_step_function(params: VesselParams, n_sub: int, wind: bool):
     """:func:`casadi_plant_step`, built once per process for each set of the constants it bakes in.
 
     The hull parameters are an input of the Function; what it holds as constants is the thruster set-up,
-    the wind coefficients and ``n_sub``: those are the key. (Building the graph costs some 40 ms, more
-    than simulating a minute; every :class:`Plant` calls the Function through a buffer of its own.)
+    the wind coefficients and ``n_sub``: those are the key. Building the graph costs some 30 ms, more
+    than simulating a minute; the cache keeps the Function serialised (0.4 ms to load) rather than the
+    object, so no CasADi object outlives the plants into the interpreter's exit (an FMU's embedded
+    interpreter finalises late, and freeing a Function then crashes it).
     """
+    import casadi as ca
+
     tp = params.thrusters
     key = (int(n_sub), bool(wind), np.asarray(tp.positions, dtype=float).tobytes(),
            float(tp.thrust_time_constant_s), float(tp.azimuth_rate_max_rad_s), float(tp.thrust_curve_min_n),
            float(tp.thrust_curve_max_n),
            np.asarray(params.wind.vector(), dtype=float).tobytes() if (wind and params.wind is not None) else b"")
-    fun = _STEP_FUNCTIONS.get(key)
-    if fun is None:
-        fun = _STEP_FUNCTIONS[key] = casadi_plant_step(params, n_sub, wind=wind)
+    text = _STEP_FUNCTIONS.get(key)
+    if text is None:
+        fun = casadi_plant_step(params, n_sub, wind=wind)
+        _STEP_FUNCTIONS[key] = fun.serialize()
         while len(_STEP_FUNCTIONS) > 16:
             _STEP_FUNCTIONS.pop(next(iter(_STEP_FUNCTIONS)))
-    return fun
+        return fun
+    return ca.Function.deserialize(text)
 
 
 def casadi_plant_step(params: VesselParams | None = None, n_sub: int = 1, wind: bool = False):

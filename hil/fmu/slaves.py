@@ -201,9 +201,13 @@ class TableSlave(Fmi2Slave):
         then crashes the process in its destructor. Freeing the core at
         fmi2Terminate, and keeping the slave free of reference cycles so that
         fmi2FreeInstance frees it at once, leaves nothing for that late
-        collection.
+        collection. The allocation steps that allocators share within a
+        process (:func:`allocation.qp.release_shared_steps`) go with it.
         """
+        from allocation.qp import release_shared_steps
+
         self.core = None
+        release_shared_steps()
 
     def do_step(self, current_time: float, step_size: float) -> bool:
         if self._refused:

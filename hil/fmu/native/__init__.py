@@ -153,10 +153,12 @@ def find_compiler(cc: str | None = None) -> str:
     BuildError
         It is not on the PATH.
     """
-    cc = cc or os.environ.get("CC", "gcc")
-    if shutil.which(cc) is None:
-        raise BuildError(f"C compiler {cc!r} not found (install gcc or set CC)")
-    return cc
+    from allocation.compiled import c_compiler
+
+    found = c_compiler(cc)
+    if found is None:
+        raise BuildError(f"C compiler {cc or os.environ.get('CC', 'gcc')!r} not found (install gcc or set CC)")
+    return found
 
 
 def compile_and_package(tmp: Path, src: Path, xml: str, out_dir: Path, model_identifier: str, cc: str, *,

@@ -58,12 +58,6 @@ def _mat(m) -> str:
     return "{ " + ", ".join(_arr(row) for row in m) + " }"
 
 
-def _casadi_folder():
-    import casadi
-
-    return Path(casadi.__file__).parent
-
-
 def _generate_casadi(loop, folder: Path) -> None:
     import casadi as ca
 
@@ -228,11 +222,13 @@ def build_native_control(out_dir, scenario_file=None, cc: str | None = None,
     from hil.fmu.control import DEFAULT_SCENARIO, MAX_STEP_S, SCENARIO_FILE, _bundle_scenario, control_table, \
         load_bundled_scenario
 
+    from allocation.compiled import CompileError, daqp_files
+
     cc = find_compiler(cc)
-    cas = _casadi_folder()
-    daqp = cas / "libdaqpstat.a"
-    if not daqp.is_file() or not (cas / "include" / "daqp" / "api.h").is_file():
-        raise BuildError(f"DAQP (libdaqpstat.a and include/daqp) not found in {cas}")
+    try:
+        daqp, daqp_include = daqp_files()
+    except CompileError as exc:
+        raise BuildError(str(exc)) from None
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     scenario_file = Path(scenario_file) if scenario_file else DEFAULT_SCENARIO
@@ -264,6 +260,6 @@ def build_native_control(out_dir, scenario_file=None, cc: str | None = None,
         (src / "mc_params.h").write_text(params_header(loop, table, guid, MAX_STEP_S))
         return compile_and_package(tmp, src, xml, out_dir, model_identifier, cc,
                                    flags=["-std=gnu99", "-DCASADI_SYMBOL_EXPORT="],
-                                   extra_includes=[f"-I{cas / 'include'}"],
+                                   extra_includes=[f"-I{daqp_include}"],
                                    inputs=[src / CONTROL_SOURCE.name, src / "mc_alloc.c", daqp],
                                    libs=["-lm", "-lpthread"], resources=[(res / SCENARIO_FILE, SCENARIO_FILE)])
