@@ -223,7 +223,7 @@ class AllocatorOptions:
     activity_hold_s : float
         Decay time [s] of that peak hold.
     compiled : {"auto", "on", "off"}
-        Run the step as machine code (:mod:`allocation.compiled`: CasADi's C
+        Run the step as machine code (:mod:`vessel_model.compiled`: CasADi's C
         code of it, compiled once per machine; the same numbers at half the
         cost): ``"auto"`` when a C compiler and DAQP are there (otherwise the
         CasADi function, the reason in ``AzimuthAllocator.compiled_note``),
@@ -616,7 +616,7 @@ class AzimuthAllocator:
         if self.plugin != "daqp":
             why = f"not compiled: the {self.plugin!r} solver generates no C (daqp does)"
         else:
-            from .compiled import CompileError, compile_step
+            from vessel_model.compiled import CompileError, compile_step
             try:
                 self._step_fn, self.compiled_note = compile_step(self._solve_fn), "compiled"
                 return

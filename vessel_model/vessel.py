@@ -140,12 +140,21 @@ class Plant:
         zero-copy buffer interface (about 10x faster per call); ``"numpy"``
         runs the same equations on Python floats. Both evaluate the functions
         of :mod:`vessel_model.dynamics` and agree to round-off.
+    compiled : {"auto", "on", "off"}
+        With the ``casadi`` backend: run the step as machine code
+        (:mod:`vessel_model.compiled`, the same numbers), when a C compiler is
+        there (``"auto"``; the reason otherwise in :attr:`compiled_note`),
+        or an error (``"on"``), or never (``"off"``).
     """
 
     def __init__(self, params: VesselParams | None = None, x0=None, current=None,
-                 alpha0=None, n_sub: int = 1, backend: str = "casadi"):
+                 alpha0=None, n_sub: int = 1, backend: str = "casadi", compiled: str = "auto"):
         if backend not in ("casadi", "numpy"):
             raise ValueError(f"unrecognized backend {backend!r}; expected 'casadi' or 'numpy'")
+        if compiled not in ("auto", "on", "off"):
+            raise ValueError(f"compiled: expected 'auto', 'on' or 'off', got {compiled!r}")
+        self.compiled = compiled
+        self.compiled_note = "off (numpy backend)"
         self.vessel = Vessel(params, current)
         self.params = self.vessel.params
         tp = self.params.thrusters
@@ -169,7 +178,7 @@ class Plant:
 
     def _setup_casadi(self, n: int) -> None:
         self._has_wind = self.params.wind is not None
-        fun = _plant_step_function(self.params, self.n_sub, self._has_wind)
+        fun, self.compiled_note = _plant_step_function(self.params, self.n_sub, self._has_wind, self.compiled)
         self._fun = fun  # keep the Function alive for the buffer
         self._buf, self._trigger = fun.buffer()
         self._in = [np.zeros(6), np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n),
@@ -236,14 +245,15 @@ class Plant:
 _STEP_FUNCTIONS: dict = {}
 
 
-def _plant_step_function(params: VesselParams, n_sub: int, wind: bool):
-    """:func:`casadi_plant_step`, built once per process for each set of the constants it bakes in.
+def _plant_step_function(params: VesselParams, n_sub: int, wind: bool, compiled: str = "off"):
+    """``(Function, note)``: :func:`casadi_plant_step`, built once per process for each set of its constants.
 
     The hull parameters are an input of the Function; what it holds as constants is the thruster set-up,
     the wind coefficients and ``n_sub``: those are the key. Building the graph costs some 30 ms, more
-    than simulating a minute; the cache keeps the Function serialised (0.4 ms to load) rather than the
-    object, so no CasADi object outlives the plants into the interpreter's exit (an FMU's embedded
-    interpreter finalises late, and freeing a Function then crashes it).
+    than simulating a minute. The cache keeps the Function serialised (0.4 ms to load) and the path of
+    its compiled library (``compiled`` not ``"off"``, :mod:`vessel_model.compiled`), not CasADi objects,
+    so none outlives the plants into the interpreter's exit (an FMU's embedded interpreter finalises
+    late, and freeing a Function then crashes it).
     """
     import casadi as ca
 
@@ -252,14 +262,30 @@ def _plant_step_function(params: VesselParams, n_sub: int, wind: bool):
            float(tp.thrust_time_constant_s), float(tp.azimuth_rate_max_rad_s), float(tp.thrust_curve_min_n),
            float(tp.thrust_curve_max_n),
            np.asarray(params.wind.vector(), dtype=float).tobytes() if (wind and params.wind is not None) else b"")
-    text = _STEP_FUNCTIONS.get(key)
-    if text is None:
+    entry = _STEP_FUNCTIONS.get(key)
+    if entry is None:
         fun = casadi_plant_step(params, n_sub, wind=wind)
-        _STEP_FUNCTIONS[key] = fun.serialize()
+        entry = _STEP_FUNCTIONS[key] = {"text": fun.serialize(), "library": None, "why": None}
         while len(_STEP_FUNCTIONS) > 16:
             _STEP_FUNCTIONS.pop(next(iter(_STEP_FUNCTIONS)))
-        return fun
-    return ca.Function.deserialize(text)
+    else:
+        fun = None
+    if compiled != "off":
+        from .compiled import CompileError, compiled_library, load
+        try:
+            if entry["library"] is None and entry["why"] is None:
+                fun = fun if fun is not None else ca.Function.deserialize(entry["text"])
+                entry["library"] = str(compiled_library(fun, daqp=False))
+            if entry["library"] is not None:
+                return load("plant_step", entry["library"]), "compiled"
+        except CompileError as exc:
+            entry["why"] = f"not compiled: {exc}"
+        if compiled == "on":
+            raise ValueError(f"compiled='on': {entry['why']}")
+        note = entry["why"]
+    else:
+        note = "off (option compiled='off')"
+    return (fun if fun is not None else ca.Function.deserialize(entry["text"])), note
 
 
 def casadi_plant_step(params: VesselParams | None = None, n_sub: int = 1, wind: bool = False):

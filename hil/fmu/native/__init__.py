@@ -153,7 +153,7 @@ def find_compiler(cc: str | None = None) -> str:
     BuildError
         It is not on the PATH.
     """
-    from allocation.compiled import c_compiler
+    from vessel_model.compiled import c_compiler
 
     found = c_compiler(cc)
     if found is None:

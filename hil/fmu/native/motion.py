@@ -222,7 +222,7 @@ def build_native_control(out_dir, scenario_file=None, cc: str | None = None,
     from hil.fmu.control import DEFAULT_SCENARIO, MAX_STEP_S, SCENARIO_FILE, _bundle_scenario, control_table, \
         load_bundled_scenario
 
-    from allocation.compiled import CompileError, daqp_files
+    from vessel_model.compiled import CompileError, daqp_files
 
     cc = find_compiler(cc)
     try:

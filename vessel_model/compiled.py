@@ -1,23 +1,25 @@
-"""The allocation step as machine code: CasADi's C code of the allocator's own step, compiled once per machine.
+"""CasADi Functions as machine code: CasADi's C code of a Function, compiled once per machine and loaded.
 
-:class:`allocation.AzimuthAllocator` builds its whole step (bounds, the
-``n_iter`` QP solves with DAQP, the exact achieved wrench) as one CasADi
-``Function`` of MX nodes. Evaluated by CasADi's virtual machine it costs about
-twice what the same step costs as C: CasADi generates that C (the native
-``MotionControl.fmu`` is built from it), so this module compiles it with the
-system's C compiler into a shared library, links DAQP statically from the
-``libdaqpstat.a`` CasADi's wheel ships, and loads it with
-``casadi.external``. Same inputs and outputs, same solver, same numbers
-(``tests/test_allocation_compiled.py`` checks them equal).
+The closed loop's two CasADi steps run every control step: the allocator's
+(:class:`allocation.AzimuthAllocator`: bounds, the ``n_iter`` QP solves with
+DAQP, the exact achieved wrench; one ``Function`` of MX nodes) and the
+plant's (:class:`vessel_model.Plant`: actuators and RK4, SX). Evaluated by
+CasADi's virtual machines they cost several times what the same step costs
+as C. CasADi generates that C (the native FMUs are built from it), so this
+module compiles it with the system's C compiler into a shared library (DAQP
+linked statically from the ``libdaqpstat.a`` CasADi's wheel ships, when the
+Function solves QPs) and loads it with ``casadi.external``. Same inputs and
+outputs, same solver, same numbers (``tests/test_compiled_steps.py`` checks
+them equal, bit for bit).
 
 The library is cached by the SHA-256 of the generated source, the flags
-and the CasADi version, in ``$SEMANTIC_LOOKOUT_CACHE/allocation`` (default
+and the CasADi version, in ``$SEMANTIC_LOOKOUT_CACHE/compiled`` (default
 ``$XDG_CACHE_HOME/semantic-lookout`` or ``~/.cache/semantic-lookout``): a
 machine compiles each formulation once (about 0.7 s), processes and campaign
 workers load it. Without a compiler, without DAQP or with an unwritable
-cache, :func:`compile_step` returns None with the reason and the allocator
-keeps the MX function (option ``compiled``: ``"auto"``; ``"on"`` makes that
-an error, ``"off"`` never compiles).
+cache, :func:`compile_step` raises :class:`CompileError` with the reason, and
+the callers keep the CasADi function (their option ``compiled``: ``"auto"``;
+``"on"`` makes that an error, ``"off"`` never compiles).
 """
 from __future__ import annotations
 
@@ -30,7 +32,7 @@ from pathlib import Path
 
 import casadi as ca
 
-__all__ = ["c_compiler", "daqp_files", "cache_dir", "compile_step", "CompileError"]
+__all__ = ["c_compiler", "daqp_files", "cache_dir", "compile_step", "compiled_library", "load", "CompileError"]
 
 
 class CompileError(RuntimeError):
@@ -65,11 +67,11 @@ def cache_dir() -> Path:
         base = Path(root)
     else:
         base = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "semantic-lookout"
-    return base / "allocation"
+    return base / "compiled"
 
 
-def compile_step(fn: ca.Function, cc: str | None = None) -> ca.Function:
-    """``fn`` (a CasADi Function whose conic solves use DAQP) compiled to machine code and loaded.
+def compile_step(fn: ca.Function, cc: str | None = None, daqp: bool = True) -> ca.Function:
+    """``fn`` compiled to machine code and loaded; ``daqp``: link DAQP (a Function with DAQP conic solves).
 
     Returns
     -------
@@ -81,9 +83,22 @@ def compile_step(fn: ca.Function, cc: str | None = None) -> ca.Function:
     CompileError
         No C compiler, no DAQP, a compilation that failed, or a cache folder that cannot be written.
     """
-    lib, inc = daqp_files()
+    return load(fn.name(), compiled_library(fn, cc, daqp))
+
+
+def load(name: str, library: Path) -> ca.Function:
+    """The Function ``name`` of a library made by :func:`compiled_library`."""
+    try:
+        return ca.external(name, str(library))
+    except Exception as exc:  # a damaged cache file: say which, so it can be removed
+        raise CompileError(f"loading {library} failed ({exc}); remove the file to compile again") from None
+
+
+def compiled_library(fn: ca.Function, cc: str | None = None, daqp: bool = True) -> Path:
+    """The shared library of ``fn`` in the cache (compiled now if it is not there yet); see :func:`compile_step`."""
+    lib, inc = daqp_files() if daqp else (None, None)
     name = fn.name()
-    with tempfile.TemporaryDirectory(prefix="alloc_c_") as tmp:
+    with tempfile.TemporaryDirectory(prefix="casadi_c_") as tmp:
         gen = ca.CodeGenerator(f"{name}.c", {"with_header": False})
         gen.add(fn)
         gen.generate(tmp + os.sep)
@@ -91,7 +106,7 @@ def compile_step(fn: ca.Function, cc: str | None = None) -> ca.Function:
         text = src.read_bytes()
         flags = ["-shared", "-fPIC", "-O2"]
         key = hashlib.sha256(b"\0".join([text, " ".join(flags).encode(), ca.__version__.encode(),
-                                         str(lib.stat().st_size).encode()])).hexdigest()[:24]
+                                         str(lib.stat().st_size if lib else 0).encode()])).hexdigest()[:24]
         folder = cache_dir()
         target = folder / f"{name}-{key}.so"
         if not target.is_file():        # compiled here before: loading it needs no compiler
@@ -105,10 +120,11 @@ def compile_step(fn: ca.Function, cc: str | None = None) -> ca.Function:
                 raise CompileError(f"cache folder {folder}: {exc.strerror or exc} (set SEMANTIC_LOOKOUT_CACHE "
                                    "to a writable folder)") from None
             part = Path(tmp) / target.name
-            cmd = [compiler, *flags, f"-I{inc}", str(src), str(lib), "-lm", "-o", str(part)]
+            cmd = [compiler, *flags, *([f"-I{inc}"] if inc else []), str(src), *([str(lib)] if lib else []), "-lm",
+                   "-o", str(part)]
             proc = subprocess.run(cmd, capture_output=True, text=True)
             if proc.returncode != 0:
-                raise CompileError(f"compiling the allocation step failed:\n{' '.join(cmd)}\n{proc.stderr[-2000:]}")
+                raise CompileError(f"compiling {name} failed:\n{' '.join(cmd)}\n{proc.stderr[-2000:]}")
             try:
                 # another process may compile the same step at the same time: the rename is atomic
                 fd, staged = tempfile.mkstemp(dir=folder, suffix=".so.part")
@@ -118,7 +134,4 @@ def compile_step(fn: ca.Function, cc: str | None = None) -> ca.Function:
             except OSError as exc:
                 raise CompileError(f"cache folder {folder}: {exc.strerror or exc} (set SEMANTIC_LOOKOUT_CACHE "
                                    "to a writable folder)") from None
-    try:
-        return ca.external(name, str(target))
-    except Exception as exc:  # a damaged cache file: say which, so it can be removed
-        raise CompileError(f"loading {target} failed ({exc}); remove the file to compile again") from None
+    return target

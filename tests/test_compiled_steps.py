@@ -1,5 +1,5 @@
-"""The allocation step as machine code (allocation.compiled): same numbers as the CasADi function, cached, and a
-clear fallback when there is no compiler."""
+"""The allocation and plant steps as machine code (vessel_model.compiled): the numbers of the CasADi functions,
+bit for bit, a cache that another process loads without a compiler, and a clear fallback without one."""
 from __future__ import annotations
 
 import os
@@ -12,7 +12,8 @@ import pytest
 
 from allocation import AllocationMode, AzimuthAllocator
 from allocation import qp as qp_module
-from vessel_model import milliampere
+from vessel_model import Plant, milliampere
+from vessel_model import vessel as vessel_module
 
 ROOT = Path(__file__).resolve().parents[1]
 DT = 0.05
@@ -20,8 +21,9 @@ DT = 0.05
 
 @pytest.fixture
 def fresh_builds(monkeypatch):
-    """No step shared from earlier allocators of this process (each allocator here builds its own)."""
+    """No step shared from earlier allocators or plants of this process (each here builds its own)."""
     monkeypatch.setattr(qp_module, "_BUILT", {})
+    monkeypatch.setattr(vessel_module, "_STEP_FUNCTIONS", {})
 
 
 def _history(alloc, taus, modes):
@@ -53,7 +55,7 @@ def test_compiled_step_gives_the_numbers_of_the_casadi_function(fresh_builds):
 def test_the_library_is_cached_and_reused_by_another_process(tmp_path, fresh_builds, monkeypatch):
     monkeypatch.setenv("SEMANTIC_LOOKOUT_CACHE", str(tmp_path / "cache"))
     AzimuthAllocator(milliampere(), DT, compiled="on")
-    libs = list((tmp_path / "cache" / "allocation").glob("azimuth_allocation-*.so"))
+    libs = list((tmp_path / "cache" / "compiled").glob("azimuth_allocation-*.so"))
     assert len(libs) == 1
     stamp = libs[0].stat().st_mtime_ns
     code = ("import sys; from allocation import AzimuthAllocator; from vessel_model import milliampere; "
@@ -88,3 +90,34 @@ def test_an_unwritable_cache_falls_back_with_the_folder_named(tmp_path, fresh_bu
     a = AzimuthAllocator(milliampere(), DT)
     assert a._step_fn is a._solve_fn and str(blocker) in a.compiled_note
     assert "SEMANTIC_LOOKOUT_CACHE" in a.compiled_note
+
+
+@pytest.mark.parametrize("wind", [False, True])
+def test_compiled_plant_step_gives_the_numbers_of_the_casadi_function(fresh_builds, wind):
+    """Random thrust and azimuth commands (and a gusting wind): states, thrusts, azimuths, wrench equal."""
+    params = milliampere()
+    compiled = Plant(params, current=[0.1, -0.05], n_sub=2, compiled="on")
+    plain = Plant(params, current=[0.1, -0.05], n_sub=2, compiled="off")
+    assert compiled.compiled_note == "compiled" and plain.compiled_note.startswith("off")
+    rng = np.random.default_rng(3)
+    for k in range(2000):
+        inputs = {"f_cmd": rng.uniform(-300.0, 500.0, 4), "alpha_cmd": rng.uniform(-np.pi, np.pi, 4)}
+        if wind:
+            inputs["wind"] = np.array([8.0 + 2.0 * np.sin(0.01 * k), 1.0])
+        a, b = compiled.step(0.05 * k, 0.05, inputs), plain.step(0.05 * k, 0.05, inputs)
+        for name in ("x", "f", "alpha", "tau"):
+            np.testing.assert_array_equal(a[name], b[name], err_msg=f"{name} at step {k}")
+    assert np.hypot(*a["x"][:2]) > 1.0, "the hull moved"
+
+
+def test_plant_without_a_compiler_runs_the_casadi_function(tmp_path, fresh_builds, monkeypatch):
+    monkeypatch.setenv("SEMANTIC_LOOKOUT_CACHE", str(tmp_path / "empty"))
+    monkeypatch.setenv("CC", "no-such-compiler")
+    p = Plant(milliampere())
+    assert "not compiled" in p.compiled_note and "no-such-compiler" in p.compiled_note
+    out = p.step(0.0, 0.05, {"f_cmd": np.full(4, 100.0), "alpha_cmd": np.zeros(4)})
+    assert out["f"][0] > 0.0
+    with pytest.raises(ValueError, match="compiled='on'.*install gcc or set CC"):
+        Plant(milliampere(), compiled="on")
+    with pytest.raises(ValueError, match="compiled: expected 'auto', 'on' or 'off'"):
+        Plant(milliampere(), compiled="maybe")
