@@ -638,6 +638,8 @@ class AzimuthAllocator:
         :class:`QPProblem`. Tests replace it to inject a failing solver."""
         self._out[:] = np.nan
         self._trigger()
+        if self._buf.ret():            # the compiled step reports a failed solve by its return flag
+            raise RuntimeError(f"the allocation step returned flag {self._buf.ret()}")
         return self._out
 
     # ------------------------------------------------------------------ state
