@@ -48,10 +48,11 @@ earlier frame. At ``t_frame + latency`` the new choice replaces the current
 order only if it beats it by the margin (hysteresis)::
 
     scores (selectors with ``standoffs``, e.g. the oracle): s = (predicted standoff
-        ``oracle_horizon_s`` after the frame - standoff at the frame) / (U H),
+        ``oracle_horizon_s`` into the new maneuver, i.e. latency + H after the
+        frame, - standoff at the frame) / (U H),
         the relief as a fraction of the distance the fallback can cover in the
         horizon (U the fallback speed, H the horizon), in [-1, 1]; s_cur = that
-        of the current order continued (the predictor's phase A extended)
+        of the current order continued to the same time (the predictor's phase A extended)
     others (a VLM): s = the decision's confidence in [0, 1] (None counts as 0),
         s_cur = the confidence of the decision being executed
     replace  iff  s_new - s_cur > replan_margin      (margin in [0, 1])
@@ -350,8 +351,10 @@ class Supervisor:
         """A :class:`hil.fallback.predict.TrackPredictor` for a frame (dynamics-aware candidates)."""
         from hil.fallback.predict import TrackPredictor
         v = np.zeros(2) if nu is None else np.asarray(nu, dtype=float)[:2]
-        pred = TrackPredictor(v, self._latency_guess(), phase_a=phase_a, speed_m_s=self.fallback_speed_m_s,
-                              horizon_s=max(60.0, self.config.oracle_horizon_s))
+        # the oracle scores its horizon from the decision's arrival (lookout.risk.maneuver_start_s)
+        lat = self._latency_guess()
+        pred = TrackPredictor(v, lat, phase_a=phase_a, speed_m_s=self.fallback_speed_m_s,
+                              horizon_s=lat + max(60.0, self.config.oracle_horizon_s))
         pred.turn_lookahead_delay_s = self._latency_guess() + float(self.config.replan_period_s or 0.0)
         return pred
 
@@ -452,18 +455,20 @@ class Supervisor:
         sel = self._selector_used
         from hil.fallback.predict import TrackPredictor
         v = np.zeros(2) if self._nu is None else self._nu[:2]
+        lat = self._latency_guess()
         H = float(sel.horizon_s)
-        pred = TrackPredictor(v, H, phase_a=phase_a, speed_m_s=self.fallback_speed_m_s, horizon_s=H)
+        T = lat + H  # the new choice is scored H into its maneuver, which starts at the decision (lat)
+        pred = TrackPredictor(v, T, phase_a=phase_a, speed_m_s=self.fallback_speed_m_s, horizon_s=T)
         hz = np.asarray(sel.hazards_body_m, dtype=float).reshape(-1, 2)
-        x = pred.anchor_body_m  # where the current order puts the vessel after the horizon
+        x = pred.anchor_body_m  # where the current order puts the vessel at that time
         best = float(np.min(np.hypot(hz[:, 0] - x[0], hz[:, 1] - x[1])))
         if self._turning(phase_a):
-            turn = TrackPredictor(v, self._latency_guess(), phase_a=phase_a, speed_m_s=self.fallback_speed_m_s,
-                                  horizon_s=max(60.0, H))
+            turn = TrackPredictor(v, lat, phase_a=phase_a, speed_m_s=self.fallback_speed_m_s,
+                                  horizon_s=lat + max(60.0, H))
             phi = float(self.candidate_params.get("phi_max_rad", math.radians(35.0)))
-            t, _, _, look = turn.turn_tracks([float(phase_a["heading"])], self._latency_guess()
+            t, _, _, look = turn.turn_tracks([float(phase_a["heading"])], lat
                                              + float(self.config.replan_period_s or 0.0), phi)
-            xl = np.array([np.interp(H, t, look[0, :, i]) for i in (0, 1)])
+            xl = np.array([np.interp(T, t, look[0, :, i]) for i in (0, 1)])
             best = max(best, float(np.min(np.hypot(hz[:, 0] - xl[0], hz[:, 1] - xl[1]))))
         return self._normalise(best, sel)
 

@@ -32,7 +32,8 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = ["anomaly_speed_m_s", "position_along", "standoff", "separation_change",
-           "min_standoff", "track_position", "maneuver_positions", "maneuver_relief", "candidate_standoffs"]
+           "min_standoff", "track_position", "maneuver_positions", "maneuver_relief", "candidate_standoffs",
+           "maneuver_start_s"]
 
 
 def anomaly_speed_m_s() -> float:
@@ -223,6 +224,20 @@ def maneuver_relief(candidates, choice_id: int, hazard, t, speed_m_s: float | No
     x = maneuver_positions(candidates, choice_id, np.concatenate([[0.0], tt]), speed_m_s)
     d = np.hypot(x[:, 0] - h[0], x[:, 1] - h[1])
     return d[1:] - d[0]
+
+
+def maneuver_start_s(candidates) -> float:
+    """When a set's maneuvers start, from its frame [s]: the decision's arrival.
+
+    The paper's straight set starts every maneuver at the frame (0: the
+    kinematic model has no decision latency); a dynamics-aware set at its
+    predicted turn-in time ``params["t_anchor_s"]`` (the decision latency:
+    until then every choice, station keeping included, follows the same
+    track). A horizon "H seconds of maneuver" is ``maneuver_start_s + H``
+    seconds after the frame for both models.
+    """
+    t = (candidates.params or {}).get("t_anchor_s")
+    return 0.0 if t is None else max(0.0, float(t))
 
 
 def candidate_standoffs(candidates, hazards, horizon: float, speed_m_s: float | None = None) -> dict:

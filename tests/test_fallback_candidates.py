@@ -63,13 +63,15 @@ def test_oracle_and_relief_use_the_predicted_track(dyn):
     hz = np.array([[17.19, 9.44]])
     o = get_selector("oracle", hazards_body_m=hz, horizon_s=30.0)
     sd = o.standoffs(cs)
-    x0 = maneuver_positions(cs, 0, 30.0)[0]
-    want = [np.interp(30.0, cs.station_track_t_s, cs.station_track_body_m[:, i]) for i in (0, 1)]
+    T = cs.params["t_anchor_s"] + 30.0   # 30 s into the maneuver, which starts when the decision arrives
+    assert cs.params["t_anchor_s"] > 0 and o.score_time_s(cs) == T
+    x0 = maneuver_positions(cs, 0, T)[0]
+    want = [np.interp(T, cs.station_track_t_s, cs.station_track_body_m[:, i]) for i in (0, 1)]
     np.testing.assert_allclose(x0, want, atol=1e-12)
-    assert x0[0] > 0.2                   # station keeping from 2 kn: still ahead of the alert pose after 30 s
+    assert x0[0] > 0.1                   # station keeping from 2 kn: still ahead of the alert pose then
     assert sd[0] == pytest.approx(float(np.hypot(*(hz[0] - x0))))
     c = cs.candidates[0]
-    xc = maneuver_positions(cs, c.id, 30.0)[0]
+    xc = maneuver_positions(cs, c.id, T)[0]
     assert sd[c.id] == pytest.approx(float(np.hypot(*(hz[0] - xc))))
     best = o.choose(cs)
     assert sd[best] >= max(sd.values()) - 1e-12
@@ -150,3 +152,51 @@ def test_safety_first_oracle_never_trades_the_near_term():
     assert get_selector("oracle", hazards_body_m=hz, horizon_s=60.0).choose(cs) == 1   # the far term only
     assert SafetyFirstOracle(hz, horizon_s=30.0).choose(cs) == 2
     assert SafetyFirstOracle(hz, horizon_s=30.0).select(cs).selector == "oracle-safe"
+
+
+def _synthetic_set(t, tracks, t_anchor_s=None):
+    from lookout.candidate_set import Candidate
+    cands = []
+    for cid, tr in enumerate(tracks, start=1):
+        tr = np.asarray(tr, dtype=float)
+        cands.append(Candidate(id=cid, endpoint_body_m=tr[-1], endpoint_px=np.zeros(2), polyline_body_m=tr,
+                               polyline_px=np.zeros((len(t), 2)), min_clearance_px=50.0, anchor_body_m=tr[1],
+                               track_t_s=np.asarray(t, dtype=float)))
+    params = {"model": "dynamics"}
+    if t_anchor_s is not None:
+        params["t_anchor_s"] = t_anchor_s
+    return CandidateSet(candidates=tuple(cands), image_size=(160, 90), params=params,
+                        station_track_body_m=np.zeros((len(t), 2)), station_track_t_s=np.asarray(t, dtype=float))
+
+
+def test_oracle_horizon_counts_from_the_decision():
+    """Every choice follows the same track until the decision arrives (t_anchor_s): the oracle's horizon is time
+    into the maneuver, so a latency as long as the horizon does not leave every score equal (station keeping by
+    the tie rule)."""
+    from hil.fallback.selectors import SafetyFirstOracle
+    t = np.array([0.0, 30.0, 60.0, 90.0])
+    # hazard 20 m ahead; the decision arrives at 30 s; 1 then backs away 12 m in 30 s, 2 goes on toward it
+    c1 = [[0, 0], [0, 0], [-12, 0], [-20, 0]]
+    c2 = [[0, 0], [0, 0], [6, 0], [10, 0]]
+    hz = np.array([[20.0, 0.0]])
+    cs = _synthetic_set(t, [c1, c2], t_anchor_s=30.0)
+    o = get_selector("oracle", hazards_body_m=hz, horizon_s=30.0)
+    assert o.score_time_s(cs) == 60.0
+    assert o.standoffs(cs) == pytest.approx({0: 20.0, 1: 32.0, 2: 14.0})
+    assert o.choose(cs) == 1
+    assert SafetyFirstOracle(hz, horizon_s=30.0).choose(cs) == 1     # not worse at 30 s into the leg, best at 60 s
+    # counted from the frame (a set without t_anchor_s: the paper's kinematics start at the frame), all tie at 30 s
+    flat = _synthetic_set(t, [c1, c2])
+    assert o.score_time_s(flat) == 30.0
+    assert o.standoffs(flat) == pytest.approx({0: 20.0, 1: 20.0, 2: 20.0}) and o.choose(flat) == 0
+
+
+def test_straight_set_scores_from_the_frame(frame):
+    r, mask = frame
+    cs = generate_candidates(mask, r.camera, k=8)
+    hz = np.array([[17.19, 9.44]])
+    o = get_selector("oracle", hazards_body_m=hz, horizon_s=30.0)
+    assert o.score_time_s(cs) == 30.0
+    from lookout.risk import min_standoff
+    want = min_standoff(np.array([4.0, 0.0]), np.array([c.endpoint_body_m for c in cs]), hz, 30.0)
+    np.testing.assert_allclose([o.standoffs(cs)[c.id] for c in cs], want)

@@ -25,7 +25,7 @@ from lookout.candidates import generate_candidates
 from lookout.clearance import banded_water, water_clearance
 from lookout.scenes import load_scene, render_scene
 from lookout.segmentation import ClassicalSegmenter
-from lookout.selector import get_selector
+from lookout.risk import candidate_standoffs
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -113,5 +113,7 @@ def test_redecision_matches_pinned_and_reference(frames, k):
     np.testing.assert_allclose([c.endpoint_body_m for c in fast.candidates[:3]], ends, atol=1e-3)
     np.testing.assert_allclose([c.min_clearance_px for c in fast.candidates[:3]], minc, atol=1e-3)
     np.testing.assert_allclose(fast.candidates[0].polyline_body_m[-1], track_end, atol=1e-3)
-    oracle = get_selector("oracle", hazards_body_m=world_to_body(hazard_n[None], pose), horizon_s=30.0)
-    assert oracle.select(fast).choice_id == choice
+    # the pinned choice: the largest standoff 30 s after the frame (the oracle's score when it was recorded; the
+    # oracle now counts its horizon from the decision's arrival, lookout.risk.maneuver_start_s)
+    d = candidate_standoffs(fast, world_to_body(hazard_n[None], pose), 30.0, 0.5144)
+    assert max(d, key=lambda c: (d[c], -c)) == choice

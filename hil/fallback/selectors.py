@@ -1,9 +1,10 @@
 """A ground-truth selector for dynamics-aware candidates that does not trade the near term for the far.
 
 ``oracle-safe`` (simulation and evaluation only, like ``oracle``): among 0 and
-the candidates whose predicted standoff ``horizon_s`` (30 s) after the frame
+the candidates whose predicted standoff ``horizon_s`` (30 s) into the maneuver
 is not below station keeping's, the one with the largest predicted standoff
-``late_horizon_s`` (60 s) after it; ties to the smaller id. With straight
+``late_horizon_s`` (60 s) into it (both counted from the decision's arrival,
+as the ``oracle``'s horizon); ties to the smaller id. With straight
 candidates the predictions are the paper's kinematics; with dynamics-aware
 ones (``candidates.model: dynamics``) the predicted tracks
 (:func:`lookout.risk.candidate_standoffs`). Why: the paper's oracle looks 30 s
@@ -34,7 +35,8 @@ class SafetyFirstOracle(Oracle):
         self.late_horizon_s = float(late_horizon_s)
 
     def choose(self, candidates):
-        near = candidate_standoffs(candidates, self.hazards_body_m, self.horizon_s, self.speed_m_s)
-        late = candidate_standoffs(candidates, self.hazards_body_m, self.late_horizon_s, self.speed_m_s)
+        near = candidate_standoffs(candidates, self.hazards_body_m, self.score_time_s(candidates), self.speed_m_s)
+        late = candidate_standoffs(candidates, self.hazards_body_m, self.score_time_s(candidates, self.late_horizon_s),
+                                   self.speed_m_s)
         ok = [k for k in near if near[k] >= near[0] - 1e-9]
         return max(ok, key=lambda k: (late[k], -k))

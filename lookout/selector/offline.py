@@ -14,9 +14,9 @@ name                choice
 ``forward``         largest endpoint x in {b}
 ``clearance``       largest minimum clearance along the path [px]
 ``oracle``          largest standoff from the known hazards (the nearest one
-                    counts) after ``horizon_s`` = 30 s at 1 kn, 0 included
-                    (station keeping stays at the anchor); simulation and
-                    evaluation only
+                    counts) ``horizon_s`` = 30 s into the maneuver at 1 kn,
+                    0 included (station keeping stays at the anchor);
+                    simulation and evaluation only
 ==================  ===========================================================
 """
 from __future__ import annotations
@@ -26,7 +26,7 @@ import time
 import numpy as np
 
 from lookout.candidate_set import CandidateSet
-from lookout.risk import candidate_standoffs
+from lookout.risk import candidate_standoffs, maneuver_start_s
 
 from .decision import Decision, FallbackReason
 
@@ -105,7 +105,14 @@ class Oracle(OfflineSelector):
     hazards_body_m : array_like, shape (J, 2) or (2,)
         Hazard points on the water plane in {b} at the alert pose [m]; at least one.
     horizon_s : float
-        Horizon H [s] (30 s).
+        Horizon H [s] (30 s): H seconds of maneuver, counted from when the
+        maneuvers start (:func:`lookout.risk.maneuver_start_s`): the frame for
+        the paper's straight set (the paper's kinematics: at rest at the
+        anchor, no latency), the predicted turn-in time (the decision's
+        arrival) for a dynamics-aware set. Counted from the frame instead, a
+        latency close to H would leave every choice on the same track until
+        the horizon (all scores equal, station keeping by the tie rule), and
+        any latency would cut the time a leg has to gain by it.
     speed_m_s : float, optional
         Maneuver speed [m/s]; default the vessel's anomaly speed (1 kn).
 
@@ -129,9 +136,14 @@ class Oracle(OfflineSelector):
         self.horizon_s = float(horizon_s)
         self.speed_m_s = speed_m_s
 
+    def score_time_s(self, candidates: CandidateSet, horizon_s: float | None = None) -> float:
+        """When the standoff is scored, from the frame [s]: the maneuvers' start plus the horizon."""
+        return maneuver_start_s(candidates) + float(self.horizon_s if horizon_s is None else horizon_s)
+
     def standoffs(self, candidates: CandidateSet) -> dict:
-        """``{id: standoff after horizon_s [m]}`` for 0 and every candidate (predicted tracks when the set has them)."""
-        return candidate_standoffs(candidates, self.hazards_body_m, self.horizon_s, self.speed_m_s)
+        """``{id: standoff horizon_s into the maneuver [m]}`` for 0 and every candidate (predicted tracks when the
+        set has them; :meth:`score_time_s`)."""
+        return candidate_standoffs(candidates, self.hazards_body_m, self.score_time_s(candidates), self.speed_m_s)
 
     def choose(self, candidates):
         d = self.standoffs(candidates)
