@@ -376,6 +376,40 @@ def gate_lines(pixels, visible, water, clearance, d_min_px: float):
     return keep, first, min_clear
 
 
+def _gate_raw_lines(lines, camera: Camera, water, clearance, d_min_px: float):
+    """:func:`gate_lines` of the raw lines, projecting the full lines only of those whose endpoint passes.
+
+    A line passes the gate only if its endpoint is visible, on water and at
+    least ``d_min_px`` from non-water (the endpoint is always in the gated
+    segment), so the endpoints are checked first and the lines are projected
+    and gated for the survivors only (about a third of the work on the shipped
+    scenes). The projection is row-wise, so every value is the one the full
+    projection gives.
+
+    Returns
+    -------
+    end_pix, end_vis : ndarray, shapes (n, 2) and (n,)
+        Endpoint pixels and visibility of every line.
+    idx : ndarray of int
+        Lines that pass the gate, increasing.
+    pix : ndarray, shape (len(idx), N_l, 2)
+        Their projected samples.
+    first, min_clear : ndarray, shape (len(idx),)
+        Their first visible sample and smallest clearance (as :func:`gate_lines`).
+    """
+    h, w = water.shape
+    end_pix, end_vis = camera.project(lines[:, -1])
+    with np.errstate(invalid="ignore"):
+        uu = np.clip(np.where(end_vis, np.rint(end_pix[:, 0]), 0), 0, w - 1).astype(np.intp)
+        vv = np.clip(np.where(end_vis, np.rint(end_pix[:, 1]), 0), 0, h - 1).astype(np.intp)
+    flat = vv * w + uu
+    ok = end_vis & np.asarray(water).ravel()[flat] & (np.asarray(clearance).ravel()[flat] >= d_min_px)
+    cand = np.flatnonzero(ok)
+    pix, vis = camera.project(lines[cand])
+    keep, first, min_clear = gate_lines(pix, vis, water, clearance, d_min_px)
+    return end_pix, end_vis, cand[keep], pix[keep], first[keep], min_clear[keep]
+
+
 def generate_candidates(water_mask, camera: Camera, *, clearance=None, predictor=None, **params) -> CandidateSet:
     """Gated, thinned candidate maneuvers for one frame.
 
@@ -418,19 +452,17 @@ def generate_candidates(water_mask, camera: Camera, *, clearance=None, predictor
     w, h, water, clearance = _prepare(water_mask, camera, clearance, p)
 
     ends, lines = _raw_lines(p)
-    pix, vis = camera.project(lines)
-    keep, first, min_clear = gate_lines(pix, vis, water, clearance, p.d_min_px)
+    _, end_vis, idx, pix, first, min_clear = _gate_raw_lines(lines, camera, water, clearance, p.d_min_px)
 
-    idx = np.flatnonzero(keep)
-    order = idx[farthest_point_thinning(pix[idx, -1], p.k, p.delta_px)]
+    sel = farthest_point_thinning(pix[:, -1], p.k, p.delta_px)   # positions in idx
     cands = []
-    for cid, i in enumerate(order, start=1):
-        k0 = int(first[i])
-        cands.append(Candidate(id=cid, endpoint_body_m=ends[i].copy(), endpoint_px=pix[i, -1].copy(),
-                               polyline_body_m=lines[i].copy(), polyline_px=pix[i, k0:].copy(),
-                               min_clearance_px=float(min_clear[i]), first_visible=k0))
+    for cid, j in enumerate(sel, start=1):
+        i, k0 = int(idx[j]), int(first[j])
+        cands.append(Candidate(id=cid, endpoint_body_m=ends[i].copy(), endpoint_px=pix[j, -1].copy(),
+                               polyline_body_m=lines[i].copy(), polyline_px=pix[j, k0:].copy(),
+                               min_clearance_px=float(min_clear[j]), first_visible=k0))
     info = p.to_dict(image_height=h)
-    info["n_visible_endpoints"] = int(vis[:, -1].sum())
+    info["n_visible_endpoints"] = int(end_vis.sum())
     info["n_survivors"] = int(len(idx))
     return CandidateSet(candidates=tuple(cands), image_size=(w, h), d_min_px=float(p.d_min_px), params=info)
 
@@ -471,10 +503,8 @@ def _generate_dynamics(water_mask, camera: Camera, clearance, predictor, p: Cand
     # the survivors' endpoints; the first POOL_FACTOR * K of that order are predicted and gated on their
     # tracks; the survivors of both gates are thinned to K (the FPS prefix is what thinning would pick first)
     ends_all, lines = _raw_lines(q)
-    lpix, lvis = camera.project(lines)
-    pre, _, _ = gate_lines(lpix, lvis, water, clearance, p.d_min_px)
-    pre_idx = np.flatnonzero(pre)
-    pool = pre_idx[farthest_point_thinning(lpix[pre_idx, -1], POOL_FACTOR * max(p.k, 1), p.delta_px)]
+    end_pix, end_vis, pre_idx, pre_pix, _, _ = _gate_raw_lines(lines, camera, water, clearance, p.d_min_px)
+    pool = pre_idx[farthest_point_thinning(pre_pix[:, -1], POOL_FACTOR * max(p.k, 1), p.delta_px)]
     ends = ends_all[pool]
     pred = predictor.predict(ends)
     tracks = np.asarray(pred.tracks_body_m, dtype=float)
@@ -483,8 +513,8 @@ def _generate_dynamics(water_mask, camera: Camera, clearance, predictor, p: Cand
         raise ValueError(f"predictor: expected tracks of shape {(len(ends), len(t_s), 2)}, got {tracks.shape}")
     pix, vis = camera.project(tracks)
     keep, first, min_clear = gate_lines(pix, vis, water, clearance, p.d_min_px)
-    epx = lpix[pool, -1]
-    evis = lvis[:, -1]
+    epx = end_pix[pool]
+    evis = end_vis
     idx = np.flatnonzero(keep)
     order = idx[farthest_point_thinning(epx[idx], p.k, p.delta_px)]
     cands = []
@@ -509,7 +539,7 @@ def _generate_dynamics(water_mask, camera: Camera, clearance, predictor, p: Cand
     info["anchor_body_m"] = anchor.tolist()
     info["t_anchor_s"] = float(pred.t_anchor_s)
     info["n_visible_endpoints"] = int(evis.sum())
-    info["n_straight_survivors"] = int(pre.sum())
+    info["n_straight_survivors"] = int(len(pre_idx))
     info["n_predicted"] = int(len(pool))
     info["n_survivors"] = int(len(idx))
     info["n_turn_primitives"] = len(p.turn_primitives_deg)

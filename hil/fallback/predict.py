@@ -139,6 +139,10 @@ def simulate_phase(model: ReducedModel, p, v, psi, mode: str, duration_s: float,
     """
     dt = model.dt_s if dt_s is None else float(dt_s)
     steps = int(round(duration_s / dt))
+    if len(p) == 1:
+        return _simulate_one(model, p, v, psi, mode, dt, steps, station=station, heading=heading, wa=wa, wb=wb,
+                             speed_m_s=speed_m_s, finished=finished, record_every=record_every,
+                             with_heading=with_heading, velocities=velocities)
     px, py = np.array(p[:, 0], dtype=float), np.array(p[:, 1], dtype=float)
     vx, vy = np.array(v[:, 0], dtype=float), np.array(v[:, 1], dtype=float)
     psi = np.array(psi, dtype=float)
@@ -207,6 +211,87 @@ def simulate_phase(model: ReducedModel, p, v, psi, mode: str, duration_s: float,
     state = (np.column_stack([px, py]), np.column_stack([vx, vy]), psi, fin)
     if velocities:
         return ts, ps, psis, state, vs
+    return ts, ps, psis, state
+
+
+def _simulate_one(model: ReducedModel, p, v, psi, mode: str, dt: float, steps: int, *, station=None, heading=None,
+                  wa=None, wb=None, speed_m_s: float = 0.5144, finished=None, record_every: int = 1,
+                  with_heading: bool = True, velocities: bool = False):
+    """:func:`simulate_phase` for one track (n = 1) in Python floats: the same steps, operation by operation.
+
+    Phase A, station keeping and the turn-to-look hold are single tracks; on
+    them numpy's per-call overhead is most of the cost (about 20 us a step,
+    against 2-3 us here). Results agree with the vectorised loop to rounding
+    (``math.hypot`` and ``numpy.hypot`` may differ in the last bit; tested).
+    """
+    hypot = math.hypot
+    px, py = float(p[0][0]), float(p[0][1])
+    vx, vy = float(v[0][0]), float(v[0][1])
+    ps0 = float(np.asarray(psi, dtype=float).reshape(-1)[0])
+    fin = False if finished is None else bool(np.asarray(finished).reshape(-1)[0])
+    if mode == PATH:
+        ax, ay = (float(c) for c in np.asarray(wa, dtype=float).reshape(-1, 2)[0])
+        bx, by = (float(c) for c in np.asarray(wb, dtype=float).reshape(-1, 2)[0])
+        L = hypot(bx - ax, by - ay)
+        ux, uy = (bx - ax) / max(L, 1e-9), (by - ay) / max(L, 1e-9)
+        R2 = min(model.acceptance_radius_m, 0.5 * L) ** 2
+        chi_leg = math.atan2(uy, ux)
+        U = float(speed_m_s)
+        k_end = model.k_end_per_s
+        delta = model.lookahead_m
+    elif mode == HOLD:
+        sx, sy = (float(c) for c in np.asarray(station, dtype=float).reshape(-1, 2)[0])
+        hd = float(np.asarray(heading, dtype=float).reshape(-1)[0])
+        k_h, u_h = model.k_hold_per_s, model.u_hold_m_s
+    else:
+        raise ValueError(f"mode: expected {HOLD!r} or {PATH!r}, got {mode!r}")
+    gain = 1.0 - math.exp(-dt / (model.t_hold_s if mode == HOLD else model.t_path_s))
+    a_max = (model.a_hold_m_s2 if mode == HOLD else model.a_path_m_s2) * dt
+    m = steps // record_every + 1
+    ts = np.arange(m) * dt * record_every
+    rec_p, rec_psi, rec_v = [(px, py)], [ps0], [(vx, vy)]
+    r_step = model.r_max_rad_s * dt
+    k_psi = model.k_psi_per_s
+    two_pi, pi = 2.0 * math.pi, math.pi
+    psi_c = ps0
+    for k in range(1, steps + 1):
+        if mode == HOLD:
+            dx, dy = k_h * (sx - px), k_h * (sy - py)
+            sc = min(1.0, u_h / max(hypot(dx, dy), 1e-12))
+            vdx, vdy = dx * sc, dy * sc
+            psi_d = hd
+        else:
+            ex, ey = bx - px, by - py
+            s_al = (px - ax) * ux + (py - ay) * uy
+            fin = fin or (ex * ex + ey * ey < R2) or (s_al >= L)
+            if fin:
+                gx, gy = k_end * ex, k_end * ey
+                sc = min(1.0, U / max(hypot(gx, gy), 1e-12))
+                vdx, vdy = gx * sc, gy * sc
+                psi_d = chi_leg
+            else:
+                lx = ax + (s_al + delta) * ux - px
+                ly = ay + (s_al + delta) * uy - py
+                sc = U / max(hypot(lx, ly), 1e-9)
+                vdx, vdy = lx * sc, ly * sc
+                psi_d = math.atan2(vdy, vdx)
+        dvx, dvy = gain * (vdx - vx), gain * (vdy - vy)
+        sc = min(1.0, a_max / max(hypot(dvx, dvy), 1e-12))
+        vx, vy = vx + dvx * sc, vy + dvy * sc
+        px, py = px + vx * dt, py + vy * dt
+        if with_heading:
+            err = (psi_d - psi_c + pi) % two_pi - pi
+            psi_c = psi_c + min(max(k_psi * err * dt, -r_step), r_step)
+        if k % record_every == 0:
+            rec_p.append((px, py))
+            rec_psi.append(psi_c)
+            if velocities:
+                rec_v.append((vx, vy))
+    ps = np.array(rec_p, dtype=float)[None]
+    psis = np.array(rec_psi, dtype=float)[None]
+    state = (np.array([[px, py]]), np.array([[vx, vy]]), np.array([psi_c]), np.array([fin]))
+    if velocities:
+        return ts, ps, psis, state, np.array(rec_v, dtype=float)[None]
     return ts, ps, psis, state
 
 
