@@ -321,8 +321,9 @@ def farthest_point_thinning(points, k: int, delta_px: float = 0.0) -> np.ndarray
         iso = diff[:, 0] * diff[:, 0] + diff[:, 1] * diff[:, 1]
         first = int(np.argmax(iso))
     selected = [first]
-    diff = u - u[first]
-    m = diff[:, 0] * diff[:, 0] + diff[:, 1] * diff[:, 1]
+    ux, uy = np.ascontiguousarray(u[:, 0]), np.ascontiguousarray(u[:, 1])
+    dx, dy = ux - ux[first], uy - uy[first]
+    m = dx * dx + dy * dy
     m[first] = -np.inf  # removed from U
     delta2 = float(delta_px) ** 2
     while len(selected) < k and len(selected) < n:
@@ -330,9 +331,13 @@ def farthest_point_thinning(points, k: int, delta_px: float = 0.0) -> np.ndarray
         if delta_px > 0 and m[i_star] < delta2:
             break
         selected.append(i_star)
-        diff = u - u[i_star]
-        m = np.minimum(m, diff[:, 0] * diff[:, 0] + diff[:, 1] * diff[:, 1])
-        m[selected] = -np.inf
+        np.subtract(ux, ux[i_star], out=dx)
+        np.subtract(uy, uy[i_star], out=dy)
+        np.multiply(dx, dx, out=dx)
+        np.multiply(dy, dy, out=dy)
+        np.add(dx, dy, out=dx)
+        np.minimum(m, dx, out=m)   # the selected stay at -inf (min with -inf)
+        m[i_star] = -np.inf
     return np.asarray(selected, dtype=int)
 
 

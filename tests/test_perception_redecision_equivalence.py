@@ -117,3 +117,61 @@ def test_redecision_matches_pinned_and_reference(frames, k):
     # oracle now counts its horizon from the decision's arrival, lookout.risk.maneuver_start_s)
     d = candidate_standoffs(fast, world_to_body(hazard_n[None], pose), 30.0, 0.5144)
     assert max(d, key=lambda c: (d[c], -c)) == choice
+
+
+@pytest.mark.parametrize("anchor", [(4.0, 0.0), (2.25, 0.0), (0.7, -0.4)])
+def test_endpoint_first_gate_equals_the_full_gate(frames, anchor):
+    """Lines are projected in full only where the endpoint passes: the survivors, their pixels, first samples
+    and clearances are those of the full projection and gate."""
+    from lookout.candidates import CandidateParams, _gate_raw_lines, _prepare, _raw_lines, gate_lines
+    for _, _, r, mask, _ in frames:
+        q = CandidateParams(anchor_body_m=anchor)
+        _, _, water, clr = _prepare(mask, r.camera, None, q)
+        _, lines = _raw_lines(q)
+        pix, vis = r.camera.project(lines)
+        keep, first, minc = gate_lines(pix, vis, water, clr, q.d_min_px)
+        end_pix, end_vis, idx, spix, sfirst, sminc = _gate_raw_lines(lines, r.camera, water, clr, q.d_min_px)
+        assert 0 < len(idx) < len(lines)
+        np.testing.assert_array_equal(idx, np.flatnonzero(keep))
+        np.testing.assert_array_equal(spix, pix[keep])
+        np.testing.assert_array_equal(sfirst, first[keep])
+        np.testing.assert_array_equal(sminc, minc[keep])
+        np.testing.assert_array_equal(end_pix, pix[:, -1])
+        np.testing.assert_array_equal(end_vis, vis[:, -1])
+
+
+def _reference_thinning(points, k, delta_px=0.0):
+    """Farthest-point thinning as written before the in-place loop (the full n x n first pick)."""
+    u = np.asarray(points, dtype=float).reshape(-1, 2)
+    n = len(u)
+    if n == 0 or k <= 0:
+        return np.zeros(0, dtype=int)
+    if n <= k and delta_px == 0:
+        return np.arange(n)
+    d2 = ((u[:, None, :] - u[None, :, :]) ** 2).sum(axis=2)
+    np.fill_diagonal(d2, np.inf)
+    first = int(np.argmax(d2.min(axis=1))) if n > 1 else 0
+    selected = [first]
+    diff = u - u[first]
+    m = diff[:, 0] * diff[:, 0] + diff[:, 1] * diff[:, 1]
+    m[first] = -np.inf
+    while len(selected) < k and len(selected) < n:
+        i_star = int(np.argmax(m))
+        if delta_px > 0 and m[i_star] < delta_px ** 2:
+            break
+        selected.append(i_star)
+        diff = u - u[i_star]
+        m = np.minimum(m, diff[:, 0] * diff[:, 0] + diff[:, 1] * diff[:, 1])
+        m[selected] = -np.inf
+    return np.asarray(selected, dtype=int)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_thinning_equals_the_reference(seed):
+    from lookout.candidates import farthest_point_thinning
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(20, 900))
+    pts = rng.uniform(0, 1280, (n, 2))
+    pts[: n // 10] = np.round(pts[: n // 10] / 40.0) * 40.0       # exact duplicates and ties
+    for k, delta in ((15, 0.0), (60, 0.0), (15, 25.0), (n + 3, 0.0), (n + 3, 10.0)):
+        np.testing.assert_array_equal(farthest_point_thinning(pts, k, delta), _reference_thinning(pts, k, delta))

@@ -239,6 +239,7 @@ class SceneRenderer:
         self._starts = np.array(starts, dtype=np.intp)
         self._counts = np.diff(np.r_[self._starts, k]).astype(np.intp)
         self._face_index = {m: i for i, m in enumerate(meta)}
+        self._starts_list, self._counts_list = self._starts.tolist(), self._counts.tolist()
         normals = np.array([f.normal if (f.normal is not None and f.cull) else [np.nan] * 3
                             for o in self._objects for f in o.faces]).reshape(-1, 3)
         self._normals = normals
@@ -449,26 +450,32 @@ class SceneRenderer:
             else:
                 order += members[np.argsort(-od[members], kind="stable")].tolist()
 
+        # the camera-facing faces of hazards, built once per frame (the reflections mirror the same ones)
+        light = self.scene.light
+        billboards = {oi: billboard_faces(objs[oi], cam_n, light) for oi in order
+                      if objs[oi].hazard_index is not None}
         if self.scene.water.reflections > 0 and self._v0 < H:
-            self._draw_reflections(img, order, M, t, cam_n, cols)
+            self._draw_reflections(img, order, M, t, cam_n, cols, billboards)
 
         fidx = self._face_index
-        light = self.scene.light
+        # per-face scalars as Python lists (the loop below reads them one by one)
+        show_l, zmin_l, fb_l = show.tolist(), zmin.tolist(), fb.tolist()
+        starts_l, counts_l = self._starts_list, self._counts_list
         for oi in order:
             o = objs[oi]
             oid = int(oi) + 1
             box = [W, H, -1, -1]
             for fi, f in enumerate(o.faces):
                 k = fidx[(oi, fi)]
-                if not show[k]:
+                if not show_l[k]:
                     continue
-                a, n = self._starts[k], self._counts[k]
-                if zmin[k] > _NEAR:
+                a, n = starts_l[k], counts_l[k]
+                if zmin_l[k] > _NEAR:
                     ip = ipa[a:a + n].reshape(-1, 1, 2)
                     cv2.fillPoly(img, [ip], col_t[k], cv2.LINE_AA, _SHIFT)
                     if o.occludes_water:
                         cv2.fillPoly(labels, [ip], oid, cv2.LINE_8, _SHIFT)
-                        bu0, bv0, bu1, bv1 = fb[k]
+                        bu0, bv0, bu1, bv1 = fb_l[k]
                         box[0] = min(box[0], max(0, int(bu0)))
                         box[1] = min(box[1], max(0, int(bv0)))
                         box[2] = max(box[2], min(W - 1, int(math.ceil(bu1))))
@@ -483,7 +490,7 @@ class SceneRenderer:
                     pts = q[:, :2] / q[:, 2:3]
                     self._fill(img, labels, pts, cols[k], oid if o.occludes_water else 0, box)
             if o.hazard_index is not None:
-                faces, blobs = billboard_faces(o, cam_n, light)
+                faces, blobs = billboards[oi]
                 for f in faces:
                     Pc = f.verts @ M.T + t
                     if Pc[:, 2].max() <= _NEAR:
@@ -501,8 +508,10 @@ class SceneRenderer:
                     self._draw_smoke(img, blobs, M, t, o.rng_seed)
                 bboxes[oi] = box
 
-    def _draw_reflections(self, img, order, M, t, cam_n, cols):
-        """Mirror the scene in the water plane and blend it into the water, fresnel-weighted and rippled."""
+    def _draw_reflections(self, img, order, M, t, cam_n, cols, billboards=None):
+        """Mirror the scene in the water plane and blend it into the water, fresnel-weighted and rippled.
+
+        ``billboards``: ``{object index: billboard_faces(...)}`` of this frame (built here when None)."""
         if not len(self._starts):
             return
         cam = self._pin
@@ -534,6 +543,8 @@ class SceneRenderer:
         fbm[:, 1] -= off[1]
         fbm[:, 3] -= off[1]
         show &= (fbm[:, 3] >= 0) & (fbm[:, 2] >= 0) & (fbm[:, 0] <= W - 1) & (fbm[:, 1] <= H - 1)
+        show_l, fbm_l = show.tolist(), fbm.tolist()
+        starts_l, counts_l = self._starts_list, self._counts_list
         for oi in order:
             o = self._objects[oi]
             # quay tops face away from their mirror image; the skyline's reflection lies behind the quays
@@ -541,14 +552,15 @@ class SceneRenderer:
                 continue
             for fi in range(len(o.faces)):
                 k = fidx[(oi, fi)]
-                if not show[k]:
+                if not show_l[k]:
                     continue
-                a, n = self._starts[k], self._counts[k]
+                a, n = starts_l[k], counts_l[k]
                 cv2.fillPoly(canvas, [ipa[a:a + n].reshape(-1, 1, 2)], col_t[k], cv2.LINE_8, _SHIFT)
-                u0, vv0, u1, vv1 = fbm[k]
+                u0, vv0, u1, vv1 = fbm_l[k]
                 box = [min(box[0], u0), min(box[1], vv0), max(box[2], u1), max(box[3], vv1)]
             if o.hazard_index is not None and o.hazard.kind.value == "fire":
-                faces, _ = billboard_faces(o, cam_n, self.scene.light)
+                faces, _ = (billboards[oi] if billboards is not None and oi in billboards
+                            else billboard_faces(o, cam_n, self.scene.light))
                 for f in faces:
                     Pc = (f.verts * flip) @ M.T + t
                     if Pc[:, 2].min() <= _NEAR:
