@@ -362,14 +362,15 @@ class ClassicalSegmenter(Segmenter):
         return cv2.resize(img, (ws, hs), interpolation=cv2.INTER_AREA) if ws != W else img
 
     def _horizon_sides(self, ws: int, hs: int):
-        """Pixels above (< row - 1) and below (> row + 1) the camera's horizon at the working size (cached)."""
+        """Pixels above (< row - 1) and below (> row + 1) the camera's horizon at the working size, as uint8 masks
+        for ``cv2.mean``, and their counts (cached)."""
         key = ("sides", ws, hs)
         hit = self._horizon_cache.get(key)
         if hit is None:
             hrow = self.camera.scaled(ws, hs).horizon_row()
             rows = np.arange(hs)[:, None]
             above, below = rows < hrow[None, :] - 1, rows > hrow[None, :] + 1
-            hit = (above, below, int(above.sum()), int(below.sum()))
+            hit = (above.astype(np.uint8), below.astype(np.uint8), int(above.sum()), int(below.sum()))
             self._horizon_cache[key] = hit
         return hit
 
@@ -382,10 +383,13 @@ class ClassicalSegmenter(Segmenter):
         if sat > self.SATURATED_SHARE:
             return f"frame under- or over-exposed ({100 * sat:.0f} % of pixels at black or white): no plausible water"
         if self.camera is not None:
-            lab = cv2.cvtColor(cv2.medianBlur(small, 3), cv2.COLOR_RGB2LAB).astype(np.float32)
+            lab = cv2.cvtColor(cv2.medianBlur(small, 3), cv2.COLOR_RGB2LAB)
+            self._median_lab = (small, lab)   # the mask's edge-preserving LAB when denoise is "median"
             above, below, n_above, n_below = self._horizon_sides(ws, hs)
             if n_above >= 10 and n_below >= 10:
-                d = float(np.linalg.norm(lab[above].mean(axis=0) - lab[below].mean(axis=0)))
+                # mean colours accumulated in double (cv2.mean): the float32 means they replace differ by
+                # about 1e-6 Lab units, far below the 5-unit threshold and the message's 0.1
+                d = float(np.linalg.norm(np.subtract(cv2.mean(lab, above)[:3], cv2.mean(lab, below)[:3])))
                 if d < self.MIN_HORIZON_CONTRAST:
                     return (f"no water horizon: the frame looks the same above and below the camera's horizon "
                             f"(mean colour differs by {d:.1f} Lab units, expected >= {self.MIN_HORIZON_CONTRAST:g}): "
@@ -400,7 +404,12 @@ class ClassicalSegmenter(Segmenter):
         if self.last_reason is not None:
             return np.zeros((H, W), dtype=bool)
         hs, ws = small.shape[:2]
-        lab_sharp = cv2.cvtColor(self._denoise(small), cv2.COLOR_RGB2LAB)
+        cached = getattr(self, "_median_lab", None)
+        if self.denoise == "median" and cached is not None and cached[0] is small:
+            lab_sharp = cached[1]           # the plausibility check's median-filtered LAB of this very frame
+        else:
+            lab_sharp = cv2.cvtColor(self._denoise(small), cv2.COLOR_RGB2LAB)
+        self._median_lab = None
         lab = cv2.cvtColor(cv2.GaussianBlur(small, (5, 5), 0), cv2.COLOR_RGB2LAB).astype(np.float32)
         horizon = self._horizon(ws, hs, lab)
         below = np.arange(hs, dtype=float)[:, None] > horizon[None, :] + 0.5
@@ -413,22 +422,24 @@ class ClassicalSegmenter(Segmenter):
         if not seed.any():
             return np.zeros((H, W), dtype=bool)
 
-        feats = lab.reshape(-1, 3) * np.array([self.lightness_weight, 1.0, 1.0], dtype=np.float32)
         sel = below.ravel()
-        data = feats[sel]
+        # the weighted features of the pixels below the horizon (gathered, then weighted: the same values)
+        data = lab.reshape(-1, 3)[sel] * np.array([self.lightness_weight, 1.0, 1.0], dtype=np.float32)
         step = max(1, len(data) // 6000)
         cv2.setRNGSeed(self.seed)
         k = min(self.n_clusters, len(data[::step]))
         criteria = (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_MAX_ITER, 20, 0.5)
         _, _, centres = cv2.kmeans(np.ascontiguousarray(data[::step]), k, None, criteria, 1, cv2.KMEANS_PP_CENTERS)
-        # d2_ik = |c_k|^2 - 2 x_i . c_k, the dot product written out per channel (float32, no BLAS call:
-        # a (n, 3) x (3, k) product is too thin for BLAS, whose threads only spin on a shared machine)
-        dot = data[:, 0:1] * centres[None, :, 0]
-        dot += data[:, 1:2] * centres[None, :, 1]
-        dot += data[:, 2:3] * centres[None, :, 2]
-        d2 = (centres * centres).sum(axis=1)[None, :] - 2.0 * dot
+        # d2_ki = |c_k|^2 - 2 x_i . c_k, the dot product written out per channel (float32, no BLAS call:
+        # a (n, 3) x (3, k) product is too thin for BLAS, whose threads only spin on a shared machine), laid
+        # out (k, n) so that every operation runs along the pixels; argmin over k keeps the first minimum
+        x = np.ascontiguousarray(data.T)
+        dot = centres[:, 0:1] * x[0][None, :]
+        dot += centres[:, 1:2] * x[1][None, :]
+        dot += centres[:, 2:3] * x[2][None, :]
+        d2 = (centres * centres).sum(axis=1)[:, None] - 2.0 * dot
         lab_idx = np.full(hs * ws, -1, dtype=np.int32)
-        lab_idx[sel] = np.argmin(d2, axis=1)
+        lab_idx[sel] = np.argmin(d2, axis=0)
         labels = lab_idx.reshape(hs, ws)
 
         share = np.bincount(labels[seed], minlength=k) / max(1, seed.sum())

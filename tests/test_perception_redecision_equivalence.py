@@ -175,3 +175,44 @@ def test_thinning_equals_the_reference(seed):
     pts[: n // 10] = np.round(pts[: n // 10] / 40.0) * 40.0       # exact duplicates and ties
     for k, delta in ((15, 0.0), (60, 0.0), (15, 25.0), (n + 3, 0.0), (n + 3, 10.0)):
         np.testing.assert_array_equal(farthest_point_thinning(pts, k, delta), _reference_thinning(pts, k, delta))
+
+
+def _reference_contrast(seg, image):
+    """The plausibility check's horizon contrast as computed before (float32 boolean-mask means)."""
+    small = seg._small(image)
+    hs, ws = small.shape[:2]
+    hrow = seg.camera.scaled(ws, hs).horizon_row()
+    rows = np.arange(hs)[:, None]
+    above, below = rows < hrow[None, :] - 1, rows > hrow[None, :] + 1
+    lab = cv2.cvtColor(cv2.medianBlur(small, 3), cv2.COLOR_RGB2LAB).astype(np.float32)
+    return float(np.linalg.norm(lab[above].mean(axis=0) - lab[below].mean(axis=0)))
+
+
+def test_horizon_contrast_in_double_keeps_every_verdict(frames):
+    """cv2.mean (double) instead of float32 means: the same verdicts, the same contrast to 1e-3 Lab units."""
+    import re
+    _, _, r, _, _ = frames[0]
+    seg = ClassicalSegmenter(camera=r.camera)
+    grey = np.full_like(r.image, 128)
+    images = [f[2].image for f in frames]
+    # fog: the frame faded toward grey, down to a contrast around the threshold (5 Lab units) and below
+    images += [cv2.addWeighted(r.image, a, grey, 1.0 - a, 0.0) for a in (0.3, 0.12, 0.08, 0.05, 0.02)]
+    images.append(np.random.default_rng(1).integers(0, 256, r.image.shape, dtype=np.uint8))
+    verdicts = set()
+    for im in images:
+        d_ref = _reference_contrast(seg, im)
+        reason = seg.implausible(im)
+        if reason is not None and "no water horizon" not in reason:
+            continue                         # a check before the contrast (uniform, exposure) decided
+        verdicts.add(d_ref < seg.MIN_HORIZON_CONTRAST)
+        assert (reason is not None) == (d_ref < seg.MIN_HORIZON_CONTRAST), d_ref
+        if reason is not None:
+            d_new = float(re.search(r"differs by ([0-9.]+) Lab", reason).group(1))
+            assert d_new == pytest.approx(round(d_ref, 1), abs=0.051)
+        small = seg._small(im)
+        hs, ws = small.shape[:2]
+        above, below, _, _ = seg._horizon_sides(ws, hs)
+        lab = cv2.cvtColor(cv2.medianBlur(small, 3), cv2.COLOR_RGB2LAB)
+        d_new = float(np.linalg.norm(np.subtract(cv2.mean(lab, above)[:3], cv2.mean(lab, below)[:3])))
+        assert abs(d_new - d_ref) < 1e-3
+    assert verdicts == {True, False}

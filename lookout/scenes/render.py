@@ -265,6 +265,12 @@ class SceneRenderer:
         self._edge_starts = np.searchsorted(owner, np.arange(len(self._objects)))
         self._layers = np.array([o.layer for o in self._objects])
         self._face_owner = np.array([oi for oi, _ in meta], dtype=np.intp)
+        if np.any(np.diff(self._face_owner) < 0):  # pragma: no cover - _prepare_faces stores them object by object
+            raise RuntimeError("faces must be stored object by object (the screen boxes reduce per object)")
+        n_faces = np.bincount(self._face_owner, minlength=len(self._objects)) if len(meta) else \
+            np.zeros(len(self._objects), dtype=np.intp)
+        self._obj_has_faces = n_faces > 0
+        self._obj_first_face = np.searchsorted(self._face_owner, np.flatnonzero(self._obj_has_faces))
         self._fs = FootprintSet([o.footprint for o in self._objects], [o.group for o in self._objects])
         self._hazard_proxies = []
         self._hazard_objects = {o.hazard_index: (i, o) for i, o in enumerate(self._objects) if o.hazard_index is not None}
@@ -380,8 +386,8 @@ class SceneRenderer:
             r = cv2.add(r, 1.0)
             r = cv2.resize(r, (W, H - v0), interpolation=cv2.INTER_LINEAR)
             self._ripple = r
-            wat = cv2.multiply(self._bg_water, cv2.cvtColor(r, cv2.COLOR_GRAY2RGB))
-            img[v0:] = cv2.convertScaleAbs(wat)   # values are >= 0: saturating cast to uint8
+            # the product rounded and saturated to uint8 in one pass (the values are >= 0), into the frame
+            cv2.multiply(self._bg_water, cv2.cvtColor(r, cv2.COLOR_GRAY2RGB), dst=img[v0:], dtype=cv2.CV_8U)
 
         labels = np.zeros((H, W), np.uint16)
         bboxes = {}
@@ -455,7 +461,7 @@ class SceneRenderer:
         billboards = {oi: billboard_faces(objs[oi], cam_n, light) for oi in order
                       if objs[oi].hazard_index is not None}
         if self.scene.water.reflections > 0 and self._v0 < H:
-            self._draw_reflections(img, order, M, t, cam_n, cols, billboards)
+            self._draw_reflections(img, order, M, t, cam_n, col_t, billboards)
 
         fidx = self._face_index
         # per-face scalars as Python lists (the loop below reads them one by one)
@@ -508,7 +514,7 @@ class SceneRenderer:
                     self._draw_smoke(img, blobs, M, t, o.rng_seed)
                 bboxes[oi] = box
 
-    def _draw_reflections(self, img, order, M, t, cam_n, cols, billboards=None):
+    def _draw_reflections(self, img, order, M, t, cam_n, col_t, billboards=None):
         """Mirror the scene in the water plane and blend it into the water, fresnel-weighted and rippled.
 
         ``billboards``: ``{object index: billboard_faces(...)}`` of this frame (built here when None)."""
@@ -536,7 +542,6 @@ class SceneRenderer:
         okv = np.isfinite(proj).all(axis=1)
         ipa = np.zeros((len(proj), 2), np.int32)
         ipa[okv] = np.round(np.clip(proj[okv] - off, -_MAX_PX, _MAX_PX) * (1 << _SHIFT))
-        col_t = [tuple(c) for c in cols.tolist()]
         with np.errstate(invalid="ignore"):
             fbm = np.column_stack([np.fmin.reduceat(proj[:, 0], self._starts), np.fmin.reduceat(proj[:, 1], self._starts),
                                    np.fmax.reduceat(proj[:, 0], self._starts), np.fmax.reduceat(proj[:, 1], self._starts)])
@@ -600,11 +605,12 @@ class SceneRenderer:
             crossing = show & (zmin <= _NEAR)
             fb[crossing] = [-np.inf, -np.inf, np.inf, np.inf]
             fb[~show] = [np.inf, np.inf, -np.inf, -np.inf]
-            owner = self._face_owner
-            np.minimum.at(boxes[:, 0], owner, fb[:, 0])
-            np.minimum.at(boxes[:, 1], owner, fb[:, 1])
-            np.maximum.at(boxes[:, 2], owner, fb[:, 2])
-            np.maximum.at(boxes[:, 3], owner, fb[:, 3])
+            # faces are stored object by object: one reduceat per side over the objects that have faces
+            has, first = self._obj_has_faces, self._obj_first_face
+            boxes[has, 0] = np.minimum.reduceat(fb[:, 0], first)
+            boxes[has, 1] = np.minimum.reduceat(fb[:, 1], first)
+            boxes[has, 2] = np.maximum.reduceat(fb[:, 2], first)
+            boxes[has, 3] = np.maximum.reduceat(fb[:, 3], first)
         K = self._pin.K
         for oi, corners in self._hazard_proxies:
             pc = corners @ M.T + t
