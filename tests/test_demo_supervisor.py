@@ -177,7 +177,7 @@ def test_demo_with_a_real_vlm_server(tmp_path, chat_server):
     dec = [e for e in doc["events"] if e["event"] == "decision"][0]
     assert dec["choice_id"] == 3 and dec["selector"].startswith("vlm") and dec["latency_s"] == 5.0
     assert dec["action"] == "move away to port slowly"
-    assert dec["request_options"] == {"reasoning_effort": "low"} and dec["prompt_id"] == "conservative.v2"
+    assert dec["request_options"] == {"reasoning_effort": "low"} and dec["prompt_id"] == "conservative.v3"
     fb = [e for e in doc["events"] if e["event"] == "fallback_started"][0]
     assert fb["order"] == "fallback_path" and len(fb["path"]) == 2
     # the vessel follows the frozen path at the anomaly speed

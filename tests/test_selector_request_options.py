@@ -56,7 +56,7 @@ def test_select_sends_request_options_and_records_them(cdir, tmp_path, chat_serv
     assert sorted(r.body["seed"] for r in srv.requests) == [0, 1]
     d = json.loads(out.read_text())
     assert d["request_options"] == OPTIONS and d["choice_id"] == 2
-    assert d["prompt_id"] == "conservative.v2"
+    assert d["prompt_id"] == "conservative.v3"
 
 
 @pytest.mark.parametrize("argv, word", [
@@ -90,8 +90,11 @@ def test_request_options_without_a_model_are_refused(cdir, tmp_path, capsys):
 
 def test_v2_prompts_use_a_placeholder_for_the_choice_and_the_parser_stays_strict():
     for variant in ("conservative", "neutral", "proactive"):
-        p = load_prompt(variant)
-        assert p.version == 2
+        assert load_prompt(variant).version == 3            # v3: the same example, the turn ids explained
+        for p in (load_prompt(variant, 2), load_prompt(variant)):
+            text = p.render(7)
+            assert '"choice_id": 0' not in text and '"choice_id": <whole number 0 to 7>' in text
+        p = load_prompt(variant, 2)
         text = p.render(7)
         assert '"choice_id": 0' not in text and '"choice_id": <whole number 0 to 7>' in text
         assert '"choice_id": 0' in load_prompt(variant, 1).render(7)   # the released v1 keeps its example
@@ -176,7 +179,7 @@ def test_evaluate_prompt_and_k_variants_in_one_command(tmp_path, chat_server):
     assert run["request_options"] == {"reasoning_effort": "low"}
     meth = {m["name"]: m for m in run["methods"]}
     assert meth["vlm:m@prompt=proactive,k=3"]["params"] == {"prompt": "proactive", "k": 3}
-    assert meth["vlm:m@prompt=proactive,k=3"]["prompt"]["id"] == "proactive.v2"
+    assert meth["vlm:m@prompt=proactive,k=3"]["prompt"]["id"] == "proactive.v3"
     # a rerun is answered from the cache; changing an option is a different request
     n = len(srv.requests)
     cfg = EvalConfig(methods=parse_methods("vlm:m@prompt=neutral|proactive,k=3,vlm:m"), vlm_url=srv.url, votes=1,

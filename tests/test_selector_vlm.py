@@ -249,6 +249,9 @@ RELEASED_PROMPTS = {
     ("conservative", 2): "cc487b72c27a442bf0f527e30ff3dde5ea80dddf5e196a6df8ff41d5f78664ab",
     ("neutral", 2): "865108adec453ee565ae6932264e33e85941b1096d98ec0c73001dd1f4d419d3",
     ("proactive", 2): "8711d1f6930839ee2a1d455b854885fb0a03c38ce19351cc99b9f7aecbcfcc31",
+    ("conservative", 3): "f4793fc27be16194fa28a818a1123100c1ba4aeaf2411dadf4b7ba24a9aa4762",
+    ("neutral", 3): "2b99817b3713abc67ebd21d5b0aa3ea400ce60d4851a730ee69d8860ea42e49e",
+    ("proactive", 3): "e80b07187bd9f2d46dc05509d2a3317cd8c629cb3c0615d8277422fec3ab6d7c",
 }
 
 
@@ -262,3 +265,40 @@ def test_unknown_prompt_or_version():
         load_prompt("aggressive")
     with pytest.raises(ValueError, match="no version 99"):
         load_prompt("neutral", 99)
+
+
+@pytest.mark.parametrize("variant", ["conservative", "neutral", "proactive"])
+def test_v3_prompts_say_which_ids_are_turns(variant):
+    p = load_prompt(variant)
+    assert p.version == 3
+    plain = p.render(7)                        # no turns: paths 1..7, nothing about turns
+    assert "ids 1 to 7." in plain and "turn" not in plain and "from 0 to 7" in plain
+    assert plain.replace("possible escape paths", "possible straight escape paths") == load_prompt(variant, 2).render(7)
+    text = p.render(9, n_paths=5, turns=[(6, -60.0), (7, -30.0), (8, 30.0), (9, 60.0)])
+    assert "ids 1 to 5." in text and "from 0 to 9" in text and "<whole number 0 to 9>" in text
+    assert "Ids 6 to 9 are not paths but turns on the spot" in text
+    assert "6: 60 degrees to port, 7: 30 degrees to port, 8: 30 degrees to starboard, 9: 60 degrees to starboard" in text
+    one = p.render(2, n_paths=1, turns=[(2, 30.0)])
+    assert "id 1." in one and "Id 2 is not a path but a turn on the spot" in one and "2: 30 degrees to starboard" in one
+    none = p.render(2, n_paths=0, turns=[(1, -30.0), (2, 30.0)])
+    assert "No escape path is drawn." in none and "Ids 1 to 2 are not paths" in none
+
+
+def test_request_states_the_turn_ids(chat_server, overlay):
+    """A set with turn-to-look primitives (ids after the paths): the prompt sent says which ids are turns."""
+    import dataclasses
+    import math
+
+    import numpy as np
+
+    base = FAN.candidates
+    turns = tuple(dataclasses.replace(base[0], id=len(base) + 1 + j, heading_change_rad=math.radians(d),
+                                      endpoint_body_m=np.array(base[0].anchor))
+                  for j, d in enumerate((-60.0, 60.0)))
+    cands = CandidateSet(candidates=base + turns, image_size=FAN.image_size)
+    srv = chat_server([selection_json(choice_id=6, confidence=0.6)])
+    d = select(srv, overlay, cands=cands)
+    assert d.choice_id == 6 and d.prompt_id == "conservative.v3"
+    text = " ".join(srv.requests[0].text_parts)
+    assert "ids 1 to 5." in text and "Ids 6 to 7 are not paths but turns on the spot" in text
+    assert "6: 60 degrees to port, 7: 60 degrees to starboard" in text and "from 0 to 7" in text

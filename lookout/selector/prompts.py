@@ -2,8 +2,11 @@
 
 Each prompt is a UTF-8 text file ``prompts/<name>.v<version>.txt`` beside
 this module; the placeholder ``{K}`` stands for the number of numbered
-candidates and is the only substitution made (plain text replacement, so the
-JSON example in a prompt needs no escaping). The SHA-256 of the file's bytes
+candidates (the highest id). From version 3 on, ``{PATHS}`` stands for the
+sentence that numbers the escape paths (ids 1..N) and ``{TURNS}`` for the one
+that says which ids after them are turn-to-look primitives (empty when the
+set has none). These are the only substitutions made (plain text
+replacement, so the JSON example in a prompt needs no escaping). The SHA-256 of the file's bytes
 (the template, before substitution) identifies the prompt in every decision
 record. A new wording is a new file with a higher version; old files stay so
 that old decisions remain traceable.
@@ -16,7 +19,8 @@ from dataclasses import dataclass
 from enum import Enum
 from pathlib import Path
 
-__all__ = ["PromptVariant", "Prompt", "load_prompt", "PROMPT_DIR", "list_prompts"]
+__all__ = ["PromptVariant", "Prompt", "load_prompt", "PROMPT_DIR", "list_prompts", "paths_sentence",
+           "turns_sentence"]
 
 PROMPT_DIR = Path(__file__).resolve().parent / "prompts"
 _FILE_RE = re.compile(r"^(?P<name>[a-z_]+)\.v(?P<version>\d+)\.txt$")
@@ -58,13 +62,56 @@ class Prompt:
     def id(self) -> str:
         return f"{self.name}.v{self.version}"
 
-    def render(self, K: int | None = None) -> str:
-        """The prompt text with ``{K}`` replaced by the candidate count."""
-        if "{K}" in self.template:
-            if K is None:
-                raise ValueError(f"prompt {self.id} needs the candidate count K")
-            return self.template.replace("{K}", str(int(K)))
-        return self.template
+    def render(self, K: int | None = None, *, n_paths: int | None = None, turns=()) -> str:
+        """The prompt text with its placeholders replaced.
+
+        Parameters
+        ----------
+        K : int
+            The candidate count (the highest id), ``{K}``.
+        n_paths : int, optional
+            Escape paths among them (ids 1..n_paths), ``{PATHS}``; default all K.
+        turns : sequence of (id, heading change [deg]), optional
+            The turn-to-look primitives (ids after the paths; + to starboard), ``{TURNS}``.
+        """
+        text = self.template
+        needs_k = any(p in text for p in ("{K}", "{PATHS}", "{TURNS}"))
+        if needs_k and K is None:
+            raise ValueError(f"prompt {self.id} needs the candidate count K")
+        if "{PATHS}" in text:
+            text = text.replace("{PATHS}", paths_sentence(int(K) if n_paths is None else int(n_paths)))
+        if "{TURNS}" in text:
+            text = text.replace("{TURNS}", turns_sentence(turns))
+        if "{K}" in text:
+            text = text.replace("{K}", str(int(K)))
+        return text
+
+
+def paths_sentence(n_paths: int) -> str:
+    """The ``{PATHS}`` sentence: which ids are escape paths (1..n_paths)."""
+    if n_paths <= 0:
+        return "No escape path is drawn."
+    if n_paths == 1:
+        return "A numbered circle marks the end of one possible escape path, drawn from the bow: id 1."
+    return (f"Numbered circles mark the ends of {n_paths} possible escape paths, drawn from the bow: "
+            f"ids 1 to {n_paths}.")
+
+
+def turns_sentence(turns) -> str:
+    """The ``{TURNS}`` sentence (with a leading space; empty without turns): the turn-to-look ids, each with its side
+    and angle."""
+    turns = [(int(i), float(d)) for i, d in turns]
+    if not turns:
+        return ""
+    ids = [i for i, _ in turns]
+    each = ", ".join(f"{i}: {abs(d):g} degrees to {'starboard' if d > 0 else 'port'}" for i, d in turns)
+    if len(turns) == 1:
+        head = f" Id {ids[0]} is not a path but a turn on the spot, drawn as a numbered arc at the bottom of the picture"
+    else:
+        head = (f" Ids {min(ids)} to {max(ids)} are not paths but turns on the spot, drawn as numbered arcs at the "
+                "bottom of the picture")
+    return (f"{head}: the ferry stays where it is and turns its bow to look at water this view does not show "
+            f"({each}).")
 
 
 def list_prompts(directory: Path | None = None) -> dict:

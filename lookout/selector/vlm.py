@@ -14,6 +14,7 @@ says ``overlay missing``).
 """
 from __future__ import annotations
 
+import math
 import time
 from pathlib import Path
 
@@ -107,7 +108,8 @@ class VLMSelector:
             url = encode_image_data_url(overlay, self.image_format)
         except (OSError, ValueError) as exc:
             return self._station(t0, FallbackReason.NO_CANDIDATES, f"overlay unreadable: {exc}; no call made")
-        messages = user_message(self.prompt.render(K), url)
+        turns = [(c.id, math.degrees(c.heading_change_rad)) for c in candidates if c.is_turn]
+        messages = user_message(self.prompt.render(K, n_paths=K - len(turns), turns=turns), url)
         schema = selection_schema(K)
         results = await self.client.acomplete_many(
             {"messages": messages, "seed": self.seed + i, "schema": schema, "schema_name": "fallback_choice"}
