@@ -59,7 +59,8 @@ def main() -> None:
         mask = seg.water_mask(r.image)
         marks.append((time.perf_counter(), time.process_time()))
         phase_a = {"mode": "path", "wa": (0.0, 0.0), "wb": (20.0, -8.0), "speed_m_s": 0.5144}
-        pred = TrackPredictor([0.51, 0.0], 8.0, phase_a=phase_a)
+        # as the supervisor builds it: tracks to the oracle's 60 s horizon counted from the decision (8 s)
+        pred = TrackPredictor([0.51, 0.0], 8.0, phase_a=phase_a, horizon_s=8.0 + 60.0)
         pred.turn_lookahead_delay_s = 12.0
         cands = generate_candidates(mask, r.camera, model="dynamics", predictor=pred,
                                     turn_primitives_deg=(-60.0, -30.0, 30.0, 60.0))

@@ -8,8 +8,8 @@ as the ``oracle``'s horizon); ties to the smaller id. With straight
 candidates the predictions are the paper's kinematics; with dynamics-aware
 ones (``candidates.model: dynamics``) the predicted tracks
 (:func:`lookout.risk.candidate_standoffs`). Why: the paper's oracle looks 30 s
-ahead only; with the vessel's dynamics almost no leg gains standoff by 30 s,
-so it keeps station even where a leg would gain by 60 s without costing
+ahead only; with the vessel's dynamics almost no leg gains standoff 30 s into
+it, so it keeps station even where a leg would gain by 60 s without costing
 anything at 30 s.
 """
 from __future__ import annotations
