@@ -207,3 +207,30 @@ def test_demo_runner_lean_case_keeps_only_logs(tmp_path):
     assert sorted(p.name for p in case.iterdir()) == ["events.json", "log.csv", "scenario.yaml", "summary.json"]
     rec = json.loads((case / "summary.json").read_text())
     assert rec["summary"]["outputs"] == {} and rec["summary"]["selector"] == "oracle"
+
+
+def test_cosim_runner_case_reruns_from_its_own_folder(tmp_path):
+    """The cosim runner (native FMUs on fmpy): with --keep-logs a case keeps the FMUs its system.yaml names,
+    and the co-simulation of that system, run again from the case folder, gives the case's track."""
+    import csv
+    from pathlib import Path
+
+    from hil.cosim.scenario import load_cosim_scenario, run_scenario
+    from hil.cosim.system import load_system
+    spec = CampaignSpec.build(name="cs", base=DP_HOLD, runner="cosim", set={"duration_s": 3.0},
+                              vary={"seed": [1, 2]}, metrics=METRICS, options={"supervisor": False})
+    res = run_campaign(spec, tmp_path / "out", workers=1, progress=False, keep_logs=True, report=False)
+    assert res.counts == {"ok": 2, "failed": 0, "incomplete": 0}
+    for row in res.rows:
+        case = tmp_path / "out" / "cases" / row["case_id"]
+        system = load_system(case / "system.yaml")
+        fmus = [system.fmu_path(c) for c in system.components]
+        assert len(fmus) == 2 and all(f.is_file() and f.parent == case / "fmus" for f in fmus)
+        log, info = run_scenario(load_cosim_scenario(case / "scenario.yaml"), system, "fmpy", progress=False)
+        assert info["complete"]
+        with open(case / "log.csv", newline="") as fh:
+            kept = list(csv.DictReader(fh))
+        assert len(kept) == len(log)
+        for name in ("north", "east", "psi"):
+            assert [float(r[name]) for r in kept] == pytest.approx(list(log[name]), abs=1e-9), name
+    assert res.rows[0]["dp_position_error_rms_m"] != res.rows[1]["dp_position_error_rms_m"]   # seeds differ

@@ -171,8 +171,9 @@ def run_cosim_case(scenario: dict, case_dir: Path | None, keep_logs: bool, engin
 
     Options (the campaign's ``options:``): ``engine`` fmpy | libcosim, ``fmu_kind`` native | python | core,
     ``algorithm`` gauss-seidel | jacobi, ``supervisor`` (three blocks with Supervisor.fmu, default true).
-    With ``keep_logs`` the case keeps ``log.csv`` and ``system.yaml`` (its FMU paths name the scratch folder,
-    which is removed).
+    With ``keep_logs`` the case keeps ``log.csv``, ``system.yaml`` and the FMUs it names (``fmus/``: the
+    co-simulation can be run again from the case folder); without, everything is built in a scratch folder
+    that is removed.
     """
     import shutil
     import tempfile
@@ -187,9 +188,10 @@ def run_cosim_case(scenario: dict, case_dir: Path | None, keep_logs: bool, engin
         f = tmp / "scenario.yaml"  # the FMUs bundle the scenario file
         f.write_text(yaml.safe_dump(scenario, sort_keys=False), encoding="utf-8")
         sc = load_cosim_scenario(f)
-        out = case_dir if keep_logs and case_dir is not None else tmp / "out"
+        keep = keep_logs and case_dir is not None
+        out = Path(case_dir) if keep else tmp / "out"
         return cosim_scenario(sc, f, out, engine=engine, fmu_kind=fmu_kind, algorithm=algorithm,
-                              supervisor=supervisor, progress=False, fmu_dir=tmp / "fmus")
+                              supervisor=supervisor, progress=False, fmu_dir=out / "fmus" if keep else tmp / "fmus")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
 
