@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -204,10 +205,12 @@ class TableSlave(Fmi2Slave):
         collection. The allocation steps that allocators share within a
         process (:func:`allocation.qp.release_shared_steps`) go with it.
         """
-        from allocation.qp import release_shared_steps
-
         self.core = None
-        release_shared_steps()
+        # only where allocators ran: importing the allocation package here would load CasADi (and scipy)
+        # into a unit that never used them, and CasADi's exit path is what must be avoided
+        qp = sys.modules.get("allocation.qp")
+        if qp is not None:
+            qp.release_shared_steps()
 
     def do_step(self, current_time: float, step_size: float) -> bool:
         if self._refused:
