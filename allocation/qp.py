@@ -35,10 +35,14 @@ Anticipation and spread (DP). The pull reference is not the demand now but
 the demand predicted ``lookahead_s`` ahead, ``tau_p = tau + T_p rate``, with
 ``rate`` the demand rate through a first-order filter (``rate_filter_s``);
 and each thruster's reference force is biased in orientation (not in thrust)
-by ``a (beta0 + k |u_i|) e_i``, ``u = B_ext^+ tau_p``, ``e_i`` a fixed
-spread direction (tangential by default, diagonal pairs opposite) and
-``a = min(1, A / activity_ref_n_s)`` the demand activity (``A`` the norm of the
-filtered rate, held with a decay of ``activity_hold_s``). A quiet demand
+by ``(a beta0 + min(a, 1) k |u_i|) e_i``, ``u = B_ext^+ tau_p``, ``e_i`` a
+fixed spread direction (by default 2.0 rad from the radial direction: the
+fore pair biased aft and outward, the aft pair forward and outward, diagonal
+pairs opposite, a pattern with no net wrench) and
+``a = min(a_max, A / activity_ref_n_s)`` the demand activity (``A`` the norm of
+the demand rate through a slower filter, ``activity_filter_s``, held with a
+decay of ``activity_hold_s``; the slow filter lets demand noise that averages
+out count little and a sustained change of the demand fully). A quiet demand
 (a = 0) gives the power-optimal aligned orientation of before; a lively one
 keeps the four force directions spread, so the next change of the demand is
 mostly a change of thrust magnitudes, which is instantaneous, instead of a
@@ -46,7 +50,7 @@ rate-limited turn. Idle thrusters (previous thrust under ``idle_thrust
 f_max``) get an extra pull weight ``idle_pull_weight``, so they keep turning
 towards that reference instead of freezing where the pull of the old form,
 proportional to ``|u_i|^2``, vanished. All of it is inside the compiled step:
-the memory (previous demand, filtered rate, activity; :data:`MEMORY_START`
+the memory (previous demand, filtered rate, activity, slow rate; :data:`MEMORY_START`
 when there is none yet) enters through ``r`` and its update leaves through
 ``out``; a host copies one into the other after every valid step.
 
@@ -83,6 +87,7 @@ from .core import (
 __all__ = [
     "SOLVER_PREFERENCE",
     "MEMORY_START",
+    "N_MEMORY",
     "V1_OPTIONS",
     "AllocatorOptions",
     "AzimuthAllocator",
@@ -209,19 +214,30 @@ class AllocatorOptions:
         Thrust below which a thruster counts as (partly) idle, as a fraction of f_max.
     spread_n : float
         ``beta0`` [N]: orientation bias. Each thruster's reference force gets
-        ``a (beta0 + k |u_i|) e_i`` added, ``e_i`` its spread direction, ``u_i``
-        its minimum-norm force, ``a`` in [0, 1] the demand activity. 0 = no spread.
+        ``(a beta0 + min(a, 1) k |u_i|) e_i`` added, ``e_i`` its spread direction,
+        ``u_i`` its minimum-norm force, ``a`` in [0, activity_max] the demand
+        activity. 0 = no spread.
     spread_gain : float
-        ``k``, the part of the spread that grows with the thruster's own demand.
+        ``k``, the part of the spread that grows with the thruster's own demand
+        (not beyond a = 1: near the thrust limits it costs capacity).
     spread_angle_rad : float
         Spread directions: the direction from the hull centre through the
         thruster, turned by +spread_angle (thrusters 1, 3, ...) or -spread_angle
-        (2, 4, ...); pi/2 (default) is tangential, diagonal pairs opposite.
+        (2, 4, ...); pi/2 is tangential; the default 2.0 biases the fore pair
+        aft and the aft pair forward (both outward). Diagonal pairs are opposite,
+        so the pattern has no net wrench for any angle.
     activity_ref_n_s : float
-        Demand activity ``a = min(1, A / activity_ref_n_s)``, ``A`` the norm of
-        the filtered demand rate [N/s, N m/s mixed] with a peak hold.
+        Demand activity ``a = min(activity_max, A / activity_ref_n_s)``, ``A``
+        the norm of the demand rate through the activity filter [N/s, N m/s
+        mixed] with a peak hold.
     activity_hold_s : float
         Decay time [s] of that peak hold.
+    activity_max : float
+        Largest activity: a demand that jumps (far above ``activity_ref_n_s``)
+        gets up to this multiple of the constant spread ``beta0``.
+    activity_filter_s : float
+        Time constant [s] of the first-order filter on the demand rate that
+        gives the activity (slower than ``rate_filter_s``: noise averages out).
     compiled : {"auto", "on", "off"}
         Run the step as machine code (:mod:`vessel_model.compiled`: CasADi's C
         code of it, compiled once per machine; the same numbers at half the
@@ -233,9 +249,9 @@ class AllocatorOptions:
 
     formulation: Formulation | str = Formulation.LINEARISED
     solver: str = "auto"
-    n_iter: int = 3
+    n_iter: int = 4
     trust_region: float = 0.25
-    thrust_weight: float = 1.0
+    thrust_weight: float = 2.0
     azimuth_weight: float = 3.0
     pull_weight: float = 1.0
     slack_l1: float = 1.0e3
@@ -250,9 +266,11 @@ class AllocatorOptions:
     idle_thrust: float = 0.2
     spread_n: float = 80.0
     spread_gain: float = 0.5
-    spread_angle_rad: float = float(np.pi / 2)
-    activity_ref_n_s: float = 40.0
+    spread_angle_rad: float = 2.0
+    activity_ref_n_s: float = 55.0
     activity_hold_s: float = 10.0
+    activity_max: float = 2.0
+    activity_filter_s: float = 3.0
     compiled: str = "auto"
 
     def __post_init__(self):
@@ -266,7 +284,8 @@ class AllocatorOptions:
         for name in ("thrust_weight", "slack_l1", "slack_l2", "linearisation_floor", "feasibility_tol"):
             if not (np.isfinite(getattr(self, name)) and getattr(self, name) > 0):
                 raise ValueError(f"{name}: expected a positive finite number, got {getattr(self, name)!r}")
-        for name in ("rate_filter_s", "idle_thrust", "activity_ref_n_s", "activity_hold_s"):
+        for name in ("rate_filter_s", "idle_thrust", "activity_ref_n_s", "activity_hold_s", "activity_max",
+                     "activity_filter_s"):
             if not (np.isfinite(getattr(self, name)) and getattr(self, name) > 0):
                 raise ValueError(f"{name}: expected a positive finite number, got {getattr(self, name)!r}")
         if not np.isfinite(self.spread_angle_rad):
@@ -280,13 +299,16 @@ class AllocatorOptions:
         object.__setattr__(self, "slack_dof_weights", tuple(w.tolist()))
 
 
-#: Keywords that switch the anticipation, idle pull and orientation spread off: the
-#: linearised formulation as it was before them (kept for comparison, e.g.
-#: ``AzimuthAllocator(params, dt, **V1_OPTIONS)``).
 #: Demand memory of a fresh allocator: no previous demand (activity < 0 marks it).
-MEMORY_START = np.array([0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0])
+MEMORY_START = np.array([0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0])
+#: Length of the demand memory: previous demand (3), filtered rate (3), activity (1),
+#: the rate through the activity filter (3).
+N_MEMORY = len(MEMORY_START)
 
-V1_OPTIONS = {"lookahead_s": 0.0, "idle_pull_weight": 0.0, "spread_n": 0.0, "spread_gain": 0.0}
+#: Keywords that switch the anticipation, idle pull and orientation spread off and
+#: restore the thrust weight: the linearised formulation as it was before them (kept
+#: for comparison, e.g. ``AzimuthAllocator(params, dt, **V1_OPTIONS)``).
+V1_OPTIONS = {"lookahead_s": 0.0, "idle_pull_weight": 0.0, "spread_n": 0.0, "spread_gain": 0.0, "thrust_weight": 1.0}
 
 
 def wrap_sym(x):
@@ -305,8 +327,9 @@ class QPProblem:
     ``prep(r) -> (p, lbz, ubz)``
         From the raw step data ``r`` (layout :meth:`raw_layout`) to the QP
         parameters ``p`` and the variable bounds (rate limit, sectors, thrust);
-        a fourth output ``memory`` (7) is the updated demand memory (this
-        demand (3), filtered demand rate (3), activity (1)).
+        a fourth output ``memory`` (:data:`N_MEMORY`) is the updated demand memory (this
+        demand (3), filtered demand rate (3), activity (1), demand rate through the
+        activity filter (3)).
     ``data0(p) -> (h, g, A, b)`` and ``data(p, z_k, lam_k) -> (h, g, A, b)``
         QP of the first linearisation (around the previous command) and of a
         later one (around the iterate ``z_k``, with the curvature of the
@@ -317,7 +340,7 @@ class QPProblem:
         Command from a solution: ``out = [f (n), alpha (n), tau (3), bound
         violation (1)]`` with tau = B(alpha) f exact (no linearisation) and
         the solution clipped into its bounds. The compiled step appends the
-        demand memory: ``[..., memory (7)]``.
+        demand memory: ``[..., memory (N_MEMORY)]``.
     """
 
     def __init__(self, thrusters, opts: AllocatorOptions):
@@ -325,8 +348,8 @@ class QPProblem:
         self.n = n = thrusters.n
         self.nz = 2 * n + 6
         self.n_p = 3 + 5 * n
-        self.n_raw = 3 + 2 * n + 1 + 6 * n + 1 + 7
-        self.n_out = 2 * n + 4 + 7
+        self.n_raw = 3 + 2 * n + 1 + 6 * n + 1 + N_MEMORY
+        self.n_out = 2 * n + 4 + N_MEMORY
         self.rate_max = float(thrusters.azimuth_rate_max_rad_s)
         self.f_max = f_max = float(thrusters.thrust_max_n)
         l_ref = float(np.max(np.linalg.norm(self.positions, axis=1)))
@@ -352,14 +375,16 @@ class QPProblem:
         step [rad], then the mode block (f_lo, f_hi [N], sector centre, half-width [rad],
         free flag, thrust sign, pull flag), then the demand memory: previous demand
         tau_prev [N, N, N m], filtered demand rate [N/s, N/s, N m/s], activity (1)
-        (negative: no memory yet, :data:`MEMORY_START`). ``memory`` spans all three; in
+        (negative: no memory yet, :data:`MEMORY_START`), the demand rate through the
+        activity filter ``activity_rate`` [N/s, N/s, N m/s]. ``memory`` spans all four; in
         the step's output it is ``out[memory_out]``."""
         n = self.n
         return {"tau": slice(0, 3), "alpha0": slice(3, 3 + n), "f0": slice(3 + n, 3 + 2 * n),
                 "step": 3 + 2 * n, "mode": slice(4 + 2 * n, 4 + 8 * n + 1),
                 "tau_prev": slice(5 + 8 * n, 8 + 8 * n), "rate": slice(8 + 8 * n, 11 + 8 * n),
-                "activity": 11 + 8 * n, "memory": slice(5 + 8 * n, 12 + 8 * n),
-                "memory_out": slice(2 * n + 4, 2 * n + 11)}
+                "activity": 11 + 8 * n, "activity_rate": slice(12 + 8 * n, 15 + 8 * n),
+                "memory": slice(5 + 8 * n, 5 + 8 * n + N_MEMORY),
+                "memory_out": slice(2 * n + 4, 2 * n + 4 + N_MEMORY)}
 
     @staticmethod
     def mode_block(lim, pull: bool) -> np.ndarray:
@@ -387,19 +412,25 @@ class QPProblem:
         # demand rate, low-pass filtered: rate <- rate + dt / (T_f + dt) ((tau - tau_prev) / dt - rate)
         dt = r[3 + 2 * n] / self.rate_max
         tau_prev, rate0, act0 = r[5 + 8 * n:8 + 8 * n], r[8 + 8 * n:11 + 8 * n], r[11 + 8 * n]
+        rate_a0 = r[12 + 8 * n:15 + 8 * n]
         fresh = act0 < 0.0  # no memory yet: zero rate
         tau_prev = ca.if_else(fresh, tau, tau_prev)
         rate0 = ca.if_else(fresh, ca.DM.zeros(3), rate0)
-        rate = rate0 + dt / (self.opts.rate_filter_s + dt) * ((tau - tau_prev) / dt - rate0)
+        rate_a0 = ca.if_else(fresh, ca.DM.zeros(3), rate_a0)
+        raw_rate = (tau - tau_prev) / dt
+        rate = rate0 + dt / (self.opts.rate_filter_s + dt) * (raw_rate - rate0)
         tau_ref = tau + self.opts.lookahead_s * rate
-        # demand activity: |rate| with a peak hold decaying over activity_hold_s
-        act = ca.fmax(ca.norm_2(rate), ca.fmax(act0, 0.0) * ca.exp(-dt / self.opts.activity_hold_s))
-        active = ca.fmin(1.0, act / self.opts.activity_ref_n_s)
+        # demand activity: the norm of the demand rate through a slower filter (noise that
+        # averages out counts little, a sustained turn of the demand fully), with a peak hold
+        # decaying over activity_hold_s
+        rate_a = rate_a0 + dt / (self.opts.activity_filter_s + dt) * (raw_rate - rate_a0)
+        act = ca.fmax(ca.norm_2(rate_a), ca.fmax(act0, 0.0) * ca.exp(-dt / self.opts.activity_hold_s))
+        active = ca.fmin(self.opts.activity_max, act / self.opts.activity_ref_n_s)
         # DP pull towards the extended-thrust (minimum-norm) direction of the predicted demand
         u0 = ca.mtimes(ca.DM(self.B_ext_pinv), tau_ref)
         m0 = ca.sqrt(u0[0::2] ** 2 + u0[1::2] ** 2)
-        size = ca.vertcat(*[ca.vertcat(m0[i], m0[i]) for i in range(n)])
-        u = u0 + active * (self.opts.spread_n + self.opts.spread_gain * size) * ca.DM(self.spread)
+        spread = active * self.opts.spread_n + ca.fmin(active, 1.0) * self.opts.spread_gain * m0
+        u = u0 + ca.vertcat(*[ca.vertcat(spread[i], spread[i]) for i in range(n)]) * ca.DM(self.spread)
         fx, fy = u[0::2], u[1::2]
         mag = ca.sqrt(fx * fx + fy * fy)
         idle = ca.fmax(0.0, 1.0 - ca.fabs(f0) / (self.opts.idle_thrust * f_max))
@@ -409,7 +440,7 @@ class QPProblem:
         p = ca.vertcat(tau / ca.DM(self.scale), alpha0, f0, sign, w_pull, d_ref)
         lbz = ca.vertcat(f_lo / f_max, lo, ca.DM.zeros(6))
         ubz = ca.vertcat(f_hi / f_max, hi, ca.DM.inf(6))
-        return p, lbz, ubz, ca.vertcat(tau, rate, act)
+        return p, lbz, ubz, ca.vertcat(tau, rate, act, rate_a)
 
     def _data(self, p, z_k, lam, first: bool):
         n = self.n
@@ -487,10 +518,11 @@ class AzimuthAllocator:
 
     Keeps the previous command (thrust and azimuth) as its state, plus a
     demand memory for the DP anticipation and spread (module docstring): the
-    previous demand (3), its filtered rate (3) and the demand activity (1).
+    previous demand (3), its filtered rate (3), the demand activity (1) and the
+    rate through the activity filter (3).
     The memory is input to the compiled step (slice ``memory`` of
     :meth:`QPProblem.raw_layout`) and its update is output (slice
-    ``memory_out``, ``out[2n+4:2n+11]``), copied back after every valid step;
+    ``memory_out``, ``out[2n+4:2n+14]``), copied back after every valid step;
     :meth:`reset` sets it to :data:`MEMORY_START` (the next call starts with a
     zero rate). Every call moves the azimuths by at most
     ``azimuth_rate_max_rad_s * dt``. The whole
@@ -645,16 +677,17 @@ class AzimuthAllocator:
     # ------------------------------------------------------------------ state
     def reset(self, alpha=None, f=None, memory=None) -> None:
         """Forget the previous command: azimuths ``alpha`` [rad] (default 0) and thrusts ``f`` [N] (default 0),
-        and the demand memory (or set it: ``memory`` (7,) as in :attr:`state`)."""
+        and the demand memory (or set it: ``memory`` (N_MEMORY,) as in :attr:`state`)."""
         self.alpha = np.zeros(self.n) if alpha is None else wrap_angle(as_array(alpha, "alpha", (self.n,)))
         self.f = np.zeros(self.n) if f is None else as_array(f, "f", (self.n,))
         self.mode = None
-        self._raw[self._lay["memory"]] = MEMORY_START if memory is None else as_array(memory, "memory", (7,))
+        self._raw[self._lay["memory"]] = MEMORY_START if memory is None else as_array(memory, "memory", (N_MEMORY,))
 
     @property
     def state(self) -> dict:
         """Previous command ``{"f": (n,) N, "alpha": (n,) rad}`` and the demand memory
-        ``"memory"``: previous demand (3), filtered rate (3), activity (1), or None before
+        ``"memory"``: previous demand (3), filtered rate (3), activity (1), activity-filter
+        rate (3), or None before
         the first call (copies; ``reset(**state)`` restores all of it)."""
         mem = self._raw[self._lay["memory"]]
         return {"f": self.f.copy(), "alpha": self.alpha.copy(), "memory": None if mem[6] < 0 else mem.copy()}

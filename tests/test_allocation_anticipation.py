@@ -103,8 +103,38 @@ def test_state_round_trip_carries_the_demand_memory(params):
         b.reset(memory=[1.0, 2.0])
 
 
+def test_activity_counts_a_sustained_change_above_noise(params):
+    # demand noise that averages out (white, 20 N per axis and step around a constant) against a
+    # demand turning steadily (X = 200 sin(0.3 t), up to 60 N/s): the slow activity filter ranks
+    # them that way round; a filter as fast as the anticipation's would not
+    def activities(**kw):
+        rng = np.random.default_rng(5)
+        noisy, turning = AzimuthAllocator(params, DT, **kw), AzimuthAllocator(params, DT, **kw)
+        base = np.array([100.0, 50.0, 30.0])
+        act = np.zeros((600, 2))
+        for k in range(600):
+            noisy.allocate(base + rng.normal(size=3) * 20.0)
+            turning.allocate(base + np.array([200.0 * np.sin(0.3 * k * DT), 0.0, 0.0]))
+            act[k] = noisy.state["memory"][6], turning.state["memory"][6]
+        return act[300:].mean(axis=0)  # after the first 15 s
+
+    noisy, turning = activities()
+    assert turning > 1.5 * noisy
+    noisy, turning = activities(activity_filter_s=0.5)
+    assert noisy > turning
+
+
+@pytest.mark.parametrize("angle", [0.3, np.pi / 2, 2.0, 2.8])
+def test_spread_pattern_has_no_net_wrench(params, angle):
+    from allocation import extended_thrust_matrix
+    from allocation.qp import QPProblem, AllocatorOptions
+    q = QPProblem(params.thrusters, AllocatorOptions(spread_angle_rad=angle))
+    np.testing.assert_allclose(extended_thrust_matrix(params.thrusters.positions) @ q.spread, 0.0, atol=1e-12)
+
+
 @pytest.mark.parametrize("bad", [{"rate_filter_s": 0.0}, {"lookahead_s": -1.0}, {"spread_n": np.nan},
-                                 {"activity_ref_n_s": -2.0}, {"idle_thrust": 0.0}])
+                                 {"activity_ref_n_s": -2.0}, {"idle_thrust": 0.0}, {"activity_max": 0.0},
+                                 {"activity_filter_s": -1.0}])
 def test_bad_options_are_rejected(params, bad):
     key = next(iter(bad))
     with pytest.raises(ValueError, match=key):
