@@ -306,9 +306,10 @@ MEMORY_START = np.array([0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0])
 N_MEMORY = len(MEMORY_START)
 
 #: Keywords that switch the anticipation, idle pull and orientation spread off and
-#: restore the thrust weight: the linearised formulation as it was before them (kept
+#: restore the thrust weight and the three linearisations: the linearised formulation as it was before them (kept
 #: for comparison, e.g. ``AzimuthAllocator(params, dt, **V1_OPTIONS)``).
-V1_OPTIONS = {"lookahead_s": 0.0, "idle_pull_weight": 0.0, "spread_n": 0.0, "spread_gain": 0.0, "thrust_weight": 1.0}
+V1_OPTIONS = {"lookahead_s": 0.0, "idle_pull_weight": 0.0, "spread_n": 0.0, "spread_gain": 0.0, "thrust_weight": 1.0,
+              "n_iter": 3}
 
 
 def wrap_sym(x):

@@ -7,12 +7,16 @@ of all steps at once, the same thrust, rate and sector limits, knowing the
 future demand. It minimises, in the allocator's scaled units, the exact-penalty
 slack ``q1 |s|_1 + q2 |s|^2`` first and the power ``sum (f/f_max)^1.5`` second
 (so it is the least-shortfall plan, and among those about the least power).
-IPOPT finds a local optimum of a non-convex problem; it starts from the
-trajectory of the online formulation with the least mean shortfall (azimuths
-unwrapped), so it is never worse than that run in its own cost. A
-history longer than ``--window`` steps is solved in overlapping windows
+IPOPT finds a local optimum of a non-convex problem, so it is started
+several times and the least-cost solution kept: from the trajectories of the
+``--starts`` online formulations with the least mean shortfall (azimuths
+unwrapped), and from "preview" plans, the default allocator fed the demand
+``--preview`` seconds ahead (a plan that turns before the demand changes, as
+the optimum does). It is never worse than any of those runs in its own cost.
+A history longer than ``--window`` steps is solved in overlapping windows
 (each committing its first ``window - overlap`` steps, the next starting from
-the committed state); the output says which.
+the committed state, and also from the previous window's own plan); the
+output says which, and which start won each window.
 
 Histories (``dt = 0.05 s``; all from alpha = 0, f = 0 unless said):
 
@@ -39,7 +43,8 @@ median, p99, and the ratio to the baseline formulation ``linearised_v1`` timed i
 the same run, the figure to compare on a shared machine).
 
     .venv/bin/python benchmarks/bench_allocation_quality.py [--histories smooth,fast,...]
-        [--steps 3000] [--window 1000] [--overlap 200] [--no-optimum] [--closed-loop]
+        [--steps 3000] [--window 1000] [--overlap 200] [--starts 2] [--preview 0.5,1]
+        [--no-optimum] [--closed-loop]
 
 ``--closed-loop`` adds the closed-loop effect: ``dp_hold``, ``los_transit``
 and the demo run with the old and the new default linearised formulation (position/heading RMS, cross-track RMS,
@@ -267,6 +272,7 @@ def quality(F, A, hist, params, opt=None):
     power = np.sum(np.abs(F) ** 1.5, axis=1)
     out = {"met": round(float(met.mean()), 4), "met_after_100": round(float(met[100:].mean()), 4),
            "mean_shortfall": round(float(short.mean()), 4), "max_shortfall": round(float(short.max()), 3),
+           "mean_shortfall_after_100": round(float(short[100:].mean()), 4),
            "power_mean": round(float(power.mean()), 1)}
     if opt is not None:
         out["shortfall_ratio"] = (round(float(short.mean() / opt["mean_shortfall"]), 3)
@@ -324,7 +330,8 @@ class HorizonNLP:
                                  "print_time": False})
 
     def solve(self, tau, lo, hi, centre, half, a_init, starts, rate_dt):
-        """Best IPOPT solution over the given starts [(a (K, n) unwrapped, f (K, n))]."""
+        """Best IPOPT solution over the given starts [(a (K, n) unwrapped, f (K, n))]:
+        (cost, a, f, IPOPT status, index of the start)."""
         n, K = self.n, self.K
         lbg = np.concatenate([np.zeros(3 * K), np.full(n * K, -rate_dt * (1 - 1e-9)),
                               np.where(half.T.ravel(order="F") >= np.pi, -2.0,
@@ -334,7 +341,7 @@ class HorizonNLP:
         ubx = np.concatenate([np.full(n * K, np.inf), (hi / self.fmax).T.ravel(order="F"), np.full(6 * K, np.inf)])
         p = np.concatenate([tau.T.ravel(order="F"), centre.T.ravel(order="F"), a_init])
         best = None
-        for a0, f0 in starts:
+        for i, (a0, f0) in enumerate(starts):
             ach = _wrench(a0, f0, self.positions)
             sl = (tau - ach) / self.scale
             x0 = np.concatenate([a0.T.ravel(order="F"), (f0 / self.fmax).T.ravel(order="F"),
@@ -346,7 +353,7 @@ class HorizonNLP:
             f = np.clip(xs[n * K:2 * n * K].reshape(K, n) * self.fmax, lo, hi)
             J = float(sol["f"])
             if best is None or J < best[0]:
-                best = (J, a, f, stats["return_status"])
+                best = (J, a, f, stats["return_status"], i)
         return best
 
 
@@ -367,7 +374,12 @@ def unwrap_start(A, alpha0):
 
 
 def horizon_optimum(hist, params, starts, window, overlap):
-    """The optimum of ``hist`` (whole, or in overlapping windows); returns f, alpha (K, n), info."""
+    """The optimum of ``hist`` (whole, or in overlapping windows); returns f, alpha (K, n), info.
+
+    ``starts`` is a dict name -> (alpha (K, n), f (K, n)) of whole-history plans; every
+    window is solved from each of them (shifted to begin at the committed azimuth) and, after
+    the first, from the previous window's own plan continued; the least-cost solution is
+    committed. ``info["window_best"]`` names the start that won each window."""
     th = params.thrusters
     lims = {m.value: mode_limits(th, m) for m in AllocationMode}
     rate_dt = th.azimuth_rate_max_rad_s * DT
@@ -375,13 +387,14 @@ def horizon_optimum(hist, params, starts, window, overlap):
     lo = np.array([lims[m].f_lo for m in hist.modes])
     hi = np.array([lims[m].f_hi for m in hist.modes])
     centre, half = sector_widths(hist, lims, rate_dt)
-    starts_u = [(unwrap_start(A, hist.alpha0), F) for A, F in starts]
+    names = list(starts)
+    starts_u = [(unwrap_start(A, hist.alpha0), F) for A, F in starts.values()]
     W = min(window, K)
     nlps = {}
     F_opt, A_opt = np.zeros((K, n)), np.zeros((K, n))
     a_init = hist.alpha0.copy()
     k0 = 0
-    statuses = []
+    statuses, winners = [], []
     t0 = time.perf_counter()
     windows = 0
     while k0 < K:
@@ -399,9 +412,10 @@ def horizon_optimum(hist, params, starts, window, overlap):
             sts.append((seg, f[k0:k1]))
         if windows > 0:  # also continue the previous window's own plan (held at its last step)
             sts.append((_continued(prev_a, k0 - prev_k0, L), _continued(prev_f, k0 - prev_k0, L)))
-        J, a, f, status = nlp.solve(hist.tau[k0:k1], lo[k0:k1], hi[k0:k1], centre[k0:k1], half[k0:k1],
-                                    a_init, sts, rate_dt)
+        J, a, f, status, won = nlp.solve(hist.tau[k0:k1], lo[k0:k1], hi[k0:k1], centre[k0:k1], half[k0:k1],
+                                         a_init, sts, rate_dt)
         statuses.append(status)
+        winners.append(names[won] if won < len(names) else "previous window")
         commit = L if k1 == K else L - overlap
         F_opt[k0:k0 + commit] = f[:commit]
         A_opt[k0:k0 + commit] = wrap_angle(a[:commit])
@@ -411,8 +425,17 @@ def horizon_optimum(hist, params, starts, window, overlap):
         windows += 1
     info = {"method": "whole history" if windows == 1 else f"{windows} overlapping windows of {W} steps "
             f"(overlap {overlap})", "ipopt_status": sorted(set(statuses)),
-            "wall_s": round(time.perf_counter() - t0, 1), "starts": len(starts)}
+            "wall_s": round(time.perf_counter() - t0, 1), "starts": names, "window_best": winners}
     return F_opt, A_opt, info
+
+
+def preview_run(hist, params, lead_steps):
+    """The default allocator fed the demand ``lead_steps`` ahead (the last one held): a plan
+    that turns before the demand changes, as a start for the optimum."""
+    tau = np.vstack([hist.tau[lead_steps:], np.repeat(hist.tau[-1:], lead_steps, axis=0)])
+    modes = np.concatenate([hist.modes[lead_steps:], np.repeat(hist.modes[-1:], lead_steps)])
+    F, A, _ = run_online(AzimuthAllocator(params, DT), History(hist.name, tau, modes, hist.alpha0))
+    return A, F
 
 
 # ----------------------------------------------------------------------------- closed loop
@@ -481,6 +504,11 @@ def main(argv=None) -> int:
     ap.add_argument("--overlap", type=int, default=200, help="overlap of the windows in steps (default 200)")
     ap.add_argument("--formulations", default=",".join(FORMULATIONS),
                     help=f"comma-separated subset of {', '.join(FORMULATIONS)}")
+    ap.add_argument("--starts", type=int, default=2,
+                    help="IPOPT starts from this many online runs, least mean shortfall first (default 2)")
+    ap.add_argument("--preview", default="0.5,1",
+                    help="and from the default allocator fed the demand this far ahead [s], comma-separated "
+                         "(default 0.5,1; empty for none)")
     ap.add_argument("--no-optimum", action="store_true", help="skip the horizon optimum (ratios omitted)")
     ap.add_argument("--closed-loop", action="store_true", help="also run dp_hold, los_transit and the demo")
     args = ap.parse_args(argv)
@@ -488,6 +516,14 @@ def main(argv=None) -> int:
         ap.error("--steps: expected at least 200")
     if not (0 <= args.overlap < args.window):
         ap.error("--overlap: expected 0 <= overlap < window")
+    try:
+        previews = [float(v) for v in args.preview.split(",") if v.strip()]
+    except ValueError:
+        ap.error(f"--preview: expected comma-separated times in s, got {args.preview!r}")
+    if any(not (0 < v <= 10) for v in previews):
+        ap.error(f"--preview: expected times in (0, 10] s, got {args.preview!r}")
+    if args.starts < 0 or (args.starts == 0 and not previews):
+        ap.error("--starts: expected >= 1 (or >= 0 with --preview times)")
     forms = [f.strip() for f in args.formulations.split(",") if f.strip()]
     for f in forms:
         if f not in FORMULATIONS:
@@ -512,11 +548,12 @@ def main(argv=None) -> int:
             entry["note"] = hist.note
         opt = None
         if not args.no_optimum:
-            # IPOPT starts from the online run with the least mean shortfall
-            best = min(runs, key=lambda f: quality(runs[f][0], runs[f][1], hist, params)[0]["mean_shortfall"])
-            F_o, A_o, info = horizon_optimum(hist, params, [(runs[best][1], runs[best][0])],
-                                             args.window, args.overlap)
-            info["started_from"] = best
+            # IPOPT starts from the online runs with the least mean shortfall and from previews
+            ranked = sorted(runs, key=lambda f: quality(runs[f][0], runs[f][1], hist, params)[0]["mean_shortfall"])
+            starts = {f: (runs[f][1], runs[f][0]) for f in ranked[:args.starts]}
+            for lead in previews:
+                starts[f"preview {lead:g} s"] = preview_run(hist, params, int(round(lead / DT)))
+            F_o, A_o, info = horizon_optimum(hist, params, starts, args.window, args.overlap)
             opt, _ = quality(F_o, A_o, hist, params)
             opt.update(info)
             entry["optimum"] = opt
