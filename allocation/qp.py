@@ -183,7 +183,12 @@ class AllocatorOptions:
         A wrench counts as met (``feasible``) when the Euclidean norm of
         ``tau_d - B(alpha) f`` is within this [N, N m].
     thrust_weight : float
-        ``w_f``, weight on ``(f / f_max)^2`` (power).
+        ``w_f``, weight on ``(f / f_max)^2`` (power); in transit, and in DP when
+        ``dp_thrust_weight`` is None (the extended formulation uses it in both modes).
+    dp_thrust_weight : float or None
+        ``w_f`` of the linearised formulation in DP. The linearised QP knows how the
+        wrench changes with the azimuths, so a heavier thrust weight turns them
+        towards orientations that need less thrust (the spread's power cost).
     azimuth_weight : float
         ``w_d``, weight on the azimuth change per step [1/rad^2].
     pull_weight : float
@@ -251,7 +256,8 @@ class AllocatorOptions:
     solver: str = "auto"
     n_iter: int = 4
     trust_region: float = 0.25
-    thrust_weight: float = 2.0
+    thrust_weight: float = 1.0
+    dp_thrust_weight: float | None = 2.0
     azimuth_weight: float = 3.0
     pull_weight: float = 1.0
     slack_l1: float = 1.0e3
@@ -281,6 +287,10 @@ class AllocatorOptions:
             raise ValueError(f"n_iter: expected an integer >= 1, got {self.n_iter!r}")
         if not (0.0 < self.trust_region <= 1.0):
             raise ValueError(f"trust_region: expected a number in (0, 1], got {self.trust_region!r}")
+        if self.dp_thrust_weight is not None and not (np.isfinite(self.dp_thrust_weight)
+                                                      and self.dp_thrust_weight > 0):
+            raise ValueError(f"dp_thrust_weight: expected a positive finite number or None, "
+                             f"got {self.dp_thrust_weight!r}")
         for name in ("thrust_weight", "slack_l1", "slack_l2", "linearisation_floor", "feasibility_tol"):
             if not (np.isfinite(getattr(self, name)) and getattr(self, name) > 0):
                 raise ValueError(f"{name}: expected a positive finite number, got {getattr(self, name)!r}")
@@ -306,10 +316,10 @@ MEMORY_START = np.array([0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0])
 N_MEMORY = len(MEMORY_START)
 
 #: Keywords that switch the anticipation, idle pull and orientation spread off and
-#: restore the thrust weight and the three linearisations: the linearised formulation as it was before them (kept
+#: restore the DP thrust weight and the three linearisations: the linearised formulation as it was before them (kept
 #: for comparison, e.g. ``AzimuthAllocator(params, dt, **V1_OPTIONS)``).
-V1_OPTIONS = {"lookahead_s": 0.0, "idle_pull_weight": 0.0, "spread_n": 0.0, "spread_gain": 0.0, "thrust_weight": 1.0,
-              "n_iter": 3}
+V1_OPTIONS = {"lookahead_s": 0.0, "idle_pull_weight": 0.0, "spread_n": 0.0, "spread_gain": 0.0,
+              "dp_thrust_weight": None, "n_iter": 3}
 
 
 def wrap_sym(x):
@@ -348,7 +358,7 @@ class QPProblem:
         self.positions = thrusters.positions
         self.n = n = thrusters.n
         self.nz = 2 * n + 6
-        self.n_p = 3 + 5 * n
+        self.n_p = 3 + 5 * n + 1
         self.n_raw = 3 + 2 * n + 1 + 6 * n + 1 + N_MEMORY
         self.n_out = 2 * n + 4 + N_MEMORY
         self.rate_max = float(thrusters.azimuth_rate_max_rad_s)
@@ -438,7 +448,10 @@ class QPProblem:
         w_pull = pull * (self.opts.pull_weight * ca.fmin(mag / f_max, 1.0) ** 2
                          + self.opts.idle_pull_weight * idle * ca.fmin(mag / (0.02 * f_max), 1.0))
         d_ref = wrap_sym(ca.atan2(fy, fx) - alpha0)
-        p = ca.vertcat(tau / ca.DM(self.scale), alpha0, f0, sign, w_pull, d_ref)
+        w_f = self.opts.thrust_weight
+        if self.opts.dp_thrust_weight is not None:
+            w_f = ca.if_else(pull, self.opts.dp_thrust_weight, self.opts.thrust_weight)
+        p = ca.vertcat(tau / ca.DM(self.scale), alpha0, f0, sign, w_pull, d_ref, w_f)
         lbz = ca.vertcat(f_lo / f_max, lo, ca.DM.zeros(6))
         ubz = ca.vertcat(f_hi / f_max, hi, ca.DM.inf(6))
         return p, lbz, ubz, ca.vertcat(tau, rate, act, rate_a)
@@ -471,7 +484,7 @@ class QPProblem:
             curv = ca.fmax(0.0, -ca.mtimes(lam.T, ca.mtimes(s_inv, B_k)).T * f_k)
             h_d = h_d + curv
             g_d = g_d - curv * d_k
-        h = ca.vertcat(ca.DM(self.h_const[:n]), h_d, ca.DM(self.h_const[2 * n:]))
+        h = ca.vertcat(2.0 * p[3 + 5 * n] * ca.DM.ones(n), h_d, ca.DM(self.h_const[2 * n:]))
         g = ca.vertcat(ca.DM.zeros(n), g_d, ca.DM(self.g_slack))
         return h, g, ca.densify(A), b
 
