@@ -10,9 +10,9 @@ slack ``q1 |s|_1 + q2 |s|^2`` first and the power ``sum (f/f_max)^1.5`` second
 IPOPT finds a local optimum of a non-convex problem, so it is started
 several times and the least-cost solution kept: from the trajectories of the
 ``--starts`` online formulations with the least mean shortfall (azimuths
-unwrapped), and from "preview" plans, the default allocator fed the demand
-``--preview`` seconds ahead (a plan that turns before the demand changes, as
-the optimum does). It is never worse than any of those runs in its own cost.
+unwrapped), and from "preview" plans, the default and the plain allocator
+fed the demand ``--preview`` seconds ahead (plans that turn before the
+demand changes, as the optimum does). It is never worse than any of those runs in its own cost.
 A history longer than ``--window`` steps is solved in overlapping windows
 (each committing its first ``window - overlap`` steps, the next starting from
 the committed state, and also from the previous window's own plan); the
@@ -43,7 +43,7 @@ median, p99, and the ratio to the baseline formulation ``linearised_v1`` timed i
 the same run, the figure to compare on a shared machine).
 
     .venv/bin/python benchmarks/bench_allocation_quality.py [--histories smooth,fast,...]
-        [--steps 3000] [--window 1000] [--overlap 200] [--starts 2] [--preview 0.5,1]
+        [--steps 3000] [--window 1000] [--overlap 200] [--starts 2] [--preview 1]
         [--no-optimum] [--closed-loop]
 
 ``--closed-loop`` adds the closed-loop effect: ``dp_hold``, ``los_transit``
@@ -83,6 +83,9 @@ FORMULATIONS = {
     "extended": {"formulation": "extended"},
 }
 BASELINE = "linearised_v1"
+#: Allocators fed the demand ``--preview`` seconds ahead as starts of the horizon optimum
+#: (the plain one's aligned plans and the default's spread ones reach different local optima).
+PREVIEW_FROM = ("linearised", "linearised_v1")
 #: Formulations run in the closed loop with ``--closed-loop`` (old and new default).
 CLOSED_LOOP = ("linearised_v1", "linearised")
 
@@ -429,12 +432,13 @@ def horizon_optimum(hist, params, starts, window, overlap):
     return F_opt, A_opt, info
 
 
-def preview_run(hist, params, lead_steps):
-    """The default allocator fed the demand ``lead_steps`` ahead (the last one held): a plan
-    that turns before the demand changes, as a start for the optimum."""
+def preview_run(hist, params, lead_steps, options):
+    """An allocator (``AzimuthAllocator`` keywords ``options``) fed the demand ``lead_steps``
+    ahead (the last one held): a plan that turns before the demand changes, as a start for
+    the optimum."""
     tau = np.vstack([hist.tau[lead_steps:], np.repeat(hist.tau[-1:], lead_steps, axis=0)])
     modes = np.concatenate([hist.modes[lead_steps:], np.repeat(hist.modes[-1:], lead_steps)])
-    F, A, _ = run_online(AzimuthAllocator(params, DT), History(hist.name, tau, modes, hist.alpha0))
+    F, A, _ = run_online(AzimuthAllocator(params, DT, **options), History(hist.name, tau, modes, hist.alpha0))
     return A, F
 
 
@@ -506,9 +510,9 @@ def main(argv=None) -> int:
                     help=f"comma-separated subset of {', '.join(FORMULATIONS)}")
     ap.add_argument("--starts", type=int, default=2,
                     help="IPOPT starts from this many online runs, least mean shortfall first (default 2)")
-    ap.add_argument("--preview", default="0.5,1",
-                    help="and from the default allocator fed the demand this far ahead [s], comma-separated "
-                         "(default 0.5,1; empty for none)")
+    ap.add_argument("--preview", default="1",
+                    help="and from the default and the plain allocator fed the demand this far ahead [s], "
+                         "comma-separated (default 1; empty for none)")
     ap.add_argument("--no-optimum", action="store_true", help="skip the horizon optimum (ratios omitted)")
     ap.add_argument("--closed-loop", action="store_true", help="also run dp_hold, los_transit and the demo")
     args = ap.parse_args(argv)
@@ -552,7 +556,9 @@ def main(argv=None) -> int:
             ranked = sorted(runs, key=lambda f: quality(runs[f][0], runs[f][1], hist, params)[0]["mean_shortfall"])
             starts = {f: (runs[f][1], runs[f][0]) for f in ranked[:args.starts]}
             for lead in previews:
-                starts[f"preview {lead:g} s"] = preview_run(hist, params, int(round(lead / DT)))
+                for f in PREVIEW_FROM:
+                    starts[f"{f}, preview {lead:g} s"] = preview_run(hist, params, int(round(lead / DT)),
+                                                                     FORMULATIONS[f])
             F_o, A_o, info = horizon_optimum(hist, params, starts, args.window, args.overlap)
             opt, _ = quality(F_o, A_o, hist, params)
             opt.update(info)
