@@ -92,8 +92,9 @@ def check_tau(tau) -> np.ndarray:
     vessel_model.config.ConfigError
         (a ``ValueError``) naming ``tau`` and what was expected.
     """
-    # fast path (the sum is not finite if any entry is not; a huge finite one takes the slow path)
-    if type(tau) is np.ndarray and tau.shape == (3,) and tau.dtype == np.float64 and math.isfinite(tau.sum()):
+    # fast path (the sum is not finite if any entry is not; a huge finite one takes the slow path; the sum
+    # of the list costs a fifth of ndarray.sum for three numbers)
+    if type(tau) is np.ndarray and tau.shape == (3,) and tau.dtype == np.float64 and math.isfinite(sum(tau.tolist())):
         return tau
     return as_array(tau, "tau (desired wrench [X, Y, N] in N, N, N m)", (3,))
 

@@ -764,7 +764,7 @@ class AzimuthAllocator:
 
     def _accept(self, out, mode) -> AllocationResult:
         n = self.n
-        if out.shape != (self.problem.n_out,) or not math.isfinite(out.sum()):
+        if out.shape != (self.problem.n_out,) or not math.isfinite(sum(out.tolist())):
             return self._failure(mode, "QP solver returned non-finite values")
         if out[2 * n + 3] > _BOUND_TOL:
             return self._failure(mode, f"QP solver returned a point {out[2 * n + 3]:.3g} outside the bounds")
