@@ -28,6 +28,9 @@ Figures:
   campaign on a worker costs over calling the runner directly);
 - ``machinery_share_per_case``: the ``dask_1`` time over the sum of the cases' own wall times measured
   inside the worker around the runner, minus 1 (submitting, transferring, collecting only);
+- ``per_round_median``: the same three figures from each round alone, median over the rounds (the three
+  ways of one round run within a minute; the shared machine's speed drifts by tens of percent between
+  minutes, which moves the sums);
 - ``load_1min_*``: load average before and after (the machine has ``cpus`` cores).
 
 Targets (issue 10): >= 2 cases per CPU-second, scaling >= 1.8, per-case overhead <= 10 %.
@@ -43,6 +46,10 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+
+import numpy as np
+
+import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
@@ -121,6 +128,7 @@ def main() -> None:
     wall = {"plain": 0.0, "dask_1": 0.0, "dask_2": 0.0}
     inner = {"dask_1": 0.0, "dask_2": 0.0}
     plain_cpu = 0.0
+    per_round = {"plain": [], "plain_cpu": [], "dask_1": [], "dask_2": []}
     results = {k: [] for k in wall}
     try:
         for _ in range(args.rounds):
@@ -129,11 +137,14 @@ def main() -> None:
             r = json.loads(child.stdout.readline())
             wall["plain"] += r["wall_s"]
             plain_cpu += r["cpu_s"]
+            per_round["plain"].append(r["wall_s"])
+            per_round["plain_cpu"].append(r["cpu_s"])
             results["plain"] += r["results"]
             for name, ex in (("dask_1", ex1), ("dask_2", ex2)):
                 s = time.perf_counter()
                 got = {case.case_id: res for case, res in ex.run(ref, batch, False, {})}
                 wall[name] += time.perf_counter() - s
+                per_round[name].append(time.perf_counter() - s)
                 inner[name] += sum(r["wall_s"] for r in got.values())
                 results[name] += [_strip(got[cs.case_id]["summary"]) for cs in batch]
     finally:
@@ -166,6 +177,15 @@ def main() -> None:
         "cases_per_s_wall": {k: n / v for k, v in wall.items()},
         "scaling_2_vs_1": wall["dask_1"] / wall["dask_2"],
         "overhead_per_case": wall["dask_1"] / wall["plain"] - 1.0,
+        # the same ratios per round (the ways of one round ran within a minute of each other), median over
+        # the rounds: less moved by the machine's speed drifting between rounds than the sums above
+        "per_round_median": {
+            "cases_per_cpu_s": float(np.median([args.batch / c for c in per_round["plain_cpu"]])),
+            "scaling_2_vs_1": float(np.median([a / b for a, b in zip(per_round["dask_1"], per_round["dask_2"])])),
+            "overhead_per_case": float(np.median([a / b - 1.0 for a, b in zip(per_round["dask_1"],
+                                                                               per_round["plain"])])),
+        },
+        "per_round_s": per_round,
         "machinery_share_per_case": {"dask_1": wall["dask_1"] / inner["dask_1"] - 1.0,
                                      "dask_2": 2 * wall["dask_2"] / inner["dask_2"] - 1.0},
         "end_to_end": {"cases": len(cases), "workers": 2, "wall_s": e2e_wall, "phases_s": e2e.info["timing_s"],

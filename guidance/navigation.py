@@ -177,15 +177,15 @@ class NavigationFilter:
             self._t_fused = 0.0
 
     def _process_noise(self, dt: float):
-        """Q of the pair (position, rate) per axis: filterpy's ``Q_discrete_white_noise(2, dt, var)``."""
+        """Q of the pair (position, rate) per axis: ``var [[dt^4/4, dt^3/2], [dt^3/2, dt^2]]`` (filterpy's
+        ``Q_discrete_white_noise(2, dt, var)``, the reference of the tests), as (q11, q12, q22)."""
         key = round(dt, 9)
         q = self._q.get(key)
         if q is None:
-            from filterpy.common import Q_discrete_white_noise
             c = self.config
-            qp = Q_discrete_white_noise(2, dt, c.accel_std_m_s2 ** 2)
-            qy = Q_discrete_white_noise(2, dt, c.yaw_accel_std_rad_s2 ** 2)
-            q = self._q[key] = tuple((float(m[0, 0]), float(m[0, 1]), float(m[1, 1])) for m in (qp, qp, qy))
+            q = self._q[key] = tuple((0.25 * dt ** 4 * v, 0.5 * dt ** 3 * v, dt ** 2 * v)
+                                     for v in (c.accel_std_m_s2 ** 2, c.accel_std_m_s2 ** 2,
+                                               c.yaw_accel_std_rad_s2 ** 2))
         return q
 
     def _predict(self, dt: float) -> None:
