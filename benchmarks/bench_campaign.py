@@ -128,7 +128,7 @@ def main() -> None:
     wall = {"plain": 0.0, "dask_1": 0.0, "dask_2": 0.0}
     inner = {"dask_1": 0.0, "dask_2": 0.0}
     plain_cpu = 0.0
-    per_round = {"plain": [], "plain_cpu": [], "dask_1": [], "dask_2": []}
+    per_round = {"plain": [], "plain_cpu": [], "dask_1": [], "dask_2": [], "dask_2_split": []}
     results = {k: [] for k in wall}
     try:
         for _ in range(args.rounds):
@@ -147,6 +147,11 @@ def main() -> None:
                 per_round[name].append(time.perf_counter() - s)
                 inner[name] += sum(r["wall_s"] for r in got.values())
                 results[name] += [_strip(got[cs.case_id]["summary"]) for cs in batch]
+                if name == "dask_2":        # cases per worker in this round (an uneven split caps the scaling)
+                    split = {}
+                    for r in got.values():
+                        split[r.get("worker")] = split.get(r.get("worker"), 0) + 1
+                    per_round["dask_2_split"].append(sorted(split.values(), reverse=True))
     finally:
         ex1.close()
         ex2.close()

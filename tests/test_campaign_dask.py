@@ -163,8 +163,8 @@ def test_a_lost_worker_leaves_its_case_incomplete_and_a_rerun_finishes_it(tmp_pa
 
 
 def test_local_cluster_prints_its_dashboard_and_serves_it(tmp_path):
-    """With bokeh installed (the [dashboard] extra) the scheduler serves Dask's dashboard; the campaign prints
-    its address and records it in campaign.json."""
+    """With bokeh installed (the [dashboard] extra) and ``dashboard=True`` (``--dashboard``) the scheduler serves
+    Dask's dashboard; the campaign prints its address and records it in campaign.json."""
     pytest.importorskip("bokeh")
     import urllib.request
 
@@ -178,12 +178,18 @@ def test_local_cluster_prints_its_dashboard_and_serves_it(tmp_path):
             with urllib.request.urlopen(url, timeout=20) as resp:
                 seen["http"] = (url, resp.status, len(resp.read()))
 
-    res = run_campaign(load_campaign(f), tmp_path / "out", workers=2, progress=False, report=False, log=log)
+    res = run_campaign(load_campaign(f), tmp_path / "out", workers=2, progress=False, report=False, log=log,
+                       dashboard=True)
     assert res.status == "complete"
     url, code, size = seen["http"]
     assert url.startswith("http://127.0.0.1:") and code == 200 and size > 1000
     info = json.loads((tmp_path / "out" / "campaign.json").read_text())
     assert info["dashboard"] == url
+    # off by default: no dashboard server, nothing printed
+    notes.clear()
+    again = run_campaign(load_campaign(f), tmp_path / "out2", workers=2, progress=False, report=False, log=log)
+    assert again.status == "complete" and not any("dashboard" in n for n in notes)
+    assert json.loads((tmp_path / "out2" / "campaign.json").read_text())["dashboard"] is None
 
 
 def test_resume_after_interrupt_runs_only_the_rest(tmp_path):

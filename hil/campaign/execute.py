@@ -393,7 +393,7 @@ def _probe_worker(warm=None):
 class _Dask:
     """A Dask client on a LocalCluster or on a running scheduler."""
 
-    def __init__(self, workers: int | None, scheduler: str | None, warm=None):
+    def __init__(self, workers: int | None, scheduler: str | None, warm=None, dashboard: bool = False):
         import logging
 
         from distributed import Client, LocalCluster
@@ -413,9 +413,9 @@ class _Dask:
                                     f"start workers with 'dask worker {scheduler}'") from None
             self.address = scheduler
         else:
-            # a free port for the scheduler's HTTP server (the dashboard, when bokeh is installed): other
-            # clusters on a shared machine hold 8787
-            # and no statistical profiler in the workers (a thread sampling every 10 ms takes the GIL from the
+            # the dashboard only when asked (with bokeh, its server costs these cases about 15 % of the
+            # throughput on 2 cores), on a free port (other clusters on a shared machine hold 8787);
+            # no statistical profiler in the workers (a thread sampling every 10 ms takes the GIL from the
             # cases; it only feeds the dashboard); the worker processes keep glibc's own malloc trimming (the
             # nanny's MALLOC_TRIM_THRESHOLD_=65536 costs these cases about 20 % CPU)
             import dask
@@ -424,13 +424,14 @@ class _Dask:
             with dask.config.set({"distributed.worker.profile.enabled": False,
                                   "distributed.nanny.pre-spawn-environ": environ}):
                 self.cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                            dashboard_address="127.0.0.1:0", silence_logs=logging.ERROR)
+                                            dashboard_address="127.0.0.1:0" if dashboard else None,
+                                            silence_logs=logging.ERROR)
             self.client = Client(self.cluster)
             self.address = "local"
         self.dashboard = None
         try:
             import bokeh  # noqa: F401  (without it the scheduler serves no dashboard pages)
-            if "dashboard" in self.client.scheduler_info().get("services", {}):
+            if (scheduler or dashboard) and "dashboard" in self.client.scheduler_info().get("services", {}):
                 self.dashboard = self.client.dashboard_link
         except Exception:
             self.dashboard = None
@@ -478,7 +479,7 @@ class _Dask:
 
 def run_campaign(spec: CampaignSpec, out_dir, *, workers: int | None = None, scheduler: str | None = None,
                  fresh: bool = False, keep_logs: bool = False, progress: bool = True, report: bool = True,
-                 log=None, on_start=None, in_process: bool | None = None) -> CampaignResult:
+                 log=None, on_start=None, in_process: bool | None = None, dashboard: bool = False) -> CampaignResult:
     """Run every case of ``spec`` that ``out_dir`` does not hold yet; write the campaign outputs.
 
     Parameters
@@ -505,6 +506,10 @@ def run_campaign(spec: CampaignSpec, out_dir, *, workers: int | None = None, sch
     in_process : bool, optional
         Force (True) or forbid (False) running in this process without Dask; default: in process exactly
         when ``workers == 1`` and no ``scheduler`` (False with ``workers=1``: a one-worker LocalCluster).
+    dashboard : bool
+        Serve Dask's dashboard from the LocalCluster's scheduler (needs bokeh, the ``[dashboard]`` extra;
+        its address is printed and kept in ``campaign.json``). Off by default: on 2 cores it costs the cases
+        about 15 % of the throughput. A running ``scheduler`` serves its own (printed when it does).
 
     Returns
     -------
@@ -534,7 +539,7 @@ def run_campaign(spec: CampaignSpec, out_dir, *, workers: int | None = None, sch
             in_process = scheduler is None and n_workers == 1
         if in_process and scheduler is not None:
             raise CampaignError("in_process: not with a scheduler")
-        executor = _InProcess(runner.warm) if in_process else _Dask(n_workers, scheduler, runner.warm)
+        executor = _InProcess(runner.warm) if in_process else _Dask(n_workers, scheduler, runner.warm, dashboard)
     t_conn = time.perf_counter()
     try:
         if fresh:

@@ -37,6 +37,10 @@ def register(subparsers) -> None:
     p.add_argument("--keep-logs", action="store_true", help="keep each case's log.csv (and other run files)")
     p.add_argument("--no-report", action="store_true", help="skip report.md and the plots")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--dashboard", action="store_true",
+                   help="serve Dask's dashboard from the local cluster and print its address (needs bokeh: "
+                        "pip install 'semantic-lookout[dashboard]'; costs about 15 %% of the throughput on 2 "
+                        "cores); a --scheduler serves its own")
     p.set_defaults(func=run, fresh=False)
 
 
@@ -53,6 +57,7 @@ def run(args) -> int:
     try:
         res = run_campaign(spec, args.out, workers=args.workers, scheduler=args.scheduler, fresh=args.fresh,
                            keep_logs=args.keep_logs, progress=not args.quiet, report=not args.no_report,
+                           dashboard=args.dashboard,
                            on_start=lambda out: begin_output_dir(out, command="campaign"))
     except CampaignError as exc:
         raise UsageError(str(exc)) from None
