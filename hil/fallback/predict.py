@@ -104,6 +104,14 @@ def _sat(vec, limit):
     return vec * s[:, None]
 
 
+
+def _step_constants(model, mode, dt, steps, record_every):
+    """The reduced model's velocity-lag gain and acceleration step for ``mode``, and the recorded times."""
+    gain = 1.0 - math.exp(-dt / (model.t_hold_s if mode == HOLD else model.t_path_s))
+    a_max = (model.a_hold_m_s2 if mode == HOLD else model.a_path_m_s2) * dt
+    m = steps // record_every + 1
+    return gain, a_max, m, np.arange(m) * dt * record_every
+
 def simulate_phase(model: ReducedModel, p, v, psi, mode: str, duration_s: float, *, station=None, heading=None,
                    wa=None, wb=None, speed_m_s: float = 0.5144, finished=None, record_every: int = 1,
                    with_heading: bool = True, dt_s: float | None = None, velocities: bool = False):
@@ -165,10 +173,7 @@ def simulate_phase(model: ReducedModel, p, v, psi, mode: str, duration_s: float,
         k_h, u_h = model.k_hold_per_s, model.u_hold_m_s
     else:
         raise ValueError(f"mode: expected {HOLD!r} or {PATH!r}, got {mode!r}")
-    gain = 1.0 - math.exp(-dt / (model.t_hold_s if mode == HOLD else model.t_path_s))
-    a_max = (model.a_hold_m_s2 if mode == HOLD else model.a_path_m_s2) * dt
-    m = steps // record_every + 1
-    ts = np.arange(m) * dt * record_every
+    gain, a_max, m, ts = _step_constants(model, mode, dt, steps, record_every)
     ps = np.empty((n, m, 2))
     psis = np.empty((n, m))
     ps[:, 0, 0], ps[:, 0, 1], psis[:, 0] = px, py, psi
@@ -245,10 +250,7 @@ def _simulate_one(model: ReducedModel, p, v, psi, mode: str, dt: float, steps: i
         k_h, u_h = model.k_hold_per_s, model.u_hold_m_s
     else:
         raise ValueError(f"mode: expected {HOLD!r} or {PATH!r}, got {mode!r}")
-    gain = 1.0 - math.exp(-dt / (model.t_hold_s if mode == HOLD else model.t_path_s))
-    a_max = (model.a_hold_m_s2 if mode == HOLD else model.a_path_m_s2) * dt
-    m = steps // record_every + 1
-    ts = np.arange(m) * dt * record_every
+    gain, a_max, m, ts = _step_constants(model, mode, dt, steps, record_every)
     rec_p, rec_psi, rec_v = [(px, py)], [ps0], [(vx, vy)]
     r_step = model.r_max_rad_s * dt
     k_psi = model.k_psi_per_s
