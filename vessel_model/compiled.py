@@ -66,7 +66,11 @@ def cache_dir() -> Path:
     if root:
         base = Path(root)
     else:
-        base = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "semantic-lookout"
+        try:
+            base = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "semantic-lookout"
+        except (RuntimeError, KeyError):          # no HOME and no password entry for this user
+            raise CompileError("no home folder for the cache of compiled steps (set SEMANTIC_LOOKOUT_CACHE "
+                               "to a writable folder)") from None
     return base / "compiled"
 
 
