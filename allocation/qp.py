@@ -368,8 +368,9 @@ class QPProblem:
         self.opts = opts
         self.f_floor = opts.linearisation_floor * f_max
         q = np.asarray(opts.slack_dof_weights)
-        self.h_const = np.concatenate([np.full(n, 2.0 * opts.thrust_weight),
-                                       np.full(n, 2.0 * opts.azimuth_weight),
+        # constant Hessian diagonal of the azimuth changes (n) and the slacks (6); the thrust part is the QP
+        # parameter w_f (dp_thrust_weight in DP)
+        self.h_const = np.concatenate([np.full(n, 2.0 * opts.azimuth_weight),
                                        np.tile(2.0 * opts.slack_l2 * q, 2)])
         self.g_slack = np.tile(opts.slack_l1 * q, 2)
         self.B_ext_pinv = np.linalg.pinv(extended_thrust_matrix(self.positions))
@@ -475,7 +476,7 @@ class QPProblem:
         A = ca.horzcat(ca.mtimes(s_inv, B_k) * self.f_max, ca.mtimes(s_inv, D_k),
                        ca.DM.eye(3), -ca.DM.eye(3))
         b = tau_hat + ca.mtimes(s_inv, ca.mtimes(D_k, d_k))
-        h_d = ca.DM(self.h_const[n:2 * n]) + 2.0 * w_pull
+        h_d = ca.DM(self.h_const[:n]) + 2.0 * w_pull
         g_d = -2.0 * w_pull * d_ref
         if not first:
             # SQP curvature: Hessian of lam' S^-1 B(alpha) f in d_i is -lam' S^-1 b_i(alpha_k) f_i
@@ -484,7 +485,7 @@ class QPProblem:
             curv = ca.fmax(0.0, -ca.mtimes(lam.T, ca.mtimes(s_inv, B_k)).T * f_k)
             h_d = h_d + curv
             g_d = g_d - curv * d_k
-        h = ca.vertcat(2.0 * p[3 + 5 * n] * ca.DM.ones(n), h_d, ca.DM(self.h_const[2 * n:]))
+        h = ca.vertcat(2.0 * p[3 + 5 * n] * ca.DM.ones(n), h_d, ca.DM(self.h_const[n:]))
         g = ca.vertcat(ca.DM.zeros(n), g_d, ca.DM(self.g_slack))
         return h, g, ca.densify(A), b
 

@@ -355,7 +355,7 @@ class Supervisor:
         lat = self._latency_guess()
         pred = TrackPredictor(v, lat, phase_a=phase_a, speed_m_s=self.fallback_speed_m_s,
                               horizon_s=lat + max(60.0, self.config.oracle_horizon_s))
-        pred.turn_lookahead_delay_s = self._latency_guess() + float(self.config.replan_period_s or 0.0)
+        pred.turn_lookahead_delay_s = lat + float(self.config.replan_period_s or 0.0)
         return pred
 
     def _phase_a(self, pose_est) -> Optional[dict]:

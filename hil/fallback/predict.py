@@ -104,13 +104,13 @@ def _sat(vec, limit):
     return vec * s[:, None]
 
 
-
 def _step_constants(model, mode, dt, steps, record_every):
     """The reduced model's velocity-lag gain and acceleration step for ``mode``, and the recorded times."""
     gain = 1.0 - math.exp(-dt / (model.t_hold_s if mode == HOLD else model.t_path_s))
     a_max = (model.a_hold_m_s2 if mode == HOLD else model.a_path_m_s2) * dt
     m = steps // record_every + 1
     return gain, a_max, m, np.arange(m) * dt * record_every
+
 
 def simulate_phase(model: ReducedModel, p, v, psi, mode: str, duration_s: float, *, station=None, heading=None,
                    wa=None, wb=None, speed_m_s: float = 0.5144, finished=None, record_every: int = 1,

@@ -514,10 +514,10 @@ class SceneRenderer:
                     self._draw_smoke(img, blobs, M, t, o.rng_seed)
                 bboxes[oi] = box
 
-    def _draw_reflections(self, img, order, M, t, cam_n, col_t, billboards=None):
+    def _draw_reflections(self, img, order, M, t, cam_n, col_t, billboards):
         """Mirror the scene in the water plane and blend it into the water, fresnel-weighted and rippled.
 
-        ``billboards``: ``{object index: billboard_faces(...)}`` of this frame (built here when None)."""
+        ``billboards``: ``{object index: billboard_faces(...)}`` of this frame's hazards in ``order``."""
         if not len(self._starts):
             return
         cam = self._pin
@@ -564,8 +564,7 @@ class SceneRenderer:
                 u0, vv0, u1, vv1 = fbm_l[k]
                 box = [min(box[0], u0), min(box[1], vv0), max(box[2], u1), max(box[3], vv1)]
             if o.hazard_index is not None and o.hazard.kind.value == "fire":
-                faces, _ = (billboards[oi] if billboards is not None and oi in billboards
-                            else billboard_faces(o, cam_n, self.scene.light))
+                faces, _ = billboards[oi]
                 for f in faces:
                     Pc = (f.verts * flip) @ M.T + t
                     if Pc[:, 2].min() <= _NEAR:
