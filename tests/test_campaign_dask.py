@@ -15,7 +15,7 @@ import pytest
 
 from campaign_fixtures import METRICS, ROOT, write_campaign
 from hil.campaign import load_campaign, run_campaign
-from hil.campaign.execute import VOLATILE_KEYS
+from hil.campaign.execute import LOCAL_CLUSTER_CONFIG, VOLATILE_KEYS, _Dask
 from hil.cli import main
 from hil.commands.simulate import simulate
 from hil.scenario import Scenario
@@ -190,6 +190,27 @@ def test_local_cluster_prints_its_dashboard_and_serves_it(tmp_path):
     again = run_campaign(load_campaign(f), tmp_path / "out2", workers=2, progress=False, report=False, log=log)
     assert again.status == "complete" and not any("dashboard" in n for n in notes)
     assert json.loads((tmp_path / "out2" / "campaign.json").read_text())["dashboard"] is None
+
+
+def _worker_settings():
+    import dask
+    return {k: dask.config.get(k) for k in LOCAL_CLUSTER_CONFIG}
+
+
+def test_local_cluster_workers_run_with_the_quiet_settings():
+    """The LocalCluster's worker processes get LOCAL_CLUSTER_CONFIG (spawned processes: through the nanny),
+    and this process's own Dask settings are left as they were."""
+    import dask
+    import distributed  # noqa: F401  (its defaults into dask.config)
+
+    before = {k: dask.config.get(k) for k in LOCAL_CLUSTER_CONFIG}
+    ex = _Dask(1, None)
+    try:
+        got = ex.client.run(_worker_settings)
+    finally:
+        ex.close()
+    assert len(got) == 1 and all(v == LOCAL_CLUSTER_CONFIG for v in got.values())
+    assert {k: dask.config.get(k) for k in LOCAL_CLUSTER_CONFIG} == before
 
 
 def test_resume_after_interrupt_runs_only_the_rest(tmp_path):

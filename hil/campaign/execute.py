@@ -390,6 +390,22 @@ def _probe_worker(warm=None):
     return {"python": platform.python_version(), "pid": os.getpid()}
 
 
+#: Dask settings of the campaign's LocalCluster. A campaign case is one long CPU-bound task, so the
+#: processes' periodic housekeeping is slowed down: each wake-up of a worker's event loop takes the GIL from
+#: the case and every process's CPU from the cores the cases run on. An idle 2-worker LocalCluster takes
+#: 9.9 % of a core with Dask's defaults and 1.7 % with these (20 s idle, all processes of the cluster;
+#: the event-loop health tick alone: 9.9 -> 4.1 %). The statistical profiler (a thread sampling every
+#: 10 ms) only feeds the dashboard. The memory monitor at 1 s still pauses or restarts a worker that runs
+#: out of memory, one second later at most. A scheduler started elsewhere keeps its own settings (set
+#: the same keys in its ``distributed.yaml``, see docs/campaign.md).
+LOCAL_CLUSTER_CONFIG = {
+    "distributed.worker.profile.enabled": False,
+    "distributed.admin.tick.interval": "1s",               # default 20 ms
+    "distributed.worker.memory.monitor-interval": "1s",    # default 100 ms
+    "distributed.admin.system-monitor.interval": "5s",     # default 500 ms (the dashboard's CPU/memory plots)
+}
+
+
 class _Dask:
     """A Dask client on a LocalCluster or on a running scheduler."""
 
@@ -415,14 +431,12 @@ class _Dask:
         else:
             # the dashboard only when asked (with bokeh, its server costs these cases about 15 % of the
             # throughput on 2 cores), on a free port (other clusters on a shared machine hold 8787);
-            # no statistical profiler in the workers (a thread sampling every 10 ms takes the GIL from the
-            # cases; it only feeds the dashboard); the worker processes keep glibc's own malloc trimming (the
-            # nanny's MALLOC_TRIM_THRESHOLD_=65536 costs these cases about 20 % CPU)
+            # the worker processes keep glibc's own malloc trimming (the nanny's MALLOC_TRIM_THRESHOLD_=65536
+            # costs these cases about 20 % CPU); and the quiet event loops of LOCAL_CLUSTER_CONFIG
             import dask
             environ = {k: v for k, v in (dask.config.get("distributed.nanny.pre-spawn-environ") or {}).items()
                        if k != "MALLOC_TRIM_THRESHOLD_"}
-            with dask.config.set({"distributed.worker.profile.enabled": False,
-                                  "distributed.nanny.pre-spawn-environ": environ}):
+            with dask.config.set({**LOCAL_CLUSTER_CONFIG, "distributed.nanny.pre-spawn-environ": environ}):
                 self.cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                                             dashboard_address="127.0.0.1:0" if dashboard else None,
                                             silence_logs=logging.ERROR)
