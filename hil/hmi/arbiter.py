@@ -27,6 +27,8 @@ from typing import Optional
 
 import numpy as np
 
+from guidance.motion import Authority
+
 from .blend import BlendConfig, BlendPhase, OverrideBlend
 from .inputs import GateStatus, JoystickGate
 from .modes import Mode, ModeLog
@@ -81,8 +83,6 @@ class Arbiter:
         blend's AUTONOMY phase, ``HANDBACK`` in its PHASE_OUT, ``OVERRIDDEN``
         otherwise (phase-in, full override, hold after a release).
         """
-        from guidance.motion import Authority
-
         phase = self.blend.schedule.phase(t, bool(active))
         if phase is BlendPhase.AUTONOMY:
             return Authority.AUTONOMY

@@ -114,7 +114,8 @@ class JoystickGate:
             tau = None
         else:
             tau = sample.tau_h
-            finite = all(math.isfinite(float(v)) for v in tau) if len(tau) == 3 else False
+            finite = len(tau) == 3 and math.isfinite(float(tau[0])) and math.isfinite(float(tau[1])) \
+                and math.isfinite(float(tau[2]))
             if not finite:
                 status = GateStatus.INVALID
             elif t - sample.t_stamp > self.timeout + 1e-9:
