@@ -15,8 +15,8 @@ are interleaved in R rounds and their times summed:
 - ``dask_1``: the campaign's Dask executor on a LocalCluster with 1 worker process;
 - ``dask_2``: the same on a LocalCluster with 2 worker processes.
 
-Both clusters are started (and warmed up: imports, CasADi) before the rounds; their start-up time is
-reported apart. Then one whole :func:`hil.campaign.run_campaign` with 2 workers over the 2K cases
+Both clusters are started (and warmed up: imports, CasADi, then one case on every worker, as in the plain
+child) before the rounds; their start-up time is reported apart. Then one whole :func:`hil.campaign.run_campaign` with 2 workers over the 2K cases
 (validation, cluster start, files, report: ``end_to_end``).
 
 Figures:
@@ -26,6 +26,10 @@ Figures:
 - ``scaling_2_vs_1``: throughput of ``dask_2`` over ``dask_1``;
 - ``overhead_per_case``: ``dask_1`` time over ``plain`` time, minus 1 (what running a case through the
   campaign on a worker costs over calling the runner directly);
+- ``overhead_per_case_cpu``: the same with CPU time: every process of the 1-worker campaign (the worker
+  process with its event loop, this process with the scheduler, nannies and client) over the plain loop's
+  CPU, minus 1 (what the campaign costs the machine; CPU time is less moved by other users than wall time);
+  ``campaign_cases_per_cpu_s``: cases per CPU-second of all the campaign's processes;
 - ``machinery_share_per_case``: the ``dask_1`` time over the sum of the cases' own wall times measured
   inside the worker around the runner, minus 1 (submitting, transferring, collecting only);
 - ``per_round_median``: the same three figures from each round alone, median over the rounds (the three
@@ -46,8 +50,6 @@ import sys
 import tempfile
 import time
 from pathlib import Path
-
-import numpy as np
 
 import numpy as np
 
@@ -90,6 +92,20 @@ def _plain_child(batch: int) -> None:
               flush=True)
 
 
+def _warm_case(scenario: dict) -> None:
+    from hil.campaign.runners import run_demo_case
+    run_demo_case(scenario, None, False)
+
+
+def _process_cpu() -> float:
+    return time.process_time()
+
+
+def _worker_cpu(ex) -> dict:
+    """CPU seconds used so far by each worker process of ``ex`` (all its threads)."""
+    return ex.client.run(_process_cpu)
+
+
 def _strip(summary: dict) -> dict:
     from hil.campaign.execute import VOLATILE_KEYS
     return {k: v for k, v in summary.items() if k not in VOLATILE_KEYS}
@@ -125,10 +141,16 @@ def main() -> None:
     t1 = time.perf_counter()
     ex2 = _Dask(2, None, "hil.campaign.runners:warm_demo")
     t2 = time.perf_counter()
+    # every worker runs one case before the rounds, as the plain child does (the first case in a process
+    # builds the scene's renderer and loads the compiled steps: about 0.4 s more than the next ones)
+    for ex in (ex1, ex2):
+        ex.client.run(_warm_case, batch[0].scenario)
     wall = {"plain": 0.0, "dask_1": 0.0, "dask_2": 0.0}
     inner = {"dask_1": 0.0, "dask_2": 0.0}
     plain_cpu = 0.0
-    per_round = {"plain": [], "plain_cpu": [], "dask_1": [], "dask_2": [], "dask_2_split": []}
+    per_round = {"plain": [], "plain_cpu": [], "dask_1": [], "dask_1_cpu": [], "dask_2": [], "dask_2_cpu": [],
+                 "dask_2_split": []}
+    cpu = {name: {"workers": 0.0, "this_process": 0.0} for name in ("dask_1", "dask_2")}
     results = {k: [] for k in wall}
     try:
         for _ in range(args.rounds):
@@ -141,10 +163,15 @@ def main() -> None:
             per_round["plain_cpu"].append(r["cpu_s"])
             results["plain"] += r["results"]
             for name, ex in (("dask_1", ex1), ("dask_2", ex2)):
+                w0, p0 = _worker_cpu(ex), time.process_time()
                 s = time.perf_counter()
                 got = {case.case_id: res for case, res in ex.run(ref, batch, False, {})}
                 wall[name] += time.perf_counter() - s
                 per_round[name].append(time.perf_counter() - s)
+                p1, w1 = time.process_time(), _worker_cpu(ex)
+                cpu[name]["workers"] += sum(w1[k] - w0[k] for k in w1)
+                cpu[name]["this_process"] += p1 - p0
+                per_round[name + "_cpu"].append(sum(w1[k] - w0[k] for k in w1) + p1 - p0)
                 inner[name] += sum(r["wall_s"] for r in got.values())
                 results[name] += [_strip(got[cs.case_id]["summary"]) for cs in batch]
                 if name == "dask_2":        # cases per worker in this round (an uneven split caps the scaling)
@@ -182,6 +209,11 @@ def main() -> None:
         "cases_per_s_wall": {k: n / v for k, v in wall.items()},
         "scaling_2_vs_1": wall["dask_1"] / wall["dask_2"],
         "overhead_per_case": wall["dask_1"] / wall["plain"] - 1.0,
+        # CPU of every process of the campaign (the worker processes and this one: scheduler, nannies,
+        # client) over the plain loop's CPU: what the campaign costs the machine, less moved by other users
+        "cpu_s": cpu,
+        "overhead_per_case_cpu": sum(cpu["dask_1"].values()) / plain_cpu - 1.0,
+        "campaign_cases_per_cpu_s": {k: n / sum(v.values()) for k, v in cpu.items()},
         # the same ratios per round (the ways of one round ran within a minute of each other), median over
         # the rounds: less moved by the machine's speed drifting between rounds than the sums above
         "per_round_median": {
@@ -189,6 +221,8 @@ def main() -> None:
             "scaling_2_vs_1": float(np.median([a / b for a, b in zip(per_round["dask_1"], per_round["dask_2"])])),
             "overhead_per_case": float(np.median([a / b - 1.0 for a, b in zip(per_round["dask_1"],
                                                                                per_round["plain"])])),
+            "overhead_per_case_cpu": float(np.median([a / b - 1.0 for a, b in zip(per_round["dask_1_cpu"],
+                                                                                   per_round["plain_cpu"])])),
         },
         "per_round_s": per_round,
         "machinery_share_per_case": {"dask_1": wall["dask_1"] / inner["dask_1"] - 1.0,
