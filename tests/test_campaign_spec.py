@@ -192,6 +192,24 @@ def test_override_timing_runner_gives_pass_fail_per_requirement(tmp_path):
     assert pm[1] < pm[0]
     report = (tmp_path / "out" / "report.md").read_text()
     assert "## Pass/fail metrics" in report and "## Failure maps" in report
+    # one case rerun alone with the command gives the campaign's summary, bit for bit
+    case = tmp_path / "out" / "cases" / row["case_id"]
+    status = main(["override-timing", "--scenario", str(case / "scenario.yaml"), "--out", str(tmp_path / "one")])
+    assert status == (0 if row["all_pass"] else 1)
+    alone = json.loads((tmp_path / "one" / "summary.json").read_text())
+    assert alone == json.loads((case / "summary.json").read_text())["summary"]
+    assert (tmp_path / "one" / "timing.json").is_file()
+
+
+def test_override_timing_case_rerun_refuses_tuning_flags_and_names_bad_keys(tmp_path, capsys):
+    case = tmp_path / "scenario.yaml"
+    case.write_text("rate_hz: 20.0\nseed: 0\noperator: {reaction_delay_s: 0.4}\n")
+    assert main(["override-timing", "--scenario", str(case), "--rate", "10", "--out", str(tmp_path / "a")]) == 2
+    assert "drop --rate" in capsys.readouterr().err and not (tmp_path / "a").exists()
+    case.write_text("rate_hz: 20.0\noperator: {reaction_delay: 0.4}\n")
+    assert main(["override-timing", "--scenario", str(case), "--out", str(tmp_path / "b")]) == 2
+    err = capsys.readouterr().err
+    assert "scenario.yaml" in err and "operator.reaction_delay" in err and not (tmp_path / "b").exists()
 
 
 def test_demo_runner_lean_case_keeps_only_logs(tmp_path):

@@ -242,7 +242,8 @@ def check_timing(scenario: dict, source: str) -> None:
 
 
 def run_timing_case(scenario: dict, case_dir: Path | None, keep_logs: bool) -> dict:
-    """The ``override-timing`` checks for one blend / rate / operator: the requirements as pass/fail metrics.
+    """The ``override-timing`` checks for one blend / rate / operator: the requirements as pass/fail metrics
+    (``semantic-lookout override-timing --scenario cases/<id>/scenario.yaml`` reruns one case alone).
 
     Scenario keys: ``rate_hz`` (control rate), ``seed`` (flicker profile), ``blend`` (the
     :class:`hil.hmi.BlendConfig` keys: ``transition_time_s``, ``threshold``, ``joystick_timeout_s``, ...),
@@ -253,12 +254,18 @@ def run_timing_case(scenario: dict, case_dir: Path | None, keep_logs: bool) -> d
     ``shared_loop_min_phase_margin_deg``, ``shared_loop_min_gain_margin_db``, ``shared_loop_slowest_pole``.
     With ``keep_logs`` the case keeps ``timing.json``.
     """
+    return timing_case(scenario, "scenario.yaml", case_dir if keep_logs else None)
+
+
+def timing_case(scenario: dict, source, out_dir: Path | None = None) -> dict:
+    """The summary of :func:`run_timing_case` for the mapping ``scenario`` (errors name ``source``);
+    writes ``timing.json`` (the report with the linear analysis) into ``out_dir`` when one is given."""
     import json
 
     from hil import timing
     from hil.hmi import DockingOperator
 
-    cfg, rate, seed, delay, steerer = _timing_setup(scenario, "scenario.yaml")
+    cfg, rate, seed, delay, steerer = _timing_setup(scenario, source)
     runs = timing.run_profiles(cfg, rate, seed=seed)
     report = timing.timing_report(runs, cfg, rate)
     fs = cfg.full_scale()
@@ -276,9 +283,9 @@ def run_timing_case(scenario: dict, case_dir: Path | None, keep_logs: bool) -> d
                shared_loop_min_phase_margin_deg=min(pms) if pms else None,
                shared_loop_min_gain_margin_db=min(gms) if gms else None,
                shared_loop_slowest_pole=max(r["slowest_pole_real"] for r in rows))
-    if keep_logs and case_dir is not None:
+    if out_dir is not None:
         report["linear_analysis"] = lin
-        timing.write_json_atomic(Path(case_dir) / "timing.json", report)
+        timing.write_json_atomic(Path(out_dir) / "timing.json", report)
     return json.loads(json.dumps(out, default=float))
 
 

@@ -35,6 +35,10 @@ def register(subparsers) -> None:
                    help="skip the closed-loop LOS transient runs and the hand-back figures "
                         "(blend and linear analysis only)")
     p.add_argument("--seed", type=int, default=0, help="seed of the flicker profiles (default 0)")
+    p.add_argument("--scenario", type=Path, default=None, metavar="FILE",
+                   help="rerun one case of an override-timing campaign alone: its cases/<id>/scenario.yaml "
+                        "(rate_hz, seed, blend, operator); writes the case's summary.json (the same as the "
+                        "campaign's, bit for bit) and timing.json; the tuning options above do not apply")
     p.add_argument("--out", required=True, type=Path, help="output directory")
     p.set_defaults(func=run)
 
@@ -55,6 +59,31 @@ def _config(args):
         raise UsageError(str(exc)) from None
 
 
+_TUNING = (("transition_time", "--transition-time", None), ("threshold", "--threshold", None),
+           ("timeout", "--timeout", None), ("reaction_delay", "--reaction-delay", 0.4), ("seed", "--seed", 0),
+           ("rate", "--rate", 20.0), ("no_transients", "--no-transients", False))
+
+
+def _run_case(args) -> int:
+    """``--scenario FILE``: the campaign runner's checks of one case, with its summary.json."""
+    from hil.campaign.runners import timing_case
+    from hil.timing import write_json_atomic
+    from vessel_model.config import load_yaml
+    from vessel_model.files import begin_output_dir
+
+    given = [flag for attr, flag, default in _TUNING if getattr(args, attr) != default]
+    if given:
+        raise UsageError(f"--scenario takes the case's settings from {args.scenario}; drop {', '.join(given)}")
+    data = load_yaml(args.scenario)
+    timing_case(data, args.scenario)            # bad input: one error naming the file and key, nothing written
+    out = begin_output_dir(args.out, command="override-timing")
+    summary = timing_case(data, args.scenario, out)
+    write_json_atomic(out / "summary.json", summary)
+    print(f"override-timing: {'all requirements pass' if summary['all_pass'] else 'REQUIREMENTS FAIL'}; "
+          f"wrote {out / 'summary.json'}, {out / 'timing.json'}")
+    return 0 if summary["all_pass"] else 1
+
+
 def run(args) -> int:
     from hil import timing
     from vessel_model.files import begin_output_dir, check_output_dir
@@ -62,6 +91,8 @@ def run(args) -> int:
     from vessel_model import limits
 
     check_output_dir(args.out)
+    if args.scenario is not None:
+        return _run_case(args)
     limits.check_range(args.rate, "--rate", *limits.RATE_RANGE_HZ, unit="Hz")
     if args.transition_time is not None:
         limits.check_range(args.transition_time, "--transition-time", *limits.TRANSITION_TIME_RANGE_S, unit="s")
