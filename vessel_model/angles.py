@@ -5,6 +5,7 @@ import math
 
 import numpy as np
 
+_PI = math.pi
 _TWO_PI = 2.0 * math.pi
 
 __all__ = ["wrap_angle"]
@@ -24,6 +25,12 @@ def wrap_angle(angle):
         Wrapped angle(s) [rad], same shape as the input.
     """
     # (a + pi) mod 2 pi can round up to 2 pi for a just below -pi: fold that onto -pi
+    if type(angle) is float:
+        # Python's x % 2 pi is x itself for 0 <= x < 2 pi (fmod is exact there, and a zero
+        # becomes +0.0 either way), so the modulo runs only outside that range: same bits.
+        x = angle + _PI
+        out = (x if 0.0 <= x < _TWO_PI else x % _TWO_PI) - _PI
+        return out - _TWO_PI if out >= _PI else out
     if isinstance(angle, (float, int)):
         out = (float(angle) + math.pi) % _TWO_PI - math.pi
         return out - _TWO_PI if out >= math.pi else out
