@@ -143,14 +143,40 @@ class ReferenceModel3:
     """
 
     def __init__(self, design: ReferenceDesign, angle: bool = False):
-        self.w = float(design.omega_rad_s)
-        self.z = float(design.damping)
+        self._w = float(design.omega_rad_s)
+        self._z = float(design.damping)
+        self._gains()
         self.rate_max = float(design.rate_max)
         self.accel_max = float(design.accel_max)
         self.angle = angle
         self.x = 0.0
         self.v = 0.0
         self.a = 0.0
+
+    def _gains(self) -> None:
+        # the jerk's coefficients, grouped as in w * w * w * err - (2 z + 1) * w * w * v - (2 z + 1) * w * a
+        w, z = self._w, self._z
+        self._k = (w * w * w, (2 * z + 1) * w * w, (2 * z + 1) * w)
+
+    @property
+    def w(self) -> float:
+        """Natural frequency [rad/s]."""
+        return self._w
+
+    @w.setter
+    def w(self, value: float) -> None:
+        self._w = float(value)
+        self._gains()
+
+    @property
+    def z(self) -> float:
+        """Relative damping [-]."""
+        return self._z
+
+    @z.setter
+    def z(self, value: float) -> None:
+        self._z = float(value)
+        self._gains()
 
     def reset(self, x: float, v: float = 0.0, a: float = 0.0) -> None:
         """Start the reference at position ``x``, rate ``v`` and acceleration ``a``."""
@@ -160,22 +186,38 @@ class ReferenceModel3:
 
     def step(self, r: float, dt: float) -> tuple[float, float, float]:
         """Advance by ``dt`` towards target ``r``; returns (x, x_d, x_dd)."""
-        w, z = self.w, self.z
+        k3, k2, k1 = self._k
         err = r - self.x
         if self.angle:
             err = wrap_angle(err)
-        jerk = w * w * w * err - (2 * z + 1) * w * w * self.v - (2 * z + 1) * w * self.a
-        a = self.a + dt * jerk
-        a = min(max(a, -self.accel_max), self.accel_max)
+        a = self.a
+        a = a + dt * (k3 * err - k2 * self.v - k1 * a)
+        # min(max(a, -lim), lim), spelled out (same comparisons, so the same result)
+        lim = self.accel_max
+        if -lim > a:
+            a = -lim
+        if lim < a:
+            a = lim
         v = self.v + dt * a
-        if v > self.rate_max or v < -self.rate_max:
-            v = min(max(v, -self.rate_max), self.rate_max)
+        lim = self.rate_max
+        if v > lim or v < -lim:
+            v = min(max(v, -lim), lim)
             a = 0.0 if (v > 0) == (a > 0) else a
         x = self.x + dt * v
         if self.angle:
             x = wrap_angle(x)
         self.x, self.v, self.a = x, v, a
         return x, v, a
+
+
+_F64 = np.dtype(np.float64)
+
+
+def _floats3(a):
+    """The first three entries of ``a`` as Python floats (a float64 vector of 3 in one call)."""
+    if type(a) is np.ndarray and a.dtype is _F64 and a.shape == (3,):
+        return a.tolist()
+    return [float(a[0]), float(a[1]), float(a[2])]
 
 
 def _clamp(x: float, lim: float) -> float:
@@ -385,8 +427,10 @@ class DPController:
         self.z_max = np.where(ki_diag > 0, d.integral_share * self.tau_max / np.maximum(ki_diag, 1e-12), 0.0)
         for a in (self.M, self.DL, self.Kp, self.Kd, self.Ki, self.tau_max, self.z_max):
             a.setflags(write=False)       # the step runs on float copies of these (below)
-        self._f = (self.M.tolist(), self.DL.tolist(), self.Kp.tolist(), self.Kd.tolist(), self.Ki.tolist(),
-                   self.tau_max.tolist(), self.z_max.tolist())
+        # per axis i: the rows i of M, D_L, Kp, Kd, Ki as one tuple of floats; and (tau_max, z_max)
+        mats = [a.tolist() for a in (self.M, self.DL, self.Kp, self.Kd, self.Ki)]
+        self._rows = tuple(tuple(x for m in mats for x in m[i]) for i in range(3))
+        self._lims = (tuple(self.tau_max.tolist()), tuple(self.z_max.tolist()))
         self.ref = [ReferenceModel3(d.reference), ReferenceModel3(d.reference),
                     ReferenceModel3(d.heading_reference, angle=True)]
         self._z = [0.0, 0.0, 0.0]
@@ -460,45 +504,56 @@ class DPController:
             ``error_b`` (3,) body-frame pose error [m, m, rad]; ``tau_ff``
             (3,) the wind feed-forward in ``tau`` (zeros when off).
         """
+        sat, eta_ref, e, tau_ff = self._step(dt, inputs["eta"], inputs["nu"],
+                                             bool(inputs.get("integrate", True)), inputs.get("wind"))
+        return {"tau": np.array(sat), "eta_ref": np.array(eta_ref), "error_b": np.array(e),
+                "tau_ff": np.array(tau_ff)}
+
+    def _step(self, dt: float, eta, nu, integrate: bool, wind):
+        """:meth:`step` on floats: returns (tau (3 floats), eta_ref, error_b, tau_ff) as tuples/lists."""
         if self.setpoint is None:
             raise RuntimeError("DPController.step called before set_setpoint")
-        eta = inputs["eta"]
-        nu = inputs["nu"]
         if self._needs_reset:
             self.reset_reference(eta, nu)
         sp = self.setpoint
-        nr, nr_d, nr_dd = self.ref[0].step(sp[0], dt)
-        er, er_d, er_dd = self.ref[1].step(sp[1], dt)
-        pr, pr_d, pr_dd = self.ref[2].step(sp[2], dt)
-        psi = float(eta[2])
+        ref_n, ref_e, ref_psi = self.ref
+        nr, nr_d, nr_dd = ref_n.step(sp[0], dt)
+        er, er_d, er_dd = ref_e.step(sp[1], dt)
+        pr, pr_d, pr_dd = ref_psi.step(sp[2], dt)
+        pn, pe, psi = _floats3(eta)
         c, s = math.cos(psi), math.sin(psi)
-        dn, de = float(eta[0]) - nr, float(eta[1]) - er
-        e = (c * dn + s * de, -s * dn + c * de, wrap_angle(psi - pr))
-        nu_r = (c * nr_d + s * er_d, -s * nr_d + c * er_d, pr_d)
-        nu_r_dot = (c * nr_dd + s * er_dd, -s * nr_dd + c * er_dd, pr_dd)
-        u, v, r = float(nu[0]), float(nu[1]), float(nu[2])
-        e_d = (u - nu_r[0], v - nu_r[1], r - nu_r[2])
-        M, DL, Kp, Kd, Ki, tau_max, z_max = self._f
+        dn, de = pn - nr, pe - er
+        e0, e1, e2 = c * dn + s * de, -s * dn + c * de, wrap_angle(psi - pr)
+        b0, b1, b2 = c * nr_d + s * er_d, -s * nr_d + c * er_d, pr_d                  # nu_r
+        a0, a1, a2 = c * nr_dd + s * er_dd, -s * nr_dd + c * er_dd, pr_dd             # nu_r_dot
+        u, v, r = _floats3(nu)
+        d0, d1, d2 = u - b0, v - b1, r - b2                                            # e_d
         z = self._z
-        tau = [((M[i][0] * nu_r_dot[0] + M[i][1] * nu_r_dot[1] + M[i][2] * nu_r_dot[2])
-                + (DL[i][0] * nu_r[0] + DL[i][1] * nu_r[1] + DL[i][2] * nu_r[2])
-                - (Kp[i][0] * e[0] + Kp[i][1] * e[1] + Kp[i][2] * e[2])
-                - (Kd[i][0] * e_d[0] + Kd[i][1] * e_d[1] + Kd[i][2] * e_d[2])
-                - (Ki[i][0] * z[0] + Ki[i][1] * z[1] + Ki[i][2] * z[2])) for i in range(3)]
+        z0, z1, z2 = z
+        # tau = M nu_r_dot + D_L nu_r - Kp e - Kd e_d - Ki z, row by row (each product summed left to right)
+        tau = []
+        for (m0, m1, m2, l0, l1, l2, p0, p1, p2, k0, k1, k2, i0, i1, i2) in self._rows:
+            tau.append((m0 * a0 + m1 * a1 + m2 * a2) + (l0 * b0 + l1 * b1 + l2 * b2)
+                       - (p0 * e0 + p1 * e1 + p2 * e2) - (k0 * d0 + k1 * d1 + k2 * d2)
+                       - (i0 * z0 + i1 * z1 + i2 * z2))
+        e = (e0, e1, e2)
         tau_ff = (0.0, 0.0, 0.0)
-        wind = inputs.get("wind")
         if self._w is not None and wind is not None:
             from vessel_model.wind import wind_load
             w = wind_load(psi, u, v, float(wind[0]), float(wind[1]), self._w)
             tau_ff = (-float(w[0]), -float(w[1]), -float(w[2]))
             tau = [tau[i] + tau_ff[i] for i in range(3)]
-        sat = [min(max(tau[i], -tau_max[i]), tau_max[i]) for i in range(3)]
-        # Anti-windup: integrate an axis unless it saturates and its error pushes further.
-        integrate = bool(inputs.get("integrate", True))
-        for i in range(3):
-            if integrate and (sat[i] == tau[i] or (tau[i] > 0) == (e[i] > 0)):
-                z[i] = min(max(z[i] + dt * e[i], -z_max[i]), z_max[i])
-            else:
-                z[i] = min(max(z[i], -z_max[i]), z_max[i])
-        return {"tau": np.array(sat), "eta_ref": np.array([nr, er, pr]), "error_b": np.array(e),
-                "tau_ff": np.array(tau_ff)}
+        sat = []
+        # saturation min(max(tau, -tau_max), tau_max) and anti-windup: integrate an axis unless it
+        # saturates and its error pushes further; the integral stays within +-z_max
+        for i, (ti, ei, lim, zlim) in enumerate(zip(tau, e, self._lims[0], self._lims[1])):
+            si = -lim if -lim > ti else ti
+            if lim < si:
+                si = lim
+            sat.append(si)
+            zi = z[i]
+            if integrate and (si == ti or (ti > 0) == (ei > 0)):
+                zi = zi + dt * ei
+            zi = -zlim if -zlim > zi else zi
+            z[i] = zlim if zlim < zi else zi
+        return sat, (nr, er, pr), e, tau_ff

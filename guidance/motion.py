@@ -94,6 +94,8 @@ class Authority(Enum):
 
 #: Allocation mode string per motion mode (the allocator's ``mode`` argument).
 ALLOC_MODE = {MotionMode.PATH_FOLLOWING: "transit", MotionMode.STATION_KEEPING: "dp"}
+_TRANSIT = ALLOC_MODE[MotionMode.PATH_FOLLOWING]
+_DP = ALLOC_MODE[MotionMode.STATION_KEEPING]
 
 
 @dataclass(frozen=True)
@@ -352,7 +354,7 @@ class MotionController:
         x_cmd = max(x_cmd, d.steer_margin * abs(n_cmd) / self.steer_ratio, d.transit_min_surge_n)
         nan3 = np.full(3, np.nan)
         y_cmd = -d.sway_damping_n_s_m * v
-        return {"tau": np.array([x_cmd, y_cmd, n_cmd]), "alloc_mode": ALLOC_MODE[MotionMode.PATH_FOLLOWING],
+        return {"tau": np.array([x_cmd, y_cmd, n_cmd]), "alloc_mode": _TRANSIT,
                 "mode": MotionMode.PATH_FOLLOWING, "psi_d": psi_d, "psi_ref": psi_r,
                 "U_d": g["U_d"], "cross_track_m": g["cross_track_m"], "wp_index": g["wp_index"],
                 "waypoints_reached": g["waypoints_reached"], "finished": False,
@@ -376,21 +378,21 @@ class MotionController:
         f = min(max(f, -self.handover_force_max), self.handover_force_max)
         nan3 = np.full(3, np.nan)
         return {"tau": np.array([x_cmd + f * sd, f * cd, n_cmd]),
-                "alloc_mode": ALLOC_MODE[MotionMode.STATION_KEEPING],
+                "alloc_mode": _DP,
                 "mode": MotionMode.PATH_FOLLOWING, "psi_d": psi_d, "psi_ref": psi_r,
                 "U_d": g["U_d"], "cross_track_m": g["cross_track_m"], "wp_index": g["wp_index"],
                 "waypoints_reached": g["waypoints_reached"], "finished": False,
                 "station": nan3, "eta_ref": nan3}
 
     def _hold(self, t, dt, eta, nu, wind=None):
-        o = self.dp.step(t, dt, {"eta": eta, "nu": nu, "integrate": self._integrate, "wind": wind})
+        tau, eta_ref, _, _ = self.dp._step(dt, eta, nu, self._integrate, wind)
         sp = self.dp.setpoint
         g = self._last_los
-        return {"tau": o["tau"], "alloc_mode": ALLOC_MODE[MotionMode.STATION_KEEPING],
+        return {"tau": np.array(tau), "alloc_mode": _DP,
                 "mode": MotionMode.STATION_KEEPING,
-                "psi_d": sp[2], "psi_ref": float(o["eta_ref"][2]), "U_d": 0.0,
+                "psi_d": sp[2], "psi_ref": eta_ref[2], "U_d": 0.0,
                 "cross_track_m": math.nan,
                 "wp_index": 0 if g is None else g["wp_index"],
                 "waypoints_reached": 0 if g is None else g["waypoints_reached"],
                 "finished": bool(g is not None and g["finished"]),
-                "station": np.array(sp), "eta_ref": o["eta_ref"]}
+                "station": np.array(sp), "eta_ref": np.array(eta_ref)}
