@@ -75,27 +75,29 @@ class SensorSuite:
         self._next_compass = 0.0
         self._sig_p = float(self.config.gnss_noise_std_m)
         self._sig_psi = math.radians(self.config.compass_noise_std_deg)
+        self._period_gnss = 1.0 / self.config.gnss_rate_hz
+        self._period_compass = 1.0 / self.config.compass_rate_hz
 
     def step(self, t: float, dt: float, inputs: dict) -> dict:
         x = inputs["x"]
         eps = 1e-9
         out = {"gnss": None, "compass": None}
         if t + eps >= self._next_gnss:
-            p = np.array([x[0], x[1]], dtype=float)
+            p = np.array(x[:2], dtype=float)
             if self._sig_p > 0:
                 p += self.rng.normal(0.0, self._sig_p, 2)
             out["gnss"] = p
-            self._next_gnss += 1.0 / self.config.gnss_rate_hz
+            self._next_gnss += self._period_gnss
             if self._next_gnss <= t:      # a step longer than the period: catch up
-                self._next_gnss = t + 1.0 / self.config.gnss_rate_hz
+                self._next_gnss = t + self._period_gnss
         if t + eps >= self._next_compass:
             psi = float(x[2])
             if self._sig_psi > 0:
                 psi += float(self.rng.normal(0.0, self._sig_psi))
             out["compass"] = wrap_angle(psi)
-            self._next_compass += 1.0 / self.config.compass_rate_hz
+            self._next_compass += self._period_compass
             if self._next_compass <= t:
-                self._next_compass = t + 1.0 / self.config.compass_rate_hz
+                self._next_compass = t + self._period_compass
         return out
 
 
@@ -168,6 +170,9 @@ class NavigationFilter:
         self.b = [0.0, 0.0, 0.0]
         self.d = list(P0_DIAG[3:])
         self._q = {}
+        self._q_dt = None             # the last dt predicted over and its Q (the dict lookup skipped)
+        self._q_last = None
+        self._p_diag = None           # P_diag of the estimate, kept until P changes (read-only)
         self._t_fused = None
         self._t = 0.0
         self._init_pos = eta0 is not None
@@ -190,13 +195,16 @@ class NavigationFilter:
 
     def _predict(self, dt: float) -> None:
         x, v, a, b, d = self.x, self.v, self.a, self.b, self.d
-        for i, (q11, q12, q22) in enumerate(self._process_noise(dt)):
+        if dt != self._q_dt:
+            self._q_dt, self._q_last = dt, self._process_noise(dt)
+        for i, (q11, q12, q22) in enumerate(self._q_last):
             x[i] = x[i] + dt * v[i]
             ab = a[i] + dt * b[i]
             bd = b[i] + dt * d[i]
             a[i] = ab + dt * bd + q11
             b[i] = bd + q12
             d[i] = d[i] + q22
+        self._p_diag = None
 
     def _update(self, i: int, z: float) -> None:
         """Scalar update of axis ``i`` with a measurement ``z`` of its position (Joseph form)."""
@@ -212,6 +220,7 @@ class NavigationFilter:
         self.a[i] = ma * m + k1 * r * k1
         self.b[i] = (mb - ma * k2) + k1 * r * k2
         self.d[i] = (nb - na * k2) + k2 * r * k2
+        self._p_diag = None
 
     def step(self, t: float, dt: float, inputs: dict) -> dict:
         """Fuse the measurements present at ``t``; returns :meth:`estimate` at ``t``.
@@ -235,11 +244,13 @@ class NavigationFilter:
         if z is not None and not self._init_pos:
             x[0], x[1] = float(z[0]), float(z[1])
             self.a[0] = self.a[1] = self._r[0]
+            self._p_diag = None
             self._init_pos = True
             z = None
         if zpsi is not None and not self._init_psi:
             x[2] = float(zpsi)
             self.a[2] = self._r[2]
+            self._p_diag = None
             self._init_psi = True
             zpsi = None
         if z is not None:
@@ -268,4 +279,8 @@ class NavigationFilter:
         c, s = math.cos(psi), math.sin(psi)
         eta = np.array([n, e, psi])
         nu = np.array([c * nd + s * ed, -s * nd + c * ed, r])
-        return {"eta": eta, "nu": nu, "P_diag": np.array(self.a + self.d)}
+        p_diag = self._p_diag
+        if p_diag is None:
+            p_diag = self._p_diag = np.array(self.a + self.d)
+            p_diag.setflags(write=False)
+        return {"eta": eta, "nu": nu, "P_diag": p_diag}
