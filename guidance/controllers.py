@@ -279,7 +279,10 @@ class HeadingController:
         de = r - r_r
         u_ff = self.m * a_r + self.d * r_r
         n_cmd = u_ff - self.kp * e - self.kd * de - self.ki * self.z
-        sat = _clamp(n_cmd, self.limit)
+        lim = self.limit                        # _clamp(n_cmd, lim) spelled out
+        sat = -lim if -lim > n_cmd else n_cmd
+        if lim < sat:
+            sat = lim
         if integrate and (sat == n_cmd or (n_cmd > 0) == (e > 0)):   # integrate unless it deepens saturation
             self.z = _clamp(self.z + dt * e, self.z_max)
         return sat, psi_r, r_r
@@ -317,6 +320,7 @@ class SurgeSpeedController:
         self.z_max = integral_share * self.limit / self.ki if self.ki > 0 else 0.0
         self.u_r = 0.0
         self.z = 0.0
+        self._steady = None        # (u, m, p, force) of the last steady_force
 
     def reset(self, u: float, keep_integral: bool = False) -> None:
         """Start the speed reference at the current surge speed [m/s] (``keep_integral`` as for the heading)."""
@@ -326,17 +330,31 @@ class SurgeSpeedController:
 
     def steady_force(self, u: float) -> float:
         """Surge force [N] that holds speed ``u`` [m/s] in calm water: d11(u) u."""
+        last = self._steady
+        # the last value again for the same (non-zero: the sign of a zero matters) speed and model; the
+        # speed reference stays constant along a leg
+        if last is not None and u == last[0] and u != 0.0 and self.m is last[1] and self.p is last[2]:
+            return last[3]
         xd = hull_derivatives((0.0, 0.0, 0.0, u, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0), self.p)
-        return -self.m * float(xd[3])
+        f = -self.m * float(xd[3])
+        self._steady = (u, self.m, self.p, f)
+        return f
 
     def step(self, u_cmd: float, u: float, dt: float, integrate: bool = True) -> tuple[float, float]:
         """Surge force X [N] towards speed ``u_cmd`` [m/s]; returns (X, u_r) (``integrate`` as for the heading)."""
-        du = _clamp(u_cmd - self.u_r, self.accel_max * dt)
+        lim = self.accel_max * dt               # du = _clamp(u_cmd - u_r, lim) spelled out
+        du = u_cmd - self.u_r
+        du = -lim if -lim > du else du
+        if lim < du:
+            du = lim
         self.u_r += du
         a_r = du / dt if dt > 0 else 0.0
         e = self.u_r - u
         x_cmd = self.m * a_r + self.steady_force(self.u_r) + self.kp * e + self.ki * self.z
-        sat = _clamp(x_cmd, self.limit)
+        lim = self.limit
+        sat = -lim if -lim > x_cmd else x_cmd
+        if lim < sat:
+            sat = lim
         if integrate and (sat == x_cmd or (x_cmd > 0) != (e > 0)):
             self.z = _clamp(self.z + dt * e, self.z_max)
         return sat, self.u_r
@@ -504,15 +522,16 @@ class DPController:
             ``error_b`` (3,) body-frame pose error [m, m, rad]; ``tau_ff``
             (3,) the wind feed-forward in ``tau`` (zeros when off).
         """
-        sat, eta_ref, e, tau_ff = self._step(dt, inputs["eta"], inputs["nu"],
+        if self.setpoint is None:
+            raise RuntimeError("DPController.step called before set_setpoint")
+        sat, eta_ref, e, tau_ff = self._step(dt, _floats3(inputs["eta"]), _floats3(inputs["nu"]),
                                              bool(inputs.get("integrate", True)), inputs.get("wind"))
         return {"tau": np.array(sat), "eta_ref": np.array(eta_ref), "error_b": np.array(e),
                 "tau_ff": np.array(tau_ff)}
 
     def _step(self, dt: float, eta, nu, integrate: bool, wind):
-        """:meth:`step` on floats: returns (tau (3 floats), eta_ref, error_b, tau_ff) as tuples/lists."""
-        if self.setpoint is None:
-            raise RuntimeError("DPController.step called before set_setpoint")
+        """:meth:`step` on floats: ``eta``, ``nu`` sequences of 3 Python floats; returns the tuples
+        (tau, eta_ref, error_b, tau_ff). The caller checks that the set-point is set."""
         if self._needs_reset:
             self.reset_reference(eta, nu)
         sp = self.setpoint
@@ -520,40 +539,56 @@ class DPController:
         nr, nr_d, nr_dd = ref_n.step(sp[0], dt)
         er, er_d, er_dd = ref_e.step(sp[1], dt)
         pr, pr_d, pr_dd = ref_psi.step(sp[2], dt)
-        pn, pe, psi = _floats3(eta)
+        pn, pe, psi = eta
         c, s = math.cos(psi), math.sin(psi)
         dn, de = pn - nr, pe - er
         e0, e1, e2 = c * dn + s * de, -s * dn + c * de, wrap_angle(psi - pr)
         b0, b1, b2 = c * nr_d + s * er_d, -s * nr_d + c * er_d, pr_d                  # nu_r
         a0, a1, a2 = c * nr_dd + s * er_dd, -s * nr_dd + c * er_dd, pr_dd             # nu_r_dot
-        u, v, r = _floats3(nu)
+        u, v, r = nu
         d0, d1, d2 = u - b0, v - b1, r - b2                                            # e_d
         z = self._z
         z0, z1, z2 = z
         # tau = M nu_r_dot + D_L nu_r - Kp e - Kd e_d - Ki z, row by row (each product summed left to right)
-        tau = []
-        for (m0, m1, m2, l0, l1, l2, p0, p1, p2, k0, k1, k2, i0, i1, i2) in self._rows:
-            tau.append((m0 * a0 + m1 * a1 + m2 * a2) + (l0 * b0 + l1 * b1 + l2 * b2)
-                       - (p0 * e0 + p1 * e1 + p2 * e2) - (k0 * d0 + k1 * d1 + k2 * d2)
-                       - (i0 * z0 + i1 * z1 + i2 * z2))
-        e = (e0, e1, e2)
+        row0, row1, row2 = self._rows
+        m0, m1, m2, l0, l1, l2, p0, p1, p2, k0, k1, k2, i0, i1, i2 = row0
+        t0 = ((m0 * a0 + m1 * a1 + m2 * a2) + (l0 * b0 + l1 * b1 + l2 * b2) - (p0 * e0 + p1 * e1 + p2 * e2)
+              - (k0 * d0 + k1 * d1 + k2 * d2) - (i0 * z0 + i1 * z1 + i2 * z2))
+        m0, m1, m2, l0, l1, l2, p0, p1, p2, k0, k1, k2, i0, i1, i2 = row1
+        t1 = ((m0 * a0 + m1 * a1 + m2 * a2) + (l0 * b0 + l1 * b1 + l2 * b2) - (p0 * e0 + p1 * e1 + p2 * e2)
+              - (k0 * d0 + k1 * d1 + k2 * d2) - (i0 * z0 + i1 * z1 + i2 * z2))
+        m0, m1, m2, l0, l1, l2, p0, p1, p2, k0, k1, k2, i0, i1, i2 = row2
+        t2 = ((m0 * a0 + m1 * a1 + m2 * a2) + (l0 * b0 + l1 * b1 + l2 * b2) - (p0 * e0 + p1 * e1 + p2 * e2)
+              - (k0 * d0 + k1 * d1 + k2 * d2) - (i0 * z0 + i1 * z1 + i2 * z2))
         tau_ff = (0.0, 0.0, 0.0)
         if self._w is not None and wind is not None:
             from vessel_model.wind import wind_load
             w = wind_load(psi, u, v, float(wind[0]), float(wind[1]), self._w)
             tau_ff = (-float(w[0]), -float(w[1]), -float(w[2]))
-            tau = [tau[i] + tau_ff[i] for i in range(3)]
-        sat = []
+            t0, t1, t2 = t0 + tau_ff[0], t1 + tau_ff[1], t2 + tau_ff[2]
         # saturation min(max(tau, -tau_max), tau_max) and anti-windup: integrate an axis unless it
-        # saturates and its error pushes further; the integral stays within +-z_max
-        for i, (ti, ei, lim, zlim) in enumerate(zip(tau, e, self._lims[0], self._lims[1])):
-            si = -lim if -lim > ti else ti
-            if lim < si:
-                si = lim
-            sat.append(si)
-            zi = z[i]
-            if integrate and (si == ti or (ti > 0) == (ei > 0)):
-                zi = zi + dt * ei
-            zi = -zlim if -zlim > zi else zi
-            z[i] = zlim if zlim < zi else zi
-        return sat, (nr, er, pr), e, tau_ff
+        # saturates and its error pushes further; the integral stays within +-z_max (same comparisons
+        # as min/max, spelled out)
+        (lim0, lim1, lim2), (zl0, zl1, zl2) = self._lims
+        s0 = -lim0 if -lim0 > t0 else t0
+        if lim0 < s0:
+            s0 = lim0
+        s1 = -lim1 if -lim1 > t1 else t1
+        if lim1 < s1:
+            s1 = lim1
+        s2 = -lim2 if -lim2 > t2 else t2
+        if lim2 < s2:
+            s2 = lim2
+        if integrate and (s0 == t0 or (t0 > 0) == (e0 > 0)):
+            z0 = z0 + dt * e0
+        if integrate and (s1 == t1 or (t1 > 0) == (e1 > 0)):
+            z1 = z1 + dt * e1
+        if integrate and (s2 == t2 or (t2 > 0) == (e2 > 0)):
+            z2 = z2 + dt * e2
+        z0 = -zl0 if -zl0 > z0 else z0
+        z[0] = zl0 if zl0 < z0 else z0
+        z1 = -zl1 if -zl1 > z1 else z1
+        z[1] = zl1 if zl1 < z1 else z1
+        z2 = -zl2 if -zl2 > z2 else z2
+        z[2] = zl2 if zl2 < z2 else z2
+        return (s0, s1, s2), (nr, er, pr), (e0, e1, e2), tau_ff

@@ -60,6 +60,7 @@ class LOSGuidance:
         self._ang = [float(a) for a in path.leg_angles]
         self._len = [float(L) for L in path.leg_lengths]
         self._spd = [float(s) for s in path.speeds_m_s]
+        self._cs = [(math.cos(a), math.sin(a)) for a in self._ang]      # per leg, for leg_frame
         self.wp_index = 1          # index of the waypoint being approached
         self.finished = False
         self.reached = 0           # number of waypoints reached, the start one included
@@ -73,8 +74,7 @@ class LOSGuidance:
     def leg_frame(self, north: float, east: float, leg: int) -> tuple[float, float]:
         """Along-track s and cross-track e [m] of a position relative to leg ``leg``."""
         n0, e0 = self._wp[leg]
-        a = self._ang[leg]
-        c, s = math.cos(a), math.sin(a)
+        c, s = self._cs[leg]
         dn, de = north - n0, east - e0
         return c * dn + s * de, -s * dn + c * de
 

@@ -62,7 +62,7 @@ from vessel_model import VesselParams, wrap_angle
 from vessel_model.config import as_array, as_float
 
 from .controllers import (DPController, DPDesign, HeadingController, LoopDesign, ReferenceDesign,
-                          SurgeSpeedController, pid_gains, wrench_capacity)
+                          SurgeSpeedController, _floats3, pid_gains, wrench_capacity)
 from .los import LOSGuidance
 from .path import DEFAULT_ACCEPTANCE_RADIUS_M, DEFAULT_LOOKAHEAD_M, Path
 
@@ -96,6 +96,9 @@ class Authority(Enum):
 ALLOC_MODE = {MotionMode.PATH_FOLLOWING: "transit", MotionMode.STATION_KEEPING: "dp"}
 _TRANSIT = ALLOC_MODE[MotionMode.PATH_FOLLOWING]
 _DP = ALLOC_MODE[MotionMode.STATION_KEEPING]
+_PATH_FOLLOWING, _STATION_KEEPING = MotionMode.PATH_FOLLOWING, MotionMode.STATION_KEEPING
+_AUTONOMY, _OVERRIDDEN = Authority.AUTONOMY, Authority.OVERRIDDEN
+_NAN3 = np.full(3, np.nan)          # copied into the outputs that have no value (a fresh array per step)
 
 
 @dataclass(frozen=True)
@@ -303,16 +306,18 @@ class MotionController:
         """One control step on the estimate; see the class notes for the outputs."""
         eta = inputs["eta"]
         nu = inputs["nu"]
-        auth = inputs.get("authority", Authority.AUTONOMY)
+        auth = inputs.get("authority", _AUTONOMY)
         if not isinstance(auth, Authority):
             raise TypeError(f"authority: expected a guidance.motion.Authority, got {auth!r}")
         if self.mode is None:
             self.set_station(eta[:2], float(eta[2]))
-        if self.authority is Authority.OVERRIDDEN and auth is not Authority.OVERRIDDEN:
+        if self.authority is _OVERRIDDEN and auth is not _OVERRIDDEN:
             self.hand_back(t, eta, nu)
         self.authority = auth
-        self._integrate = auth is Authority.AUTONOMY
-        if self.mode is MotionMode.PATH_FOLLOWING:
+        self._integrate = auth is _AUTONOMY
+        eta = _floats3(eta)
+        nu = _floats3(nu)
+        if self.mode is _PATH_FOLLOWING:
             out = self._follow(t, dt, eta, nu)
             if out is not None:
                 return out
@@ -321,8 +326,10 @@ class MotionController:
         return self._hold(t, dt, eta, nu, inputs.get("wind"))
 
     def _follow(self, t, dt, eta, nu):
+        """Path following; ``eta``, ``nu``: lists of 3 floats. None once the path is finished."""
         d = self.design
-        psi, u, v, r = float(eta[2]), float(nu[0]), float(nu[1]), float(nu[2])
+        psi = eta[2]
+        u, v, r = nu
         if self._reset_autopilots:
             self.heading.reset(psi, r)
             self.speed.reset(u)
@@ -352,10 +359,10 @@ class MotionController:
         x_cmd, _ = self.speed.step(g["U_d"], u, dt, self._integrate)
         # Virtual rudder: no surge thrust, no steering (see transit_steer_ratio).
         x_cmd = max(x_cmd, d.steer_margin * abs(n_cmd) / self.steer_ratio, d.transit_min_surge_n)
-        nan3 = np.full(3, np.nan)
+        nan3 = _NAN3.copy()
         y_cmd = -d.sway_damping_n_s_m * v
-        return {"tau": np.array([x_cmd, y_cmd, n_cmd]), "alloc_mode": _TRANSIT,
-                "mode": MotionMode.PATH_FOLLOWING, "psi_d": psi_d, "psi_ref": psi_r,
+        return {"tau": np.array((x_cmd, y_cmd, n_cmd)), "alloc_mode": _TRANSIT,
+                "mode": _PATH_FOLLOWING, "psi_d": psi_d, "psi_ref": psi_r,
                 "U_d": g["U_d"], "cross_track_m": g["cross_track_m"], "wp_index": g["wp_index"],
                 "waypoints_reached": g["waypoints_reached"], "finished": False,
                 "station": nan3, "eta_ref": nan3}
@@ -376,20 +383,24 @@ class MotionController:
         e_dot = u * sd + v * cd                     # rate of the cross-track error [m/s]
         f = -(self.handover_kp * g["cross_track_m"] + self.handover_kd * e_dot)
         f = min(max(f, -self.handover_force_max), self.handover_force_max)
-        nan3 = np.full(3, np.nan)
-        return {"tau": np.array([x_cmd + f * sd, f * cd, n_cmd]),
+        nan3 = _NAN3.copy()
+        return {"tau": np.array((x_cmd + f * sd, f * cd, n_cmd)),
                 "alloc_mode": _DP,
-                "mode": MotionMode.PATH_FOLLOWING, "psi_d": psi_d, "psi_ref": psi_r,
+                "mode": _PATH_FOLLOWING, "psi_d": psi_d, "psi_ref": psi_r,
                 "U_d": g["U_d"], "cross_track_m": g["cross_track_m"], "wp_index": g["wp_index"],
                 "waypoints_reached": g["waypoints_reached"], "finished": False,
                 "station": nan3, "eta_ref": nan3}
 
     def _hold(self, t, dt, eta, nu, wind=None):
-        tau, eta_ref, _, _ = self.dp._step(dt, eta, nu, self._integrate, wind)
-        sp = self.dp.setpoint
+        """Station keeping; ``eta``, ``nu``: lists of 3 floats."""
+        dp = self.dp
+        if dp.setpoint is None:
+            raise RuntimeError("DPController.step called before set_setpoint")
+        tau, eta_ref, _, _ = dp._step(dt, eta, nu, self._integrate, wind)
+        sp = dp.setpoint
         g = self._last_los
         return {"tau": np.array(tau), "alloc_mode": _DP,
-                "mode": MotionMode.STATION_KEEPING,
+                "mode": _STATION_KEEPING,
                 "psi_d": sp[2], "psi_ref": eta_ref[2], "U_d": 0.0,
                 "cross_track_m": math.nan,
                 "wp_index": 0 if g is None else g["wp_index"],
