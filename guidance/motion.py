@@ -247,6 +247,7 @@ class MotionController:
         self.los: LOSGuidance | None = None
         self._reset_autopilots = False
         self._last_los: dict | None = None
+        self._station = (None, None)    # (DP set-point tuple, the same as an array)
         self._beta = 0.0
         self.authority = Authority.AUTONOMY
         self._integrate = True
@@ -398,6 +399,8 @@ class MotionController:
             raise RuntimeError("DPController.step called before set_setpoint")
         tau, eta_ref, _, _ = dp._step(dt, eta, nu, self._integrate, wind)
         sp = dp.setpoint
+        if self._station[0] is not sp:        # the set-point as an array, copied out per step
+            self._station = (sp, np.array(sp))
         g = self._last_los
         return {"tau": np.array(tau), "alloc_mode": _DP,
                 "mode": _STATION_KEEPING,
@@ -406,4 +409,4 @@ class MotionController:
                 "wp_index": 0 if g is None else g["wp_index"],
                 "waypoints_reached": 0 if g is None else g["waypoints_reached"],
                 "finished": bool(g is not None and g["finished"]),
-                "station": np.array(sp), "eta_ref": np.array(eta_ref)}
+                "station": self._station[1].copy(), "eta_ref": np.array(eta_ref)}

@@ -208,18 +208,19 @@ class NavigationFilter:
 
     def _update(self, i: int, z: float) -> None:
         """Scalar update of axis ``i`` with a measurement ``z`` of its position (Joseph form)."""
-        a, b, d, r = self.a[i], self.b[i], self.d[i], self._r[i]
+        A, B, D, x, v = self.a, self.b, self.d, self.x, self.v
+        a, b, d, r = A[i], B[i], D[i], self._r[i]
         si = 1.0 / (a + r)
         k1, k2 = a * si, b * si
-        y = z - self.x[i]
-        self.x[i] += k1 * y
-        self.v[i] += k2 * y
+        y = z - x[i]
+        x[i] += k1 * y
+        v[i] += k2 * y
         m = 1.0 - k1
         ma, mb = m * a, m * b                      # first row of (I - K H) P
         na, nb = b - k2 * a, d - k2 * b            # second row
-        self.a[i] = ma * m + k1 * r * k1
-        self.b[i] = (mb - ma * k2) + k1 * r * k2
-        self.d[i] = (nb - na * k2) + k2 * r * k2
+        A[i] = ma * m + k1 * r * k1
+        B[i] = (mb - ma * k2) + k1 * r * k2
+        D[i] = (nb - na * k2) + k2 * r * k2
         self._p_diag = None
 
     def step(self, t: float, dt: float, inputs: dict) -> dict:
