@@ -25,3 +25,30 @@ def test_array_matches_scalar_path():
     assert w.shape == arr.shape
     assert np.all((w >= -np.pi) & (w < np.pi))
     np.testing.assert_array_equal(w, [wrap_angle(float(a)) for a in arr])
+
+
+def _ulps_around(x, n=50):
+    out, lo, hi = [x], x, x
+    for _ in range(n):
+        lo, hi = math.nextafter(lo, -math.inf), math.nextafter(hi, math.inf)
+        out += [lo, hi]
+    return out
+
+
+def test_float_fast_path_same_bits_as_general_formula():
+    """A Python float skips the modulo inside [-pi, pi): the result has the same bits as the
+    general formula ((a + pi) mod 2 pi - pi, folded), which numpy scalars and ints still take."""
+    vals = [-0.0, 5e-324, -5e-324, 1e-20, -1e-20, 1e16, -1e16, 1e300, -1e300, 2.0 ** 53]
+    for base in (0.0, math.pi, -math.pi, 2 * math.pi, -2 * math.pi, 3 * math.pi, math.pi / 2):
+        vals += _ulps_around(base)
+    vals += list(np.random.default_rng(3).uniform(-50.0, 50.0, 2000))
+    for a in vals:
+        a = float(a)
+        ref = (a + math.pi) % (2.0 * math.pi) - math.pi
+        ref = ref - 2.0 * math.pi if ref >= math.pi else ref
+        fast, general = wrap_angle(a), wrap_angle(np.float64(a))
+        assert type(fast) is float and type(general) is float
+        assert math.copysign(1.0, fast) == math.copysign(1.0, ref) and fast == ref, a
+        assert math.copysign(1.0, general) == math.copysign(1.0, ref) and general == ref, a
+    assert wrap_angle(7) == wrap_angle(7.0) and wrap_angle(-7) == wrap_angle(-7.0)
+    assert math.isnan(wrap_angle(math.nan))
