@@ -172,7 +172,7 @@ class NavigationFilter:
         self._q = {}
         self._q_dt = None             # the last dt predicted over and its Q (the dict lookup skipped)
         self._q_last = None
-        self._p_diag = None           # P_diag of the estimate, kept until P changes (read-only)
+        self._p_diag = None           # P_diag of the estimate, kept until P changes (copied out)
         self._t_fused = None
         self._t = 0.0
         self._init_pos = eta0 is not None
@@ -280,8 +280,6 @@ class NavigationFilter:
         c, s = math.cos(psi), math.sin(psi)
         eta = np.array([n, e, psi])
         nu = np.array([c * nd + s * ed, -s * nd + c * ed, r])
-        p_diag = self._p_diag
-        if p_diag is None:
-            p_diag = self._p_diag = np.array(self.a + self.d)
-            p_diag.setflags(write=False)
-        return {"eta": eta, "nu": nu, "P_diag": p_diag}
+        if self._p_diag is None:
+            self._p_diag = np.array(self.a + self.d)
+        return {"eta": eta, "nu": nu, "P_diag": self._p_diag.copy()}
