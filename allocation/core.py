@@ -84,6 +84,11 @@ def parse_mode(mode) -> AllocationMode:
                      "(or an AllocationMode member)")
 
 
+#: The float64 dtype (``arr.dtype is _F64`` is the cheap test of the fast paths; another spelling of it
+#: takes the general path, with the same result).
+_F64 = np.dtype(np.float64)
+
+
 def check_tau(tau) -> np.ndarray:
     """Validate a desired wrench: finite, shape (3,) [X N, Y N, N N m] in {b}.
 
@@ -94,7 +99,7 @@ def check_tau(tau) -> np.ndarray:
     """
     # fast path (the sum is not finite if any entry is not; a huge finite one takes the slow path; the sum
     # of the list costs a fifth of ndarray.sum for three numbers)
-    if type(tau) is np.ndarray and tau.shape == (3,) and tau.dtype == np.float64 and math.isfinite(sum(tau.tolist())):
+    if type(tau) is np.ndarray and tau.dtype is _F64 and tau.shape == (3,) and math.isfinite(sum(tau.tolist())):
         return tau
     return as_array(tau, "tau (desired wrench [X, Y, N] in N, N, N m)", (3,))
 
@@ -133,19 +138,32 @@ class AllocationResult:
     message: str = ""
 
     def __post_init__(self):
+        d = self.__dict__
         for name in ("f", "alpha", "tau", "slack"):
-            arr = getattr(self, name)
-            if type(arr) is np.ndarray and arr.dtype == np.float64 and not arr.flags.writeable:
+            arr = d[name]
+            if type(arr) is np.ndarray and arr.dtype is _F64 and not arr.flags.writeable:
                 continue  # already a read-only float array (the allocators' fast path)
             arr = np.array(arr, dtype=float)
             arr.flags.writeable = False
-            object.__setattr__(self, name, arr)
+            d[name] = arr
+
+    @classmethod
+    def _trusted(cls, f, alpha, tau, slack, feasible: bool, ok: bool, message: str = "") -> "AllocationResult":
+        """A result from arrays that are already read-only float64 (an allocator's own, checked by it):
+        the same object as the constructor's, without its checks and conversions. ``feasible`` and ``ok``
+        must be bools."""
+        res = _new(cls)
+        _set(res, "__dict__", {"f": f, "alpha": alpha, "tau": tau, "slack": slack, "feasible": feasible,
+                               "ok": ok, "message": message})
+        return res
 
     def __iter__(self):
         """Yield ``(f, alpha, tau)`` so ``f, alpha, tau = alloc.allocate(tau_d)`` works."""
-        yield self.f
-        yield self.alpha
-        yield self.tau
+        return iter((self.f, self.alpha, self.tau))
+
+
+_new = object.__new__
+_set = object.__setattr__
 
 
 @dataclass(frozen=True)

@@ -64,6 +64,7 @@ import enum
 import logging
 import math
 import pickle
+import struct
 from dataclasses import dataclass, fields
 
 import casadi as ca
@@ -102,6 +103,10 @@ log = logging.getLogger(__name__)
 #: Largest bound violation (scaled thrust, rad) accepted from a solver before
 #: clipping; anything larger is treated as a failed solve.
 _BOUND_TOL = 1e-4
+
+#: Three float64 as bytes (the slack of a result: a read-only array on them costs a third of a copy
+#: made read-only through its flags).
+_PACK3 = struct.Struct("3d").pack
 
 #: Conic plugins in order of preference (fastest reliable first, measured with
 #: ``benchmarks/bench_allocation.py``). ``daqp`` is a dual active-set solver for
@@ -588,7 +593,11 @@ class AzimuthAllocator:
         self._raw_key = None  # (mode, dt) whose step and mode block are in self._raw
         self._raw = np.zeros(self.problem.n_raw)
         self._out = np.zeros(self.problem.n_out)
-        self._lay = self.problem.raw_layout()
+        self._lay = lay = self.problem.raw_layout()
+        # per-call constants of allocate and _accept, looked up once
+        self._s_alpha0, self._s_f0 = lay["alpha0"], lay["f0"]
+        self._s_memory, self._s_memory_out = lay["memory"], lay["memory_out"]
+        self._out_shape = (self.problem.n_out,)
         if built is None:
             self._build()
             _BUILT[key] = {"problem": self.problem, "plugin": self.plugin, "_conic": self._conic,
@@ -679,15 +688,18 @@ class AzimuthAllocator:
         self._buf, self._trigger = self._step_fn.buffer()
         self._buf.set_arg(0, memoryview(self._raw))
         self._buf.set_res(0, memoryview(self._out))
+        self._ret = self._buf.ret
 
     def _qp(self) -> np.ndarray:
         """Run the compiled step on ``self._raw``; returns the ``out`` vector of
         :class:`QPProblem`. Tests replace it to inject a failing solver."""
-        self._out[:] = np.nan
+        out = self._out
+        out.fill(np.nan)
         self._trigger()
-        if self._buf.ret():            # the compiled step reports a failed solve by its return flag
-            raise RuntimeError(f"the allocation step returned flag {self._buf.ret()}")
-        return self._out
+        flag = self._ret()
+        if flag:                       # the compiled step reports a failed solve by its return flag
+            raise RuntimeError(f"the allocation step returned flag {flag}")
+        return out
 
     # ------------------------------------------------------------------ state
     def reset(self, alpha=None, f=None, memory=None) -> None:
@@ -736,14 +748,15 @@ class AzimuthAllocator:
         """
         tau = check_tau(tau)
         mode = parse_mode(mode)
-        lay, raw = self._lay, self._raw
-        raw[lay["tau"]] = tau
-        raw[lay["alpha0"]] = self.alpha
-        raw[lay["f0"]] = self.f
+        raw = self._raw
+        raw[0:3] = tau                  # raw_layout()["tau"]
+        raw[self._s_alpha0] = self.alpha
+        raw[self._s_f0] = self.f
         if dt is not None and dt == self.dt:
             dt = None
         if (mode, dt) == self._raw_key:  # step and mode block already in place
             return self._solve_and_accept(mode)
+        lay = self._lay
         if dt is None:
             dt = self.dt
         elif not (isinstance(dt, (int, float, np.floating)) and np.isfinite(dt) and dt > 0):
@@ -765,22 +778,27 @@ class AzimuthAllocator:
 
     def _accept(self, out, mode) -> AllocationResult:
         n = self.n
-        if out.shape != (self.problem.n_out,) or not math.isfinite(sum(out.tolist())):
+        if out is not self._out:       # a step of a subclass (or a test's): check what it is
+            if out.shape != self._out_shape:
+                return self._failure(mode, "QP solver returned non-finite values")
+            out = np.asarray(out, dtype=float)
+        vals = out.tolist()
+        if not math.isfinite(sum(vals)):
             return self._failure(mode, "QP solver returned non-finite values")
-        if out[2 * n + 3] > _BOUND_TOL:
-            return self._failure(mode, f"QP solver returned a point {out[2 * n + 3]:.3g} outside the bounds")
-        o = out.copy()
-        o.flags.writeable = False
-        f, tau = o[0:n], o[2 * n:2 * n + 3]  # read-only views, shared by the result and the state
-        alpha = o[n:2 * n]  # wrapped to [-pi, pi) by wrap_sym inside the step
-        slack = self._raw[0:3] - tau
-        slack.flags.writeable = False
-        self.f, self.alpha, self.mode = f, alpha, mode
+        viol = vals[2 * n + 3]
+        if viol > _BOUND_TOL:
+            return self._failure(mode, f"QP solver returned a point {viol:.3g} outside the bounds")
+        # one read-only copy (an array on bytes): f, alpha, tau are views of it, shared by the result and the state
+        o = np.frombuffer(out.tobytes())
+        f, alpha, tau = o[0:n], o[n:2 * n], o[2 * n:2 * n + 3]  # alpha wrapped to [-pi, pi) inside the step
         raw = self._raw
-        raw[self._lay["memory"]] = out[self._lay["memory_out"]]
-        # |tau_d - tau| (Euclidean) within the tolerance
-        return AllocationResult(f=f, alpha=alpha, tau=tau, slack=slack,
-                                feasible=bool(slack @ slack <= self._tol2), ok=True)
+        d0, d1, d2 = raw[0:3].tolist()
+        s0, s1, s2 = d0 - vals[2 * n], d1 - vals[2 * n + 1], d2 - vals[2 * n + 2]  # tau_d - tau
+        slack = np.frombuffer(_PACK3(s0, s1, s2))
+        self.f, self.alpha, self.mode = f, alpha, mode
+        raw[self._s_memory] = out[self._s_memory_out]
+        # |tau_d - tau| (Euclidean) within the tolerance (the sum of squares in the order of slack @ slack)
+        return AllocationResult._trusted(f, alpha, tau, slack, s0 * s0 + s1 * s1 + s2 * s2 <= self._tol2, True)
 
     def _failure(self, mode, why: str) -> AllocationResult:
         log.warning("thrust allocation (%s): %s; repeating the last valid command", mode.value, why)
