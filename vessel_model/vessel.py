@@ -19,6 +19,22 @@ from .params import VesselParams, milliampere
 
 __all__ = ["Vessel", "Plant", "PlantState", "casadi_plant_step"]
 
+_cos, _sin = math.cos, math.sin
+
+
+def _wrench4(f, alpha, arms) -> tuple:
+    """The loop of :meth:`Plant._wrench_sum` written out for four thrusters (the same operations in the same
+    order: each axis summed from 0.0, thruster by thruster)."""
+    f0, f1, f2, f3 = f
+    q0, q1, q2, q3 = alpha
+    (a0, b0), (a1, b1), (a2, b2), (a3, b3) = arms
+    c0, s0, c1, s1 = _cos(q0), _sin(q0), _cos(q1), _sin(q1)
+    c2, s2, c3, s3 = _cos(q2), _sin(q2), _cos(q3), _sin(q3)
+    return (0.0 + c0 * f0 + c1 * f1 + c2 * f2 + c3 * f3,
+            0.0 + s0 * f0 + s1 * f1 + s2 * f2 + s3 * f3,
+            0.0 + (a0 * s0 - b0 * c0) * f0 + (a1 * s1 - b1 * c1) * f1 + (a2 * s2 - b2 * c2) * f2
+            + (a3 * s3 - b3 * c3) * f3)
+
 
 def _state(x) -> np.ndarray:
     return as_array(x, "x", (6,))
@@ -169,7 +185,7 @@ class Plant:
             alpha=np.zeros(n) if alpha0 is None else as_array(alpha0, "alpha0", (n,)).copy(),
         )
         self._positions = tp.positions
-        self._arms = [(float(px), float(py)) for px, py in np.asarray(tp.positions, dtype=float)]
+        self._arms = tuple((float(px), float(py)) for px, py in np.asarray(tp.positions, dtype=float))
         self._act = (tp.thrust_time_constant_s, tp.azimuth_rate_max_rad_s,
                      tp.thrust_curve_min_n, tp.thrust_curve_max_n)
         self._tau = thruster_wrench(self.state.f, self.state.alpha, self._positions)
@@ -186,20 +202,28 @@ class Plant:
         if self._has_wind:
             self._in.append(np.zeros(2))
         self._res = [np.zeros(6), np.zeros(n), np.zeros(n)]
+        self._tau_buf = np.zeros(3)
         for i, a in enumerate(self._in):
             self._buf.set_arg(i, memoryview(a))
+        # the step's buffers by name (the per-step path reads attributes, not list items)
+        (self._x_in, self._f_in, self._alpha_in, self._f_cmd_in, self._alpha_cmd_in, self._current_in, _,
+         self._dt_in) = self._in[:8]
+        self._wind_in = self._in[8] if self._has_wind else None
         for i, a in enumerate(self._res):
             self._buf.set_res(i, memoryview(a))
 
-    def _wrench(self, f, alpha) -> np.ndarray:
-        """:func:`thruster_wrench` on lists of floats (one step's thrusts and azimuths)."""
+    def _wrench_sum(self, f, alpha) -> tuple:
+        """:func:`thruster_wrench` on lists of floats (one step's thrusts and azimuths) as ``(X, Y, N)``:
+        per axis the sum over the thrusters in their order, from 0.0."""
+        if len(self._arms) == 4:
+            return _wrench4(f, alpha, self._arms)
         X = Y = N = 0.0
         for fi, ai, (lx, ly) in zip(f, alpha, self._arms):
-            c, s = math.cos(ai), math.sin(ai)
+            c, s = _cos(ai), _sin(ai)
             X += c * fi
             Y += s * fi
             N += (lx * s - ly * c) * fi
-        return np.array([X, Y, N])
+        return X, Y, N
 
     def outputs(self) -> dict:
         """Current outputs: ``x`` (6,), ``f`` (n,) [N], ``alpha`` (n,) [rad], ``tau`` (3,) achieved wrench."""
@@ -215,24 +239,24 @@ class Plant:
             raise ValueError(f"wind given but the vessel parameters ({self.params.source}) have no "
                              "'wind' section (projected areas and coefficients)")
         if self.backend == "casadi":
-            a = self._in
-            a[0][:] = s.x
-            a[1][:] = s.f
-            a[2][:] = s.alpha
-            a[3][:] = inputs["f_cmd"]
-            a[4][:] = inputs["alpha_cmd"]
-            a[5][:] = self.vessel.current if current is None else current
-            a[7][0] = dt
+            self._x_in[:] = s.x
+            self._f_in[:] = s.f
+            self._alpha_in[:] = s.alpha
+            self._f_cmd_in[:] = inputs["f_cmd"]
+            self._alpha_cmd_in[:] = inputs["alpha_cmd"]
+            self._current_in[:] = self.vessel.current if current is None else current
+            self._dt_in[0] = dt
             if self._has_wind:
-                a[8][:] = 0.0 if wind is None else wind
+                self._wind_in[:] = 0.0 if wind is None else wind
             self._trigger()
             x, f, alpha = self._res
-            s.x = x.copy()
-            s.x[2] = wrap_angle(float(s.x[2]))
-            s.f = f.copy()
-            s.alpha = alpha.copy()
-            self._tau = self._wrench(f.tolist(), alpha.tolist())
-            return self.outputs()
+            xs = x.copy()
+            xs[2] = wrap_angle(xs.item(2))
+            s.x, s.f, s.alpha = xs, f.copy(), alpha.copy()
+            tau = self._tau = self._tau_buf  # the achieved wrench, written in place (outputs() copies it)
+            tau[0], tau[1], tau[2] = self._wrench_sum(f.tolist(), alpha.tolist())
+            # what outputs() returns, from the step's own buffers
+            return {"x": xs.copy(), "f": f.copy(), "alpha": alpha.copy(), "tau": tau.copy()}
         s.f, s.alpha = actuator_step(s.f, s.alpha, np.asarray(inputs["f_cmd"], dtype=float),
                                      np.asarray(inputs["alpha_cmd"], dtype=float), dt, *self._act)
         tau = self._tau = thruster_wrench(s.f, s.alpha, self._positions)
