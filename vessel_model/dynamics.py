@@ -80,13 +80,16 @@ def hull_derivatives(x, tau, current, p, ops=math):
         ``ops=math``, an ndarray for numpy, an SX/MX column for casadi).
     """
     (m11, m22, m23, m32, m33, Xu, Xuu, Xuuu, Yv, Yvv, Yvvv, Yr, Yrv, Yvr, Yrr,
-     Nv, Nvv, Nrv, Nr, Nvr, Nrr, Nrrr) = [p[i] for i in range(22)]
+     Nv, Nvv, Nrv, Nr, Nvr, Nrr, Nrrr) = p if type(p) is tuple else [p[i] for i in range(22)]
     psi, u, v, r = x[2], x[3], x[4], x[5]
     c, s = ops.cos(psi), ops.sin(psi)
     # nu_r = nu - R(psi)^T v_c
     ur = u - (c * current[0] + s * current[1])
     vr = v - (-s * current[0] + c * current[1])
-    au, av, ar = _abs(ops, ur), _abs(ops, vr), _abs(ops, r)
+    if ops is math:
+        au, av, ar = math.fabs(ur), math.fabs(vr), math.fabs(r)
+    else:
+        au, av, ar = _abs(ops, ur), _abs(ops, vr), _abs(ops, r)
     # D(nu_r) = D_L + D_NL
     d11 = -Xu - Xuu * au - Xuuu * ur * ur
     d22 = -Yv - Yvv * av - Yrv * ar - Yvvv * vr * vr
@@ -104,6 +107,8 @@ def hull_derivatives(x, tau, current, p, ops=math):
     u_dot = rhs0 / m11
     v_dot = (m33 * rhs1 - m23 * rhs2) / det
     r_dot = (-m32 * rhs1 + m22 * rhs2) / det
+    if ops is math:
+        return (c * u - s * v, s * u + c * v, r, u_dot, v_dot, r_dot)
     return _vec(ops, c * u - s * v, s * u + c * v, r, u_dot, v_dot, r_dot)
 
 
