@@ -5,7 +5,7 @@ import logging
 import numpy as np
 import pytest
 
-from allocation import AllocationMode, AzimuthAllocator
+from allocation import AllocationMode, AllocationResult, AzimuthAllocator
 from vessel_model import milliampere, thrust_matrix, wrap_angle
 
 DT = 0.05
@@ -297,6 +297,42 @@ def test_result_unpacks_and_is_frozen(alloc):
         res.f = np.zeros(4)
     with pytest.raises(ValueError):
         res.f[0] = 1.0
+
+
+def test_result_is_the_step_output_and_the_slack_its_shortfall(params):
+    alloc = AzimuthAllocator(params, DT)
+    rng = np.random.default_rng(11)
+    n = alloc.n
+    for k in range(200):
+        tau_d = rng.normal(0.0, 250.0, 3) * (3.0 if k % 7 == 0 else 1.0)  # now and then out of reach
+        r = alloc.allocate(tau_d, mode="transit" if k % 5 == 0 else "dp")
+        out = alloc._out
+        assert r.ok
+        np.testing.assert_array_equal(r.f, out[0:n])
+        np.testing.assert_array_equal(r.alpha, out[n:2 * n])
+        np.testing.assert_array_equal(r.tau, out[2 * n:2 * n + 3])
+        np.testing.assert_array_equal(r.slack, tau_d - r.tau)
+        assert r.feasible is bool(r.slack @ r.slack <= alloc.options.feasibility_tol ** 2)
+        assert r.ok is True and r.message == ""
+        for arr in (r.f, r.alpha, r.tau, r.slack):
+            assert arr.dtype == np.float64 and not arr.flags.writeable
+        assert alloc.f is r.f and alloc.alpha is r.alpha  # the state is the command, read-only
+        np.testing.assert_array_equal(alloc.state["memory"], out[alloc._lay["memory_out"]])
+    kept = alloc.allocate([50.0, 0.0, 0.0])
+    f_kept = kept.f.copy()
+    alloc.allocate([-300.0, 100.0, 50.0])       # a later step leaves an earlier result as it was
+    np.testing.assert_array_equal(kept.f, f_kept)
+
+
+def test_result_from_other_arrays_is_converted_and_read_only():
+    own = np.array([1.0, 2.0, 3.0])
+    r = AllocationResult(f=[1, 2, 3, 4], alpha=own, tau=np.zeros(3, dtype=np.float32), slack=(0.0, 0.0, 0.0),
+                         feasible=True, ok=True)
+    for arr in (r.f, r.alpha, r.tau, r.slack):
+        assert type(arr) is np.ndarray and arr.dtype == np.float64 and not arr.flags.writeable
+    assert r.alpha is not own and own.flags.writeable  # a writeable array is copied, the caller's kept
+    f, alpha, tau = r
+    assert f is r.f and alpha is r.alpha and tau is r.tau and r.message == ""
 
 
 def test_mode_strings_and_enum(alloc):

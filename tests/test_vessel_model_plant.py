@@ -1,8 +1,11 @@
 """The plant core: the CasADi-buffer and the numpy backends are one model."""
+import dataclasses
+import math
+
 import numpy as np
 import pytest
 
-from vessel_model import Plant, milliampere, wrap_angle
+from vessel_model import Plant, milliampere, thruster_wrench, wrap_angle
 
 
 @pytest.mark.parametrize("n_sub", [1, 3])
@@ -40,3 +43,54 @@ def test_actuator_limits_hold():
 def test_bad_backend_is_named():
     with pytest.raises(ValueError, match="backend"):
         Plant(backend="fortran")
+
+
+def _wrench_loop(f, alpha, arms):
+    """The achieved wrench as the plain loop over the thrusters (the reference order of operations)."""
+    X = Y = N = 0.0
+    for fi, ai, (lx, ly) in zip(f, alpha, arms):
+        c, s = math.cos(ai), math.sin(ai)
+        X += c * fi
+        Y += s * fi
+        N += (lx * s - ly * c) * fi
+    return X, Y, N
+
+
+@pytest.mark.parametrize("n_thr", [4, 3])
+def test_achieved_wrench_is_the_plain_loop_bit_for_bit(n_thr):
+    params = milliampere()
+    tp = params.thrusters
+    if n_thr != tp.n:
+        keep = range(n_thr)
+        params = dataclasses.replace(params, thrusters=dataclasses.replace(
+            tp, positions_m=tuple(tp.positions_m[i] for i in keep),
+            transit_angles_rad=tuple(tp.transit_angles_rad[i] for i in keep)))
+    plant = Plant(params)
+    rng = np.random.default_rng(3)
+    for k in range(300):
+        u = {"f_cmd": rng.uniform(-350, 450, n_thr), "alpha_cmd": rng.uniform(-np.pi, np.pi, n_thr)}
+        if k % 50 == 0:
+            u["f_cmd"][:] = 0.0
+        out = plant.step(k * 0.05, 0.05, u)
+        ref = _wrench_loop(out["f"].tolist(), out["alpha"].tolist(), plant._arms)
+        assert out["tau"].tolist() == list(ref), k
+        np.testing.assert_allclose(out["tau"], thruster_wrench(out["f"], out["alpha"], tp.positions[:n_thr]),
+                                   atol=1e-9)
+
+
+def test_outputs_are_copies_of_the_state():
+    plant = Plant()
+    u = {"f_cmd": np.full(4, 200.0), "alpha_cmd": np.full(4, 0.4)}
+    out = plant.step(0.0, 0.05, u)
+    again = plant.outputs()
+    for key in ("x", "f", "alpha", "tau"):
+        np.testing.assert_array_equal(out[key], again[key])
+    x, f, tau = plant.state.x.copy(), plant.state.f.copy(), plant._tau.copy()
+    for arr in out.values():
+        arr[:] = 1e6                       # the caller's arrays are its own
+    np.testing.assert_array_equal(plant.state.x, x)
+    np.testing.assert_array_equal(plant.state.f, f)
+    np.testing.assert_array_equal(plant.outputs()["tau"], tau)
+    kept = plant.outputs()
+    plant.step(0.05, 0.05, u)               # nor does the next step change what was returned before
+    np.testing.assert_array_equal(kept["tau"], tau)
