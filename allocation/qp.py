@@ -597,6 +597,9 @@ class AzimuthAllocator:
         # per-call constants of allocate and _accept, looked up once
         self._s_alpha0, self._s_f0 = lay["alpha0"], lay["f0"]
         self._s_memory, self._s_memory_out = lay["memory"], lay["memory_out"]
+        # views of the buffers the step reads and writes (``view[...] = v`` costs half of ``raw[slice] = v``)
+        self._v_tau, self._v_alpha0, self._v_f0 = self._raw[0:3], self._raw[lay["alpha0"]], self._raw[lay["f0"]]
+        self._v_memory, self._v_memory_out = self._raw[lay["memory"]], self._out[lay["memory_out"]]
         self._out_shape = (self.problem.n_out,)
         if built is None:
             self._build()
@@ -748,15 +751,14 @@ class AzimuthAllocator:
         """
         tau = check_tau(tau)
         mode = parse_mode(mode)
-        raw = self._raw
-        raw[0:3] = tau                  # raw_layout()["tau"]
-        raw[self._s_alpha0] = self.alpha
-        raw[self._s_f0] = self.f
+        self._v_tau[...] = tau
+        self._v_alpha0[...] = self.alpha
+        self._v_f0[...] = self.f
         if dt is not None and dt == self.dt:
             dt = None
         if (mode, dt) == self._raw_key:  # step and mode block already in place
             return self._solve_and_accept(mode)
-        lay = self._lay
+        lay, raw = self._lay, self._raw
         if dt is None:
             dt = self.dt
         elif not (isinstance(dt, (int, float, np.floating)) and np.isfinite(dt) and dt > 0):
@@ -778,10 +780,13 @@ class AzimuthAllocator:
 
     def _accept(self, out, mode) -> AllocationResult:
         n = self.n
-        if out is not self._out:       # a step of a subclass (or a test's): check what it is
+        if out is self._out:
+            memory = self._v_memory_out
+        else:                          # a step of a subclass (or a test's): check what it is
             if out.shape != self._out_shape:
                 return self._failure(mode, "QP solver returned non-finite values")
             out = np.asarray(out, dtype=float)
+            memory = out[self._s_memory_out]
         vals = out.tolist()
         if not math.isfinite(sum(vals)):
             return self._failure(mode, "QP solver returned non-finite values")
@@ -791,12 +796,11 @@ class AzimuthAllocator:
         # one read-only copy (an array on bytes): f, alpha, tau are views of it, shared by the result and the state
         o = np.frombuffer(out.tobytes())
         f, alpha, tau = o[0:n], o[n:2 * n], o[2 * n:2 * n + 3]  # alpha wrapped to [-pi, pi) inside the step
-        raw = self._raw
-        d0, d1, d2 = raw[0:3].tolist()
+        d0, d1, d2 = self._v_tau.tolist()
         s0, s1, s2 = d0 - vals[2 * n], d1 - vals[2 * n + 1], d2 - vals[2 * n + 2]  # tau_d - tau
         slack = np.frombuffer(_PACK3(s0, s1, s2))
         self.f, self.alpha, self.mode = f, alpha, mode
-        raw[self._s_memory] = out[self._s_memory_out]
+        self._v_memory[...] = memory
         # |tau_d - tau| (Euclidean) within the tolerance (the sum of squares in the order of slack @ slack)
         return AllocationResult._trusted(f, alpha, tau, slack, s0 * s0 + s1 * s1 + s2 * s2 <= self._tol2, True)
 

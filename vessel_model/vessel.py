@@ -239,15 +239,16 @@ class Plant:
             raise ValueError(f"wind given but the vessel parameters ({self.params.source}) have no "
                              "'wind' section (projected areas and coefficients)")
         if self.backend == "casadi":
-            self._x_in[:] = s.x
-            self._f_in[:] = s.f
-            self._alpha_in[:] = s.alpha
-            self._f_cmd_in[:] = inputs["f_cmd"]
-            self._alpha_cmd_in[:] = inputs["alpha_cmd"]
-            self._current_in[:] = self.vessel.current if current is None else current
+            # (``a[...] = b`` is ``a[:] = b`` for these 1-d buffers, the same check of b's shape, at half the cost)
+            self._x_in[...] = s.x
+            self._f_in[...] = s.f
+            self._alpha_in[...] = s.alpha
+            self._f_cmd_in[...] = inputs["f_cmd"]
+            self._alpha_cmd_in[...] = inputs["alpha_cmd"]
+            self._current_in[...] = self.vessel.current if current is None else current
             self._dt_in[0] = dt
             if self._has_wind:
-                self._wind_in[:] = 0.0 if wind is None else wind
+                self._wind_in[...] = 0.0 if wind is None else wind
             self._trigger()
             x, f, alpha = self._res
             xs = x.copy()
