@@ -22,9 +22,21 @@ __all__ = ["Vessel", "Plant", "PlantState", "casadi_plant_step"]
 _cos, _sin = math.cos, math.sin
 
 
+def _wrench_loop(f, alpha, arms) -> tuple:
+    """:func:`~vessel_model.dynamics.thruster_wrench` on lists of floats (thrusts, azimuths, ``(x, y)`` arms)
+    as ``(X, Y, N)``: per axis the sum over the thrusters in their order, from 0.0."""
+    X = Y = N = 0.0
+    for fi, ai, (lx, ly) in zip(f, alpha, arms):
+        c, s = _cos(ai), _sin(ai)
+        X += c * fi
+        Y += s * fi
+        N += (lx * s - ly * c) * fi
+    return X, Y, N
+
+
 def _wrench4(f, alpha, arms) -> tuple:
-    """The loop of :meth:`Plant._wrench_sum` written out for four thrusters (the same operations in the same
-    order: each axis summed from 0.0, thruster by thruster)."""
+    """:func:`_wrench_loop` written out for four thrusters (the same operations in the same order: each axis
+    summed from 0.0, thruster by thruster)."""
     f0, f1, f2, f3 = f
     q0, q1, q2, q3 = alpha
     (a0, b0), (a1, b1), (a2, b2), (a3, b3) = arms
@@ -186,6 +198,7 @@ class Plant:
         )
         self._positions = tp.positions
         self._arms = tuple((float(px), float(py)) for px, py in np.asarray(tp.positions, dtype=float))
+        self._wrench_sum = _wrench4 if n == 4 else _wrench_loop  # (f, alpha, arms) -> (X, Y, N)
         self._act = (tp.thrust_time_constant_s, tp.azimuth_rate_max_rad_s,
                      tp.thrust_curve_min_n, tp.thrust_curve_max_n)
         self._tau = thruster_wrench(self.state.f, self.state.alpha, self._positions)
@@ -211,19 +224,6 @@ class Plant:
         self._wind_in = self._in[8] if self._has_wind else None
         for i, a in enumerate(self._res):
             self._buf.set_res(i, memoryview(a))
-
-    def _wrench_sum(self, f, alpha) -> tuple:
-        """:func:`thruster_wrench` on lists of floats (one step's thrusts and azimuths) as ``(X, Y, N)``:
-        per axis the sum over the thrusters in their order, from 0.0."""
-        if len(self._arms) == 4:
-            return _wrench4(f, alpha, self._arms)
-        X = Y = N = 0.0
-        for fi, ai, (lx, ly) in zip(f, alpha, self._arms):
-            c, s = _cos(ai), _sin(ai)
-            X += c * fi
-            Y += s * fi
-            N += (lx * s - ly * c) * fi
-        return X, Y, N
 
     def outputs(self) -> dict:
         """Current outputs: ``x`` (6,), ``f`` (n,) [N], ``alpha`` (n,) [rad], ``tau`` (3,) achieved wrench."""
@@ -255,7 +255,7 @@ class Plant:
             xs[2] = wrap_angle(xs.item(2))
             s.x, s.f, s.alpha = xs, f.copy(), alpha.copy()
             tau = self._tau = self._tau_buf  # the achieved wrench, written in place (outputs() copies it)
-            tau[0], tau[1], tau[2] = self._wrench_sum(f.tolist(), alpha.tolist())
+            tau[0], tau[1], tau[2] = self._wrench_sum(f.tolist(), alpha.tolist(), self._arms)
             # what outputs() returns, from the step's own buffers
             return {"x": xs.copy(), "f": f.copy(), "alpha": alpha.copy(), "tau": tau.copy()}
         s.f, s.alpha = actuator_step(s.f, s.alpha, np.asarray(inputs["f_cmd"], dtype=float),
