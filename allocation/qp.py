@@ -594,10 +594,9 @@ class AzimuthAllocator:
         self._raw = np.zeros(self.problem.n_raw)
         self._out = np.zeros(self.problem.n_out)
         self._lay = lay = self.problem.raw_layout()
-        # per-call constants of allocate and _accept, looked up once
-        self._s_alpha0, self._s_f0 = lay["alpha0"], lay["f0"]
-        self._s_memory, self._s_memory_out = lay["memory"], lay["memory_out"]
-        # views of the buffers the step reads and writes (``view[...] = v`` costs half of ``raw[slice] = v``)
+        # per-call constants of allocate and _accept, looked up once: the views of the buffers the step reads
+        # and writes (``view[...] = v`` costs half of ``raw[slice] = v``)
+        self._s_memory_out = lay["memory_out"]
         self._v_tau, self._v_alpha0, self._v_f0 = self._raw[0:3], self._raw[lay["alpha0"]], self._raw[lay["f0"]]
         self._v_memory, self._v_memory_out = self._raw[lay["memory"]], self._out[lay["memory_out"]]
         self._out_shape = (self.problem.n_out,)
