@@ -54,6 +54,11 @@ from .scenario import Scenario
 __all__ = ["ClosedLoop", "ClosedLoopError"]
 
 _MODE_CODE = {MotionMode.PATH_FOLLOWING: 0.0, MotionMode.STATION_KEEPING: 1.0}
+# per-step fast paths: identity tests instead of Enum hashing, exact-type tests before conversions
+_PATH_FOLLOWING = MotionMode.PATH_FOLLOWING
+_STATION_KEEPING = MotionMode.STATION_KEEPING
+_NDARRAY = np.ndarray
+_F64 = np.dtype(np.float64)
 
 
 class ClosedLoopError(RuntimeError):
@@ -112,6 +117,9 @@ class ClosedLoop:
             allocator = AzimuthAllocator(p, self.dt)
             allocator.reset(alpha=alpha0)
         self.allocator = allocator
+        # the project's result type, when its allocation package is in use (actuate reads it directly)
+        core = sys.modules.get("allocation.core")
+        self._trusted_result = None if core is None else core.AllocationResult
         c = scenario.control
         if c.dp_design is not None:
             import dataclasses
@@ -178,12 +186,20 @@ class ClosedLoop:
         """Allocate ``tau_d``; returns ``{"f_cmd", "alpha_cmd", "tau", "feasible", "ok"}``
         and sets the plant's commands."""
         res = self.allocator.allocate(tau_d, alloc_mode)
-        f, alpha, tau = res
-        out = {"f_cmd": np.asarray(f, dtype=float), "alpha_cmd": np.asarray(alpha, dtype=float),
-               "tau": np.asarray(tau, dtype=float),
-               "feasible": bool(getattr(res, "feasible", True)), "ok": bool(getattr(res, "ok", True))}
-        self._plant_inputs["f_cmd"] = out["f_cmd"]
-        self._plant_inputs["alpha_cmd"] = out["alpha_cmd"]
+        if type(res) is self._trusted_result:
+            # an allocation.AllocationResult: f, alpha, tau are read-only float64 arrays already (what
+            # np.asarray would return), feasible and ok are set
+            f, alpha = res.f, res.alpha
+            out = {"f_cmd": f, "alpha_cmd": alpha, "tau": res.tau, "feasible": bool(res.feasible),
+                   "ok": bool(res.ok)}
+        else:
+            f, alpha, tau = res
+            f, alpha = np.asarray(f, dtype=float), np.asarray(alpha, dtype=float)
+            out = {"f_cmd": f, "alpha_cmd": alpha, "tau": np.asarray(tau, dtype=float),
+                   "feasible": bool(getattr(res, "feasible", True)), "ok": bool(getattr(res, "ok", True))}
+        pi = self._plant_inputs
+        pi["f_cmd"] = f
+        pi["alpha_cmd"] = alpha
         return out
 
     def advance(self, dt: float | None = None) -> dict:
@@ -207,7 +223,9 @@ class ClosedLoop:
         nav = self.sense(t)
         ctl = self.control(t, nav)
         ctx = {"t": t, "plant": po, "nav": nav, "control": ctl}
-        tau_d = np.asarray(self.arbitrate(t, ctl["tau"], ctx), dtype=float)
+        tau_d = self.arbitrate(t, ctl["tau"], ctx)
+        if type(tau_d) is not _NDARRAY or tau_d.dtype is not _F64:
+            tau_d = np.asarray(tau_d, dtype=float)
         alloc = self.actuate(t, tau_d, ctl["alloc_mode"])
         ctx["tau_d"] = tau_d
         ctx["alloc"] = alloc
@@ -221,12 +239,19 @@ class ClosedLoop:
         g = meas["gnss"]
         c = meas["compass"]
         st = ctl["station"]
+        if type(st) is _NDARRAY:
+            st = st.tolist()       # the same numbers as float(st[i]), one call instead of three
+        if type(g) is _NDARRAY:
+            g = g.tolist()
+        ct = ctl["tau"]
+        m = ctl["mode"]
+        mode = 0.0 if m is _PATH_FOLLOWING else 1.0 if m is _STATION_KEEPING else _MODE_CODE[m]
         row = [ctx["t"], *po["x"].tolist(), *nav["eta"].tolist(), *nav["nu"].tolist(),
                *po["tau"].tolist(), *po["f"].tolist(), *po["alpha"].tolist(),
-               *np.asarray(ctl["tau"]).tolist(), *ctx["tau_d"].tolist(), *alloc["tau"].tolist(),
-               *alloc["f_cmd"].tolist(), *alloc["alpha_cmd"].tolist(),
+               *(ct.tolist() if type(ct) is _NDARRAY else np.asarray(ct).tolist()), *ctx["tau_d"].tolist(),
+               *alloc["tau"].tolist(), *alloc["f_cmd"].tolist(), *alloc["alpha_cmd"].tolist(),
                1.0 if alloc["feasible"] else 0.0, 1.0 if alloc["ok"] else 0.0,
-               _MODE_CODE[ctl["mode"]], float(ALLOC_CODES[ctl["alloc_mode"]]),
+               mode, float(ALLOC_CODES[ctl["alloc_mode"]]),
                ctl["psi_d"], ctl["U_d"], ctl["cross_track_m"], ctl["wp_index"], ctl["waypoints_reached"],
                float(st[0]), float(st[1]), float(st[2]),
                math.nan if g is None else float(g[0]), math.nan if g is None else float(g[1]),

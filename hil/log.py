@@ -26,6 +26,9 @@ import json
 import math
 from pathlib import Path as FilePath
 
+from struct import error as _StructError
+from struct import pack_into as _pack_into
+
 import numpy as np
 
 from vessel_model import wrap_angle
@@ -93,13 +96,25 @@ class Log:
         self._buf = np.full((int(n_rows), len(self.columns)), np.nan)
         self.n = 0
         self.int_columns = set(int_columns)
+        self._row_format = f"{len(self.columns)}d"   # one row as native doubles (struct)
+        self._row_bytes = 8 * len(self.columns)
 
     def append(self, row) -> None:
         """Write the next row (a sequence of ``len(columns)`` numbers)."""
-        if self.n >= self._buf.shape[0]:
+        n = self.n
+        if n >= self._buf.shape[0]:
             raise IndexError(f"log full ({self._buf.shape[0]} rows)")
-        self._buf[self.n] = row
-        self.n += 1
+        if type(row) is list:
+            # a list of numbers: packed straight into the row's bytes (the same doubles numpy would
+            # store, at a third of the cost); anything else numpy would take (or reject) goes to numpy
+            try:
+                _pack_into(self._row_format, self._buf, n * self._row_bytes, *row)
+            except (_StructError, TypeError, ValueError, OverflowError):
+                self._buf[n] = np.nan     # undo a partial write before numpy converts (or rejects) the row
+                self._buf[n] = row
+        else:
+            self._buf[n] = row
+        self.n = n + 1
 
     @property
     def table(self) -> np.ndarray:
