@@ -237,6 +237,10 @@ def replaces(score_new: float, score_current: float, margin: float) -> bool:
     return bool(score_new - score_current > float(margin))
 
 
+_NDARRAY = np.ndarray
+_F64 = np.dtype(np.float64)
+
+
 class Supervisor:
     """Alert handling core (see the module docstring).
 
@@ -543,12 +547,20 @@ class Supervisor:
 
     def step(self, t: float, dt: float, inputs: dict) -> dict:
         alert = bool(inputs.get("alert", False))
-        pose = np.asarray(inputs["pose"], dtype=float)
+        # float64 arrays are taken as they are (what np.asarray would return: the same object)
+        pose = inputs["pose"]
+        if type(pose) is not _NDARRAY or pose.dtype is not _F64:
+            pose = np.asarray(pose, dtype=float)
         pose_true = inputs.get("pose_true")
-        pose_true = pose if pose_true is None else np.asarray(pose_true, dtype=float)
+        if pose_true is None:
+            pose_true = pose
+        elif type(pose_true) is not _NDARRAY or pose_true.dtype is not _F64:
+            pose_true = np.asarray(pose_true, dtype=float)
         js = bool(inputs.get("joystick_active", False))
         nu = inputs.get("nu")
-        self._nu = None if nu is None else np.asarray(nu, dtype=float)
+        if nu is not None and (type(nu) is not _NDARRAY or nu.dtype is not _F64):
+            nu = np.asarray(nu, dtype=float)
+        self._nu = nu
         changed = False
         # alert edges
         if alert and not self._alert_prev:

@@ -187,6 +187,38 @@ class AlphaSchedule:
             return BlendPhase.HOLD
         return BlendPhase.PHASE_OUT
 
+    def _phase_step(self, t: float, dt: float, active: bool):
+        """``(phase(t, active), step(t, dt, active))`` in one call (the blend's per-step path).
+
+        The same decisions as the two methods in that order: the hold test of
+        :meth:`phase` (on ``t_c``) and of :meth:`step` (on ``t_release``, which
+        :meth:`step` first sets to ``t`` at a falling crossing) are one test.
+        """
+        alpha_t = self.alpha
+        if active:
+            phase = _FULL_OVERRIDE if alpha_t >= 1.0 else _PHASE_IN
+            rate = self.rate
+        else:
+            if self.was_active:
+                self.t_release = t  # falling crossing: t_c
+            t_c = self.t_release
+            T = self.T
+            held = t_c is not None and t - t_c < T - _EPS * max(1.0, T)
+            if alpha_t <= 0.0:
+                phase = _AUTONOMY
+            else:
+                phase = _HOLD if held else _PHASE_OUT
+            rate = 0.0 if held else -self.rate
+        self.was_active = active
+        a = alpha_t + rate * dt
+        # snap accumulated rounding so that exactly T/dt steps reach the ends
+        if a >= 1.0 - _EPS:
+            a = 1.0
+        elif a <= _EPS:
+            a = 0.0
+        self.alpha = a
+        return phase, alpha_t
+
     def step(self, t: float, dt: float, active: bool) -> float:
         """Return alpha(t) and advance the state to t + dt.
 
@@ -223,6 +255,15 @@ class AlphaSchedule:
             a = 0.0
         self.alpha = a
         return alpha_t
+
+
+_AUTONOMY = BlendPhase.AUTONOMY
+_PHASE_IN = BlendPhase.PHASE_IN
+_FULL_OVERRIDE = BlendPhase.FULL_OVERRIDE
+_HOLD = BlendPhase.HOLD
+_PHASE_OUT = BlendPhase.PHASE_OUT
+_NDARRAY = np.ndarray
+_F64 = np.dtype(np.float64)
 
 
 class OverrideBlend:
@@ -271,11 +312,14 @@ class OverrideBlend:
     def step(self, t: float, dt: float, inputs: dict) -> dict:
         active = bool(inputs["joystick_active"])
         tm = inputs["tau_m"]
-        phase = self.schedule.phase(t, active)
-        a = self.schedule.step(t, dt, active)
+        if type(tm) is _NDARRAY and tm.dtype is _F64:
+            tm = tm.tolist()   # Python floats: the same double arithmetic as numpy's float64 scalars, faster
+        phase, a = self.schedule._phase_step(t, dt, active)
         wm = 1.0 - a
         if active:
             th = inputs["tau_h"]
+            if type(th) is _NDARRAY and th.dtype is _F64:
+                th = th.tolist()
             wh = 0.5 + 0.5 * a
             tau_d = np.array((wm * tm[0] + wh * th[0], wm * tm[1] + wh * th[1], wm * tm[2] + wh * th[2]))
         else:

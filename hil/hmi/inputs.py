@@ -42,6 +42,9 @@ __all__ = [
 
 log = logging.getLogger("hil.hmi")
 
+_NDARRAY = np.ndarray
+_F64 = np.dtype(np.float64)
+
 
 @dataclass(frozen=True)
 class JoystickSample:
@@ -266,7 +269,10 @@ class DockingOperator:
         """Wrench demand (3,) [N, N, N m] at ``t`` [s] for the state ``x`` (6,)."""
         if t < self.start_s or self.released_at is not None:
             return (0.0, 0.0, 0.0)
-        N, E, psi, u, v, r = (float(c) for c in x)
+        if type(x) is _NDARRAY and x.dtype is _F64 and x.ndim == 1:
+            N, E, psi, u, v, r = x.tolist()    # the same floats as float(c) for each c
+        else:
+            N, E, psi, u, v, r = (float(c) for c in x)
         d_n = float(self.dock[0]) - N
         d_e = float(self.dock[1]) - E
         dist = math.hypot(d_n, d_e)
