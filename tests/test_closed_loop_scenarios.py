@@ -180,3 +180,29 @@ def test_step_order_replays_through_the_plant():
         np.testing.assert_allclose(out["x"], x_next, rtol=1e-12, atol=1e-12)
         np.testing.assert_allclose(out["f"], [L[f"f{i}"][k + 1] for i in range(1, n + 1)], atol=1e-12)
         np.testing.assert_allclose(out["tau"], [L[f"tau_{a}"][k + 1] for a in "xyn"], atol=1e-9)
+
+
+def test_log_rows_are_the_numbers_given_whatever_their_type():
+    """Log.append packs a list of numbers into the row's bytes; what struct cannot take goes through numpy
+    (None -> NaN, numpy scalars, bools), a wrong length or a full log is refused without a torn row."""
+    import numpy as np
+
+    from hil.log import Log
+
+    log = Log(["a", "b", "c"], 4)
+    log.append([1.0, 2, True])
+    log.append([np.float64(0.1), None, np.int64(3)])
+    log.append(np.array([7.0, 8.0, 9.0]))
+    with pytest.raises(ValueError):
+        log.append([1.0, 2.0])                    # wrong length: refused, the row left unwritten
+    assert len(log) == 3 and np.isnan(log._buf[3]).all()
+    with pytest.raises(ValueError):
+        log.append([1.0, "x", 3.0])               # not a number (struct wrote the first one: undone)
+    assert len(log) == 3 and np.isnan(log._buf[3]).all()
+    ref = np.array([[1.0, 2.0, 1.0], [0.1, np.nan, 3.0], [7.0, 8.0, 9.0]])
+    np.testing.assert_array_equal(log.table, ref)
+    assert log.table.tobytes() == ref.tobytes()
+    log.append([0.0, -0.0, float("inf")])
+    assert np.signbit(log.table[3, 1]) and log.table[3, 2] == np.inf
+    with pytest.raises(IndexError, match="log full"):
+        log.append([0.0, 0.0, 0.0])

@@ -65,21 +65,6 @@ class JoystickSample:
     source: str = "operator"
 
 
-_new = object.__new__
-
-
-def _sample(t_stamp: float, tau_h: tuple, source: str) -> JoystickSample:
-    """``JoystickSample(t_stamp, tau_h, source)`` for the per-step readers: the same object (the
-    dataclass has no checks), its fields set in its ``__dict__`` instead of through the frozen
-    ``__init__`` (three ``object.__setattr__`` calls, half the cost of a step's sample)."""
-    s = _new(JoystickSample)
-    d = s.__dict__
-    d["t_stamp"] = t_stamp
-    d["tau_h"] = tau_h
-    d["source"] = source
-    return s
-
-
 class OperatorInput(Protocol):
     """A source of human demands."""
 
@@ -237,7 +222,7 @@ class ScriptedProfile:
 
     def read(self, t, x=None):
         tau = self.demand(t)
-        return None if tau is None else _sample(float(t), tau, self.name)
+        return None if tau is None else JoystickSample(float(t), tau, self.name)
 
 
 @dataclass
@@ -318,4 +303,4 @@ class DockingOperator:
         return (stick[0] * float(fs[0]), stick[1] * float(fs[1]), stick[2] * float(fs[2]))
 
     def read(self, t, x):
-        return _sample(float(t), self.demand(t, x), self.name)
+        return JoystickSample(float(t), self.demand(t, x), self.name)
