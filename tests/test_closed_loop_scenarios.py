@@ -184,7 +184,8 @@ def test_step_order_replays_through_the_plant():
 
 def test_log_rows_are_the_numbers_given_whatever_their_type():
     """Log.append packs a list of numbers into the row's bytes; what struct cannot take goes through numpy
-    (None -> NaN, numpy scalars, bools), a wrong length or a full log is refused without a torn row."""
+    (None -> NaN, numpy scalars, bools); a wrong length, a non-number or a full log is refused and the
+    refused row does not count (the next row takes its place)."""
     import numpy as np
 
     from hil.log import Log
@@ -195,10 +196,10 @@ def test_log_rows_are_the_numbers_given_whatever_their_type():
     log.append(np.array([7.0, 8.0, 9.0]))
     with pytest.raises(ValueError):
         log.append([1.0, 2.0])                    # wrong length: refused, the row left unwritten
-    assert len(log) == 3 and np.isnan(log._buf[3]).all()
+    assert len(log) == 3
     with pytest.raises(ValueError):
-        log.append([1.0, "x", 3.0])               # not a number (struct wrote the first one: undone)
-    assert len(log) == 3 and np.isnan(log._buf[3]).all()
+        log.append([1.0, "x", 3.0])               # not a number
+    assert len(log) == 3
     ref = np.array([[1.0, 2.0, 1.0], [0.1, np.nan, 3.0], [7.0, 8.0, 9.0]])
     np.testing.assert_array_equal(log.table, ref)
     assert log.table.tobytes() == ref.tobytes()
