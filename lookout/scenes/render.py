@@ -712,13 +712,18 @@ class SceneRenderer:
         rng = np.random.default_rng(seed)
         n = cv2.resize(rng.random((7, 7)).astype(np.float32), (w, h), interpolation=cv2.INTER_CUBIC)
         mod = np.clip(0.65 + 0.6 * n, 0.4, 1.25)
-        A = np.clip(A * mod, 0, 0.92)
-        P = P * mod[..., None]
+        A *= mod
+        np.clip(A, 0, 0.92, out=A)
+        P *= mod[..., None]
         A = cv2.resize(A, (u1 - u0, v1 - v0), interpolation=cv2.INTER_LINEAR)
         P = cv2.resize(P, (u1 - u0, v1 - v0), interpolation=cv2.INTER_LINEAR)
         roi = img[v0:v1, u0:u1]
-        out = roi.astype(np.float32) * (1.0 - A[..., None]) + P
-        roi[:] = np.clip(out, 0, 255).astype(np.uint8)
+        # roi * (1 - A) + P in float32, clipped and truncated to uint8: in place, the same products and sums
+        out = roi.astype(np.float32)
+        out *= np.subtract(1.0, A, dtype=np.float32)[..., None]
+        out += P
+        np.clip(out, 0, 255, out=out)
+        roi[...] = out
 
     def _hazard_records(self, pose, labels, bboxes):
         out = []
