@@ -184,6 +184,46 @@ class MaskFileSegmenter(Segmenter):
 
 
 # --------------------------------------------------------------------------------------- classical
+#: Horizon geometry of a calibration at a working size (rows, side masks, below-horizon masks), shared by
+#: every ClassicalSegmenter: keyed by the calibration's values, so a segmenter made for each alert (one per
+#: supervisor) finds the geometry of the same camera already computed. Bounded: cleared when it fills.
+_HORIZON_GEOMETRY: dict = {}
+_HORIZON_GEOMETRY_MAX = 64
+
+
+def _calibration_key(camera: Camera) -> tuple:
+    """The values the horizon geometry of ``camera`` depends on (intrinsics, size, mounting, distortion)."""
+    return (np.asarray(camera.K, float).tobytes(), tuple(camera.image_size), np.asarray(camera.R_cb, float).tobytes(),
+            np.asarray(camera.r_cb, float).tobytes(), np.asarray(camera.distortion, float).tobytes())
+
+
+class _HorizonCache:
+    """The per-segmenter view of :data:`_HORIZON_GEOMETRY`: ``get``/``[]``/``in`` of keys prefixed by the
+    calibration of the segmenter's current camera."""
+
+    __slots__ = ("_owner",)
+
+    def __init__(self, owner):
+        self._owner = owner
+
+    def _key(self, key):
+        return (_calibration_key(self._owner.camera),) + tuple(key)
+
+    def get(self, key, default=None):
+        return _HORIZON_GEOMETRY.get(self._key(key), default)
+
+    def __contains__(self, key):
+        return self._key(key) in _HORIZON_GEOMETRY
+
+    def __getitem__(self, key):
+        return _HORIZON_GEOMETRY[self._key(key)]
+
+    def __setitem__(self, key, value):
+        if len(_HORIZON_GEOMETRY) >= _HORIZON_GEOMETRY_MAX:
+            _HORIZON_GEOMETRY.clear()
+        _HORIZON_GEOMETRY[self._key(key)] = value
+
+
 _DENOISE = {
     "median": lambda img: cv2.medianBlur(img, 3),
     "bilateral": lambda img: cv2.bilateralFilter(img, 5, 20, 3),
@@ -275,7 +315,7 @@ class ClassicalSegmenter(Segmenter):
         self.max_flood_tolerance = float(max_flood_tolerance)
         self.last_flood_tolerance = None
         self.last_reason = None          # why the last frame had no plausible water (None: it had)
-        self._horizon_cache = {}
+        self._horizon_cache = _HorizonCache(self)   # used only with a camera
         if denoise not in _DENOISE:
             raise ValueError(f"denoise must be one of {sorted(map(str, _DENOISE))}, got {denoise!r}")
         if self.work_width < 8 or self.n_clusters < 1:
@@ -288,11 +328,12 @@ class ClassicalSegmenter(Segmenter):
         """Horizon row [px] at each column of a w x h frame."""
         if self.camera is not None:
             key = ("row", w, h)
-            if key not in self._horizon_cache:
+            row = self._horizon_cache.get(key)
+            if row is None:
                 row = self.camera.scaled(w, h).horizon_row()
                 row.setflags(write=False)
                 self._horizon_cache[key] = row
-            return self._horizon_cache[key]
+            return row
         rows = lab.mean(axis=1)  # (h, 3)
         top = max(3, int(0.7 * h))
         jump = np.linalg.norm(np.diff(rows[:top], axis=0), axis=1)
@@ -370,7 +411,10 @@ class ClassicalSegmenter(Segmenter):
             hrow = self.camera.scaled(ws, hs).horizon_row()
             rows = np.arange(hs)[:, None]
             above, below = rows < hrow[None, :] - 1, rows > hrow[None, :] + 1
-            hit = (above.astype(np.uint8), below.astype(np.uint8), int(above.sum()), int(below.sum()))
+            above_u8, below_u8 = above.astype(np.uint8), below.astype(np.uint8)
+            above_u8.setflags(write=False)
+            below_u8.setflags(write=False)
+            hit = (above_u8, below_u8, int(above.sum()), int(below.sum()))
             self._horizon_cache[key] = hit
         return hit
 
@@ -483,11 +527,14 @@ class ClassicalSegmenter(Segmenter):
 
     def _below_horizon(self, w: int, h: int) -> np.ndarray:
         """Pixels strictly below the camera's horizon in a w x h frame (cached per size)."""
-        key = (w, h)
-        if key not in self._horizon_cache:
+        key = ("below", w, h)
+        hit = self._horizon_cache.get(key)
+        if hit is None:
             hrow = self.camera.scaled(w, h).horizon_row()
-            self._horizon_cache[key] = np.arange(h, dtype=float)[:, None] > hrow[None, :]
-        return self._horizon_cache[key]
+            hit = np.arange(h, dtype=float)[:, None] > hrow[None, :]
+            hit.setflags(write=False)
+            self._horizon_cache[key] = hit
+        return hit
 
 
 def make_segmenter(spec: str, camera: Camera | None = None) -> Segmenter:
