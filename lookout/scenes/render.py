@@ -718,11 +718,14 @@ class SceneRenderer:
         A = cv2.resize(A, (u1 - u0, v1 - v0), interpolation=cv2.INTER_LINEAR)
         P = cv2.resize(P, (u1 - u0, v1 - v0), interpolation=cv2.INTER_LINEAR)
         roi = img[v0:v1, u0:u1]
-        # roi * (1 - A) + P in float32, clipped and truncated to uint8: in place, the same products and sums
-        out = roi.astype(np.float32)
-        out *= np.subtract(1.0, A, dtype=np.float32)[..., None]
-        out += P
-        np.clip(out, 0, 255, out=out)
+        # roi * (1 - A) + P in float32, clipped to [0, 255] and truncated to uint8. The float32 products and
+        # sums are correctly rounded whether numpy or OpenCV forms them; OpenCV's run on (h, w, 3) arrays
+        # without numpy's broadcast of A over the channels, and the clip as two in-place thresholds
+        ia = np.subtract(1.0, A, dtype=np.float32)
+        out = cv2.multiply(roi.astype(np.float32), cv2.merge((ia, ia, ia)))
+        cv2.add(out, P, dst=out)
+        cv2.threshold(out, 0.0, 0.0, cv2.THRESH_TOZERO, dst=out)
+        cv2.threshold(out, 255.0, 255.0, cv2.THRESH_TRUNC, dst=out)
         roi[...] = out
 
     def _hazard_records(self, pose, labels, bboxes):
