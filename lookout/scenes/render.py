@@ -135,6 +135,14 @@ def _remap_wrapped(tex: np.ndarray, mx: np.ndarray, my: np.ndarray) -> np.ndarra
     return cv2.remap(tex, m1, m2, cv2.INTER_LINEAR, borderMode=cv2.BORDER_WRAP)
 
 
+def _rows_where(a: np.ndarray, keep: np.ndarray) -> list:
+    """``a.tolist()`` with the rows where ``keep`` is False left as None (the loops read the kept rows only)."""
+    out = [None] * len(a)
+    for k, row in zip(np.flatnonzero(keep).tolist(), a[keep].tolist()):
+        out[k] = row
+    return out
+
+
 def _clip_near(P: np.ndarray, near: float):
     """Sutherland-Hodgman clip of a camera-frame polygon (n, 3) to z >= near."""
     out = []
@@ -432,7 +440,7 @@ class SceneRenderer:
         fog = 1.0 - np.exp(-d / self.scene.haze.visibility_m)
         fog = np.where(self._emissive, fog * 0.3, fog)
         cols = self._colours * (1 - fog[:, None]) + self._haze[None] * fog[:, None]
-        col_t = [tuple(c) for c in cols.tolist()]
+        col_t = list(map(tuple, cols.tolist()))
         # fixed-point pixel coordinates of every vertex in front of the near plane (1/16 px)
         okv = np.isfinite(proj).all(axis=1)
         ipa = np.zeros((len(proj), 2), np.int32)
@@ -465,7 +473,7 @@ class SceneRenderer:
 
         fidx = self._face_index
         # per-face scalars as Python lists (the loop below reads them one by one)
-        show_l, zmin_l, fb_l = show.tolist(), zmin.tolist(), fb.tolist()
+        show_l, zmin_l, fb_l = show.tolist(), zmin.tolist(), _rows_where(fb, show)
         starts_l, counts_l = self._starts_list, self._counts_list
         for oi in order:
             o = objs[oi]
@@ -548,7 +556,7 @@ class SceneRenderer:
         fbm[:, 1] -= off[1]
         fbm[:, 3] -= off[1]
         show &= (fbm[:, 3] >= 0) & (fbm[:, 2] >= 0) & (fbm[:, 0] <= W - 1) & (fbm[:, 1] <= H - 1)
-        show_l, fbm_l = show.tolist(), fbm.tolist()
+        show_l, fbm_l = show.tolist(), _rows_where(fbm, show)
         starts_l, counts_l = self._starts_list, self._counts_list
         for oi in order:
             o = self._objects[oi]
