@@ -197,6 +197,18 @@ def _calibration_key(camera: Camera) -> tuple:
             np.asarray(camera.r_cb, float).tobytes(), np.asarray(camera.distortion, float).tobytes())
 
 
+def _argmin_rows(d2: np.ndarray) -> np.ndarray:
+    """``np.argmin(d2, axis=0)`` of a finite (k, n) array (the first minimum), as k - 1 passes along the pixels
+    (numpy's argmin over the first axis of a C-ordered array walks it with a stride of n)."""
+    best = d2[0].copy()
+    idx = np.zeros(d2.shape[1], dtype=np.intp)
+    for j in range(1, d2.shape[0]):
+        row = d2[j]
+        idx[row < best] = j             # strictly smaller: a tie keeps the earlier cluster
+        np.minimum(best, row, out=best)
+    return idx
+
+
 class _HorizonCache:
     """The per-segmenter view of :data:`_HORIZON_GEOMETRY`: ``get``/``[]``/``in`` of keys prefixed by the
     calibration of the segmenter's current camera."""
@@ -483,7 +495,7 @@ class ClassicalSegmenter(Segmenter):
         dot += centres[:, 2:3] * x[2][None, :]
         d2 = (centres * centres).sum(axis=1)[:, None] - 2.0 * dot
         lab_idx = np.full(hs * ws, -1, dtype=np.int32)
-        lab_idx[sel] = np.argmin(d2, axis=0)
+        lab_idx[sel] = _argmin_rows(d2)
         labels = lab_idx.reshape(hs, ws)
 
         share = np.bincount(labels[seed], minlength=k) / max(1, seed.sum())
