@@ -103,6 +103,8 @@ def _child(batch: int, workers: int) -> None:
         # their CPU is read from here, without a message that would itself keep the cluster busy
         procs = [psutil.Process(pid) for pid in ex.client.run(os.getpid).values()]
     else:
+        from hil.campaign.execute import single_threaded_worker
+        single_threaded_worker()          # as in a campaign's worker (and OMP_NUM_THREADS=1 from the parent)
         warm_demo()
         run_demo_case(cases[0].scenario, None, False)
 

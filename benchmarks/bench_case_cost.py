@@ -1,6 +1,7 @@
 """CPU cost of one lean demo fallback case in this process (the case of bench_campaign.py). Prints one JSON object.
 
-Run: ``.venv/bin/python benchmarks/bench_case_cost.py [--cases N] [--rounds R]``.
+Run: ``.venv/bin/python benchmarks/bench_case_cost.py [--cases N] [--rounds R]`` (OpenCV on one thread, as in a
+campaign worker).
 
 After one warm-up case (imports, CasADi, the scene), runs N cases of the campaign benchmark's spec
 (demo_harbour, latency x offline selector) R times and reports the CPU seconds per case (min and median
@@ -40,6 +41,13 @@ def main() -> None:
     from hil.campaign import prepare_cases
     from hil.campaign.runners import run_demo_case, warm_demo
 
+    try:
+        from hil.campaign.execute import single_threaded_worker
+    except ImportError:                   # an older tree: the same setting by hand
+        def single_threaded_worker():
+            import cv2
+            cv2.setNumThreads(1)
+    single_threaded_worker()              # as in a campaign's worker
     _, cases = prepare_cases(bench_campaign._spec(max(args.cases, 2)))
     cases = cases[:args.cases]
     warm_demo()

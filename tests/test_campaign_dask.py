@@ -193,24 +193,29 @@ def test_local_cluster_prints_its_dashboard_and_serves_it(tmp_path):
 
 
 def _worker_settings():
+    import cv2
     import dask
-    return {k: dask.config.get(k) for k in LOCAL_CLUSTER_CONFIG}
+    return {k: dask.config.get(k) for k in LOCAL_CLUSTER_CONFIG}, cv2.getNumThreads()
 
 
 def test_local_cluster_workers_run_with_the_quiet_settings():
-    """The LocalCluster's worker processes get LOCAL_CLUSTER_CONFIG (spawned processes: through the nanny),
-    and this process's own Dask settings are left as they were."""
+    """The LocalCluster's worker processes get LOCAL_CLUSTER_CONFIG (spawned processes: through the nanny)
+    and one OpenCV thread, and this process's own settings are left as they were."""
     import dask
     import distributed  # noqa: F401  (its defaults into dask.config)
 
+    import cv2
+
     before = {k: dask.config.get(k) for k in LOCAL_CLUSTER_CONFIG}
+    threads_before = cv2.getNumThreads()
     ex = _Dask(1, None)
     try:
         got = ex.client.run(_worker_settings)
     finally:
         ex.close()
-    assert len(got) == 1 and all(v == LOCAL_CLUSTER_CONFIG for v in got.values())
+    assert len(got) == 1 and all(v == (LOCAL_CLUSTER_CONFIG, 1) for v in got.values())
     assert {k: dask.config.get(k) for k in LOCAL_CLUSTER_CONFIG} == before
+    assert cv2.getNumThreads() == threads_before
 
 
 def test_resume_after_interrupt_runs_only_the_rest(tmp_path):
