@@ -41,7 +41,7 @@ Figures:
 - ``paired_case_on_worker``: median over the pairs of the runner's wall time on the worker (measured there)
   over the plain loop's, minus 1 (the case itself, slower or not on a worker);
   ``paired_single_submission`` (and ``_cpu``): the same for the whole submission of one case alone (with
-  the scheduler's round trip per case, 10-20 ms here, which a campaign's queue hides);
+  the scheduler's round trip per case, 10-40 ms here, which a campaign's queue hides);
 - ``load_1min_*``: load average before and after (the machine has ``cpus`` cores).
 
 Targets (issue 10): >= 2 cases per CPU-second, scaling >= 1.8, per-case overhead <= 10 %.
