@@ -236,25 +236,7 @@ class AlphaSchedule:
         float
             alpha(t), the value the blend uses at this sample.
         """
-        alpha_t = self.alpha
-        if active:
-            rate = self.rate
-        else:
-            if self.was_active:
-                self.t_release = t  # falling crossing: t_c
-            if self.t_release is not None and t - self.t_release < self.T - _EPS * max(1.0, self.T):
-                rate = 0.0
-            else:
-                rate = -self.rate
-        self.was_active = active
-        a = alpha_t + rate * dt
-        # snap accumulated rounding so that exactly T/dt steps reach the ends
-        if a >= 1.0 - _EPS:
-            a = 1.0
-        elif a <= _EPS:
-            a = 0.0
-        self.alpha = a
-        return alpha_t
+        return self._phase_step(t, dt, active)[1]
 
 
 _AUTONOMY = BlendPhase.AUTONOMY
