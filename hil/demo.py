@@ -64,9 +64,6 @@ HMI_COLUMNS = ("alpha", "hmi_mode", "tau_h_x", "tau_h_y", "tau_h_n", "joystick_a
 CSV_RENAME = {"mode": "motion_mode", "hmi_mode": "mode"}
 REQUIRED_EVENTS = ("alert", "decision", "fallback_started", "override_started", "full_override", "released",
                    "autonomy_resumed")
-#: code by member identity (the per-step lookups of extra_values)
-_MODE_CODE_OF = {id(k): v for k, v in MODE_CODES.items()}
-_ORDER_CODE_OF = {id(k): v for k, v in ORDER_CODES.items()}
 DEMO_KEYS = ("scene", "alert", "selector", "supervisor", "blend", "operator", "roc", "candidates")
 
 
@@ -140,18 +137,10 @@ class HmiClosedLoop(ClosedLoop):
         th = h["tau_h"]
         if type(th) is np.ndarray:
             th = th.tolist()     # the same numbers as float(th[i])
-        m = h["mode"]
-        mode = _MODE_CODE_OF.get(id(m))    # the members' codes without hashing an Enum each step
-        if mode is None:
-            mode = MODE_CODES[m]
         sup = self._sup
-        o = sup["order"]
-        order = _ORDER_CODE_OF.get(id(o))
-        if order is None:
-            order = ORDER_CODES[o]
-        return (h["alpha"], mode, float(th[0]), float(th[1]), float(th[2]),
+        return (h["alpha"], MODE_CODES[h["mode"]], float(th[0]), float(th[1]), float(th[2]),
                 1.0 if h["joystick_active"] else 0.0, h["human_weight"], h["autonomy_weight"],
-                float(order), 1.0 if sup["alert_active"] else 0.0)
+                float(ORDER_CODES[sup["order"]]), 1.0 if sup["alert_active"] else 0.0)
 
     def csv_text(self) -> str:
         """``log.csv`` text with the header renames of :data:`CSV_RENAME`."""
