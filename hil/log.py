@@ -110,8 +110,7 @@ class Log:
             try:
                 _pack_into(self._row_format, self._buf, n * self._row_bytes, *row)
             except (_StructError, TypeError, ValueError, OverflowError):
-                self._buf[n] = np.nan     # undo a partial write before numpy converts (or rejects) the row
-                self._buf[n] = row
+                self._buf[n] = row        # numpy converts the whole row (or refuses it: the row does not count)
         else:
             self._buf[n] = row
         self.n = n + 1

@@ -256,8 +256,7 @@ class Plant:
             s.x, s.f, s.alpha = xs, f.copy(), alpha.copy()
             tau = self._tau = self._tau_buf  # the achieved wrench, written in place (outputs() copies it)
             tau[0], tau[1], tau[2] = self._wrench_sum(f.tolist(), alpha.tolist(), self._arms)
-            # what outputs() returns, from the step's own buffers
-            return {"x": xs.copy(), "f": f.copy(), "alpha": alpha.copy(), "tau": tau.copy()}
+            return self.outputs()
         s.f, s.alpha = actuator_step(s.f, s.alpha, np.asarray(inputs["f_cmd"], dtype=float),
                                      np.asarray(inputs["alpha_cmd"], dtype=float), dt, *self._act)
         tau = self._tau = thruster_wrench(s.f, s.alpha, self._positions)

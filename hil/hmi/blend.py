@@ -288,9 +288,7 @@ class OverrideBlend:
 
     def is_active(self, tau_h) -> bool:
         """True when ``tau_h`` is finite and its deflection exceeds the threshold."""
-        x, y, n = float(tau_h[0]), float(tau_h[1]), float(tau_h[2])   # deflection(tau_h), inline
-        s = self._inv_fs
-        d = math.sqrt((x * s[0]) ** 2 + (y * s[1]) ** 2 + (n * s[2]) ** 2)
+        d = self.deflection(tau_h)
         return d > self.config.threshold  # NaN compares False: hands-off
 
     def step(self, t: float, dt: float, inputs: dict) -> dict:
