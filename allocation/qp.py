@@ -70,10 +70,11 @@ from dataclasses import dataclass, fields
 import casadi as ca
 import numpy as np
 
-from vessel_model.angles import wrap_angle
+from vessel_model.angles import wrap_angle, wrap_sym
 from vessel_model.config import as_array
 from vessel_model.dynamics import thrust_matrix
 
+from .extended import ExtendedQPProblem
 from .core import (
     RATE_MARGIN,
     AllocationMode,
@@ -102,7 +103,7 @@ log = logging.getLogger(__name__)
 
 #: Largest bound violation (scaled thrust, rad) accepted from a solver before
 #: clipping; anything larger is treated as a failed solve.
-_BOUND_TOL = 1e-4
+BOUND_TOL = 1e-4
 
 #: Three float64 as bytes (the slack of a result: a read-only array on them costs a third of a copy
 #: made read-only through its flags).
@@ -325,14 +326,6 @@ N_MEMORY = len(MEMORY_START)
 #: for comparison, e.g. ``AzimuthAllocator(params, dt, **V1_OPTIONS)``).
 V1_OPTIONS = {"lookahead_s": 0.0, "idle_pull_weight": 0.0, "spread_n": 0.0, "spread_gain": 0.0,
               "dp_thrust_weight": None, "n_iter": 3}
-
-
-def wrap_sym(x):
-    """CasADi twin of :func:`vessel_model.angles.wrap_angle` (same formula, to [-pi, pi)),
-    with the rounding at the ends folded back so the result is never +pi or below -pi."""
-    w = x - 2.0 * np.pi * ca.floor((x + np.pi) / (2.0 * np.pi))
-    w = ca.if_else(w >= np.pi, w - 2.0 * np.pi, w)
-    return ca.if_else(w < -np.pi, w + 2.0 * np.pi, w)
 
 
 class QPProblem:
@@ -626,8 +619,6 @@ class AzimuthAllocator:
         self._conic = ca.conic("azimuth_qp", self.plugin,
                                {"h": ca.Sparsity.diag(q.nz), "a": ca.Sparsity.dense(3, q.nz)}, opts)
         if self.options.formulation is Formulation.EXTENDED:
-            from .extended import ExtendedQPProblem
-
             if self.rate_max * self.dt > np.pi / 4:
                 raise ValueError("formulation 'extended': expected azimuth_rate_max_rad_s * dt <= pi/4 "
                                  f"(a convex wedge), got {self.rate_max * self.dt:.3g} rad")
@@ -790,7 +781,7 @@ class AzimuthAllocator:
         if not math.isfinite(sum(vals)):
             return self._failure(mode, "QP solver returned non-finite values")
         viol = vals[2 * n + 3]
-        if viol > _BOUND_TOL:
+        if viol > BOUND_TOL:
             return self._failure(mode, f"QP solver returned a point {viol:.3g} outside the bounds")
         # one read-only copy (an array on bytes): f, alpha, tau are views of it, shared by the result and the state
         o = np.frombuffer(out.tobytes())

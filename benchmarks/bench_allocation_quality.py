@@ -162,8 +162,8 @@ def _log_history(name, log, alpha0, n):
 
 
 def replay_dp_hold(params):
-    from hil.closed_loop import ClosedLoop
-    from hil.scenario import Scenario
+    from hil.loop.closed_loop import ClosedLoop
+    from hil.loop.scenario import Scenario
     scen = Scenario.from_yaml(ROOT / "scenarios" / "dp_hold.yaml")
     loop = ClosedLoop(scen)
     alpha0 = loop.allocator.alpha.copy()
@@ -173,10 +173,11 @@ def replay_dp_hold(params):
 
 
 def replay_demo(params):
-    from hil import demo as demo_mod
-    setup = demo_mod.load_demo(ROOT / "scenarios" / "demo_harbour.yaml")
+    from hil import loop as loop_mod
+    from hil.studies import demo as demo_mod
+    setup = loop_mod.load_demo(ROOT / "scenarios" / "demo_harbour.yaml")
     captured = {}
-    orig = demo_mod.HmiClosedLoop.run
+    orig = loop_mod.HmiClosedLoop.run
 
     def run(self, *a, **k):
         captured["alpha0"] = self.allocator.alpha.copy()
@@ -185,11 +186,11 @@ def replay_demo(params):
         return out
 
     with tempfile.TemporaryDirectory() as tmp, _quiet():
-        demo_mod.HmiClosedLoop.run = run
+        loop_mod.HmiClosedLoop.run = run
         try:
             demo_mod.run_demo(setup, tmp, progress=False, frames=False)
         finally:
-            demo_mod.HmiClosedLoop.run = orig
+            loop_mod.HmiClosedLoop.run = orig
     return _log_history("demo", captured["log"], captured["alpha0"], params.thrusters.n)
 
 
@@ -445,9 +446,10 @@ def preview_run(hist, params, lead_steps, options):
 # ----------------------------------------------------------------------------- closed loop
 def closed_loop_effect(formulations):
     """dp_hold, los_transit and the demo with each formulation's allocator."""
-    from hil import demo as demo_mod
-    from hil.closed_loop import ClosedLoop
-    from hil.scenario import Scenario
+    from hil import loop as loop_mod
+    from hil.studies import demo as demo_mod
+    from hil.loop.closed_loop import ClosedLoop
+    from hil.loop.scenario import Scenario
     keep = ("dp_position_error_rms_m", "dp_heading_error_rms_deg", "cross_track_rms_m", "waypoints_reached",
             "allocation_infeasible_steps", "allocation_shortfall_max", "thrust_limit_violations",
             "azimuth_rate_violations", "allocation_failures", "path_finished_at_s")
@@ -464,8 +466,8 @@ def closed_loop_effect(formulations):
                 loop.run(progress=False)
             s = loop.summary()
             res[scen_name] = {k: s.get(k) for k in keep} | _shortfall(loop.log)
-        setup = demo_mod.load_demo(ROOT / "scenarios" / "demo_harbour.yaml")
-        orig_init = demo_mod.HmiClosedLoop.__init__
+        setup = loop_mod.load_demo(ROOT / "scenarios" / "demo_harbour.yaml")
+        orig_init = loop_mod.HmiClosedLoop.__init__
 
         def init(self, *a, _kw=kw, **k):
             orig_init(self, *a, **k)
@@ -474,14 +476,14 @@ def closed_loop_effect(formulations):
             self.allocator.reset(alpha=alpha0)
 
         with tempfile.TemporaryDirectory() as tmp, _quiet():
-            demo_mod.HmiClosedLoop.__init__ = init
+            loop_mod.HmiClosedLoop.__init__ = init
             try:
                 s = demo_mod.run_demo(setup, tmp, progress=False, frames=False)
                 import csv
                 with open(Path(tmp) / "log.csv") as fh:
                     rows = list(csv.DictReader(fh))
             finally:
-                demo_mod.HmiClosedLoop.__init__ = orig_init
+                loop_mod.HmiClosedLoop.__init__ = orig_init
         log = {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
         res["demo"] = ({k: s.get(k) for k in keep + ("min_hazard_distance_m", "fallback_cross_track_rms_m",
                                                       "final_distance_to_dock_m", "complete")}

@@ -23,7 +23,7 @@ second plain loop for ``plain_2``, and the campaign's executor with a LocalClust
 each cluster hosted alone in its process as ``semantic-lookout campaign`` hosts it. (Two LocalClusters in
 one process share its event loop: the completion of a case on one then reached the client 50-230 ms late
 instead of 8-10 ms, and a plain loop beside the schedulers' threads lost CPU and the GIL to them.) Their
-start-up and warm-up times are reported apart. Then one whole :func:`hil.campaign.run_campaign` with 2
+start-up and warm-up times are reported apart. Then one whole :func:`hil.studies.campaign.run_campaign` with 2
 workers over the 2K cases (validation, cluster start, files, report: ``end_to_end``).
 
 Figures:
@@ -62,11 +62,11 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-REF = "hil.campaign.runners:run_demo_case"
+REF = "hil.studies.campaign.runners:run_demo_case"
 
 
 def _spec(n: int):
-    from hil.campaign import CampaignSpec
+    from hil.studies.campaign import CampaignSpec
 
     lat = [2.0, 4.0, 6.0, 8.0, 10.0, 12.0, 14.0, 16.0]
     sel = ["oracle", "keep-station", "clearance"]
@@ -87,9 +87,9 @@ def _child(batch: int, workers: int) -> None:
     (``inner_s``), the cases per worker, and the summaries. The child is warm (imports, CasADi, one case in
     every process that runs cases) before it says it is ready.
     """
-    from hil.campaign import prepare_cases
-    from hil.campaign.execute import jsonable
-    from hil.campaign.runners import run_demo_case, warm_demo
+    from hil.studies.campaign import prepare_cases
+    from hil.studies.campaign.execute import jsonable
+    from hil.studies.campaign.runners import run_demo_case, warm_demo
 
     _, cases = prepare_cases(_spec(2 * batch))
     cases = cases[:batch]
@@ -97,13 +97,13 @@ def _child(batch: int, workers: int) -> None:
     if workers:
         import psutil
 
-        from hil.campaign.execute import _Dask
-        ex = _Dask(workers, None, "hil.campaign.runners:warm_demo")
+        from hil.studies.campaign.execute import _Dask
+        ex = _Dask(workers, None, "hil.studies.campaign.runners:warm_demo")
         ex.client.run(_warm_case, cases[0].scenario)
         # their CPU is read from here, without a message that would itself keep the cluster busy
         procs = [psutil.Process(pid) for pid in ex.client.run(os.getpid).values()]
     else:
-        from hil.campaign.execute import single_threaded_worker
+        from hil.studies.campaign.execute import single_threaded_worker
         single_threaded_worker()          # as in a campaign's worker (and OMP_NUM_THREADS=1 from the parent)
         warm_demo()
         run_demo_case(cases[0].scenario, None, False)
@@ -143,12 +143,12 @@ def _child(batch: int, workers: int) -> None:
 
 
 def _warm_case(scenario: dict) -> None:
-    from hil.campaign.runners import run_demo_case
+    from hil.studies.campaign.runners import run_demo_case
     run_demo_case(scenario, None, False)
 
 
 def _strip(summary: dict) -> dict:
-    from hil.campaign.execute import VOLATILE_KEYS
+    from hil.studies.campaign.execute import VOLATILE_KEYS
     return {k: v for k, v in summary.items() if k not in VOLATILE_KEYS}
 
 
@@ -194,7 +194,7 @@ def main() -> None:
     if args.batch < 2:
         ap.error("--batch: expected at least 2 (the 2-worker and 2-process ways split the batch)")
 
-    from hil.campaign import prepare_cases, run_campaign
+    from hil.studies.campaign import prepare_cases, run_campaign
 
     spec = _spec(2 * args.batch)
     _, cases = prepare_cases(spec)

@@ -29,7 +29,7 @@ def main() -> int:
     ap.add_argument("--current-m-s", type=float, default=0.25)
     args = ap.parse_args()
 
-    from hil.capability.level1 import directions_deg, level1_rows
+    from hil.studies.capability.level1 import directions_deg, level1_rows
     from vessel_model import milliampere
 
     params = milliampere()
@@ -46,7 +46,7 @@ def main() -> int:
                       "wall_s_all": times, "target_s": 5.0, "per_solve_ms": 1e3 * min(times) / len(rows),
                       "lowest_intact_m_s": min(r["max_wind_m_s"] for r in rows if r["condition"] == "intact")}}
     if args.level3:
-        from hil.capability.level3 import Level3Settings, level3_rows
+        from hil.studies.capability.level3 import Level3Settings, level3_rows
         s3 = Level3Settings(current_m_s=args.current_m_s)
         t0 = time.perf_counter()
         r3 = level3_rows(params, dirs, "none", s3, workers=args.workers,

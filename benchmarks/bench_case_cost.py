@@ -38,11 +38,11 @@ def main() -> None:
     sys.path[:0] = [str(tree), str(tree / "benchmarks")]
 
     import bench_campaign
-    from hil.campaign import prepare_cases
-    from hil.campaign.runners import run_demo_case, warm_demo
+    from hil.studies.campaign import prepare_cases
+    from hil.studies.campaign.runners import run_demo_case, warm_demo
 
     try:
-        from hil.campaign.execute import single_threaded_worker
+        from hil.studies.campaign.execute import single_threaded_worker
     except ImportError:                   # an older tree: the same setting by hand
         def single_threaded_worker():
             import cv2

@@ -40,8 +40,8 @@ class TimedLoop:
 
 
 def bench(path: Path, repeat: int) -> dict:
-    from hil.closed_loop import ClosedLoop
-    from hil.scenario import Scenario
+    from hil.loop.closed_loop import ClosedLoop
+    from hil.loop.scenario import Scenario
     scen = Scenario.from_yaml(path)
     rtf, walls = [], []
     for _ in range(repeat):

@@ -80,7 +80,7 @@ def control_rate(fmu: Path, ident: str, n: int) -> tuple[float, float]:
 
 
 def pair_rate(sc, src, fmus, kind) -> dict:
-    from hil.cosim.scenario import run_scenario, scenario_system
+    from hil.fmi.cosim.scenario import run_scenario, scenario_system
 
     T = sc.n_steps * sc.dt_s
     system = scenario_system(sc, fmus, kind, "gauss-seidel", src, supervisor=False)
@@ -96,10 +96,10 @@ def main() -> int:
 
     import yaml
 
-    from hil.closed_loop import ClosedLoop
-    from hil.cosim.osp import libcosim_available
-    from hil.cosim.scenario import build_scenario_fmus, load_cosim_scenario, run_scenario, scenario_system
-    from hil.fmu import build_fmus
+    from hil.loop.closed_loop import ClosedLoop
+    from hil.fmi.cosim.osp import libcosim_available
+    from hil.fmi.cosim.scenario import build_scenario_fmus, load_cosim_scenario, run_scenario, scenario_system
+    from hil.fmi.fmu import build_fmus
 
     out = {"benchmark": "cosim"}
     with tempfile.TemporaryDirectory(prefix="bench_cosim_") as tmp:

@@ -22,7 +22,8 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def _run(scenario: str, selector: str | None = None) -> dict:
-    from hil.demo import load_demo, run_demo
+    from hil.loop import load_demo
+    from hil.studies.demo import run_demo
     setup = load_demo(ROOT / "scenarios" / scenario)
     if selector is not None:
         setup.selector = dataclasses.replace(setup.selector, name=selector)

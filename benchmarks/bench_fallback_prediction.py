@@ -1,4 +1,4 @@
-"""Predicted vs closed-loop track of fallbacks (the reduced model of hil.fallback.predict); its fit.
+"""Predicted vs closed-loop track of fallbacks (the reduced model of hil.supervisor.predict); its fit.
 
 Ground truth: :func:`hil.fallback.execute.run_fallback` (the full closed loop)
 for station keeping and eight straight legs (-35, -10, 20, 35 deg; 12 and
@@ -8,7 +8,7 @@ for station keeping and eight straight legs (-35, -10, 20, 35 deg; 12 and
 point over the execution (the alert to latency + 60 s). Prints one JSON
 object with the RMS per run (mean, worst, 90th percentile; target: every run
 <= 1.0 m); ``--fit`` refits the parameters by least squares first and prints
-them (paste them into hil.fallback.predict.ReducedModel).
+them (paste them into hil.supervisor.predict.ReducedModel).
 
     python benchmarks/bench_fallback_prediction.py [--fit] [--cache /tmp/fallback_gt.npy]
 """
@@ -52,7 +52,7 @@ def ground_truth(cache: Path | None):
 
 
 def errors(model, g):
-    from hil.fallback.predict import HOLD, PATH, simulate_phase
+    from hil.supervisor.predict import HOLD, PATH, simulate_phase
     u0, lat = g["u0"], g["lat"]
     ta, pa, _, st = simulate_phase(model, np.zeros((1, 2)), np.array([[u0, 0.0]]), np.zeros(1), HOLD, lat,
                                    station=np.zeros((1, 2)), heading=np.zeros(1))
@@ -76,7 +76,7 @@ def main() -> None:
     ap.add_argument("--fit", action="store_true", help="refit the reduced model's parameters first")
     ap.add_argument("--cache", type=Path, default=None, help="ground-truth cache (.npy), written if missing")
     args = ap.parse_args()
-    from hil.fallback.predict import FITTED
+    from hil.supervisor.predict import FITTED
     gt = ground_truth(args.cache)
     model = FITTED
     fitted = None

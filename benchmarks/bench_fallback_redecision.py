@@ -36,7 +36,7 @@ def main() -> None:
     ap.add_argument("--repeats", type=int, default=30, help="timed re-decisions (after one warm-up call)")
     args = ap.parse_args()
 
-    from hil.fallback.predict import TrackPredictor
+    from hil.supervisor.predict import TrackPredictor
     from lookout.camera import world_to_body
     from lookout.candidates import generate_candidates
     from lookout.scenes import load_scene, render_scene

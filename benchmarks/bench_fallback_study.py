@@ -14,7 +14,7 @@ never worse than straight on the mean (at 30 and 60 s). Writes the plot
     python benchmarks/bench_fallback_study.py out/fire_study [--plot docs/fallback_study.png]
 
 Without a folder the campaign is run first (through the Python API of
-:mod:`hil.campaign`, into out/fire_study; about 20 min on 2 cores; a rerun
+:mod:`hil.studies.campaign`, into out/fire_study; about 20 min on 2 cores; a rerun
 resumes).
 """
 from __future__ import annotations
@@ -121,7 +121,7 @@ def main() -> None:
     ap.add_argument("--plot", type=Path, default=Path(__file__).resolve().parents[1] / "docs" / "fallback_study.png")
     args = ap.parse_args()
     if args.campaign_out is None:
-        from hil.campaign import load_campaign, run_campaign
+        from hil.studies.campaign import load_campaign, run_campaign
         root = Path(__file__).resolve().parents[1]
         args.campaign_out = root / "out" / "fire_study"
         run_campaign(load_campaign(root / "scenarios" / "campaigns" / "fallback_fire_geometry.yaml"),

@@ -24,9 +24,9 @@ ROOT = Path(__file__).resolve().parents[1]
 def _collect() -> dict:
     sys.path[:0] = [str(ROOT), str(ROOT / "benchmarks")]
     import bench_campaign
-    from hil.campaign import CampaignSpec, prepare_cases
-    from hil.campaign.execute import VOLATILE_KEYS, jsonable
-    from hil.campaign.runners import run_demo_case, run_simulate
+    from hil.studies.campaign import CampaignSpec, prepare_cases
+    from hil.studies.campaign.execute import VOLATILE_KEYS, jsonable
+    from hil.studies.campaign.runners import run_demo_case, run_simulate
 
     def strip(summary):
         return {k: v for k, v in jsonable(summary).items() if k not in VOLATILE_KEYS}

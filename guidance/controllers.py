@@ -213,7 +213,7 @@ class ReferenceModel3:
 _F64 = np.dtype(np.float64)
 
 
-def _floats3(a):
+def floats3(a):
     """The first three entries of ``a`` as Python floats (a float64 vector of 3 in one call)."""
     if type(a) is np.ndarray and a.dtype is _F64 and a.shape == (3,):
         return a.tolist()
@@ -524,7 +524,7 @@ class DPController:
         """
         if self.setpoint is None:
             raise RuntimeError("DPController.step called before set_setpoint")
-        sat, eta_ref, e, tau_ff = self._step(dt, _floats3(inputs["eta"]), _floats3(inputs["nu"]),
+        sat, eta_ref, e, tau_ff = self._step(dt, floats3(inputs["eta"]), floats3(inputs["nu"]),
                                              bool(inputs.get("integrate", True)), inputs.get("wind"))
         return {"tau": np.array(sat), "eta_ref": np.array(eta_ref), "error_b": np.array(e),
                 "tau_ff": np.array(tau_ff)}

@@ -62,7 +62,7 @@ from vessel_model import VesselParams, wrap_angle
 from vessel_model.config import as_array, as_float
 
 from .controllers import (DPController, DPDesign, HeadingController, LoopDesign, ReferenceDesign,
-                          SurgeSpeedController, _floats3, pid_gains, wrench_capacity)
+                          SurgeSpeedController, floats3, pid_gains, wrench_capacity)
 from .los import LOSGuidance
 from .path import DEFAULT_ACCEPTANCE_RADIUS_M, DEFAULT_LOOKAHEAD_M, Path
 
@@ -316,8 +316,8 @@ class MotionController:
             self.hand_back(t, eta, nu)
         self.authority = auth
         self._integrate = auth is _AUTONOMY
-        eta = _floats3(eta)
-        nu = _floats3(nu)
+        eta = floats3(eta)
+        nu = floats3(nu)
         if self.mode is _PATH_FOLLOWING:
             out = self._follow(t, dt, eta, nu)
             if out is not None:

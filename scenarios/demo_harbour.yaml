@@ -19,7 +19,7 @@
 # keeps station where the operator left the vessel (the alert is still active,
 # so the voyage plan is not resumed). The voyage plan is never modified.
 # Sections scene/alert/selector/supervisor/blend/operator/roc are read by
-# hil.demo; everything else is a closed-loop scenario (hil.scenario).
+# hil.studies.demo; everything else is a closed-loop scenario (hil.loop.scenario).
 name: demo_harbour
 description: LOS transit at 2 kn, fire alert at close range on the starboard bow, one fallback decision (offline oracle by default, a path to port), operator docks at the west quay
 duration_s: 240.0

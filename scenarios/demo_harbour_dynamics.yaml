@@ -42,7 +42,7 @@ supervisor:
   latency_s: 8.0        # modelled decision latency in simulated time [s]; 'measured' = the selector's wall time
   segmentation: classical
 candidates:
-  model: dynamics       # predicted tracks (hil.fallback.predict); 'straight' is the paper's set
+  model: dynamics       # predicted tracks (hil.supervisor.predict); 'straight' is the paper's set
 blend:
   transition_time_s: 3.0
   threshold: 0.05       # stick deflection tau_h_min

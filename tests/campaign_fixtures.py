@@ -26,12 +26,12 @@ def run_flaky(scenario, case_dir, keep_logs):
     """The simulate runner, except that seed 2 raises: a case that fails for real."""
     if scenario.get("seed") == 2:
         raise RuntimeError("thruster 3 driver fault (injected for seed 2)\nsecond line")
-    from hil.campaign.runners import run_simulate
+    from hil.studies.campaign.runners import run_simulate
     return run_simulate(scenario, case_dir, keep_logs)
 
 
 def check_flaky(scenario, source):
-    from hil.campaign.runners import check_simulate
+    from hil.studies.campaign.runners import check_simulate
     check_simulate(scenario, source)
 
 
@@ -42,5 +42,5 @@ def run_crashing(scenario, case_dir, keep_logs):
     marker = os.environ.get("LOOKOUT_TEST_CRASH_MARKER")
     if scenario.get("seed") == 2 and marker and Path(marker).exists():
         os._exit(3)
-    from hil.campaign.runners import run_simulate
+    from hil.studies.campaign.runners import run_simulate
     return run_simulate(scenario, case_dir, keep_logs)

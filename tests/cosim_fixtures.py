@@ -1,7 +1,7 @@
 """Session-wide artefacts for the FMU and co-simulation tests.
 
 The real FMUs are built once per test session (in a pytest temporary
-folder) and shared by ``tests/test_fmu_*.py`` and ``tests/test_cosim_*.py``;
+folder) and shared by ``tests/fmi/``;
 the fresh virtual environment with only fmpy is created once per session.
 """
 from __future__ import annotations
@@ -18,7 +18,7 @@ _CACHE: dict = {}
 
 def built_fmus(tmp_path_factory, kinds=("native", "python")) -> Path:
     """Folder with the requested FMUs, built once per session."""
-    from hil.fmu import build_fmus
+    from hil.fmi.fmu import build_fmus
 
     root = _CACHE.get("dir")
     if root is None:

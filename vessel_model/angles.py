@@ -3,12 +3,13 @@ from __future__ import annotations
 
 import math
 
+import casadi as ca
 import numpy as np
 
 _PI = math.pi
 _TWO_PI = 2.0 * math.pi
 
-__all__ = ["wrap_angle"]
+__all__ = ["wrap_angle", "wrap_sym"]
 
 
 def wrap_angle(angle):
@@ -39,3 +40,11 @@ def wrap_angle(angle):
     if np.ndim(wrapped) == 0:
         return float(wrapped)
     return wrapped
+
+
+def wrap_sym(x):
+    """CasADi twin of :func:`vessel_model.angles.wrap_angle` (same formula, to [-pi, pi)),
+    with the rounding at the ends folded back so the result is never +pi or below -pi."""
+    w = x - 2.0 * np.pi * ca.floor((x + np.pi) / (2.0 * np.pi))
+    w = ca.if_else(w >= np.pi, w - 2.0 * np.pi, w)
+    return ca.if_else(w < -np.pi, w + 2.0 * np.pi, w)

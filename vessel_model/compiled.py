@@ -9,7 +9,7 @@ as C. CasADi generates that C (the native FMUs are built from it), so this
 module compiles it with the system's C compiler into a shared library (DAQP
 linked statically from the ``libdaqpstat.a`` CasADi's wheel ships, when the
 Function solves QPs) and loads it with ``casadi.external``. Same inputs and
-outputs, same solver, same numbers (``tests/test_compiled_steps.py`` checks
+outputs, same solver, same numbers (``tests/vessel_model/test_compiled_steps.py`` checks
 them equal, bit for bit).
 
 The library is cached by the SHA-256 of the generated source, the flags

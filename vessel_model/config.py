@@ -18,7 +18,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
-__all__ = [
+__all__ = ["UsageError", 
     "ConfigError",
     "read_text",
     "parse_yaml",
@@ -32,6 +32,10 @@ __all__ = [
     "reject_unknown",
     "require",
 ]
+
+
+class UsageError(ValueError):
+    """An argument or input that cannot be used (no file and key to name); command-line tools exit with status 2."""
 
 
 class ConfigError(ValueError):

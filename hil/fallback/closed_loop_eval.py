@@ -28,9 +28,11 @@ from pathlib import Path
 
 import numpy as np
 
+from hil.fallback.execute import HORIZONS_S, run_fallback
+from lookout.evaluation.plots import pyplot, save_png
+from lookout.evaluation.report import fmt, write_csv, write_json, write_text
+from lookout.evaluation.risk_relief import relief_curve
 from vessel_model import KNOT
-
-from .execute import HORIZONS_S, run_fallback
 
 __all__ = ["CLOSED_LOOP_COLUMNS", "closed_loop_rows", "write_closed_loop", "gap_table"]
 
@@ -60,8 +62,6 @@ def closed_loop_rows(scenes, decisions: dict, methods, *, initial_speed_kn: floa
     rows : list of tuple
     skipped : list of dict ``{"scene", "reason", "stage"}``
     """
-    from lookout.evaluation.risk_relief import relief_curve
-
     if not (initial_speed_kn > 0.0 and math.isfinite(initial_speed_kn)):
         raise ValueError(f"--initial-speed-kn: expected a positive speed [kn], got {initial_speed_kn!r}")
     if not (latency_s >= 0.0 and math.isfinite(latency_s)):
@@ -115,9 +115,7 @@ def gap_table(rows) -> list:
 
 
 def _plot(rows, methods, path: Path):
-    from lookout.evaluation.plots import _plt, _save
-
-    plt = _plt()
+    plt = pyplot()
     fig, axes = plt.subplots(1, len(HORIZONS_S), figsize=(4.2 * len(HORIZONS_S), 4.0), squeeze=False)
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for j, H in enumerate(HORIZONS_S):
@@ -137,7 +135,7 @@ def _plot(rows, methods, path: Path):
         ax.grid(True, alpha=0.3)
     axes[0, 0].legend(fontsize=7, loc="best")
     fig.tight_layout()
-    return _save(fig, path)
+    return save_png(fig, path)
 
 
 def write_closed_loop(res, out_dir, *, initial_speed_kn: float = 2.0, latency_s: float = 8.0, categories=None,
@@ -146,8 +144,6 @@ def write_closed_loop(res, out_dir, *, initial_speed_kn: float = 2.0, latency_s:
 
     Returns ``{file name: path}``.
     """
-    from lookout.evaluation.report import fmt, write_csv, write_json, write_text
-
     out = Path(out_dir)
     methods = list(res.outcome.decisions)
     rows, skipped = closed_loop_rows(res.scenes, res.outcome.decisions, methods, initial_speed_kn=initial_speed_kn,

@@ -3,7 +3,7 @@
 The paper scores a fallback kinematically (:mod:`lookout.risk`): start at
 rest at the candidate's anchor, move straight at 1 kn. Here the same choice
 is executed by the project's own loop, the one the demo runs
-(:class:`hil.demo.HmiClosedLoop`: Fossen plant, sensors, navigation filter,
+(:class:`hil.loop.HmiClosedLoop`: Fossen plant, sensors, navigation filter,
 LOS / DP motion controller, CasADi allocation, the supervisor's orders and
 the override arbiter with nobody at the joystick):
 
@@ -41,8 +41,15 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from lookout.camera import body_to_world
+from hil.hmi import Arbiter, Mode
+from hil.loop import HmiClosedLoop
+from hil.loop.closed_loop import ClosedLoopError
+from hil.loop.scenario import Scenario
+from hil.supervisor import Perception, Supervisor, SupervisorConfig
+from lookout.camera import body_to_world, world_to_body
+from lookout.selector import Decision, freeze
 from vessel_model import KNOT
+from vessel_model.params import milliampere
 
 __all__ = ["FallbackRun", "run_fallback", "relief_from_track", "closed_loop_relief", "HORIZONS_S",
            "RUN_IN_S"]
@@ -116,7 +123,6 @@ class FallbackRun:
 
     def track_body(self) -> np.ndarray:
         """Track in {b} of the pose at the alert, shape (n, 2) [m]."""
-        from lookout.camera import world_to_body
         return world_to_body(self.track_n, self.pose_at_alert)
 
 
@@ -131,9 +137,6 @@ class _FrameRender:
 
 def _fixed_supervisor(voyage, candidates, decision, hazards_body_m, config, params):
     """A :class:`hil.supervisor.Supervisor` whose frame is the given candidate set and choice."""
-    from hil.supervisor import Perception, Supervisor
-    from lookout.selector import freeze
-
     class FixedFrameSupervisor(Supervisor):
         pose_true_at_alert = None
 
@@ -149,7 +152,6 @@ def _fixed_supervisor(voyage, candidates, decision, hazards_body_m, config, para
 
 
 def _voyage_scenario(u0: float, run_in_s: float, duration_s: float, dt_s: float, current=None):
-    from hil.scenario import Scenario
     u0 = float(u0)
     speed_kn = max(u0, 0.2) / KNOT
     start = -u0 * run_in_s
@@ -203,10 +205,6 @@ def run_fallback(candidates, choice_id: int, hazards_body_m, *, initial_speed_m_
     """
     import dataclasses
 
-    from hil.supervisor import SupervisorConfig
-    from lookout.selector import Decision
-    from vessel_model.params import milliampere
-
     if plant not in ("closed", "kinematic"):
         raise ValueError(f"plant: expected 'closed' or 'kinematic', got {plant!r}")
     if not (latency_s >= 0.0 and math.isfinite(latency_s)):
@@ -239,10 +237,6 @@ def run_fallback(candidates, choice_id: int, hazards_body_m, *, initial_speed_m_
 
 
 def _run_closed(scen, sup, t_alert, params):
-    from hil.closed_loop import ClosedLoopError
-    from hil.demo import HmiClosedLoop
-    from hil.hmi import Arbiter
-
     arb = Arbiter(None, params)
     loop = HmiClosedLoop(scen, arb, supervisor=sup, alert=lambda t, x=None: t >= t_alert - 1e-9, params=params)
     err = None
@@ -257,7 +251,6 @@ def _run_closed(scen, sup, t_alert, params):
 
 def _run_kinematic(scen, sup, t_alert, u0):
     """Point mass at constant speed: voyage at U0, still on a station order, the fallback speed on a path."""
-    from hil.hmi import Mode
     dt = scen.dt_s
     n = scen.n_steps
     p = np.array([scen.initial.north_m, scen.initial.east_m], dtype=float)

@@ -5,7 +5,7 @@ One case is one geometry at the alert: the fire at ``hazard_bearing_deg``
 reference point, the vessel moving straight at ``initial_speed_kn``, the
 decision arriving ``latency_s`` after the alert. Each case runs three
 fallback methods through the full closed loop
-(:class:`hil.demo.HmiClosedLoop`: plant, navigation, LOS/DP, allocation, the
+(:class:`hil.loop.HmiClosedLoop`: plant, navigation, LOS/DP, allocation, the
 supervisor rendering and segmenting the synthetic camera, the ground-truth
 ``oracle`` deciding, nobody at the joystick):
 
@@ -51,10 +51,21 @@ from __future__ import annotations
 import copy
 import functools
 import math
+
 import numpy as np
 
+from hil.examples import folder
+from hil.fallback.execute import relief_from_track
+from hil.hmi import Arbiter
+from hil.loop import HmiClosedLoop
+from hil.loop.scenario import Scenario
+from hil.supervisor import Supervisor, SupervisorConfig
+from hil.supervisor.predict import TrackPredictor
+from lookout.camera import world_to_body
+from lookout.risk import maneuver_positions
+from lookout.scenes import scene_from_dict
 from vessel_model import KNOT
-from vessel_model.config import ConfigError, as_float, reject_unknown
+from vessel_model.config import ConfigError, as_float, load_yaml, reject_unknown
 
 __all__ = ["run_case", "check_case", "METHODS", "study_scene", "relief_possible", "CASE_KEYS"]
 
@@ -105,8 +116,6 @@ def check_case(scenario: dict, source: str = "<case>", **options) -> None:
 
 @functools.lru_cache(maxsize=1)
 def _basin_dict() -> dict:
-    from hil.examples import folder
-    from vessel_model.config import load_yaml
     d = load_yaml(folder("scene") / "harbour_demo_fire.yaml")
     d["name"] = "fire_study_basin"
     d["description"] = "Open basin for the fire-geometry study (the demo harbour without piers, boats and buoys)."
@@ -117,14 +126,12 @@ def _basin_dict() -> dict:
 
 def study_scene(hazard_n):
     """The study basin with a burning boat at ``hazard_n`` [N, E]."""
-    from lookout.scenes import scene_from_dict
     d = copy.deepcopy(_basin_dict())
     n, e = float(hazard_n[0]), float(hazard_n[1])
     d["boats"] = [{"position": [n, e], "heading_deg": 90, "length_m": 8, "beam_m": 2.8, "hull_colour": "white",
                    "cabin_colour": "white"}]
     d["hazards"] = [{"kind": "fire", "position": [n, e], "size_m": 4.0, "smoke_height_m": 18}]
     d["ground_truth"] = {"safe_side": "port", "avoid_radius_m": 35, "notes": "fire study"}
-    from hil.examples import folder
     return scene_from_dict(d, source="fire study", base_dir=folder("scene"))
 
 
@@ -133,7 +140,7 @@ def relief_possible(bearing_rad: float, distance_m: float, u0_m_s: float, latenc
                     turn_primitives_deg=(-60.0, -30.0, 30.0, 60.0), phi_max_deg: float = 35.0) -> tuple:
     """``(possible, best_relief_m)`` at ``horizon_s``: could any pre-approved fallback gain standoff in time?
 
-    Judged with the reduced model (:mod:`hil.fallback.predict`), the camera's
+    Judged with the reduced model (:mod:`hil.supervisor.predict`), the camera's
     +-``phi_max_deg`` fan and the decision chain, ignoring obstacles and
     perception: (a) one decision at the latency, a straight leg from the
     predicted anchor at any bearing in the fan (10, 20 or 35 m); (b) a
@@ -142,7 +149,6 @@ def relief_possible(bearing_rad: float, distance_m: float, u0_m_s: float, latenc
     bearing of the new fan. Possible when the best of these is farther from
     the fire at ``horizon_s`` than the vessel was at the alert.
     """
-    from hil.fallback.predict import TrackPredictor
     h = distance_m * np.array([math.cos(bearing_rad), math.sin(bearing_rad)])
     pred = TrackPredictor([u0_m_s, 0.0], latency_s, speed_m_s=speed_m_s, horizon_s=horizon_s)
     fan = np.radians(np.linspace(-phi_max_deg, phi_max_deg, 15))
@@ -161,11 +167,6 @@ def relief_possible(bearing_rad: float, distance_m: float, u0_m_s: float, latenc
 
 
 def _run_method(method: str, p: dict, scene, hazard_n) -> dict:
-    from hil.demo import HmiClosedLoop
-    from hil.hmi import Arbiter
-    from hil.scenario import Scenario
-    from hil.supervisor import Supervisor, SupervisorConfig
-
     u0 = p["speed_kn"] * KNOT
     n0, e0, psi0 = ALERT_POSE
     start = n0 - u0 * RUN_IN_S
@@ -193,7 +194,6 @@ def _run_method(method: str, p: dict, scene, hazard_n) -> dict:
     pts = np.column_stack([log["north"], log["east"]])
     d = np.hypot(pts[:, 0] - hazard_n[0], pts[:, 1] - hazard_n[1])
     k0 = int(np.searchsorted(t, -1e-9))
-    from hil.fallback.execute import relief_from_track
     rel = relief_from_track(t[k0:], d[k0:], HORIZONS)
     ev = sup.events
     out = {f"relief_{int(h)}": rel[h] for h in HORIZONS}
@@ -204,8 +204,6 @@ def _run_method(method: str, p: dict, scene, hazard_n) -> dict:
     out["frames"] = len(sup.frames)
     out["perception_failed"] = sum(1 for e in ev if e["event"] == "perception_failed")
     if method == "dynamics" and sup.perception is not None and dec is not None:
-        from lookout.camera import world_to_body
-        from lookout.risk import maneuver_positions
         tt = t[k0:]
         sel = tt <= p["horizon_s"] + 1e-9
         pred = maneuver_positions(sup.perception.candidates, int(dec.choice_id), tt[sel])

@@ -10,12 +10,26 @@ Public API::
 :class:`hil.hmi.joystick.PygameJoystick` needs the optional ``joystick`` extra
 and is imported from its module.
 """
-from .arbiter import Arbiter
-from .blend import AlphaSchedule, BlendConfig, BlendPhase, OverrideBlend, blend_wrench, joystick_full_scale
-from .inputs import (DockingOperator, GateStatus, JoystickGate, JoystickSample, NullInput, ProfileSegment,
-                     ScriptedProfile)
-from .modes import Mode, ModeLog, ModeTransition, classify
-from .udp import DatagramError, UdpJoystick, decode_datagram, encode_datagram
+from hil.hmi.arbiter import Arbiter
+from hil.hmi.blend import (
+                     AlphaSchedule,
+                     BlendConfig,
+                     BlendPhase,
+                     OverrideBlend,
+                     blend_wrench,
+                     joystick_full_scale,
+)
+from hil.hmi.inputs import (
+                     DockingOperator,
+                     GateStatus,
+                     JoystickGate,
+                     JoystickSample,
+                     NullInput,
+                     ProfileSegment,
+                     ScriptedProfile,
+)
+from hil.hmi.modes import Mode, ModeLog, ModeTransition, classify
+from hil.hmi.udp import DatagramError, UdpJoystick, decode_datagram, encode_datagram
 
 __all__ = [
     "Arbiter", "AlphaSchedule", "BlendConfig", "BlendPhase", "OverrideBlend", "blend_wrench",

@@ -28,10 +28,9 @@ from typing import Optional
 import numpy as np
 
 from guidance.motion import Authority
-
-from .blend import BlendConfig, BlendPhase, OverrideBlend
-from .inputs import GateStatus, JoystickGate
-from .modes import Mode, ModeLog
+from hil.hmi.blend import BlendConfig, BlendPhase, OverrideBlend
+from hil.hmi.inputs import GateStatus, JoystickGate
+from hil.hmi.modes import Mode, ModeLog
 
 __all__ = ["Arbiter"]
 

@@ -39,7 +39,9 @@ from typing import Optional
 
 import numpy as np
 
+from guidance.controllers import wrench_capacity
 from vessel_model.config import from_mapping
+from vessel_model.limits import TRANSITION_TIME_RANGE_S
 from vessel_model.params import VesselParams, milliampere
 
 __all__ = [
@@ -83,7 +85,6 @@ class BlendConfig:
     def __post_init__(self):
         if not (self.transition_time_s > 0.0 and math.isfinite(self.transition_time_s)):
             raise ValueError(f"transition_time_s: expected a positive number, got {self.transition_time_s!r}")
-        from vessel_model.limits import TRANSITION_TIME_RANGE_S
         lo, hi = TRANSITION_TIME_RANGE_S
         if not lo <= self.transition_time_s <= hi:
             raise ValueError(f"transition_time_s: expected {lo:g}..{hi:g} s, got {self.transition_time_s!r}")
@@ -116,8 +117,6 @@ def joystick_full_scale(params: VesselParams | None = None) -> np.ndarray:
     ``f_max sum_i |r_i|``). Half, so that a full deflection stays inside what
     the allocator can deliver while it also steers.
     """
-    from guidance.controllers import wrench_capacity
-
     return 0.5 * np.asarray(wrench_capacity(params or milliampere()), dtype=float)
 
 

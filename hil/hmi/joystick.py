@@ -18,7 +18,7 @@ from typing import Optional
 
 import numpy as np
 
-from .inputs import JoystickSample
+from hil.hmi.inputs import JoystickSample
 
 __all__ = ["PygameJoystick", "JoystickUnavailable"]
 

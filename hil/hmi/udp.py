@@ -31,7 +31,7 @@ from typing import Optional
 
 import numpy as np
 
-from .inputs import JoystickSample
+from hil.hmi.inputs import JoystickSample
 
 __all__ = ["UdpJoystick", "encode_datagram", "decode_datagram", "DatagramError", "MAX_DATAGRAM"]
 

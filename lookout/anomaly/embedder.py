@@ -177,7 +177,7 @@ def _gelu(x):
 _BLAS_CONTROLLER = []
 
 
-def _single_thread_blas():
+def single_thread_blas():
     """One BLAS thread for the small matrices of one sentence.
 
     Threaded BLAS gains nothing on (L x 384) products and slows down by an
@@ -296,7 +296,7 @@ class MiniLMEmbedder:
             for row, i in enumerate(idx):
                 ids[row, :len(encoded[i])] = encoded[i]
                 mask[row, :len(encoded[i])] = True
-            with _single_thread_blas():
+            with single_thread_blas():
                 out[idx] = self._forward(ids, mask)
         return out
 

@@ -194,10 +194,10 @@ class AnomalyMonitor:
         captions = [str(c) for c in captions]
         if not captions:
             return []
-        from .embedder import _single_thread_blas
+        from .embedder import single_thread_blas
 
         e = self.embedder.embed(captions)
-        with _single_thread_blas():   # a (M x d) by (d x N) product: threads only cost here
+        with single_thread_blas():   # a (M x d) by (d x N) product: threads only cost here
             sim = _unit(e).astype(np.float32) @ self._cache_unit.T
         best = sim.argmax(axis=1)
         s = 1.0 - sim[np.arange(len(captions)), best]

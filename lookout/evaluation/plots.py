@@ -24,10 +24,10 @@ from vessel_model.files import atomic_path
 from .alignment import ALL
 from .tables import pareto_front
 
-__all__ = ["plot_awareness_latency", "plot_alignment_latency", "plot_leaderboard", "plot_risk_relief"]
+__all__ = ["pyplot", "save_png", "plot_awareness_latency", "plot_alignment_latency", "plot_leaderboard", "plot_risk_relief"]
 
 
-def _plt():
+def pyplot():
     import matplotlib
 
     if not os.environ.get("MPLBACKEND"):
@@ -37,11 +37,11 @@ def _plt():
     return plt
 
 
-def _save(fig, path: Path) -> Path:
+def save_png(fig, path: Path) -> Path:
     path = Path(path)
     with atomic_path(path, suffix=".png") as tmp:
         fig.savefig(tmp, dpi=120, bbox_inches="tight")
-    _plt().close(fig)
+    pyplot().close(fig)
     return path
 
 
@@ -77,12 +77,12 @@ def plot_awareness_latency(rows, path) -> Path | None:
     rows = [r for r in rows if r.category == ALL and r.n_calls > 0]
     if not rows:
         return None
-    plt = _plt()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     _scatter_front(ax, [r.method for r in rows], [r.latency_call_mean_s for r in rows],
                    [r.awareness_mean for r in rows], "mean awareness", "Scene understanding vs latency")
     ax.set_ylim(-0.02, 1.02)
-    return _save(fig, path)
+    return save_png(fig, path)
 
 
 def plot_alignment_latency(rows, path, offline=()) -> Path | None:
@@ -90,7 +90,7 @@ def plot_alignment_latency(rows, path, offline=()) -> Path | None:
     rows = [r for r in rows if r.category == ALL and r.n > 0]
     if not rows:
         return None
-    plt = _plt()
+    plt = pyplot()
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.4))
     names = [r.method for r in rows]
     lat = [r.latency_mean_s for r in rows]
@@ -98,7 +98,7 @@ def plot_alignment_latency(rows, path, offline=()) -> Path | None:
     _scatter_front(axes[1], names, lat, [r.best_at_1 for r in rows], "Best@1", "Best@1 vs latency", offline)
     for ax in axes:
         ax.set_ylim(-0.02, 1.02)
-    return _save(fig, path)
+    return save_png(fig, path)
 
 
 def plot_leaderboard(names, values, lows, highs, path, xlabel, title, offline=()) -> Path | None:
@@ -109,7 +109,7 @@ def plot_leaderboard(names, values, lows, highs, path, xlabel, title, offline=()
     lo = np.asarray(lows, dtype=float)
     hi = np.asarray(highs, dtype=float)
     order = np.argsort(np.where(np.isfinite(v), v, -np.inf))
-    plt = _plt()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(6.4, 0.45 * len(order) + 1.2))
     y = np.arange(len(order))
     vals = np.nan_to_num(v[order])
@@ -121,7 +121,7 @@ def plot_leaderboard(names, values, lows, highs, path, xlabel, title, offline=()
     ax.set_xlabel(xlabel)
     ax.set_title(title, fontsize=10)
     ax.grid(True, axis="x", alpha=0.3)
-    return _save(fig, path)
+    return save_png(fig, path)
 
 
 def plot_risk_relief(summaries, path) -> Path | None:
@@ -129,7 +129,7 @@ def plot_risk_relief(summaries, path) -> Path | None:
     summaries = [s for s in summaries if s.n > 0]
     if not summaries:
         return None
-    plt = _plt()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     for k, s in enumerate(summaries):
         colour = f"C{k % 10}"
@@ -143,4 +143,4 @@ def plot_risk_relief(summaries, path) -> Path | None:
     ax.set_title("Risk relief (mean, min-max band)", fontsize=10)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
-    return _save(fig, path)
+    return save_png(fig, path)

@@ -1,0 +1,343 @@
+"""Campaign runners: one resolved scenario in, a dict of metrics out.
+
+A runner is a function ``fn(scenario: dict, case_dir: Path | None, keep_logs: bool, **options) -> dict``:
+
+- ``scenario``: the resolved scenario mapping of one case (file references
+  absolute); the runner validates it with the scenario's own loader;
+- ``case_dir``: a scratch directory for files the case keeps (``log.csv``
+  and the like; they are copied into ``cases/<case_id>/``), or None when
+  ``keep_logs`` is False: the lean path writes nothing;
+- the returned dict is the run's summary: every scalar in it can be a
+  metric. ``complete: False`` (with ``error`` or ``incomplete_reason``)
+  marks a run that did not finish (the case is ``failed`` but keeps its
+  metrics); an exception marks the case ``failed`` with its one-line error.
+
+A runner may have a validator ``check(scenario: dict, source: str, **options)``
+that raises :class:`~vessel_model.config.ConfigError` for a scenario its
+loader rejects: the campaign calls it for every case before any case runs.
+
+Runners are named in :data:`BUILTIN_RUNNERS` by ``module:function`` strings
+(imported where the case runs, so Dask workers find them), and more can be
+added with :func:`register_runner`; a campaign file may also name any
+importable ``module:function`` directly as its ``runner``.
+"""
+from __future__ import annotations
+
+import importlib
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable
+
+from allocation import AzimuthAllocator
+from hil.fmi.cosim.run import check_options, cosim_scenario
+from hil.fmi.cosim.scenario import load_cosim_scenario
+from hil.hmi import BlendConfig, DockingOperator
+from hil.loop import load_demo
+from hil.loop.scenario import Scenario
+from hil.studies import timing
+from hil.studies.demo import run_demo
+from hil.studies.simulate import simulate
+from vessel_model import milliampere
+from vessel_model.config import ConfigError, UsageError, as_float, reject_unknown
+
+__all__ = ["Runner", "register_runner", "get_runner", "runner_names", "BUILTIN_RUNNERS", "resolve_ref"]
+
+
+@dataclass(frozen=True)
+class Runner:
+    """A named runner: its function, its optional validator and the options it accepts.
+
+    ``fn``, ``check`` and ``warm`` are callables or ``"module:function"`` strings; ``warm()`` (optional)
+    runs once per worker process before its first case (imports, compiled solvers), so the cases do
+    not pay it.
+    """
+
+    name: str
+    fn: object
+    check: object = None
+    options: tuple = ()
+    description: str = ""
+    warm: object = None
+
+    def function(self) -> Callable:
+        return resolve_ref(self.fn)
+
+    def validate(self, scenario: dict, source: str, options: dict) -> None:
+        """Raise ConfigError when the runner's loader rejects ``scenario``."""
+        if self.check is not None:
+            resolve_ref(self.check)(scenario, source, **options)
+
+    def check_options(self, options: dict, src: str) -> None:
+        for k in options:
+            if k not in self.options:
+                raise ConfigError(src, f"options.{k}", f"unknown option of runner {self.name!r}; expected one of "
+                                                       f"{sorted(self.options)}")
+
+
+def resolve_ref(ref) -> Callable:
+    """A callable from a callable or a ``module:function`` string."""
+    if callable(ref):
+        return ref
+    mod, _, attr = str(ref).partition(":")
+    obj = importlib.import_module(mod)
+    for part in attr.split("."):
+        obj = getattr(obj, part)
+    return obj
+
+
+def callable_ref(obj):
+    """``module:qualname`` for an importable function (what a Dask worker imports), else the object."""
+    if isinstance(obj, str) or obj is None:
+        return obj
+    mod = getattr(obj, "__module__", None)
+    qual = getattr(obj, "__qualname__", "")
+    if mod and mod != "__main__" and "<" not in qual:
+        return f"{mod}:{qual}"
+    return obj  # pickled by value (cloudpickle) for the workers
+
+
+# --------------------------------------------------------------------------- simulate
+
+# The warm_* functions import inside on purpose: warming a worker process is importing its stack once.
+
+def warm_closed_loop() -> None:
+    """Imports and one allocator build (CasADi) of the closed loop, once per worker process."""
+    from hil.loop.closed_loop import ClosedLoop  # noqa: F401
+
+    AzimuthAllocator(milliampere(), 0.05)
+
+
+def warm_demo() -> None:
+    """:func:`warm_closed_loop` plus the demo's perception and selector modules."""
+    warm_closed_loop()
+    import hil.studies.demo  # noqa: F401
+    import lookout.candidates  # noqa: F401
+    import lookout.scenes  # noqa: F401
+    import lookout.selector  # noqa: F401
+
+
+def warm_timing() -> None:
+    import control  # noqa: F401
+
+    import hil.studies.timing  # noqa: F401
+
+
+def check_simulate(scenario: dict, source: str) -> None:
+    Scenario.from_dict(scenario, source=source)
+
+
+def run_simulate(scenario: dict, case_dir: Path | None, keep_logs: bool) -> dict:
+    """``semantic-lookout simulate`` of one case (no plots; ``log.csv`` with ``keep_logs``)."""
+    sc = Scenario.from_dict(scenario, source="scenario.yaml")
+    return simulate(sc, case_dir if keep_logs else None, plots=False, progress=False)
+
+
+# --------------------------------------------------------------------------- demo
+
+def check_demo(scenario: dict, source: str) -> None:
+    load_demo(source, scenario)
+
+
+def run_demo_case(scenario: dict, case_dir: Path | None, keep_logs: bool) -> dict:
+    """``semantic-lookout demo --no-frames`` of one case, lean: no plots, no frames, files only with ``keep_logs``.
+
+    The selector, latency and operator come from the scenario's own sections (``selector.name``,
+    ``supervisor.latency_s``, ``operator.*``): vary those keys.
+    """
+    setup = load_demo("scenario.yaml", scenario)
+    out = case_dir if keep_logs else None
+    return run_demo(setup, out, progress=False, frames=False, plots=False)
+
+
+# --------------------------------------------------------------------------- cosim
+
+COSIM_OPTIONS = ("engine", "fmu_kind", "algorithm", "supervisor")
+
+
+def check_cosim(scenario: dict, source: str, engine: str = "fmpy", fmu_kind: str = "native", algorithm=None,
+                supervisor: bool = True) -> None:
+    try:
+        check_options(engine, fmu_kind, algorithm, None)
+    except UsageError as exc:
+        raise ConfigError(source, "options", str(exc)) from None
+    if not isinstance(supervisor, bool):
+        raise ConfigError(source, "options.supervisor", f"expected true or false, got {supervisor!r}")
+    (check_demo if "scene" in scenario else check_simulate)(scenario, source)
+
+
+def run_cosim_case(scenario: dict, case_dir: Path | None, keep_logs: bool, engine: str = "fmpy",
+                   fmu_kind: str = "native", algorithm=None, supervisor: bool = True) -> dict:
+    """``semantic-lookout cosim`` of one case: FMUs built for the case's scenario in a scratch folder.
+
+    Options (the campaign's ``options:``): ``engine`` fmpy | libcosim, ``fmu_kind`` native | python | core,
+    ``algorithm`` gauss-seidel | jacobi, ``supervisor`` (three blocks with Supervisor.fmu, default true).
+    With ``keep_logs`` the case keeps ``log.csv``, ``system.yaml`` and the FMUs it names (``fmus/``: the
+    co-simulation can be run again from the case folder); without, everything is built in a scratch folder
+    that is removed.
+    """
+    import shutil
+    import tempfile
+
+    import yaml
+
+    tmp = Path(tempfile.mkdtemp(prefix="cosim-case-"))
+    try:
+        f = tmp / "scenario.yaml"  # the FMUs bundle the scenario file
+        f.write_text(yaml.safe_dump(scenario, sort_keys=False), encoding="utf-8")
+        sc = load_cosim_scenario(f)
+        keep = keep_logs and case_dir is not None
+        out = Path(case_dir) if keep else tmp / "out"
+        return cosim_scenario(sc, f, out, engine=engine, fmu_kind=fmu_kind, algorithm=algorithm,
+                              supervisor=supervisor, progress=False, fmu_dir=out / "fmus" if keep else tmp / "fmus")
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+# --------------------------------------------------------------------------- override timing
+
+TIMING_KEYS = ("name", "description", "rate_hz", "seed", "blend", "operator")
+TIMING_OPERATOR_KEYS = ("reaction_delay_s", "steerer")
+STEERERS = ("proportional", "damped")
+
+
+def _timing_setup(scenario: dict, source: str):
+    if not isinstance(scenario, dict):
+        raise ConfigError(source, None, f"expected a mapping, got {type(scenario).__name__}")
+    reject_unknown(scenario, TIMING_KEYS, source)
+    rate = as_float(scenario.get("rate_hz", 20.0), "rate_hz", source, positive=True)
+    seed = scenario.get("seed", 0)
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        raise ConfigError(source, "seed", f"expected an integer >= 0, got {seed!r}")
+    blend = scenario.get("blend") or {}
+    if not isinstance(blend, dict):
+        raise ConfigError(source, "blend", f"expected a mapping, got {blend!r}")
+    try:
+        cfg = BlendConfig.from_dict(blend, source, "blend.")
+    except ConfigError:
+        raise
+    except ValueError as exc:
+        raise ConfigError(source, "blend", str(exc)) from None
+    if rate * cfg.transition_time_s < 2.0:
+        raise ConfigError(source, "rate_hz", f"{rate:g} Hz is too slow for T = {cfg.transition_time_s:g} s: "
+                                             "expected at least two control periods per transition")
+    op = scenario.get("operator") or {}
+    if not isinstance(op, dict):
+        raise ConfigError(source, "operator", f"expected a mapping, got {op!r}")
+    reject_unknown(op, TIMING_OPERATOR_KEYS, source, "operator.")
+    delay = as_float(op.get("reaction_delay_s", 0.4), "operator.reaction_delay_s", source, min_value=0.0)
+    steerer = op.get("steerer", "proportional")
+    if steerer not in STEERERS:
+        raise ConfigError(source, "operator.steerer", f"expected one of {list(STEERERS)}, got {steerer!r}")
+    return cfg, rate, seed, delay, steerer
+
+
+def check_timing(scenario: dict, source: str) -> None:
+    _timing_setup(scenario, source)
+
+
+def run_timing_case(scenario: dict, case_dir: Path | None, keep_logs: bool) -> dict:
+    """The ``override-timing`` checks for one blend / rate / operator: the requirements as pass/fail metrics
+    (``semantic-lookout override-timing --scenario cases/<id>/scenario.yaml`` reruns one case alone).
+
+    Scenario keys: ``rate_hz`` (control rate), ``seed`` (flicker profile), ``blend`` (the
+    :class:`hil.hmi.BlendConfig` keys: ``transition_time_s``, ``threshold``, ``joystick_timeout_s``, ...),
+    ``operator.reaction_delay_s`` and ``operator.steerer`` (``proportional``: the pure proportional steerer;
+    ``damped``: with the docking operator's yaw-rate damping) of the shared heading loop analysis.
+    Metrics: ``req_<requirement>`` (true = pass) and its ``<requirement>`` value for each requirement of
+    :func:`hil.studies.timing.timing_report`, ``all_pass``, and over alpha in [0, 1] ``shared_loop_stable``,
+    ``shared_loop_min_phase_margin_deg``, ``shared_loop_min_gain_margin_db``, ``shared_loop_slowest_pole``.
+    With ``keep_logs`` the case keeps ``timing.json``.
+    """
+    return timing_case(scenario, "scenario.yaml", case_dir if keep_logs else None)
+
+
+def timing_case(scenario: dict, source, out_dir: Path | None = None) -> dict:
+    """The summary of :func:`run_timing_case` for the mapping ``scenario`` (errors name ``source``);
+    writes ``timing.json`` (the report with the linear analysis) into ``out_dir`` when one is given."""
+    import json
+
+    cfg, rate, seed, delay, steerer = _timing_setup(scenario, source)
+    runs = timing.run_profiles(cfg, rate, seed=seed)
+    report = timing.timing_report(runs, cfg, rate)
+    fs = cfg.full_scale()
+    kw = {"human_rate_gain": DockingOperator.yaw_rate_gain * float(fs[2])} if steerer == "damped" else {}
+    lin = timing.shared_heading_analysis(reaction_delay_s=delay, full_scale=fs, **kw)
+    out = {"scenario": scenario.get("name", "override_timing"), "complete": True, "all_pass": report["all_pass"]}
+    for name, r in report["requirements"].items():
+        out[f"req_{name}"] = bool(r["pass"])
+        v = r["value"]
+        out[name] = bool(v) if isinstance(v, (bool,)) else v
+    rows = lin["rows"]
+    pms = [r["phase_margin_deg"] for r in rows if r["phase_margin_deg"] is not None]
+    gms = [r["gain_margin_db"] for r in rows if r["gain_margin_db"] is not None]
+    out.update(shared_loop_stable=all(r["stable"] for r in rows),
+               shared_loop_min_phase_margin_deg=min(pms) if pms else None,
+               shared_loop_min_gain_margin_db=min(gms) if gms else None,
+               shared_loop_slowest_pole=max(r["slowest_pole_real"] for r in rows))
+    if out_dir is not None:
+        report["linear_analysis"] = lin
+        timing.write_json_atomic(Path(out_dir) / "timing.json", report)
+    return json.loads(json.dumps(out, default=float))
+
+
+# --------------------------------------------------------------------------- registry
+
+BUILTIN_RUNNERS = {
+    "simulate": Runner("simulate", "hil.studies.campaign.runners:run_simulate", "hil.studies.campaign.runners:check_simulate",
+                       description="closed-loop scenario (hil.cli.commands.simulate.simulate)",
+                       warm="hil.studies.campaign.runners:warm_closed_loop"),
+    "demo": Runner("demo", "hil.studies.campaign.runners:run_demo_case", "hil.studies.campaign.runners:check_demo",
+                   description="alert -> fallback -> override demo, no frames (hil.studies.demo.run_demo)",
+                   warm="hil.studies.campaign.runners:warm_demo"),
+    "cosim": Runner("cosim", "hil.studies.campaign.runners:run_cosim_case", "hil.studies.campaign.runners:check_cosim",
+                    options=COSIM_OPTIONS, description="FMU co-simulation (hil.cli.commands.cosim.cosim_scenario)",
+                    warm="hil.studies.campaign.runners:warm_closed_loop"),
+    "override-timing": Runner("override-timing", "hil.studies.campaign.runners:run_timing_case",
+                              "hil.studies.campaign.runners:check_timing",
+                              description="override blend timing requirements and shared-loop margins "
+                                          "(hil.studies.timing)", warm="hil.studies.campaign.runners:warm_timing"),
+}
+_REGISTRY: dict = {}
+
+
+def register_runner(name: str, fn, check=None, options=(), description: str = "", replace: bool = False,
+                    warm=None) -> Runner:
+    """Add a runner under ``name`` (``fn``/``check``/``warm``: callables or ``module:function`` strings).
+
+    Register from an importable module (not ``__main__``) so workers started elsewhere import it by name;
+    a function defined in a script is shipped to the workers by value.
+    """
+    if not isinstance(name, str) or not name or ":" in name:
+        raise ValueError(f"runner name: expected a non-empty name without ':', got {name!r}")
+    if not replace and (name in BUILTIN_RUNNERS or name in _REGISTRY):
+        raise ValueError(f"runner {name!r} is already registered (replace=True to override)")
+    r = Runner(name, callable_ref(fn), callable_ref(check), tuple(options), description, callable_ref(warm))
+    _REGISTRY[name] = r
+    return r
+
+
+def runner_names() -> list:
+    return sorted(set(BUILTIN_RUNNERS) | set(_REGISTRY))
+
+
+def get_runner(name: str, source: str = "<campaign>") -> Runner:
+    """The runner called ``name``, or the function ``module:function`` (ConfigError if neither)."""
+    if name in _REGISTRY:
+        return _REGISTRY[name]
+    if name in BUILTIN_RUNNERS:
+        return BUILTIN_RUNNERS[name]
+    if ":" in name:
+        try:
+            fn = resolve_ref(name)
+        except (ImportError, AttributeError) as exc:
+            raise ConfigError(source, "runner", f"cannot import {name!r}: {exc}") from None
+        if not callable(fn):
+            raise ConfigError(source, "runner", f"{name!r} is not callable")
+        mod, _, attr = name.partition(":")
+        module = importlib.import_module(mod)
+        check = getattr(module, f"check_{attr}", None)
+        warm = getattr(module, f"warm_{attr}", None)
+        return Runner(name, name, callable_ref(check) if check else None, tuple(getattr(fn, "campaign_options", ())),
+                      warm=callable_ref(warm) if warm else None)
+    raise ConfigError(source, "runner", f"unknown runner {name!r}; expected one of {runner_names()} or "
+                                        "module:function")
