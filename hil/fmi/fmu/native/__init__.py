@@ -52,6 +52,14 @@ WRAPPER_SOURCE = Path(__file__).with_name("vessel_fmu2.c")
 COMMON_SOURCE = Path(__file__).with_name("fmu2_common.h")
 
 
+#: The linker version script of every native FMU: ``fmi2*`` global, everything else local.
+EXPORTS_MAP = "/* the FMI 2.0 entry points only */\n{\n  global: fmi2*;\n  local: *;\n};\n"
+#: Link options behind it: the version script, the symbols of static archives hidden
+#: (``--exclude-libs``), references bound at link time (``-Bsymbolic``, no PLT
+#: interposition), and the dynamic symbol table checked (``-z defs``: nothing left unresolved).
+EXPORT_ONLY_FMI2 = ("-Wl,--version-script={map}", "-Wl,--exclude-libs,ALL", "-Wl,-Bsymbolic", "-Wl,-z,defs")
+
+
 class BuildError(RuntimeError):
     """The native FMU could not be built (no compiler, compile error, missing headers)."""
 
@@ -171,7 +179,10 @@ def compile_and_package(tmp: Path, src: Path, xml: str, out_dir: Path, model_ide
     ``resources`` (pairs of file and name below ``resources/``) and every file of ``src`` under ``sources/``.
 
     The command is ``cc -shared -fPIC -O2 -fvisibility=hidden FLAGS -I<fmi2 headers> -I<src> EXTRA_INCLUDES
-    INPUTS -o <so> LIBS``.
+    INPUTS -o <so> LIBS`` plus the link options of :data:`EXPORT_ONLY_FMI2`: the shared object exports the
+    ``fmi2*`` functions and nothing else (a static library linked in, DAQP in MotionControl, stays internal),
+    and its own calls are bound inside it, so a host that exports a function of the same name (built with
+    ``-rdynamic``, or a library loaded ``RTLD_GLOBAL`` first) cannot replace it.
 
     Raises
     ------
@@ -181,8 +192,11 @@ def compile_and_package(tmp: Path, src: Path, xml: str, out_dir: Path, model_ide
     bindir = tmp / "binaries" / "linux64"
     bindir.mkdir(parents=True)
     so = bindir / f"{model_identifier}.so"
+    exports = tmp / "exports.map"
+    exports.write_text(EXPORTS_MAP, encoding="ascii")
     cmd = [cc, "-shared", "-fPIC", "-O2", "-fvisibility=hidden", *flags, f"-I{fmi2_header_dir()}", f"-I{src}",
-           *extra_includes, *(str(f) for f in inputs), "-o", str(so), *libs]
+           *extra_includes, *(str(f) for f in inputs), "-o", str(so),
+           *(o.format(map=exports) for o in EXPORT_ONLY_FMI2), *libs]
     proc = subprocess.run(cmd, capture_output=True, text=True)
     if proc.returncode != 0:
         raise BuildError(f"compiling {so.name} failed:\n{' '.join(cmd)}\n{proc.stderr}")
