@@ -37,12 +37,15 @@ from hil.fmi.fmu.variables import (
     plant_initial_dependencies,
     plant_table,
 )
+from vessel_model.angles import wrap_angle
 from vessel_model.dynamics import HULL_PARAM_NAMES
 from vessel_model.params import load_params, milliampere
 from vessel_model.vessel import Plant
 
 __all__ = ["TableSlave", "VesselPythonSlave", "read_build_config"]
 
+#: Largest ``n_sub`` whose plant step VesselPython compiles to C (under a second); above it runs uncompiled.
+COMPILED_N_SUB_MAX = 5
 _TYPES = {"Real": Real, "Integer": Integer, "Boolean": Boolean, "String": String}
 BUILD_CONFIG = "build_config.json"
 PARAMS_FILE = "vessel_params.yaml"
@@ -92,6 +95,11 @@ class TableSlave(Fmi2Slave):
         super().__init__(**kwargs)
         # pythonfmu's loader releases its interpreter state twice at process exit (see exit_guard)
         self.exit_guard = pin_interpreter_state(self.resources)
+        # held until the first call after fmi2Instantiate (see log): a message still queued when the
+        # instance is freed at interpreter exit crashes pythonfmu's loader
+        self._held_log: list = []
+        self._instantiating = True
+        self._phase = "instantiated"
         self.log(f"pythonfmu exit guard: {self.exit_guard}")
         self.config = read_build_config(self.resources)
         self.table: VariableTable = self.make_table()
@@ -121,6 +129,7 @@ class TableSlave(Fmi2Slave):
                          if v.causality in ("input", "parameter") and v.type in ("Real", "Integer")}
         self._groups = {}
         self._refused: list = []
+        self._instantiating = False
 
     # pythonfmu's accessors check the type of every variable on every call;
     # these check against the table once per value reference and read the dict
@@ -137,9 +146,10 @@ class TableSlave(Fmi2Slave):
         return [float(vals[n]) for n in self._names_typed(vrs, "Real")]
 
     def set_real(self, vrs, values):
+        self._release_held_log()
         vals = self.values
         for n, x in zip(self._names_typed(vrs, "Real"), values):
-            if n in self._checked and self._refuse(n, x):
+            if self._not_settable(n) or (n in self._checked and self._refuse(n, x)):
                 continue
             vals[n] = x
 
@@ -148,11 +158,60 @@ class TableSlave(Fmi2Slave):
         return [int(vals[n]) for n in self._names_typed(vrs, "Integer")]
 
     def set_integer(self, vrs, values):
+        self._release_held_log()
         vals = self.values
         for n, x in zip(self._names_typed(vrs, "Integer"), values):
-            if n in self._checked and self._refuse(n, int(x)):
+            if self._not_settable(n) or (n in self._checked and self._refuse(n, int(x))):
                 continue
             vals[n] = int(x)
+
+    def _not_settable(self, name: str) -> bool:
+        """Refuse (log, remember for the next step, True) a write FMI 2.0 does not allow now.
+
+        Inputs and tunable parameters may be set at any time; fixed parameters, and outputs with
+        ``initial="exact"`` (their start values), only before ``fmi2ExitInitializationMode``; other
+        outputs and locals never.
+        """
+        v = self._var[name]
+        if v.causality == "input" or (v.causality == "parameter" and v.variability == "tunable"):
+            return False
+        before_step = self._phase != "step"
+        if before_step and (v.causality == "parameter" or (v.causality == "output" and v.initial == "exact")):
+            return False
+        what = (f"{name} is a fixed parameter: it can be set only before fmi2ExitInitializationMode"
+                if v.causality == "parameter" else
+                f"{name} is an output (computed by the FMU): it cannot be set" + (
+                    "" if v.initial != "exact" else " after fmi2ExitInitializationMode")
+                if v.causality == "output" else f"{name} is a local variable: it cannot be set")
+        msg = f"{self.instance_name}: {what}; value not taken"
+        self._refused.append(msg)
+        self.log(msg, Fmi2Status.error)
+        return True
+
+    def log(self, msg: str, status: Fmi2Status = Fmi2Status.ok, category: str | None = None, debug=None):
+        """pythonfmu's log, except that what is logged while the instance is being made waits for the
+        first call after ``fmi2Instantiate``: pythonfmu's loader flushes the queue in ``fmi2FreeInstance``
+        too, and a message still queued when a host frees an instance it never used at interpreter exit
+        (libcosim, a process ending before the first step) crashes it there."""
+        if getattr(self, "_instantiating", False):
+            self._held_log.append((msg, status, category))
+            return
+        super().log(msg, status, category)
+
+    def _release_held_log(self) -> None:
+        if self._held_log:
+            held, self._held_log = self._held_log, []
+            for msg, status, category in held:
+                super().log(msg, status, category)
+
+    def setup_experiment(self, start_time: float, stop_time=None, tolerance=None):
+        self._release_held_log()
+        return super().setup_experiment(start_time, stop_time, tolerance)
+
+    def enter_initialization_mode(self):
+        self._release_held_log()
+        self._phase = "init"
+        return super().enter_initialization_mode()
 
     def _refuse(self, name: str, value) -> bool:
         """Log and remember a value outside the variable's range; True when refused."""
@@ -175,8 +234,11 @@ class TableSlave(Fmi2Slave):
         return [bool(vals[n]) for n in self._names_typed(vrs, "Boolean")]
 
     def set_boolean(self, vrs, values):
+        self._release_held_log()
         vals = self.values
         for n, x in zip(self._names_typed(vrs, "Boolean"), values):
+            if self._not_settable(n):
+                continue
             vals[n] = bool(x)
 
     def _group_names(self, base: str) -> list:
@@ -201,7 +263,9 @@ class TableSlave(Fmi2Slave):
             vals[n] = x
 
     def exit_initialization_mode(self):
+        self._release_held_log()
         self.core = self.start()
+        self._phase = "step"
 
     def terminate(self):
         """fmi2Terminate: free the core now (see :meth:`release`)."""
@@ -227,6 +291,7 @@ class TableSlave(Fmi2Slave):
             qp.release_shared_steps()
 
     def do_step(self, current_time: float, step_size: float) -> bool:
+        self._release_held_log()
         if self._refused:
             why = self._refused[-1]
             n = len(self._refused)
@@ -263,7 +328,7 @@ class VesselPythonSlave(TableSlave):
         c = self.config
         self.initial_dependencies = plant_initial_dependencies(self.params.thrusters.n)
         return plant_table(self.params, c.get("n_sub", 1), c.get("x0"), c.get("alpha0"),
-                           model_name=c.get("model_name", "VesselPython"))
+                           model_name=c.get("model_name", "VesselPython"), n_sub_settable=True)
 
     def _hull(self):
         return tuple(float(self.values[k]) for k in HULL_PARAM_NAMES)
@@ -272,7 +337,12 @@ class VesselPythonSlave(TableSlave):
         hull = dataclasses.replace(self.params.hull, **dict(zip(HULL_PARAM_NAMES, self._hull())))
         params = dataclasses.replace(self.params, hull=hull)
         x0 = np.concatenate([self.group("eta0"), self.group("nu0")])
-        plant = Plant(params, x0=x0, alpha0=self.group("azimuth0"), n_sub=int(self.values["n_sub"]))
+        x0[2] = wrap_angle(x0[2])   # eta0[3] may be any angle in its range; the heading output is in [-pi, pi)
+        n_sub = int(self.values["n_sub"])
+        # compiling the step costs about 1 s per sub-step (33 s at 30): above COMPILED_N_SUB_MAX the
+        # same CasADi expressions run in CasADi's virtual machine, so no compiler runs in fmi2ExitInitializationMode
+        compiled = "auto" if n_sub <= COMPILED_N_SUB_MAX else "off"
+        plant = Plant(params, x0=x0, alpha0=self.group("azimuth0"), n_sub=n_sub, compiled=compiled)
         self._hull_used = self._hull()
         return plant
 

@@ -24,7 +24,7 @@ from vessel_model.params import VesselParams, milliampere
 
 __all__ = ["Var", "Unit", "UNITS", "VariableTable", "plant_table", "model_description_xml",
            "HULL_PARAM_UNITS", "PLANT_MAX_STEP_S", "PLANT_MAX_INTERNAL_STEP_S", "plant_initial_dependencies",
-           "mass_matrix_problem", "hull_range"]
+           "mass_matrix_problem", "hull_range", "N_SUB_MAX"]
 
 
 @dataclass(frozen=True)
@@ -190,24 +190,57 @@ ANGLE_MAX_RAD = 4.0 * math.pi
 CURRENT_MAX_M_S = 5.0
 WIND_MAX_M_S = 60.0
 
-#: Hull coefficients that must be <= 0 (dissipative diagonal damping) or > 0 (masses).
-_DISSIPATIVE = {"Xu", "Xuu", "Xuuu", "Yv", "Yvv", "Yvvv", "Nr", "Nrr", "Nrrr"}
+#: Initial state accepted [m, m/s, rad/s]: well inside the output ranges above, so the first
+#: steps from any accepted start stay inside them.
+POS0_MAX_M = 1.0e6
+SPEED0_MAX_M_S = 10.0
+YAW_RATE0_MAX_RAD_S = 2.5
+#: RK4 sub-steps the Python plant accepts (the native one runs the count it was built with).
+N_SUB_MAX = 100
+#: Factor of the nominal masses (m11, m22, m33) the FMUs accept either way.
+MASS_FACTOR = 4.0
+#: Largest |lambda h| of the hull's damping the ranges allow (RK4 is stable up to 2.78 on the real axis).
+RK4_LAMBDA_H_MAX = 2.0
+
+#: Hull coefficients that must be <= 0 (dissipative diagonal damping), by the velocity they multiply.
+_DISSIPATIVE = {"Xu": (1, "m11"), "Xuu": (2, "m11"), "Xuuu": (3, "m11"), "Yv": (1, "m22"), "Yvv": (2, "m22"),
+                "Yvvv": (3, "m22"), "Nr": (1, "m33"), "Nrr": (2, "m33"), "Nrrr": (3, "m33")}
+#: Cross-coupling coefficients: order in the velocities and the mass of the equation they enter.
+_COUPLING = {"Yr": (1, "m22"), "Yrv": (2, "m22"), "Yvr": (2, "m22"), "Yrr": (2, "m22"),
+             "Nv": (1, "m33"), "Nvv": (2, "m33"), "Nrv": (2, "m33"), "Nvr": (2, "m33")}
 _MASSES = {"m11", "m22", "m33"}
-HULL_COEFF_ABS_MAX = 1.0e7
-MASS_MIN = 1.0
 
 
-def hull_range(name: str) -> tuple[float, float]:
-    """(min, max) of one hull coefficient: masses >= 1 kg, diagonal damping <= 0, the rest finite."""
+def hull_range(name: str, params: VesselParams | None = None) -> tuple[float, float]:
+    """(min, max) of one hull coefficient: where the plant FMUs step without leaving their state ranges.
+
+    - masses m11, m22, m33 within 1/4 .. 4 times the vessel's (``params``, default milliAmpere1);
+      m23, m32 within +-sqrt(m22 m33) / 2 (the positive definiteness of M is checked on top);
+    - damping of order k (k = 1 linear, 2 quadratic, 3 cubic) at most what keeps RK4 stable over one
+      internal step ``PLANT_MAX_INTERNAL_STEP_S`` at the smallest accepted mass and the largest speed:
+      ``k |D| V^(k-1) h / m_min <= 2`` (V = ``YAW_RATE_MAX_RAD_S`` when a factor is r, else
+      ``SPEED_MAX_M_S``), and at least twice the vessel's own value; the diagonal terms <= 0
+      (dissipative), the coupling terms within that bound either way.
+    """
+    params = params if params is not None else milliampere()
+    nominal = dict(zip(HULL_PARAM_NAMES, (float(x) for x in hull_vector(params.hull))))
     if name in _MASSES:
-        return MASS_MIN, HULL_COEFF_ABS_MAX
+        return nominal[name] / MASS_FACTOR, nominal[name] * MASS_FACTOR
+    if name in ("m23", "m32"):
+        b = 0.5 * math.sqrt(nominal["m22"] * nominal["m33"])
+        return -b, b
+    order, mass = _DISSIPATIVE.get(name) or _COUPLING[name]
+    speed = YAW_RATE_MAX_RAD_S if "r" in name[1:] else SPEED_MAX_M_S
+    bound = RK4_LAMBDA_H_MAX * (nominal[mass] / MASS_FACTOR) / (
+        order * speed ** (order - 1) * PLANT_MAX_INTERNAL_STEP_S)
+    bound = float(f"{max(bound, 2.0 * abs(nominal[name])):.3g}")
     if name in _DISSIPATIVE:
-        return -HULL_COEFF_ABS_MAX, 0.0
-    return -HULL_COEFF_ABS_MAX, HULL_COEFF_ABS_MAX
+        return -bound, 0.0
+    return -bound, bound
 
 
 def plant_table(params: VesselParams | None = None, n_sub: int = 1, x0=None, alpha0=None,
-                model_name: str = "Vessel") -> VariableTable:
+                model_name: str = "Vessel", n_sub_settable: bool = False) -> VariableTable:
     """Variables of the plant FMUs (``Vessel`` native and ``VesselPython``).
 
     Inputs ``thrust[i]`` [N] and ``azimuth[i]`` [rad, 0 = ahead, positive to
@@ -221,7 +254,9 @@ def plant_table(params: VesselParams | None = None, n_sub: int = 1, x0=None, alp
     (the load of :func:`vessel_model.wind.wind_load`, held over a step).
 
     Every input and parameter has a ``min``/``max`` (thrust within the thrust
-    curve, azimuth within +-4 pi, masses >= 1 kg, diagonal damping <= 0, ...):
+    curve, azimuth within +-4 pi, the hull coefficients within :func:`hull_range`,
+    the initial state well inside the state's range, ``n_sub`` in 1 ..
+    :data:`N_SUB_MAX` with ``n_sub_settable`` (the Python plant), else the built count):
     the FMUs answer a value outside with fmi2Error and keep the old one.
     Outputs have ranges too: a state outside them ends the step with fmi2Error.
     To add a variable, add a row here with its range; the native wrapper and
@@ -260,7 +295,9 @@ def plant_table(params: VesselParams | None = None, n_sub: int = 1, x0=None, alp
           description="water velocity, north component in {n}", **cur)
     t.add("current[2]", causality="parameter", variability="tunable", start=0.0, unit="m/s",
           description="water velocity, east component in {n}", **cur)
-    ranges = (pos, pos, dict(min=-ANGLE_MAX_RAD, max=ANGLE_MAX_RAD), spd, spd, yaw)
+    ranges = (dict(min=-POS0_MAX_M, max=POS0_MAX_M), dict(min=-POS0_MAX_M, max=POS0_MAX_M),
+              dict(min=-ANGLE_MAX_RAD, max=ANGLE_MAX_RAD), dict(min=-SPEED0_MAX_M_S, max=SPEED0_MAX_M_S),
+              dict(min=-SPEED0_MAX_M_S, max=SPEED0_MAX_M_S), dict(min=-YAW_RATE0_MAX_RAD_S, max=YAW_RATE0_MAX_RAD_S))
     for name, unit, v, rng in zip(("eta0[1]", "eta0[2]", "eta0[3]", "nu0[1]", "nu0[2]", "nu0[3]"),
                                   ("m", "m", "rad", "m/s", "m/s", "rad/s"), x0, ranges):
         t.add(name, causality="parameter", variability="fixed", start=v, unit=unit,
@@ -268,7 +305,7 @@ def plant_table(params: VesselParams | None = None, n_sub: int = 1, x0=None, alp
     t.group("azimuth0", n, causality="parameter", variability="fixed", start=alpha0, unit="rad",
             min=-ANGLE_MAX_RAD, max=ANGLE_MAX_RAD, description="initial azimuth of thruster {i}")
     for name, value in zip(HULL_PARAM_NAMES, hull_vector(params.hull)):
-        lo, hi = hull_range(name)
+        lo, hi = hull_range(name, params)
         t.add(name, causality="parameter", variability="tunable", start=float(value),
               unit=HULL_PARAM_UNITS[name], description=f"hull coefficient {name} (Fossen notation)",
               min=lo, max=hi)
@@ -277,8 +314,10 @@ def plant_table(params: VesselParams | None = None, n_sub: int = 1, x0=None, alp
               description="true wind speed (mean + gust)")
         t.add("wind_from", causality="input", start=0.0, unit="rad", min=-ANGLE_MAX_RAD, max=ANGLE_MAX_RAD,
               description="compass direction the wind comes from in {n} (0 = north, pi/2 = east)")
+    n_sub_range = (1, N_SUB_MAX) if n_sub_settable else (int(n_sub), int(n_sub))
     t.add("n_sub", type="Integer", causality="parameter", variability="fixed", start=int(n_sub),
-          description="RK4 sub-steps per plant step", min=1, max=1000)
+          description="RK4 sub-steps per plant step" + ("" if n_sub_settable else " (fixed when built)"),
+          min=n_sub_range[0], max=n_sub_range[1])
     return t
 
 
