@@ -31,7 +31,20 @@ __all__ = ["UsageError",
     "as_float",
     "reject_unknown",
     "require",
+    "did_you_mean",
 ]
+
+
+def did_you_mean(word, choices) -> str:
+    """``" (did you mean 'x'?)"`` for the closest of ``choices`` to ``word``, or ``""`` when none is close.
+
+    Options are compared without their leading dashes (``--quiett`` is not close to ``--out``).
+    """
+    import difflib
+
+    bare = {str(c).lstrip("-"): str(c) for c in choices}
+    close = difflib.get_close_matches(str(word).lstrip("-"), list(bare), n=1, cutoff=0.6)
+    return f" (did you mean {bare[close[0]]!r}?)" if close else ""
 
 
 class UsageError(ValueError):

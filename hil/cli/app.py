@@ -28,6 +28,7 @@ import platform
 import sys
 from pathlib import Path
 
+from hil.cli.options import apply_conventions, invalid_choice_message, unknown_option_message
 from vessel_model.config import ConfigError, UsageError
 
 __all__ = ["main", "build_parser", "UsageError", "LookoutParser"]
@@ -36,9 +37,31 @@ PROG = "semantic-lookout"
 
 
 class LookoutParser(argparse.ArgumentParser):
-    """An argument parser whose errors are one line (the usage is one ``--help`` away)."""
+    """The parser of the command and of every subcommand (``add_subparsers`` hands its class down).
+
+    - errors are one line naming the (sub)command's help: ``semantic-lookout demo: error: ...
+      (see 'semantic-lookout demo --help')``;
+    - no prefix matching (``allow_abbrev=False``): ``--no-plot`` is not silently ``--no-plots``;
+    - an unknown option is reported by the subcommand that got it, with the closest of its options
+      (``did you mean '--no-plots'?``), and so is an invalid choice.
+
+    The shared spellings and their deprecated aliases: :mod:`hil.cli.options`.
+    """
+
+    def __init__(self, *args, **kwargs):
+        kwargs["allow_abbrev"] = False
+        super().__init__(*args, **kwargs)
+
+    def parse_known_args(self, args=None, namespace=None):
+        ns, extras = super().parse_known_args(args, namespace)
+        if extras and getattr(self, "is_subcommand", False):
+            self.error(unknown_option_message(self, extras))
+        return ns, extras
 
     def error(self, message):  # noqa: D401 - argparse API
+        message = invalid_choice_message(message)
+        if message.startswith("unrecognized arguments: ") and not getattr(self, "is_subcommand", False):
+            message = unknown_option_message(self, message[len("unrecognized arguments: "):].split())
         self.exit(2, f"{self.prog}: error: {message} (see '{self.prog} --help')\n")
 
 
@@ -117,6 +140,9 @@ def build_parser() -> argparse.ArgumentParser:
         module = importlib.import_module(f"hil.cli.commands.{info.name}")
         module.register(sub)
     for p in _subparsers(parser):
+        if p is not parser:
+            p.is_subcommand = True
+            apply_conventions(p)
         if p is not parser and "--verbose" not in p._option_string_actions:
             flags = ["--verbose"] + ([] if "-v" in p._option_string_actions else ["-v"])
             p.add_argument(*flags, action="store_true", default=argparse.SUPPRESS,

@@ -41,6 +41,8 @@ from enum import Enum
 
 import numpy as np
 
+from vessel_model.config import did_you_mean
+
 from ..candidate_set import MAX_CANDIDATES, CandidateSet
 from ..selector.offline import OFFLINE_SELECTORS
 from ..selector.prompts import PromptVariant
@@ -199,7 +201,7 @@ def parse_methods(text) -> tuple:
         elif head in OFFLINE_SELECTORS:
             specs = [MethodSpec(head, MethodKind.OFFLINE)]
         else:
-            raise ValueError(f"--methods: unknown method {head!r}; expected one of "
+            raise ValueError(f"--methods: unknown method {head!r}{did_you_mean(head, OFFLINE_SELECTORS)}; expected one of "
                              f"{sorted(OFFLINE_SELECTORS)} or vlm:MODEL[@KEY=VALUE,...]")
         for spec in specs:
             if spec.name in seen:

@@ -18,6 +18,8 @@ from __future__ import annotations
 
 import inspect
 
+from vessel_model.config import did_you_mean
+
 from .offline import OFFLINE_SELECTORS
 from .vlm import VLMSelector
 
@@ -50,7 +52,8 @@ def get_selector(name: str, **kw):
             raise TypeError("the vlm selector needs base_url= and model=")
         return VLMSelector(**kw)
     if name not in OFFLINE_SELECTORS:
-        raise ValueError(f"unknown selector {name!r}; expected one of {selector_names()} or 'vlm:MODEL'")
+        raise ValueError(f"unknown selector {name!r}{did_you_mean(name, selector_names())}; expected one of "
+                         f"{selector_names()} or 'vlm:MODEL'")
     cls = OFFLINE_SELECTORS[name]
     _check_kwargs(cls, kw)
     return cls(**kw)

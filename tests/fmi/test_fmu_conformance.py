@@ -158,8 +158,10 @@ def test_native_fmus_refuse_every_bad_input_and_go_on(fmus, model):
         t += 0.05
     if model == "Vessel":
         # a mass matrix that is not positive definite, through individually valid masses
+        _set(b, "m22", ranges["m22"][0])
+        _set(b, "m33", ranges["m33"][0])
         with pytest.raises(CosimError, match="positive definite"):
-            _set(b, "m23", 5.0e6)
+            _set(b, "m23", ranges["m23"][1])
         b.step(t, 0.05)
         assert all(math.isfinite(_get(b, n)) for n in ("eta[1]", "nu[1]"))
     else:

@@ -5,7 +5,7 @@ written into the checkout), then installed into a fresh virtual environment
 per interpreter: the one running the tests, and the oldest and the newest
 Python of the ``Programming Language :: Python :: 3.x`` classifiers in
 pyproject.toml (the versions the README states). Each runs the CLI from an
-empty temporary folder with no repository on the path: ``demo --no-frames``,
+empty temporary folder with no repository on the path: ``demo --no-plots``,
 ``simulate dp_hold`` (a shipped name) and ``fmu build --only native``, plus
 the error paths a new user meets first. A missing interpreter is skipped
 with the reason. Virtual environments are made by uv (the ``test`` extra)
@@ -190,10 +190,10 @@ def test_installed_cli_runs_from_an_empty_folder(wheel, tmp_path, label, version
     assert summary["dp_position_error_rms_m"] < 0.5 and summary["dp_heading_error_rms_deg"] < 2.0
     assert "shipped scenario" in res.stderr
 
-    _check(_run([cli, "demo", "--no-frames", "--out", "demo"], work, env), "demo --no-frames")
+    _check(_run([cli, "demo", "--no-plots", "--out", "demo"], work, env), "demo --no-plots")
     demo = json.loads((work / "demo" / "summary.json").read_text())
     assert demo["complete"] and demo["event_order_ok"] and demo["voyage_plan_unchanged"], demo
-    assert demo["choice_id"] >= 0 and (work / "demo" / "map.png").is_file()
+    assert demo["choice_id"] >= 0 and not (work / "demo" / "map.png").exists()
 
     _check(_run([cli, "fmu", "build", "--only", "native", "--out", "fmus"], work, env), "fmu build --only native")
     fmu = work / "fmus" / "Vessel.fmu"

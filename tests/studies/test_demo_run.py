@@ -131,7 +131,7 @@ def test_demo_alert_from_the_fast_anomaly_monitor(tmp_path):
     path = tmp_path / "mon.yaml"
     path.write_text(yaml.safe_dump(data))
     out = tmp_path / "out"
-    rc = main(["demo", "--out", str(out), "--scenario", str(path), "--no-frames"])
+    rc = main(["demo", "--out", str(out), "--scenario", str(path), "--no-plots"])
     assert rc == 1  # no operator in 70 s: the run is marked incomplete, the outputs are still written
     doc = json.loads((out / "events.json").read_text())
     caps = [e for e in doc["events"] if e["event"] == "monitor_caption"]

@@ -168,7 +168,7 @@ def test_demo_with_a_real_vlm_server(tmp_path, chat_server):
     scen = _short_demo(tmp_path)
     out = tmp_path / "vlm"
     rc = main(["demo", "--out", str(out), "--scenario", str(scen), "--vlm-url", srv.url, "--model", "test-vlm",
-               "--latency", "5", "--no-frames", "--request-option", "reasoning_effort=low"])
+               "--latency", "5", "--no-plots", "--request-option", "reasoning_effort=low"])
     assert rc == 0
     assert len(srv.requests) == 1  # one decision
     assert srv.requests[0].image_urls[0].startswith("data:image/")
@@ -197,7 +197,7 @@ def test_demo_with_an_unreachable_vlm_keeps_station(tmp_path):
     scen = _short_demo(tmp_path)
     out = tmp_path / "down"
     rc = main(["demo", "--out", str(out), "--scenario", str(scen), "--vlm-url", refused_url(), "--model", "m",
-               "--no-frames"])
+               "--no-plots"])
     assert rc == 0
     doc = json.loads((out / "events.json").read_text())
     dec = [e for e in doc["events"] if e["event"] == "decision"][0]
@@ -211,7 +211,7 @@ def test_demo_voyage_resumes_only_after_alert_clear_and_release(tmp_path):
     data_alert = {"time_s": 48.0, "clear_s": 95.0}
     scen = _short_demo(tmp_path, alert=data_alert)
     out = tmp_path / "clear"
-    rc = main(["demo", "--out", str(out), "--scenario", str(scen), "--selector", "keep-station", "--no-frames"])
+    rc = main(["demo", "--out", str(out), "--scenario", str(scen), "--selector", "keep-station", "--no-plots"])
     assert rc == 0
     doc = json.loads((out / "events.json").read_text())
     ev = {}

@@ -124,7 +124,7 @@ def _scenario(tmp_path, **edits):
 ])
 def test_demo_bad_input_exits_2_naming_the_key(tmp_path, capsys, edits, key):
     from hil.cli import main
-    rc = main(["demo", "--scenario", str(_scenario(tmp_path, **edits)), "--out", str(tmp_path / "o"), "--no-frames"])
+    rc = main(["demo", "--scenario", str(_scenario(tmp_path, **edits)), "--out", str(tmp_path / "o"), "--no-plots"])
     assert rc == 2
     err = capsys.readouterr().err
     assert key in err and "s.yaml" in err

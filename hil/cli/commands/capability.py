@@ -62,7 +62,7 @@ def register(subparsers) -> None:
                         "in this process)")
     p.add_argument("--scheduler", default=None, metavar="ADDRESS",
                    help="Level 3: run the cases on a running Dask scheduler (tcp://HOST:PORT) instead")
-    p.add_argument("--no-plot", action="store_true", help="skip capability.png")
+    p.add_argument("--no-plots", action="store_true", help="skip capability.png (--no-plot: deprecated spelling)")
     p.add_argument("--out", required=True, metavar="DIR", help="output directory (created if missing)")
     p.set_defaults(func=run)
 
@@ -158,7 +158,7 @@ def run(args) -> int:
                                     "to tol_m_s; a run holds when the true position stays within radius_m and "
                                     "the heading within heading_band_deg for the whole run"}
         rows = rows + list(rows3)
-    write_outputs(args.out, rows, meta, plot=not args.no_plot, title=f"{params.name}: DP capability")
+    write_outputs(args.out, rows, meta, plot=not args.no_plots, title=f"{params.name}: DP capability")
     worst = [r for r in rows if r["level"] == args.level]
     lo = min(worst, key=lambda r: r["max_wind_m_s"])
     print(f"semantic-lookout capability: level {args.level}, {len(dirs)} directions, "

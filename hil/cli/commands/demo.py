@@ -41,7 +41,9 @@ def register(subparsers) -> None:
     p.add_argument("--latency", default=None, metavar="S|measured",
                    help="decision latency in simulated time [s], or 'measured' (default: the scenario's; "
                         "'measured' with --vlm-url)")
-    p.add_argument("--no-frames", action="store_true", help="skip the ROC frames and GIF")
+    p.add_argument("--no-plots", action="store_true",
+                   help="write no figure: no map.png, hmi_wrenches.png, thrusters.png, ROC frames or GIF "
+                        "(--no-frames: deprecated spelling)")
     p.set_defaults(func=run)
 
 
@@ -77,8 +79,10 @@ def run(args) -> int:
         raise UsageError("--model needs --vlm-url")
     elif args.selector:
         from lookout.selector import OFFLINE_SELECTORS
+        from vessel_model.config import did_you_mean
         if args.selector not in OFFLINE_SELECTORS:
-            raise UsageError(f"--selector: unknown offline selector {args.selector!r}; expected one of "
+            raise UsageError(f"--selector: unknown offline selector {args.selector!r}"
+                             f"{did_you_mean(args.selector, OFFLINE_SELECTORS)}; expected one of "
                              f"{sorted(OFFLINE_SELECTORS)} (or --vlm-url/--model for a VLM)")
         sel = SelectorConfig(name=args.selector, timeout_s=sel.timeout_s)
     sup = setup.supervisor
@@ -100,13 +104,13 @@ def run(args) -> int:
 
     check_decision_in_run(setup)              # before the output folder is created
     begin_output_dir(args.out, command="demo")
-    summary = run_demo(setup, args.out, progress=True, frames=not args.no_frames)
+    summary = run_demo(setup, args.out, progress=True, frames=not args.no_plots, plots=not args.no_plots)
     ok = summary["complete"]
     choice = summary.get("choice_id")
     chose = f"chose {choice}" if choice is not None else "made no decision in the run"
     print(f"demo: {'complete' if ok else 'INCOMPLETE'} in {summary['demo_wall_time_s']:.1f} s wall time; "
           f"selector {summary.get('selector')} {chose}; "
           f"events {' -> '.join(summary.get('events', []))}", file=sys.stderr)
-    print(f"demo: wrote {args.out}/log.csv, events.json, summary.json, map.png, hmi_wrenches.png, thrusters.png"
-          + ("" if args.no_frames else ", roc/*.png, roc.gif"))
+    print(f"demo: wrote {args.out}/log.csv, events.json, summary.json"
+          + ("" if args.no_plots else ", map.png, hmi_wrenches.png, thrusters.png, roc/*.png, roc.gif"))
     return 0 if ok else 1

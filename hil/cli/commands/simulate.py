@@ -53,4 +53,8 @@ def run(args) -> int:
         return 1
     if not args.quiet:
         print(json.dumps(summary, indent=2))
+        written = sorted(f.name for f in out.iterdir()
+                         if f.is_file() and not f.name.startswith(".") and f.name != "INCOMPLETE.json")
+        print(f"semantic-lookout simulate: {scenario.name} complete, {scenario.duration_s:g} s simulated; "
+              f"wrote {out}/{{{','.join(written)}}}", file=sys.stderr)
     return 0
