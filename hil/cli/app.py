@@ -53,10 +53,21 @@ class LookoutParser(argparse.ArgumentParser):
         super().__init__(*args, **kwargs)
 
     def parse_known_args(self, args=None, namespace=None):
+        if getattr(self, "is_subcommand", False) and args is not None and not self._subparsers_of():
+            # an unknown option first: "--ou DIR" should say "did you mean '--out'", not "--out is required"
+            tokens = list(args)
+            tokens = tokens[:tokens.index("--")] if "--" in tokens else tokens
+            unknown = [a for a in tokens if a.startswith("--") and a.split("=", 1)[0] not in
+                       self._option_string_actions]
+            if unknown:
+                self.error(unknown_option_message(self, unknown))
         ns, extras = super().parse_known_args(args, namespace)
         if extras and getattr(self, "is_subcommand", False):
             self.error(unknown_option_message(self, extras))
         return ns, extras
+
+    def _subparsers_of(self) -> bool:
+        return any(isinstance(a, argparse._SubParsersAction) for a in self._actions)
 
     def error(self, message):  # noqa: D401 - argparse API
         message = invalid_choice_message(message)

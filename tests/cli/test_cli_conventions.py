@@ -1,0 +1,157 @@
+"""One command line: the conventions of :mod:`hil.cli.options` hold on every subcommand.
+
+The tables are generated from the real parser, so a subcommand added later is
+checked too: every long option's prefix is refused (no argparse abbreviation)
+with a "did you mean" naming the option, the error names the subcommand's
+help, every deprecated spelling warns once and does what the canonical one
+does, and a folder ``--out`` shows ``DIR``.
+"""
+from __future__ import annotations
+
+import argparse
+
+import pytest
+
+from hil.cli import build_parser, main
+from hil.cli.options import CANONICAL, DEPRECATED, warned
+
+PARSER = build_parser()
+
+
+def _commands(parser=PARSER, path=()):
+    """(path, parser) of every subcommand that has options of its own (not only subcommands)."""
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for name, child in action.choices.items():
+                sub = any(isinstance(a, argparse._SubParsersAction) for a in child._actions)
+                if not sub:
+                    yield path + (name,), child
+                yield from _commands(child, path + (name,))
+
+
+COMMANDS = dict(_commands())
+
+
+def _prefix_rows():
+    rows = []
+    for path, p in COMMANDS.items():
+        options = {s for a in p._actions for s in a.option_strings}
+        for a in p._actions:
+            for s in a.option_strings:
+                if not s.startswith("--") or len(s) < 7 or a.help is argparse.SUPPRESS:
+                    continue
+                prefix = s[:-2]
+                if any(o.startswith(prefix) and o != s for o in options):
+                    continue           # ambiguous prefix: no single suggestion to expect
+                if prefix not in options:
+                    rows.append((" ".join(path), prefix, s))
+    return rows
+
+
+PREFIX_ROWS = _prefix_rows()
+
+
+def _error(argv, capsys) -> str:
+    with pytest.raises(SystemExit) as e:
+        PARSER.parse_args(argv)
+    assert e.value.code == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and "Traceback" not in err
+    return err
+
+
+def test_the_tables_cover_the_command_line():
+    assert len(COMMANDS) >= 15 and len(PREFIX_ROWS) >= 60
+    assert {"demo", "simulate", "capability", "campaign", "fmu build", "tune dp"} <= {" ".join(k) for k in COMMANDS}
+
+
+@pytest.mark.parametrize("command,prefix,option", PREFIX_ROWS)
+def test_prefix_refused_with_did_you_mean(command, prefix, option, capsys):
+    err = _error(command.split() + [prefix], capsys)
+    assert f"unrecognized arguments: {prefix}" in err
+    assert f"did you mean '{option}'?" in err
+    assert f"(see 'semantic-lookout {command} --help')" in err
+
+
+@pytest.mark.parametrize("argv,expect", [
+    (["demoo"], "did you mean 'demo'?"),
+    (["simulat", "dp_hold"], "did you mean 'simulate'?"),
+    (["tune", "dpp"], "did you mean 'dp'?"),
+    (["fmu", "biuld"], "did you mean 'build'?"),
+    (["anomaly", "scroe"], "did you mean 'score'?"),
+])
+def test_unknown_subcommand_did_you_mean(argv, expect, capsys):
+    err = _error(argv, capsys)
+    assert "invalid choice" in err and expect in err
+    assert "(see 'semantic-lookout" in err
+
+
+DEPRECATED_ROWS = [(" ".join(path), old, new) for path, p in COMMANDS.items()
+                   for old, new in DEPRECATED.items() if new in p._option_string_actions]
+
+
+def test_deprecated_rows_exist():
+    commands = {c for c, _, _ in DEPRECATED_ROWS}
+    assert {"demo", "simulate", "capability", "evaluate"} <= commands
+
+
+@pytest.mark.parametrize("command,old,new", DEPRECATED_ROWS)
+def test_deprecated_alias_warns_once_and_acts_as_canonical(command, old, new, capsys):
+    p = COMMANDS[tuple(command.split())]
+    warned.discard(old)
+    action = p._option_string_actions[new]
+    ns = argparse.Namespace(**{action.dest: action.default})
+    p._option_string_actions[old](p, ns, [], old)
+    p._option_string_actions[old](p, ns, [], old)
+    assert getattr(ns, action.dest) is True
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [f"semantic-lookout {command}: warning: {old} is deprecated, use {new} ({CANONICAL[new]})"]
+    # hidden from the help, the canonical spelling shown
+    text = p.format_help()
+    assert new in text and f"{old} " not in text.replace(f"({old}:", "")
+
+
+def test_deprecated_alias_on_the_real_command_line(tmp_path, capsys):
+    warned.clear()
+    rc = main(["simulate", "dp_hold", "--out", str(tmp_path / "o"), "--no-plot", "--no-plot", "--quiet"])
+    assert rc == 0
+    err = capsys.readouterr().err
+    assert err.count("--no-plot is deprecated, use --no-plots") == 1
+    assert not list((tmp_path / "o").glob("*.png"))      # it did what --no-plots does
+
+
+@pytest.mark.parametrize("command", [" ".join(k) for k, p in COMMANDS.items() if "--out" in p._option_string_actions])
+def test_out_metavar(command):
+    p = COMMANDS[tuple(command.split())]
+    action = p._option_string_actions["--out"]
+    assert action.metavar is not None
+    # a folder is DIR everywhere; a command writing one file names its kind (CACHE.npz, DECISION.json)
+    assert action.metavar == "DIR" or "." in action.metavar
+
+
+def test_one_spelling_per_shared_option():
+    spellings = {s for p in COMMANDS.values() for a in p._actions if a.help is not argparse.SUPPRESS
+                 for s in a.option_strings}
+    assert not (spellings & set(DEPRECATED)), spellings & set(DEPRECATED)
+
+
+@pytest.mark.parametrize("argv,expect", [
+    (["demo", "--selector", "orcale"], "did you mean 'oracle'?"),
+    (["demo", "--selector", "keep-staton"], "did you mean 'keep-station'?"),
+])
+def test_selector_name_did_you_mean(argv, expect, tmp_path, capsys):
+    rc = main(argv + ["--out", str(tmp_path / "o")])
+    assert rc == 2
+    err = capsys.readouterr().err.strip()
+    assert expect in err and "\n" not in err
+    assert not (tmp_path / "o").exists()
+
+
+def test_selector_registry_and_methods_did_you_mean():
+    from lookout.evaluation import parse_methods
+    from lookout.selector import get_selector
+
+    with pytest.raises(ValueError, match="did you mean 'clearance'"):
+        get_selector("clearence")
+    with pytest.raises(ValueError, match="did you mean 'forward'"):
+        parse_methods("forwad")
