@@ -125,6 +125,12 @@ def run(args) -> int:
     util = DEFAULT_UTILISATION if args.utilisation is None else args.utilisation
     begin_output_dir(args.out, command="capability")   # INCOMPLETE.json until the outputs are written
     dirs = directions_deg(args.directions)
+    if args.level == 3:
+        n_cond = 1 + (params.thrusters.n if args.failure == "each" else 0)
+        print(f"semantic-lookout capability: level 3, {len(dirs)} directions x {n_cond} condition(s) = "
+              f"{len(dirs) * n_cond} cases, each a bisection over closed-loop DP runs (about 5 to 15 s of CPU "
+              "a case); level 1 first, then the cluster starts and a progress bar counts the cases",
+              file=sys.stderr, flush=True)
     t0 = time.perf_counter()
     rows = level1_rows(params, dirs, args.current_m_s, args.failure, util)
     t_l1 = time.perf_counter() - t0
