@@ -155,3 +155,19 @@ def test_selector_registry_and_methods_did_you_mean():
         get_selector("clearence")
     with pytest.raises(ValueError, match="did you mean 'forward'"):
         parse_methods("forwad")
+
+
+def test_override_timing_table_has_units_bounds_and_explains_stale_input(tmp_path, capsys):
+    rc = main(["override-timing", "--no-transients", "--out", str(tmp_path / "o")])
+    assert rc == 0
+    captured = capsys.readouterr()
+    lines = captured.err.splitlines()
+    head = [i for i, line in enumerate(lines) if line.startswith("requirement")][0]
+    assert lines[head].split() == ["requirement", "measured", "bound", "unit", "result"]
+    rows = {line.split()[0]: line for line in lines[head + 2:] if line.split() and line.split()[-1] in ("PASS", "FAIL")}
+    assert "3 +- 0.05  s" in rows["time_to_full_override_s"]
+    assert "<= 0.333333  1/s" in rows["alpha_rate_limit"]
+    note = [line for line in lines if line.startswith("note:")]
+    assert len(note) == 1 and "loss-of-signal" in note[0] and "hands-off" in note[0]
+    assert not [line for line in lines if line.startswith("t=")]     # no bare warning lines
+    assert "wrote" in captured.out and "blend_profiles.png" in captured.out

@@ -107,6 +107,18 @@ def run(args) -> int:
     if not (math.isfinite(args.reaction_delay) and args.reaction_delay >= 0):
         raise UsageError(f"--reaction-delay: expected a number >= 0 [s], got {args.reaction_delay}")
     out = begin_output_dir(args.out, command="override-timing")
+    with _StaleInputs() as stale:
+        report = _run_all(args, cfg, out)
+    _print_table(report["requirements"])
+    stale.explain()
+    print(f"override-timing: {'all requirements pass' if report['all_pass'] else 'REQUIREMENTS FAIL'}; "
+          f"wrote {out / 'timing.json'}, {', '.join(str(out / p) for p in report['plots'])}")
+    return 0 if report["all_pass"] else 1
+
+
+def _run_all(args, cfg, out) -> dict:
+    from hil.studies import timing
+
     runs = timing.run_profiles(cfg, args.rate, seed=args.seed)
     report = timing.timing_report(runs, cfg, args.rate)
     timing.plot_profiles(runs, cfg, out / "blend_profiles.png")
@@ -133,10 +145,91 @@ def run(args) -> int:
         report["requirements"].update(timing.handback_requirements(tr))
         report["all_pass"] = all(bool(r["pass"]) for r in report["requirements"].values())
     timing.write_json_atomic(out / "timing.json", report)
-    req = report["requirements"]
-    width = max(len(k) for k in req)
-    for name, r in req.items():
-        print(f"{name:<{width}}  {'PASS' if r['pass'] else 'FAIL'}  {r['value']}", file=sys.stderr)
-    print(f"override-timing: {'all requirements pass' if report['all_pass'] else 'REQUIREMENTS FAIL'}; "
-          f"wrote {out / 'timing.json'}")
-    return 0 if report["all_pass"] else 1
+    return report
+
+
+#: Unit of each requirement's value (the table's third column); "-" for a share or a yes/no.
+UNITS = {"human_weight_first_active_sample": "-", "time_to_full_override_s": "s",
+         "phase_out_starts_after_release_s": "s", "time_to_autonomy_after_release_s": "s",
+         "loss_of_signal_reverts": "-", "largest_tau_d_step": "N, N.m", "first_touch_tau_d_step": "N, N.m",
+         "alpha_rate_limit": "1/s", "handback_heading_excursion_deg": "deg",
+         "handback_cross_track_overshoot_m": "m", "handback_settling_time_s": "s"}
+
+
+def _fmt(v) -> str:
+    if isinstance(v, bool):
+        return "yes" if v else "no"
+    if isinstance(v, (int, float)):
+        return f"{v:.4g}"
+    return str(v)
+
+
+def _bound(r: dict) -> str:
+    """The requirement's bound as the table shows it: ``3 +- 0.05``, ``<= 5``, ``yes``, ``~ 177.3``."""
+    e = r.get("expected")
+    if isinstance(e, bool):
+        return _fmt(e)
+    if isinstance(e, (int, float)):
+        return f"{e:.4g} +- {r['tolerance']:.3g}" if "tolerance" in r else f"~ {e:.4g}"
+    text = str(e)
+    head = text.split(" (")[0].split(" after ")[0]
+    return head.replace(" deg", "").replace(" m", "").replace(" s", "")
+
+
+def _print_table(req: dict) -> None:
+    """One row per requirement: name, measured value, bound, unit, PASS/FAIL (on stderr)."""
+    rows = [("requirement", "measured", "bound", "unit", "result")]
+    rows += [(name, _fmt(r["value"]), _bound(r), UNITS.get(name, ""), "PASS" if r["pass"] else "FAIL")
+             for name, r in req.items()]
+    widths = [max(len(row[i]) for row in rows) for i in range(5)]
+    for i, row in enumerate(rows):
+        print("  ".join(c.ljust(w) if j in (0, 3) else c.rjust(w) for j, (c, w) in enumerate(zip(row, widths)))
+              .rstrip(), file=sys.stderr)
+        if i == 0:
+            print("  ".join("-" * w for w in widths), file=sys.stderr)
+    print("(tau_d steps: the largest change of the blended wrench command in one control period; the hand-back "
+          "rows hold in every closed-loop joystick profile; timing.json has the details)", file=sys.stderr)
+
+
+class _StaleInputs:
+    """Collect the gate's "joystick input stale/silent: counted as hands-off" warnings of the run.
+
+    The loss-of-signal profiles stop the joystick on purpose, so those lines are expected; instead of a
+    bare warning per episode, :meth:`explain` prints one line saying what they are.
+    """
+
+    def __enter__(self):
+        import logging
+
+        self.logger = logging.getLogger("hil.hmi")
+        self.records = []
+        outer = self
+
+        class _Keep(logging.Handler):
+            def emit(self, record):
+                outer.records.append(record)
+
+        self.handler = _Keep(level=logging.WARNING)
+        self.propagate = self.logger.propagate
+        self.logger.addHandler(self.handler)
+        self.logger.propagate = False
+        return self
+
+    def __exit__(self, *exc):
+        self.logger.removeHandler(self.handler)
+        self.logger.propagate = self.propagate
+        return False
+
+    def explain(self) -> None:
+        hands_off = [r for r in self.records if "counted as hands-off" in r.getMessage()]
+        other = [r for r in self.records if r not in hands_off]
+        if hands_off:
+            times = ", ".join(r.getMessage().split(":")[0].replace("t=", "").replace(" s", "") for r in hands_off[:6])
+            more = ", ..." if len(hands_off) > 6 else ""
+            n = len(hands_off)
+            print(f"note: {n} time{'s' if n != 1 else ''} (at t = {times}{more} s of their profiles) the joystick "
+                  "went quiet on purpose (the loss-of-signal profiles stop sending; a sample older than the "
+                  "joystick timeout is stale) and the blend counted it as hands-off, as required: see "
+                  "loss_of_signal_reverts above", file=sys.stderr)
+        for r in other:
+            print(f"warning: {r.getMessage()}", file=sys.stderr)
