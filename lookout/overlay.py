@@ -86,8 +86,12 @@ def _draw_label(img, centre, cid, colour, sz, radius=None, ring=(255, 255, 255))
     _outlined_text(img, text, c, scale, sz["text"], fg, outline)
 
 
-def draw_overlay(image, candidate_set: CandidateSet) -> np.ndarray:
+def draw_overlay(image, candidate_set: CandidateSet, declutter: bool = False) -> np.ndarray:
     """Draw every candidate with its numbered endpoint.
+
+    ``declutter`` (the operator's view, not what the selector is sent): a label that would sit on
+    another candidate's line or on another label moves to the nearest clear spot, with a leader in
+    its colour back to its endpoint (marked by a dot).
 
     Parameters
     ----------
@@ -106,8 +110,26 @@ def draw_overlay(image, candidate_set: CandidateSet) -> np.ndarray:
     cands = list(candidate_set)
     for c in reversed(cands):
         _draw_line(img, _scale_points(c.polyline_px, candidate_set, img), candidate_colour(c.id), sz["line"], sz["halo"])
-    for c in reversed(cands):
-        _draw_label(img, _scale_points(c.endpoint_px, candidate_set, img)[0], c.id, candidate_colour(c.id), sz)
+    if not declutter:
+        for c in reversed(cands):
+            _draw_label(img, _scale_points(c.endpoint_px, candidate_set, img)[0], c.id, candidate_colour(c.id), sz)
+    else:
+        lines = {c.id: _scale_points(c.polyline_px, candidate_set, img) for c in cands}
+        placed = []
+        for c in cands:
+            end = _scale_points(c.endpoint_px, candidate_set, img)[0]
+            avoid = [(poly, sz["line"] + sz["halo"]) for cid, poly in lines.items() if cid != c.id]
+            at = _clear_spot(end, sz["radius"], avoid, placed, img.shape)
+            if np.hypot(*(at - end)) > 0.5:
+                colour = candidate_colour(c.id)
+                cv2.line(img, tuple(int(v) for v in np.rint(end)), tuple(int(v) for v in np.rint(at)), (0, 0, 0),
+                         sz["line"] + 2, cv2.LINE_AA)
+                cv2.line(img, tuple(int(v) for v in np.rint(end)), tuple(int(v) for v in np.rint(at)), colour,
+                         max(1, sz["line"] // 2 + 1), cv2.LINE_AA)
+                cv2.circle(img, tuple(int(v) for v in np.rint(end)), max(3, sz["line"] + 1), colour, -1, cv2.LINE_AA)
+            placed.append((at, sz["radius"]))
+        for c, (at, _) in reversed(list(zip(cands, placed))):
+            _draw_label(img, at, c.id, candidate_colour(c.id), sz)
     _badge(img, "0 = keep station" if cands else "no candidate: 0 = keep station", sz, (40, 40, 40))
     return img
 
@@ -127,8 +149,9 @@ def _badge(img, text, sz, fill, colour=(255, 255, 255), big=False):
 def draw_choice(image, candidate_set: CandidateSet, choice_id: int) -> np.ndarray:
     """Highlight one chosen candidate (or station keeping for id 0).
 
-    The other candidates are drawn thin and grey; the chosen one thick in its
-    colour with a larger label, and a badge names the choice. ``choice_id = 0``
+    The other candidates are drawn thin and grey, their labels moved (with a leader) off the chosen
+    path, the other lines and each other; the chosen one thick in its colour with a larger label, and
+    a badge names the choice. ``choice_id = 0``
     draws every candidate greyed out and a "KEEP STATION" badge.
 
     Raises
@@ -148,16 +171,18 @@ def draw_choice(image, candidate_set: CandidateSet, choice_id: int) -> np.ndarra
             continue
         _draw_line(img, _scale_points(c.polyline_px, candidate_set, img), grey, thin["line"], thin["halo"])
     r_grey = max(9, int(round(sz["radius"] * 0.7)))
-    avoid = None
+    lines = {c.id: _scale_points(c.polyline_px, candidate_set, img) for c in candidate_set}
+    avoid = []
     if cid != STATION_KEEPING_ID:
-        avoid = (_scale_points(chosen.polyline_px, candidate_set, img), 2 * sz["line"] + 2 * sz["halo"])
+        avoid.append((lines[cid], 2 * sz["line"] + 2 * sz["halo"]))
     placed = [] if cid == STATION_KEEPING_ID else [(_scale_points(chosen.endpoint_px, candidate_set, img)[0],
                                                     int(round(sz["radius"] * 1.4)))]
     for c in candidate_set:
         if c.id == cid:
             continue
         end = _scale_points(c.endpoint_px, candidate_set, img)[0]
-        at = _clear_spot(end, r_grey, avoid, placed, img.shape)
+        others = [(poly, thin["line"] + thin["halo"]) for k, poly in lines.items() if k not in (c.id, cid)]
+        at = _clear_spot(end, r_grey, avoid + others, placed, img.shape)
         if np.hypot(*(at - end)) > 0.5:      # moved off the chosen path or another label: a leader to the end
             cv2.line(img, tuple(int(v) for v in np.rint(end)), tuple(int(v) for v in np.rint(at)), grey,
                      max(1, sz["line"] // 2), cv2.LINE_AA)
@@ -191,16 +216,17 @@ def _seg_distance(p, poly) -> float:
 def _clear_spot(centre, r, avoid, placed, shape) -> np.ndarray:
     """Where to draw a label of radius ``r`` near ``centre``: clear of the chosen path and the labels placed.
 
-    ``avoid``: (polyline, half width) or None; ``placed``: [(centre, radius)]. Tries the endpoint first,
-    then rings of 8 directions at growing distance; falls back to the endpoint.
+    ``avoid``: (polyline, half width), a list of them, or None; ``placed``: [(centre, radius)]. Tries the
+    endpoint first, then rings of 8 directions at growing distance; falls back to the endpoint.
     """
     h, w = shape[:2]
     centre = np.asarray(centre, dtype=float)
+    avoid = [] if avoid is None else ([avoid] if isinstance(avoid, tuple) else list(avoid))
 
     def clear(q):
         if not (r <= q[0] <= w - r and r <= q[1] <= h - r):
             return False
-        if avoid is not None and _seg_distance(q, avoid[0]) < r + avoid[1]:
+        if any(_seg_distance(q, poly) < r + half for poly, half in avoid):
             return False
         return all(np.hypot(*(q - c)) >= r + rc + 2 for c, rc in placed)
 

@@ -31,9 +31,9 @@ from hil.loop import MODE_CODES
 from hil.loop.log import MODE_CODES as MOTION_CODES
 from hil.supervisor import ORDER_CODE as ORDER_CODES
 from hil.supervisor import Order
-from hil.views.plots import plot_thrusters, pyplot, save_figure, vessel_outline
+from hil.views.plots import place_labels, plot_thrusters, pyplot, save_figure, vessel_outline
 from lookout.camera import world_to_body
-from lookout.overlay import draw_choice
+from lookout.overlay import draw_choice, draw_overlay
 from lookout.scenes import render_scene
 from vessel_model import KNOT, milliampere
 from vessel_model.files import atomic_path
@@ -121,7 +121,6 @@ def plot_map(loop, setup, supervisor, events, path) -> None:
         for cid, poly in p.plan.paths.items():
             ax.plot(poly[:, 1], poly[:, 0], "-", color="0.55", lw=0.7, alpha=0.8, zorder=3,
                     label="frozen candidates" if first else None)
-            ax.annotate(str(cid), (poly[-1, 1], poly[-1, 0]), fontsize=6, color="0.35")
             first = False
         for j, e in enumerate(e for e in events if e["event"] in ("fallback_started", "fallback_replaced")):
             if e["event"] == "fallback_replaced" and e.get("path"):
@@ -187,6 +186,13 @@ def plot_map(loop, setup, supervisor, events, path) -> None:
     ax.set_ylim(centre[1] - half, centre[1] + half)
     ax.set_aspect("equal", adjustable="box")
     if p is not None:
+        # the candidates' numbers are in the zoom (at this scale 15 labels would cover each other):
+        # only the choice is numbered here
+        chosen = p.plan.paths.get(p.decision.choice_id)
+        if chosen is not None:
+            ax.figure.canvas.draw()      # the final axes box, so that the label is placed in real pixels
+            place_labels(ax, [(chosen[-1, 1], chosen[-1, 0])], [p.decision.choice_id], fontsize=7,
+                         color="tab:purple", avoid=[(hz.position[1], hz.position[0]) for hz in scene.hazards])
         _fallback_inset(ax, loop, setup, supervisor, p)
     ax.set_xlabel("east [m]")
     ax.set_ylabel("north [m]")
@@ -215,7 +221,6 @@ def _fallback_inset(ax, loop, setup, supervisor, p) -> None:
     ins.plot(p.pose[1], p.pose[0], "o", color="k", ms=4, zorder=7)
     for cid, poly in p.plan.paths.items():
         ins.plot(poly[:, 1], poly[:, 0], "-", color="0.6", lw=0.7)
-        ins.annotate(str(cid), (poly[-1, 1], poly[-1, 0]), fontsize=6, color="0.35")
     if supervisor.fallback is not None:
         fw = supervisor.fallback.waypoints
         ins.plot(fw[:, 1], fw[:, 0], "-", color="tab:purple", lw=3.0, alpha=0.8)
@@ -233,8 +238,12 @@ def _fallback_inset(ax, loop, setup, supervisor, p) -> None:
     ins.set_xlim(c[1] - half, c[1] + half)
     ins.set_ylim(c[0] - half, c[0] + half)
     ins.set_aspect("equal", adjustable="box")
+    ins.figure.canvas.draw()
+    place_labels(ins, [(poly[-1, 1], poly[-1, 0]) for poly in p.plan.paths.values()], list(p.plan.paths),
+                 fontsize=6, color="0.3", avoid=[(h.position[1], h.position[0]) for h in scene.hazards])
     ins.tick_params(labelsize=6)
-    ins.set_title(f"at the alert: K = {p.candidates.K}, choice {p.decision.choice_id}", fontsize=7)
+    ins.set_title(f"at the alert: K = {p.candidates.K} candidates (numbered), choice {p.decision.choice_id}",
+                  fontsize=7)
     ins.grid(alpha=0.3)
 
 
@@ -460,12 +469,18 @@ def annotate_frame(render, row: dict, corridor=None, beam: float | None = None, 
         rng = float(np.hypot(*pb))
         rel = math.degrees(math.atan2(pb[1], pb[0]))
         pn = np.asarray(hz["position_n"], dtype=float)
-        true_brg = math.degrees(math.atan2(pn[1] - pose[1], pn[0] - pose[0])) % 360.0
+        at = np.asarray(hz.get("range_pose", pose), dtype=float)     # where the range is measured from
+        true_brg = math.degrees(math.atan2(pn[1] - at[1], pn[0] - at[0])) % 360.0
         side = "stbd" if rel >= 0 else "port"
         text = f"{hz['kind'].upper()}  {rng:.0f} m  {abs(rel):.0f} deg {side}  (brg {true_brg:03.0f})"
+        if hz.get("range_note"):
+            text += f"  {hz['range_note']}"
         if hz.get("bbox") is not None and hz.get("visible"):
             u0, v0, u1, v1 = [int(round(v)) for v in hz["bbox"]]
-            cv2.rectangle(img, (u0 - 4, v0 - 4), (u1 + 4, v1 + 4), (255, 40, 40), max(2, int(2 * s)), cv2.LINE_AA)
+            lw = max(2, int(2 * s))
+            m = lw // 2 + 1                 # the whole frame inside the image: a box at the edge is not cut
+            cv2.rectangle(img, (max(u0 - 4, m), max(v0 - 4, m)), (min(u1 + 4, W - 1 - m), min(v1 + 4, H - 1 - m)),
+                          (255, 40, 40), lw, cv2.LINE_AA)
             tx = int(np.clip(u0 - 60 * s, 5, W - 520 * s))
             ty = int(np.clip(v0 - 16 * s, 40 * s, H - 70 * s))  # above the box: the sky is free of candidates
             _text(img, text, (tx, ty), 0.62 * s, (255, 210, 200), max(1, int(2 * s)), box=True)
@@ -575,11 +590,18 @@ def write_roc_frames(out, loop, setup, supervisor, events) -> dict:
             row["decision_text"] = (f"re-decision at {ta:.0f} s: {'keep station (0)' if path_now is None else f'path {cid_now}'}"
                                     f" replaces the earlier choice ({n_done} of {n_frames_redecided} re-decisions so far)")
         if label.startswith("alert"):
-            render = p.render
-            render = _with_image(render, p.overlay)
+            # the candidates as the operator reads them: a label that would sit on another line moves
+            # clear of it, with a leader (the selector is sent p.overlay, labels at the endpoints)
+            render = _with_image(p.render, draw_overlay(p.render.image, p.candidates, declutter=True))
             img = annotate_frame(render, row, None, beam, label)
         elif label == "decision":
-            render = _with_image(p.render, draw_choice(p.render.image, p.candidates, choice))
+            # the image is the camera at the alert (what was decided on); the hazards' distance and
+            # bearing are those at the decision, from the pose the vessel held then
+            pose_now = np.array([log["north"][k], log["east"][k], log["psi"][k]])
+            render = _with_image(p.render, draw_choice(p.render.image, p.candidates, choice),
+                                 hazards=_hazards_at(p.render.hazards, pose_now))
+            for hz in render.hazards:
+                hz["range_note"] = f"at {t:.0f} s (image {first.get('alert', t):.0f} s)"
             img = annotate_frame(render, row, None, beam, label)
         else:
             pose = np.array([log["north"][k], log["east"][k], log["psi"][k]])
@@ -607,14 +629,24 @@ def write_roc_frames(out, loop, setup, supervisor, events) -> dict:
 
 
 class _Frame:
-    """A SceneRender look-alike with another image (overlay drawn on the alert frame)."""
+    """A SceneRender look-alike with another image (overlay drawn on the alert frame) and, optionally,
+    its hazards seen from another pose."""
 
-    def __init__(self, render, image):
+    def __init__(self, render, image, hazards=None):
         self.image = image
         self.pose = render.pose
         self.camera = render.camera
-        self.hazards = render.hazards
+        self.hazards = render.hazards if hazards is None else hazards
 
 
-def _with_image(render, image):
-    return _Frame(render, image)
+def _with_image(render, image, hazards=None):
+    return _Frame(render, image, hazards)
+
+
+def _hazards_at(hazards, pose) -> list:
+    """The hazard records with ``position_body`` and ``range_pose`` from ``pose`` (their box stays the image's)."""
+    out = []
+    for hz in hazards:
+        pn = np.asarray(hz["position_n"], dtype=float)
+        out.append(dict(hz, position_body=world_to_body(pn[None], pose)[0], range_pose=np.asarray(pose, dtype=float)))
+    return out
