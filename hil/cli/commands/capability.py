@@ -24,6 +24,10 @@ import time
 from pathlib import Path
 
 
+#: The co-linear current of the command (and of the figures in README.md and docs/capability.md) [m/s].
+DEFAULT_CURRENT_M_S = 0.2
+
+
 def register(subparsers) -> None:
     p = subparsers.add_parser(
         "capability", help="DP capability plot: the strongest wind held per direction, intact and per lost thruster",
@@ -40,8 +44,9 @@ def register(subparsers) -> None:
     p.add_argument("--level", type=int, choices=(1, 3), default=1, help="1: static balance (default); 3: time domain")
     p.add_argument("--directions", type=int, default=36, metavar="N",
                    help="number of equally spaced wind directions, >= 4 (default 36: every 10 deg)")
-    p.add_argument("--current-m-s", type=float, default=0.0, metavar="C",
-                   help="current speed co-linear with the wind [m/s], >= 0 (default 0)")
+    p.add_argument("--current-m-s", type=float, default=DEFAULT_CURRENT_M_S, metavar="C",
+                   help=f"current speed co-linear with the wind [m/s], >= 0 (default {DEFAULT_CURRENT_M_S:g}: the "
+                        "current of the documented figures; 0 for wind alone)")
     p.add_argument("--failure", choices=("none", "each"), default="none",
                    help="none: intact only (default); each: also every single thruster lost (thrust 0)")
     p.add_argument("--utilisation", type=float, default=None, metavar="U",

@@ -95,15 +95,15 @@ def plot_capability(path, rows, title: str, settings: dict) -> None:
         rings.append(top)
     ax.set_ylim(0, top * 1.02)
     ax.set_yticks(rings)
-    ax.set_rlabel_position(202.5)
-    ax.tick_params(axis="y", labelsize=7)
-    ax.yaxis.set_major_formatter(matplotlib.ticker.FuncFormatter(
-        lambda b, _: f"Bf {beaufort(b)}: {b:g}" if b in BEAUFORT_UPPER_M_S else f"{b:g} m/s"))
+    ax.set_yticklabels([])            # written by _ring_labels, each where no curve crosses its ring
     ax.set_axisbelow(True)
     ax.set_xticks(np.radians(np.arange(0, 360, 30)))
     ax.set_xticklabels(["0\nahead", "30", "60", "90\nstbd", "120", "150", "180\nastern", "210", "240",
                         "270\nport", "300", "330"], fontsize=8)
     styles = {1: "-", 3: "--"} if len(levels) > 1 else {levels[0]: "-"}
+    others = [("tab:orange", (0, (6, 2))), ("tab:green", (0, (2, 1.5))), ("tab:purple", (0, (6, 1.5, 1.5, 1.5))),
+              ("tab:brown", (0, (1, 1))), ("tab:pink", (0, (8, 2, 2, 2, 2, 2))), ("tab:olive", (0, (4, 4)))]
+    drawn = []                        # (theta, v) of every curve, for the ring labels
     for level in levels:
         worst = worst_failure(rows, level)
         conds = []
@@ -116,14 +116,19 @@ def plot_capability(path, rows, title: str, settings: dict) -> None:
             th = np.radians([r["direction_deg"] for r in sel] + [sel[0]["direction_deg"]])
             v = [r["max_wind_m_s"] for r in sel] + [sel[0]["max_wind_m_s"]]
             label = f"L{level} {cond.replace('_', ' ')}"
+            ls = styles.get(level, "-")
             if cond == "intact":
-                kw = dict(color="tab:blue", lw=2.4)
+                kw = dict(color="tab:blue", lw=2.4, ls=ls)
             elif cond == worst:
-                kw = dict(color="tab:red", lw=2.4)
+                kw = dict(color="tab:red", lw=2.4, ls=ls)
                 label += " (worst single failure)"
             else:
-                kw = dict(color="0.55", lw=1.0)
-            ax.plot(th, v, styles.get(level, "-"), label=label, zorder=3, **kw)
+                # every other failure its own colour and dash pattern (Level 3 thinner)
+                colour, dash = others[conds.index(cond) % len(others)]
+                kw = dict(color=colour, lw=1.5 if level == levels[0] else 1.1, ls=dash)
+            ax.plot(th, v, label=label, zorder=3, **kw)
+            drawn.append((np.asarray(th), np.asarray(v, dtype=float)))
+    _ring_labels(ax, rings, drawn, top)
     util = settings.get("utilisation")
     sub = [f"current {settings.get('current_m_s', 0):g} m/s co-linear"]
     if util is not None:
@@ -136,6 +141,36 @@ def plot_capability(path, rows, title: str, settings: dict) -> None:
     with atomic_path(path, suffix=".png") as tmp:
         fig.savefig(tmp, dpi=110)
     plt.close(fig)
+
+
+def _ring_labels(ax, rings, curves, top) -> None:
+    """Label each ring ("Bf n: v m/s") at the direction where it is furthest from every curve.
+
+    The candidates are every 7.5 deg; for each the clearance is the smallest radial distance between
+    the ring and a curve there (curves interpolated in direction), so the label sits on open ground.
+    """
+    cand = np.radians(np.arange(0.0, 360.0, 7.5))
+    vals = []
+    for th, v in curves:
+        order = np.argsort(th[:-1])
+        vals.append(np.interp(cand, th[:-1][order], v[:-1][order], period=2 * np.pi))
+    placed = []                       # (angle, radius) of the labels written
+    for b in rings:
+        if b < 0.1 * top:
+            continue                  # the innermost rings: no room for a label
+        text = f"Bf {beaufort(b)}: {b:g} m/s" if b in BEAUFORT_UPPER_M_S else f"{b:g} m/s"
+        gap = np.min(np.abs(np.vstack(vals) - b), axis=0) if vals else np.full(cand.shape, top)
+        # keep off the labels already written: the distance on the page to each, in plot radii
+        x, y = b * np.sin(cand), b * np.cos(cand)
+        near = np.zeros(cand.shape)
+        for a0, r0 in placed:
+            d = np.hypot(x - r0 * np.sin(a0), (y - r0 * np.cos(a0)) * 3.0)   # labels are wide, not tall
+            near = np.maximum(near, d < 0.25 * top)
+        score = np.minimum(gap / top, 0.08) + 0.01 * (np.cos(cand) < 0) - 1.0 * near
+        k = int(np.argmax(score))
+        placed.append((float(cand[k]), float(b)))
+        ax.text(cand[k], b, text, fontsize=6.5, ha="center", va="center", zorder=6, color="0.25",
+                bbox=dict(boxstyle="round,pad=0.15", fc="white", ec="none", alpha=0.85))
 
 
 def write_outputs(out_dir, rows, meta: dict, plot: bool = True, title: str = "DP capability") -> None:
