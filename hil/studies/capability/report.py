@@ -144,32 +144,50 @@ def plot_capability(path, rows, title: str, settings: dict) -> None:
 
 
 def _ring_labels(ax, rings, curves, top) -> None:
-    """Label each ring ("Bf n: v m/s") at the direction where it is furthest from every curve.
+    """Label each ring ("Bf n: v m/s") where its box is furthest from every curve and every other label.
 
-    The candidates are every 7.5 deg; for each the clearance is the smallest radial distance between
-    the ring and a curve there (curves interpolated in direction), so the label sits on open ground.
+    Candidates every 7.5 deg along the ring; each label's box (its text's size, in plot radii) is
+    scored by the distance from the curves (sampled densely, in the plot's x-y plane) and must not
+    touch a label already written.
     """
-    cand = np.radians(np.arange(0.0, 360.0, 7.5))
-    vals = []
+    fig = ax.figure
+    pos = ax.get_position()
+    radius_px = 0.5 * min(pos.width * fig.get_figwidth(), pos.height * fig.get_figheight()) * fig.dpi
+    per_px = top * 1.02 / radius_px                     # plot radii per pixel
+    size = 6.5 * fig.dpi / 72.0                          # font size in pixels
+    pts = []
     for th, v in curves:
-        order = np.argsort(th[:-1])
-        vals.append(np.interp(cand, th[:-1][order], v[:-1][order], period=2 * np.pi))
-    placed = []                       # (angle, radius) of the labels written
+        th_d = np.concatenate([np.linspace(th[k], th[k + 1], 12, endpoint=False) for k in range(len(th) - 1)])
+        v_d = np.concatenate([np.linspace(v[k], v[k + 1], 12, endpoint=False) for k in range(len(v) - 1)])
+        pts.append(np.column_stack([v_d * np.sin(th_d), v_d * np.cos(th_d)]))
+    pts = np.vstack(pts) if pts else np.zeros((0, 2))
+    cand = np.radians(np.arange(0.0, 360.0, 7.5))
+    boxes = []                                            # (x0, y0, x1, y1) of the labels written
     for b in rings:
         if b < 0.1 * top:
             continue                  # the innermost rings: no room for a label
         text = f"Bf {beaufort(b)}: {b:g} m/s" if b in BEAUFORT_UPPER_M_S else f"{b:g} m/s"
-        gap = np.min(np.abs(np.vstack(vals) - b), axis=0) if vals else np.full(cand.shape, top)
-        # keep off the labels already written: the distance on the page to each, in plot radii
-        x, y = b * np.sin(cand), b * np.cos(cand)
-        near = np.zeros(cand.shape)
-        for a0, r0 in placed:
-            d = np.hypot(x - r0 * np.sin(a0), (y - r0 * np.cos(a0)) * 3.0)   # labels are wide, not tall
-            near = np.maximum(near, d < 0.25 * top)
-        score = np.minimum(gap / top, 0.08) + 0.01 * (np.cos(cand) < 0) - 1.0 * near
-        k = int(np.argmax(score))
-        placed.append((float(cand[k]), float(b)))
-        ax.text(cand[k], b, text, fontsize=6.5, ha="center", va="center", zorder=6, color="0.25",
+        hw, hh = (0.56 * size * len(text) / 2 + 4) * per_px, (0.75 * size + 3) * per_px
+        best, best_score = None, -np.inf
+        for a in cand:
+            x, y = b * np.sin(a), b * np.cos(a)
+            box = (x - hw, y - hh, x + hw, y + hh)
+            if any(not (box[2] < o[0] or box[0] > o[2] or box[3] < o[1] or box[1] > o[3]) for o in boxes):
+                continue
+            if len(pts):
+                dx = np.maximum(np.maximum(box[0] - pts[:, 0], pts[:, 0] - box[2]), 0.0)
+                dy = np.maximum(np.maximum(box[1] - pts[:, 1], pts[:, 1] - box[3]), 0.0)
+                clear = float(np.min(np.hypot(dx, dy)))
+            else:
+                clear = top
+            score = min(clear, 0.06 * top) + 0.001 * top * (math.cos(a) < 0)
+            if score > best_score:
+                best, best_score = (a, box), score
+        if best is None:
+            continue                  # no free place on this ring: the ring stays unlabelled
+        a, box = best
+        boxes.append(box)
+        ax.text(a, b, text, fontsize=6.5, ha="center", va="center", zorder=6, color="0.25",
                 bbox=dict(boxstyle="round,pad=0.15", fc="white", ec="none", alpha=0.85))
 
 
