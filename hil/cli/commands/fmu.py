@@ -45,8 +45,11 @@ def _build(args) -> int:
     bad = [k for k in kinds if k not in KINDS]
     if bad or not kinds:
         raise UsageError(f"--only: expected a comma-separated subset of {','.join(KINDS)}, got {args.only!r}")
-    if not 1 <= args.n_sub <= 1000:
-        raise UsageError(f"--n-sub: expected an integer 1..1000, got {args.n_sub}")
+    from hil.fmi.fmu.variables import N_SUB_MAX
+
+    if not 1 <= args.n_sub <= N_SUB_MAX:
+        raise UsageError(f"--n-sub: expected an integer 1..{N_SUB_MAX} (the range VesselPython declares), "
+                         f"got {args.n_sub}")
     if args.scenario is not None and not args.scenario.is_file():
         raise UsageError(f"--scenario: file not found: {args.scenario}")
     if args.scenario is not None:
@@ -57,14 +60,21 @@ def _build(args) -> int:
 
     check_output_dir(args.out)
     begin_output_dir(args.out, command="fmu build")
-    try:
-        out = build_fmus(args.out, kinds, params_file=args.params, n_sub=args.n_sub,
-                         scenario_file=args.scenario)
-    except BuildError as exc:
-        print(f"semantic-lookout fmu build: error: {exc}", file=sys.stderr)
-        return 1
-    for kind, path in out.items():
-        print(f"{kind}: {path}")
+    import time
+
+    print(f"semantic-lookout fmu build: {len(kinds)} FMU(s) into {args.out} (a native one runs gcc: a few "
+          "seconds each)", file=sys.stderr, flush=True)
+    for i, kind in enumerate(kinds, start=1):      # one at a time, each reported when it is written
+        t0 = time.perf_counter()
+        try:
+            out = build_fmus(args.out, [kind], params_file=args.params, n_sub=args.n_sub,
+                             scenario_file=args.scenario)
+        except BuildError as exc:
+            print(f"semantic-lookout fmu build: error: {exc}", file=sys.stderr)
+            return 1
+        for k, path in out.items():
+            print(f"{k}: {path}", flush=True)
+        print(f"  [{i}/{len(kinds)}] {kind} in {time.perf_counter() - t0:.1f} s", file=sys.stderr, flush=True)
     return 0
 
 
