@@ -224,7 +224,9 @@ def main(argv=None) -> int:
         status = int(args.func(args) or 0)
     except (ConfigError, UsageError) as exc:
         end_outputs(f"error: {_one_line(exc)}", remove_if_empty=True)
-        print(f"{name}: error: {_one_line(exc)}", file=sys.stderr)
+        # a bad option value: the subcommand's help says what it takes (a bad file names the file instead)
+        see = f" (see '{name} --help')" if isinstance(exc, UsageError) and not isinstance(exc, ConfigError) else ""
+        print(f"{name}: error: {_one_line(exc)}{see}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         import signal

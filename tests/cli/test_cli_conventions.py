@@ -144,6 +144,7 @@ def test_selector_name_did_you_mean(argv, expect, tmp_path, capsys):
     assert rc == 2
     err = capsys.readouterr().err.strip()
     assert expect in err and "\n" not in err
+    assert err.endswith("(see 'semantic-lookout demo --help')")
     assert not (tmp_path / "o").exists()
 
 
