@@ -13,6 +13,7 @@ from hil.fmi.cosim.blocks import CosimError
 from hil.fmi.cosim.master import CsvObserver, Master, MemoryObserver
 from hil.fmi.cosim.osp import OSP_NAMESPACE, export_osp, libcosim_available, run_libcosim
 from hil.fmi.cosim.system import load_system, system_from_mapping
+from hil.fmi.fmu.variables import hull_range
 from vessel_model import ConfigError, Plant, Vessel
 
 pytestmark = pytest.mark.integration
@@ -145,15 +146,23 @@ def test_fmu_that_fails_to_instantiate(fmu_dir, tmp_path):
     assert status["complete"] is False and "fmi2Instantiate" in status["error"]
 
 
+#: Hull coefficients each inside its declared range (:func:`hil.fmi.fmu.variables.hull_range`) that
+#: together make the sway-yaw motion unstable: no damping, the largest positive coupling.
+UNSTABLE_HULL = {"Yv": 0.0, "Yvv": 0.0, "Yvvv": 0.0, "Nr": 0.0, "Nrr": 0.0, "Nrrr": 0.0,
+                 "Yr": hull_range("Yr")[1], "Nv": hull_range("Nv")[1]}
+
+
 def test_error_status_mid_run_keeps_partial_log_marked_incomplete(fmu_dir, tmp_path):
-    # m11 = 1 kg (in range) makes the surge dynamics too fast for the integration step:
-    # the step that would leave the valid state range returns fmi2Error
+    # every hull coefficient within its declared range, together an undamped sway-yaw loop with
+    # positive coupling: the state grows until the step that would leave its valid range returns fmi2Error
     system = plant_system(fmu_dir, stop=10.0)
     master = Master(system)
     master.initialize()
     for k in range(10):
         master.step()
-    master.blocks["vessel"].set("Real", [master.blocks["vessel"].ports["m11"].vr], [1.0])
+    vessel = master.blocks["vessel"]
+    for name, value in UNSTABLE_HULL.items():
+        vessel.set("Real", [vessel.ports[name].vr], [value])
     obs = CsvObserver(tmp_path / "observer.csv")
     with pytest.raises(CosimError) as e:
         master.run([obs])

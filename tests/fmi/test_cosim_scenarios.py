@@ -19,6 +19,7 @@ from hil.fmi.cosim.master import Master
 from hil.fmi.cosim.osp import libcosim_available
 from hil.fmi.cosim.scenario import build_scenario_fmus, run_scenario, scenario_system
 from hil.fmi.cosim.system import Connection
+from hil.fmi.fmu.variables import hull_range
 from hil.loop.scenario import Scenario
 
 pytestmark = pytest.mark.integration
@@ -219,8 +220,10 @@ def test_fmu_error_mid_run_keeps_the_partial_log_marked_incomplete(tmp_path_fact
 
     sc, src, fmus, ref = _scenario("dp_hold", tmp_path_factory, duration=20.0)
     system = scenario_system(sc, fmus, "native", "gauss-seidel", src)
-    # a surge mass of 1 kg makes the RK4 step unstable: the state blows up after a few steps
-    comps = tuple(dataclasses.replace(c, start=dict(c.start, m11=1.0)) if c.name == "vessel" else c
+    # hull coefficients each in range, together an unstable sway-yaw loop: the state leaves its range
+    unstable = {"Yv": 0.0, "Yvv": 0.0, "Yvvv": 0.0, "Nr": 0.0, "Nrr": 0.0, "Nrrr": 0.0,
+                "Yr": hull_range("Yr")[1], "Nv": hull_range("Nv")[1]}
+    comps = tuple(dataclasses.replace(c, start=dict(c.start, **unstable)) if c.name == "vessel" else c
                   for c in system.components)
     log, info = run_scenario(sc, dataclasses.replace(system, components=comps), "fmpy")
     assert info["complete"] is False

@@ -337,7 +337,8 @@ class VesselPythonSlave(TableSlave):
         hull = dataclasses.replace(self.params.hull, **dict(zip(HULL_PARAM_NAMES, self._hull())))
         params = dataclasses.replace(self.params, hull=hull)
         x0 = np.concatenate([self.group("eta0"), self.group("nu0")])
-        x0[2] = wrap_angle(x0[2])   # eta0[3] may be any angle in its range; the heading output is in [-pi, pi)
+        if not -np.pi <= x0[2] < np.pi:   # eta0[3] may be any angle in its range; the output is in [-pi, pi)
+            x0[2] = wrap_angle(x0[2])     # (only then: wrapping an angle in range would round it)
         n_sub = int(self.values["n_sub"])
         # compiling the step costs about 1 s per sub-step (33 s at 30): above COMPILED_N_SUB_MAX the
         # same CasADi expressions run in CasADi's virtual machine, so no compiler runs in fmi2ExitInitializationMode
