@@ -17,7 +17,8 @@ import numpy as np
 
 from .candidate_set import STATION_KEEPING_ID, CandidateSet
 
-__all__ = ["draw_overlay", "draw_choice", "encode_png", "candidate_colour", "PALETTE"]
+__all__ = ["draw_overlay", "draw_choice", "encode_png", "candidate_colour", "PALETTE", "label_spots",
+           "label_radius_px"]
 
 # 15 distinct, saturated RGB colours (Kelly / Tableau-like), readable on water, sky and quays
 PALETTE = (
@@ -114,12 +115,10 @@ def draw_overlay(image, candidate_set: CandidateSet, declutter: bool = False) ->
         for c in reversed(cands):
             _draw_label(img, _scale_points(c.endpoint_px, candidate_set, img)[0], c.id, candidate_colour(c.id), sz)
     else:
-        lines = {c.id: _scale_points(c.polyline_px, candidate_set, img) for c in cands}
-        placed = []
+        spots = label_spots(candidate_set, img)
         for c in cands:
             end = _scale_points(c.endpoint_px, candidate_set, img)[0]
-            avoid = [(poly, sz["line"] + sz["halo"]) for cid, poly in lines.items() if cid != c.id]
-            at = _clear_spot(end, sz["radius"], avoid, placed, img.shape)
+            at = spots[c.id]
             if np.hypot(*(at - end)) > 0.5:
                 colour = candidate_colour(c.id)
                 cv2.line(img, tuple(int(v) for v in np.rint(end)), tuple(int(v) for v in np.rint(at)), (0, 0, 0),
@@ -127,11 +126,35 @@ def draw_overlay(image, candidate_set: CandidateSet, declutter: bool = False) ->
                 cv2.line(img, tuple(int(v) for v in np.rint(end)), tuple(int(v) for v in np.rint(at)), colour,
                          max(1, sz["line"] // 2 + 1), cv2.LINE_AA)
                 cv2.circle(img, tuple(int(v) for v in np.rint(end)), max(3, sz["line"] + 1), colour, -1, cv2.LINE_AA)
-            placed.append((at, sz["radius"]))
-        for c, (at, _) in reversed(list(zip(cands, placed))):
-            _draw_label(img, at, c.id, candidate_colour(c.id), sz)
+        for c in reversed(cands):
+            _draw_label(img, spots[c.id], c.id, candidate_colour(c.id), sz)
     _badge(img, "0 = keep station" if cands else "no candidate: 0 = keep station", sz, (40, 40, 40))
     return img
+
+
+def label_radius_px(image) -> int:
+    """Radius [px] of a candidate's label disc on ``image``."""
+    return int(_sizes(np.asarray(image))["radius"])
+
+
+def label_spots(candidate_set: CandidateSet, image) -> dict:
+    """Where ``draw_overlay(..., declutter=True)`` puts each label: ``{id: (u, v)}`` [px of ``image``].
+
+    In id order, each label goes to its endpoint if that is clear of every other candidate's line
+    and of the labels already placed, else to the nearest clear spot on rings around it.
+    """
+    img = np.asarray(image)
+    sz = _sizes(img)
+    cands = list(candidate_set)
+    lines = {c.id: _scale_points(c.polyline_px, candidate_set, img) for c in cands}
+    placed, spots = [], {}
+    for c in cands:
+        end = _scale_points(c.endpoint_px, candidate_set, img)[0]
+        avoid = [(poly, sz["line"] + sz["halo"]) for cid, poly in lines.items() if cid != c.id]
+        at = _clear_spot(end, sz["radius"], avoid, placed, img.shape)
+        placed.append((at, sz["radius"]))
+        spots[c.id] = at
+    return spots
 
 
 def _badge(img, text, sz, fill, colour=(255, 255, 255), big=False):

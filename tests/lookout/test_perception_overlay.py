@@ -69,3 +69,30 @@ def test_encode_png_round_trip(scene):
     np.testing.assert_array_equal(back, ov)
     with pytest.raises(ValueError, match="RGB uint8"):
         draw_overlay(np.zeros((10, 10)), cset)
+
+
+def test_decluttered_labels_clear_of_other_lines_and_each_other(scene):
+    """The operator's overlay (ROC frames): no label on another candidate's line or on another label;
+    the selector's overlay (the default) keeps every label at its endpoint."""
+    from lookout.overlay import label_radius_px, label_spots
+
+    img, cset = scene
+    spots = label_spots(cset, img)
+    r = label_radius_px(img)
+    ids = [c.id for c in cset]
+    for i in ids:
+        for j in ids:
+            if i < j:
+                assert np.hypot(*(spots[i] - spots[j])) >= 2 * r, (i, j)
+    for c in cset:
+        for other in cset:
+            if other.id == c.id:
+                continue
+            poly = other.polyline_px
+            seg = np.vstack([np.linspace(poly[k], poly[k + 1], 30) for k in range(len(poly) - 1)])
+            gap = float(np.min(np.hypot(*(seg - spots[c.id]).T)))
+            assert gap >= r, (c.id, other.id, gap)
+    plain = draw_overlay(img, cset)
+    np.testing.assert_array_equal(plain, draw_overlay(img, cset, declutter=False))
+    tidy = draw_overlay(img, cset, declutter=True)
+    assert tidy.shape == plain.shape
