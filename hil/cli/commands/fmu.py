@@ -58,6 +58,10 @@ def _build(args) -> int:
         load_cosim_scenario(args.scenario)    # errors name the user's file, not the copy bundled in the FMU
     from vessel_model.files import begin_output_dir, check_output_dir
 
+    if args.params is not None:
+        from vessel_model.params import load_params
+
+        load_params(args.params)                 # a bad file: one error line before any build starts
     check_output_dir(args.out)
     begin_output_dir(args.out, command="fmu build")
     import time
