@@ -4,6 +4,8 @@
   boundary (exit 2 for unusable input, 1 for a failed run, 130 interrupted);
 - :mod:`hil.cli.commands`: one module per subcommand, each with
   ``register(subparsers)``;
+- :mod:`hil.cli.options`: the conventions every subcommand's parser goes
+  through (one spelling per shared option, deprecated aliases, "did you mean");
 - :mod:`hil.cli.vlm_options`: the VLM options several subcommands share.
 
 The top layer: it may import every layer of ``hil``, and nothing imports it.
