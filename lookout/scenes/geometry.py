@@ -18,7 +18,8 @@ import numpy as np
 
 from .schema import Hazard, HazardKind, Scene
 
-__all__ = ["Face", "Blob", "SceneObject", "build_objects", "billboard_faces", "Layer"]
+__all__ = ["Face", "Blob", "SceneObject", "build_objects", "billboard_faces", "Layer", "pier_outline", "boat_outline",
+           "hazard_carrier", "flag_buoy_radius_m", "mob_radius_m"]
 
 
 class Layer:
@@ -186,6 +187,56 @@ def _centred(img, text, centre, scale, colour, thick):
                 colour, thick, cv2.LINE_AA)
 
 
+# ------------------------------------------------------------ outlines
+def pier_outline(p) -> np.ndarray:
+    """Footprint (4, 2) of a pier in {n} [m], positively oriented (the rectangle the renderer draws)."""
+    d = p.end - p.start
+    L = float(np.linalg.norm(d))
+    heading = math.atan2(d[1], d[0])
+    return _ccw(_rect((p.start + p.end) / 2, heading, L, p.width_m))
+
+
+def boat_outline(b) -> np.ndarray:
+    """Waterline outline (7, 2) of a moored boat in {n} [m]: a pointed bow and a transom (as drawn)."""
+    L, B = b.length_m, b.beam_m
+    c, s = math.cos(b.heading), math.sin(b.heading)
+    R = np.array([[c, -s], [s, c]])
+    local = np.array([[L / 2, 0.0], [L * 0.28, B / 2], [-L * 0.42, B / 2 * 0.96], [-L / 2, B / 2 * 0.85],
+                      [-L / 2, -B / 2 * 0.85], [-L * 0.42, -B / 2 * 0.96], [L * 0.28, -B / 2]])
+    return local @ R.T + b.position
+
+
+def flag_buoy_radius_m(h: Hazard) -> float:
+    """Radius [m] of the buoy that carries a diver-down flag (fixed by the drawing, not by ``size_m``)."""
+    return _FLAG_BUOY_RADIUS_M
+
+
+def mob_radius_m(h: Hazard) -> float:
+    """Radius [m] of the person in the water's footprint: the ring of foam drawn around them."""
+    return 0.55 * h.size_m / 0.45
+
+
+def hazard_carrier(scene: Scene, h: Hazard):
+    """What a hazard stands on: ``("boats", i)``, ``("piers", i)``, ``("quays", i)`` or None (the water).
+
+    Boats and piers first (a deck over the water), then quays, as the renderer places fires and signs.
+    """
+    pos = np.asarray(h.position, float)
+    for i, b in enumerate(scene.boats):
+        if _inside(boat_outline(b), pos):
+            return "boats", i
+    for i, p in enumerate(scene.piers):
+        if _inside(pier_outline(p), pos):
+            return "piers", i
+    for i, q in enumerate(scene.quays):
+        if _inside(q.polygon, pos):
+            return "quays", i
+    return None
+
+
+_FLAG_BUOY_RADIUS_M = 0.38
+
+
 # ------------------------------------------------------------------ builders
 def build_objects(scene: Scene) -> list[SceneObject]:
     """All objects of ``scene`` with their static faces (world NED)."""
@@ -218,11 +269,8 @@ def build_objects(scene: Scene) -> list[SceneObject]:
 
     pier_objs = []
     for p in scene.piers:
-        d = p.end - p.start
-        L = float(np.linalg.norm(d))
-        heading = math.atan2(d[1], d[0])
         side = np.asarray(p.colour) * 0.7
-        rect = _ccw(_rect((p.start + p.end) / 2, heading, L, p.width_m))
+        rect = pier_outline(p)
         faces = [_wall(rect[i], rect[(i + 1) % 4], 0.0, -p.height_m, side) for i in range(4)]
         faces.append(_flat(rect, -p.height_m, p.colour))
         objs.append(SceneObject("pier", Layer.WATER, rect, faces))
@@ -326,9 +374,7 @@ def _boat(b) -> SceneObject:
     L, B = b.length_m, b.beam_m
     c, s = math.cos(b.heading), math.sin(b.heading)
     R = np.array([[c, -s], [s, c]])
-    local = np.array([[L / 2, 0.0], [L * 0.28, B / 2], [-L * 0.42, B / 2 * 0.96], [-L / 2, B / 2 * 0.85],
-                      [-L / 2, -B / 2 * 0.85], [-L * 0.42, -B / 2 * 0.96], [L * 0.28, -B / 2]])
-    hull = local @ R.T + b.position
+    hull = boat_outline(b)
     fb = b.freeboard_m
     faces = _prism(hull, 0.0, -fb, b.hull_colour, b.deck_colour)
     # a coloured sheer stripe below the gunwale
@@ -391,7 +437,7 @@ def _hazard(scene: Scene, idx: int, h: Hazard, carriers, rng) -> SceneObject:
     elif h.kind is HazardKind.SIGN:
         obj.faces = _sign_faces(h, elev)
     elif h.kind is HazardKind.MOB:
-        ring = _circle(pos, 0.55 * h.size_m / 0.45, 14)
+        ring = _circle(pos, mob_radius_m(h), 14)
         obj.faces = [Face(np.column_stack([ring, np.full(len(ring), -0.01)]), np.array([205.0, 215, 220]),
                           np.array([0.0, 0, -1]), True)]
     # fire: billboards only (billboard_faces)
@@ -400,7 +446,7 @@ def _hazard(scene: Scene, idx: int, h: Hazard, carriers, rng) -> SceneObject:
 
 def _flag_faces(h: Hazard) -> list[Face]:
     pos = np.asarray(h.position, float)
-    r_buoy, h_buoy = 0.38, 0.55
+    r_buoy, h_buoy = _FLAG_BUOY_RADIUS_M, 0.55
     faces = _prism(_circle(pos, r_buoy, 12), 0.0, -h_buoy, h.colour, np.asarray(h.colour) * 1.05)
     # white band around the buoy
     ring = _ccw(_circle(pos, r_buoy + 0.01, 12))

@@ -309,7 +309,10 @@ class _Ctx:
         area = 0.5 * np.sum(poly[:, 0] * np.roll(poly[:, 1], -1) - np.roll(poly[:, 0], -1) * poly[:, 1])
         if abs(area) < 1e-6:
             raise self.err(f"{prefix}{key}", "polygon has zero area")
-        return poly
+        # a crossing outline has no inside for the renderer, the contact model or the sensors
+        from ..geometry.shapes import validate_polygon   # (lookout.geometry reads this package: imported on use)
+
+        return validate_polygon(poly, self.source, f"{prefix}{key}")
 
     def colour(self, m, key, prefix, default):
         if key not in m:
