@@ -109,6 +109,12 @@ class ContactModel:
         self._h = np.array([hx, hy])
         self._corners = np.array([[hx, hy], [-hx, hy], [-hx, -hy], [hx, -hy]])
         self._dd = np.maximum(np.einsum("ij,ij->i", om.edge_d, om.edge_d), 1e-300)
+        # index of each edge's end vertex (the next edge's start, within its polygon): the parity test
+        # must read the same number for a vertex as the end of one edge and the start of the next
+        nxt = np.arange(len(om.edge_a)) + 1
+        ends = np.append(om.edge_starts[1:], len(om.edge_a)) if self._has_poly else np.zeros(0, np.intp)
+        nxt[ends - 1] = om.edge_starts
+        self._next = nxt
 
     # ------------------------------------------------------------ per step
     def distances(self, pose) -> np.ndarray:
@@ -143,7 +149,7 @@ class ContactModel:
                 t2 = (h - V) / D
                 t_in = np.maximum(np.minimum(t1, t2).max(axis=1), 0.0)
                 t_out = np.minimum(np.maximum(t1, t2).min(axis=1), 1.0)
-                y0, y1 = V[:, 1], V[:, 1] + D[:, 1]
+                y0, y1 = V[:, 1], V[self._next, 1]
                 xc = V[:, 0] - y0 / D[:, 1] * D[:, 0]
             crossing = np.logical_or.reduceat(t_in <= t_out, st)
             ray = ((y0 > 0.0) != (y1 > 0.0)) & (xc > 0.0)
@@ -161,6 +167,63 @@ class ContactModel:
             for i in np.flatnonzero(overlap):
                 out[i] = -self.depth(int(i), pose, H)
         return out
+
+    def clearance_many(self, poses, depth: bool = False) -> np.ndarray:
+        """Smallest signed clearance (T,) [m] at each of many poses (T, 3), vectorised over the poses.
+
+        Apart, the exact smallest distance; in overlap, minus the penetration depth with ``depth``
+        (one :meth:`distances` call per overlapping pose), else ``-1e-9`` (only the sign is known).
+        """
+        P = np.atleast_2d(np.asarray(poses, float))
+        T = len(P)
+        om = self.obstacles
+        best = np.full(T, np.inf)
+        over = np.zeros(T, dtype=bool)
+        c, s = np.cos(P[:, 2]), np.sin(P[:, 2])
+        h = self._h
+        for a in range(0, T, 64):                   # chunks keep the (T, 4, E) arrays small
+            sl = slice(a, min(T, a + 64))
+            cc, ss, org = c[sl, None], s[sl, None], P[sl, :2]
+            if self._has_poly:
+                st = om.edge_starts
+                wx = om.edge_a[None, :, 0] - org[:, None, 0]
+                wy = om.edge_a[None, :, 1] - org[:, None, 1]
+                Vx, Vy = cc * wx + ss * wy, -ss * wx + cc * wy             # vertices in {b}: (t, E)
+                Dx = cc * om.edge_d[None, :, 0] + ss * om.edge_d[None, :, 1]
+                Dy = -ss * om.edge_d[None, :, 0] + cc * om.edge_d[None, :, 1]
+                qx, qy = np.maximum(np.abs(Vx) - h[0], 0.0), np.maximum(np.abs(Vy) - h[1], 0.0)
+                dv = np.sqrt(qx * qx + qy * qy)
+                dc = np.full(dv.shape, np.inf)
+                for cx, cy in self._corners:
+                    w0, w1 = cx - Vx, cy - Vy
+                    sp = np.clip((w0 * Dx + w1 * Dy) / self._dd, 0.0, 1.0)
+                    ex, ey = w0 - sp * Dx, w1 - sp * Dy
+                    np.minimum(dc, ex * ex + ey * ey, out=dc)
+                d = np.minimum.reduceat(np.minimum(dv, np.sqrt(dc)), st, axis=1)
+                with np.errstate(divide="ignore", invalid="ignore"):
+                    t1x, t2x = (-h[0] - Vx) / Dx, (h[0] - Vx) / Dx
+                    t1y, t2y = (-h[1] - Vy) / Dy, (h[1] - Vy) / Dy
+                    t_in = np.maximum(np.maximum(np.minimum(t1x, t2x), np.minimum(t1y, t2y)), 0.0)
+                    t_out = np.minimum(np.minimum(np.maximum(t1x, t2x), np.maximum(t1y, t2y)), 1.0)
+                    xc = Vx - Vy / Dy * Dx
+                cross = np.logical_or.reduceat(t_in <= t_out, st, axis=1)
+                ray = ((Vy > 0.0) != (Vy[:, self._next] > 0.0)) & (xc > 0.0)
+                inside = (np.add.reduceat(ray.astype(np.intp), st, axis=1) % 2) == 1
+                ov = cross | inside
+                best[sl] = np.minimum(best[sl], np.where(ov, np.inf, d).min(axis=1))
+                over[sl] |= ov.any(axis=1)
+            if len(om.circle_index):
+                wx = om.circle_centre[None, :, 0] - org[:, None, 0]
+                wy = om.circle_centre[None, :, 1] - org[:, None, 1]
+                qx, qy = np.abs(cc * wx + ss * wy) - h[0], np.abs(-ss * wx + cc * wy) - h[1]
+                ins = (qx < 0) & (qy < 0)
+                sd = np.where(ins, np.maximum(qx, qy), np.hypot(np.maximum(qx, 0.0), np.maximum(qy, 0.0)))
+                cl = sd - om.circle_radius[None]
+                best[sl] = np.minimum(best[sl], np.where(cl < 0, np.inf, cl).min(axis=1))
+                over[sl] |= (cl < 0).any(axis=1)
+        for i in np.flatnonzero(over):
+            best[i] = float(self.distances(P[i]).min()) if depth else -1e-9
+        return best
 
     def clearance(self, pose) -> Clearance:
         """The smallest signed clearance at ``pose`` and its obstacle."""

@@ -85,13 +85,15 @@ def point_edge_distances(points: np.ndarray, a: np.ndarray, d: np.ndarray) -> np
 
 
 def points_in_polygon(points: np.ndarray, a: np.ndarray, d: np.ndarray) -> np.ndarray:
-    """Even-odd containment (P,) bool of points (P, 2) in the polygon with edges ``a``, ``d`` (E, 2).
+    """Even-odd containment (P,) bool of points (P, 2) in the closed polygon with edges ``a``, ``d`` (E, 2).
 
-    Crossing number of a ray in +E from each point; points exactly on an edge may go either way.
+    Crossing number of a ray in +E from each point; points exactly on an edge may go either way. The
+    end of edge k is read as the start of edge k + 1 (the same number), so a ray through a vertex
+    counts once.
     """
     pts = np.asarray(points, float)
     y0 = a[None, :, 1]
-    y1 = (a[:, 1] + d[:, 1])[None, :]
+    y1 = np.roll(a[:, 1], -1)[None, :]
     py = pts[:, None, 1]
     straddle = (y0 > py) != (y1 > py)
     with np.errstate(divide="ignore", invalid="ignore"):

@@ -1,0 +1,334 @@
+"""Candidate maneuvers all around the vessel, gated metrically on the BEV grid, with a ground-truth audit.
+
+Endpoints lie on ``n_bearings`` bearings relative to the heading (every
+``360 / n_bearings`` deg, straight ahead, both beams and astern included) at
+``n_radii`` distances in ``[r_min_m, r_max_m]`` from the vessel's reference
+point. Each endpoint's maneuver is a kinematic leg (:func:`~lookout.bev.gating.leg_track`:
+turn on the spot to the bearing, then straight to the endpoint), and all the
+endpoints of one bearing share the prefix of the leg to ``r_max_m``: one
+gated track per bearing says how far along it the hull plus the margin stays
+in observed free space (its *reach*), and an endpoint survives when its
+distance is within the reach. The survivors are thinned by farthest-point
+thinning on their world endpoints (:func:`lookout.candidates.farthest_point_thinning`)
+to K, numbered 1..K in selection order; 0 stays station keeping.
+
+:func:`audit_against_truth` replays the same legs against the scene's
+polygons (the contact model) and counts the raw endpoints the gate accepted
+although the hull plus the margin would touch an object (must be none) and
+those it rejected although the truth was clear (the false rejects).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Mapping
+
+import numpy as np
+
+from vessel_model.config import ConfigError, as_array, as_float, reject_unknown
+from vessel_model.params import KNOT
+
+from ..candidates import farthest_point_thinning
+from ..geometry.contact import DEFAULT_MARGIN_M, ContactModel
+from ..geometry.hull import HullShape
+from .gating import TrackGate, densify_track, leg_track, wrap_angle
+from .grid import OccupancyGrid
+
+__all__ = ["AroundParams", "around_params", "MetricCandidate", "MetricCandidateSet", "generate_around",
+           "audit_against_truth", "TruthAudit"]
+
+
+@dataclass(frozen=True)
+class AroundParams:
+    """Candidates around the vessel (SI units; the ``_deg`` key of the file is converted).
+
+    Attributes
+    ----------
+    k : int
+        Candidates after thinning, 1..20.
+    r_min_m, r_max_m : float
+        Endpoint distances from the reference point [m], 0 < r_min <= r_max.
+    n_bearings, n_radii : int
+        Bearings (equally spaced around the vessel, 0 = ahead) and distances per bearing.
+    margin_m : float
+        Clearance of the hull to anything not observed free [m].
+    spacing_m : float
+        Largest disk motion between gated samples [m].
+    turn_rate_rad_s, speed_m_s : float
+        Kinematics of the legs (for the sample times) [rad/s, m/s]; default 1 kn.
+    astern : bool
+        Legs abaft the beam run stern first (no turn of more than 90 deg).
+    min_separation_m : float
+        Minimum distance between thinned endpoints [m] (0: none).
+    """
+
+    k: int = 15
+    r_min_m: float = 8.0
+    r_max_m: float = 35.0
+    n_bearings: int = 72
+    n_radii: int = 4
+    margin_m: float = DEFAULT_MARGIN_M
+    spacing_m: float = 0.2
+    turn_rate_rad_s: float = 0.2
+    speed_m_s: float = 1.0 * KNOT
+    astern: bool = False
+    min_separation_m: float = 0.0
+
+
+_INT_KEYS = {"k": (1, 20), "n_bearings": (4, 720), "n_radii": (1, 50)}
+_FLOAT_KEYS = {"r_min_m": (0.0, 500.0, True), "r_max_m": (0.0, 500.0, True), "margin_m": (0.0, 20.0, False),
+               "spacing_m": (0.0, 2.0, True), "turn_rate_rad_s": (0.0, 2.0, True), "speed_m_s": (0.0, 10.0, True),
+               "min_separation_m": (0.0, 500.0, False)}
+
+
+def around_params(data: Mapping | None, source=None, prefix: str = "perception.candidates.") -> AroundParams:
+    """:class:`AroundParams` from a mapping; a bad value raises :class:`ConfigError` naming the key and range."""
+    if data is None:
+        data = {}
+    if not isinstance(data, Mapping):
+        raise ConfigError(source, prefix.rstrip("."), f"expected a mapping, got {data!r}")
+    reject_unknown(data, set(_INT_KEYS) | set(_FLOAT_KEYS) | {"astern"}, source, prefix)
+    kw = {}
+    for key, (lo, hi) in _INT_KEYS.items():
+        if key in data:
+            v = data[key]
+            if isinstance(v, bool) or not isinstance(v, int) or not lo <= v <= hi:
+                raise ConfigError(source, f"{prefix}{key}", f"expected an integer in [{lo}, {hi}], got {v!r}")
+            kw[key] = v
+    for key, (lo, hi, open_lo) in _FLOAT_KEYS.items():
+        if key in data:
+            v = as_float(data[key], f"{prefix}{key}", source)
+            if (v <= lo if open_lo else v < lo) or v > hi:
+                raise ConfigError(source, f"{prefix}{key}",
+                                  f"expected a number in {'(' if open_lo else '['}{lo:g}, {hi:g}], got {data[key]!r}")
+            kw[key] = v
+    if "astern" in data:
+        if not isinstance(data["astern"], bool):
+            raise ConfigError(source, f"{prefix}astern", f"expected true or false, got {data['astern']!r}")
+        kw["astern"] = data["astern"]
+    p = AroundParams(**kw)
+    if p.r_min_m > p.r_max_m:
+        raise ConfigError(source, f"{prefix}r_min_m", f"expected r_min_m <= r_max_m = {p.r_max_m:g}, got {p.r_min_m:g}")
+    return p
+
+
+@dataclass(frozen=True)
+class MetricCandidate:
+    """One gated maneuver in {n}.
+
+    Attributes
+    ----------
+    id : int
+        1..K (thinning order).
+    endpoint_n : ndarray, shape (2,)
+        Endpoint [N, E] [m].
+    bearing_rad : float
+        Bearing of the endpoint from the start, relative to the start heading (+ to starboard) [rad].
+    length_m : float
+        Distance from the start to the endpoint [m].
+    poses : ndarray, shape (T, 3)
+        The gated track (turn, then the leg) [N, E, psi].
+    t_s : ndarray, shape (T,)
+        Time of every pose from the start [s].
+    min_clearance_m : float
+        Smallest free clearance along the track (a lower bound) [m].
+    """
+
+    id: int
+    endpoint_n: np.ndarray
+    bearing_rad: float
+    length_m: float
+    poses: np.ndarray
+    t_s: np.ndarray
+    min_clearance_m: float
+
+    def endpoint_body(self, pose) -> np.ndarray:
+        """Endpoint in {b} of ``pose`` [m]."""
+        c, s = math.cos(pose[2]), math.sin(pose[2])
+        d = self.endpoint_n - np.asarray(pose[:2], float)
+        return np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1]])
+
+
+@dataclass(frozen=True)
+class MetricCandidateSet:
+    """The candidates of one decision and what the gate saw.
+
+    Attributes
+    ----------
+    candidates : tuple of MetricCandidate
+    pose : ndarray, shape (3,)
+        Start pose [N, E, psi].
+    station_clear : bool
+        Station keeping (the hull plus the margin where it is) is in observed free space.
+    bearings_rad : ndarray, shape (n_bearings,)
+        Bearings relative to the heading [rad].
+    radii_m : ndarray, shape (n_radii,)
+    reach_m : ndarray, shape (n_bearings,)
+        How far along each bearing the gate lets the vessel go [m] (-1: not even the turn).
+    accepted : ndarray, shape (n_bearings, n_radii), bool
+        The raw endpoints that survived the gate.
+    params : AroundParams
+    """
+
+    candidates: tuple
+    pose: np.ndarray
+    station_clear: bool
+    bearings_rad: np.ndarray
+    radii_m: np.ndarray
+    reach_m: np.ndarray
+    accepted: np.ndarray
+    params: AroundParams = field(default_factory=AroundParams)
+
+    @property
+    def K(self) -> int:
+        return len(self.candidates)
+
+    def get(self, cid: int) -> MetricCandidate:
+        for c in self.candidates:
+            if c.id == cid:
+                return c
+        raise KeyError(f"no candidate with id {cid} (ids are {[c.id for c in self.candidates]})")
+
+
+def _bearing_legs(pose, params: AroundParams, hull: HullShape):
+    """Dense legs to r_max for every bearing: poses (concatenated), owner bearing, along-leg distance, times."""
+    n = params.n_bearings
+    bearings = wrap_angle(np.arange(n) * (2 * math.pi / n))
+    chunks, owner, along, times = [], [], [], []
+    for j, b in enumerate(bearings):
+        end = pose[:2] + params.r_max_m * np.array([math.cos(pose[2] + b), math.sin(pose[2] + b)])
+        key, tk = leg_track(pose, end, params.turn_rate_rad_s, params.speed_m_s, params.astern)
+        dense = densify_track(key[:3], hull, params.spacing_m)
+        s = np.hypot(dense[:, 0] - pose[0], dense[:, 1] - pose[1])
+        t_turn = tk[1]
+        # during the turn the position stays; the time of a turn sample is its share of the heading change
+        dpsi = abs(float(key[1, 2] - key[0, 2]))
+        frac = np.where(dpsi > 0, np.abs(dense[:, 2] - pose[2]) / max(dpsi, 1e-12), 1.0)
+        t = np.where(s <= 1e-9, np.clip(frac, 0, 1) * t_turn, t_turn + s / params.speed_m_s)
+        chunks.append(dense)
+        owner.append(np.full(len(dense), j))
+        along.append(s)
+        times.append(t)
+    return bearings, np.concatenate(chunks), np.concatenate(owner), np.concatenate(along), np.concatenate(times)
+
+
+def generate_around(grid: OccupancyGrid, hull: HullShape, pose, params: AroundParams | None = None
+                    ) -> MetricCandidateSet:
+    """Gate endpoints all around the vessel on ``grid`` and thin the survivors to K (module docstring).
+
+    Parameters
+    ----------
+    grid : OccupancyGrid
+        The fused BEV (read, not changed).
+    hull : HullShape
+    pose : array_like, shape (3,)
+        Where the maneuvers start [N, E, psi] (the vessel's pose, or its predicted turn-in point).
+    params : AroundParams, optional
+    """
+    params = params or AroundParams()
+    pose = as_array(pose, "pose", (3,), "generate_around")
+    gate = TrackGate(grid, hull, params.margin_m, params.spacing_m)
+    station = gate.check(pose[None], dense=True)
+    bearings, P, owner, along, times = _bearing_legs(pose, params, hull)
+    cl, _ = gate.clearance(P, dense=True)
+    ok = cl >= gate.required_m
+    radii = np.linspace(params.r_min_m, params.r_max_m, params.n_radii)
+    n = params.n_bearings
+    reach = np.full(n, -1.0)
+    starts = np.searchsorted(owner, np.arange(n))
+    ends = np.append(starts[1:], len(owner))
+    for j in range(n):
+        okj = ok[starts[j]:ends[j]]
+        bad = np.flatnonzero(~okj)
+        if len(bad) == 0:
+            reach[j] = params.r_max_m + 1e-9
+        elif bad[0] > 0:
+            reach[j] = float(along[starts[j] + bad[0] - 1])
+    accepted = (radii[None, :] <= reach[:, None] + 1e-9) & station.clear
+    jj, ii = np.nonzero(accepted)
+    ends_n = pose[:2] + radii[ii, None] * np.column_stack([np.cos(pose[2] + bearings[jj]),
+                                                           np.sin(pose[2] + bearings[jj])])
+    order = farthest_point_thinning(ends_n, params.k, params.min_separation_m)
+    cands = []
+    for cid, o in enumerate(order, start=1):
+        j, i = int(jj[o]), int(ii[o])
+        sl = slice(starts[j], ends[j])
+        keep = along[sl] <= radii[i] + 1e-9
+        poses = np.vstack([P[sl][keep], [[ends_n[o][0], ends_n[o][1], P[sl][keep][-1, 2]]]])
+        t = np.append(times[sl][keep], times[sl][keep][-1] + (radii[i] - along[sl][keep][-1]) / params.speed_m_s)
+        cands.append(MetricCandidate(id=cid, endpoint_n=ends_n[o], bearing_rad=float(bearings[j]),
+                                     length_m=float(radii[i]), poses=poses, t_s=t,
+                                     min_clearance_m=float(cl[sl][keep].min())))
+    return MetricCandidateSet(candidates=tuple(cands), pose=pose, station_clear=bool(station.clear),
+                              bearings_rad=bearings, radii_m=radii, reach_m=reach, accepted=accepted, params=params)
+
+
+@dataclass(frozen=True)
+class TruthAudit:
+    """The gate's verdicts against the scene polygons (one decision).
+
+    Attributes
+    ----------
+    raw : int
+        Raw endpoints (bearings x radii).
+    accepted, truth_clear : int
+        Endpoints the gate accepted; endpoints whose leg keeps the hull plus the margin clear of every
+        object by the polygons.
+    unsafe_accepts : int
+        Accepted although the truth is not clear (the number that must be 0).
+    false_rejects : int
+        Rejected although the truth is clear.
+    false_reject_rate : float or None
+        ``false_rejects / truth_clear`` (None when nothing is truly clear).
+    min_true_clearance_m : float
+        Smallest true clearance along the K thinned candidates' tracks [m] (inf without candidates).
+    nearest_object : str
+        The object of that smallest clearance.
+    """
+
+    raw: int
+    accepted: int
+    truth_clear: int
+    unsafe_accepts: int
+    false_rejects: int
+    false_reject_rate: float | None
+    min_true_clearance_m: float
+    nearest_object: str
+
+    def to_dict(self) -> dict:
+        return {k: (round(v, 4) if isinstance(v, float) and math.isfinite(v) else v)
+                for k, v in self.__dict__.items()}
+
+
+def audit_against_truth(result: MetricCandidateSet, model: ContactModel, hull: HullShape | None = None
+                        ) -> TruthAudit:
+    """Replay the raw legs of ``result`` against the scene polygons (module docstring)."""
+    params = result.params
+    hull = hull or model.hull
+    bearings, P, owner, along, _ = _bearing_legs(result.pose, params, hull)
+    truth = model.clearance_many(P)
+    ok = truth >= params.margin_m
+    n = params.n_bearings
+    reach = np.full(n, -1.0)
+    starts = np.searchsorted(owner, np.arange(n))
+    ends = np.append(starts[1:], len(owner))
+    for j in range(n):
+        bad = np.flatnonzero(~ok[starts[j]:ends[j]])
+        if len(bad) == 0:
+            reach[j] = params.r_max_m + 1e-9
+        elif bad[0] > 0:
+            reach[j] = float(along[starts[j] + bad[0] - 1])
+    true_clear = result.radii_m[None, :] <= reach[:, None] + 1e-9
+    acc = result.accepted
+    min_c, obj = math.inf, ""
+    for c in result.candidates:
+        tc = model.clearance_many(c.poses)
+        k = int(np.argmin(tc))
+        if tc[k] < min_c:
+            min_c = float(tc[k])
+            obj = model.clearance(c.poses[k]).name
+    tcn = int(true_clear.sum())
+    fr = int((true_clear & ~acc).sum())
+    return TruthAudit(raw=int(acc.size), accepted=int(acc.sum()), truth_clear=tcn,
+                      unsafe_accepts=int((acc & ~true_clear).sum()), false_rejects=fr,
+                      false_reject_rate=(fr / tcn) if tcn else None, min_true_clearance_m=min_c, nearest_object=obj)

@@ -1,0 +1,199 @@
+"""The BEV as a closed-loop block: range sensors on their schedules, camera frames, health, the grid.
+
+:class:`BevPerception` owns an :class:`~lookout.bev.grid.OccupancyGrid` and
+any number of :class:`~lookout.sensors.RangeSensor` objects (simulated, or
+replays of recorded data). ``step(t, dt, inputs)`` fires every sensor whose
+next scan is due (``rate_hz``), checks each scan and camera frame
+(:func:`~lookout.sensors.scan_health`, :func:`~lookout.sensors.frame_health`)
+and fuses only what passes; a sensor that stops passing raises one
+``sensor_degraded`` event with the reason (and ``sensor_recovered`` when it
+passes again). The water under the own hull is marked free at every update
+(:meth:`~lookout.bev.grid.OccupancyGrid.update_own_hull`), and the grid
+recentres on the vessel when it comes within ``recentre_margin_m`` of the
+border.
+
+``trusted`` in the output says whether the BEV may be used for gating: at
+least one range sensor healthy and updated within ``stale_s``. When it is
+False the consumer keeps station (nothing is trustworthy).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Mapping
+
+import numpy as np
+
+from vessel_model.config import ConfigError, as_float, reject_unknown
+
+from ..geometry.hull import HullShape
+from ..geometry.obstacles import ObstacleMap
+from ..sensors.config import SensorSuiteConfig, sensor_suite_config
+from ..sensors.health import frame_health, scan_health
+from ..sensors.scan import RangeSensor, SimulatedLidar, SimulatedRadar
+from .grid import GRID_KEYS, GridConfig, OccupancyGrid, grid_config
+
+__all__ = ["BevConfig", "bev_config", "BevPerception"]
+
+
+@dataclass(frozen=True)
+class BevConfig:
+    """Settings of the BEV block.
+
+    Attributes
+    ----------
+    grid : GridConfig
+    sensors : SensorSuiteConfig
+    use_camera : bool
+        Fuse the camera's water mask (when a frame is given).
+    recentre_margin_m : float
+        Recentre the grid when the vessel is closer than this to its border [m].
+    min_valid_share : float
+        A scan with fewer valid rays is not fused (0..1).
+    stale_s : float
+        A range sensor without a fused scan for this long no longer makes the BEV trusted [s].
+    """
+
+    grid: GridConfig = field(default_factory=GridConfig)
+    sensors: SensorSuiteConfig = field(default_factory=SensorSuiteConfig)
+    use_camera: bool = True
+    recentre_margin_m: float = 40.0
+    min_valid_share: float = 0.5
+    stale_s: float = 3.0
+
+
+def bev_config(data: Mapping | None, sensors: Mapping | None = None, source=None,
+               prefix: str = "perception.bev.", sensors_prefix: str = "sensors.", sensor_extra_keys=()) -> BevConfig:
+    """A :class:`BevConfig` from the ``perception.bev`` mapping and the ``sensors`` mapping of a file.
+
+    ``data`` may hold the grid keys (:data:`lookout.bev.grid.GRID_KEYS`) and ``use_camera``,
+    ``recentre_margin_m``, ``min_valid_share``, ``stale_s``.
+    """
+    data = {} if data is None else data
+    if not isinstance(data, Mapping):
+        raise ConfigError(source, prefix.rstrip("."), f"expected a mapping, got {data!r}")
+    own = {"use_camera", "recentre_margin_m", "min_valid_share", "stale_s"}
+    reject_unknown(data, set(GRID_KEYS) | own, source, prefix)
+    grid = grid_config({k: v for k, v in data.items() if k not in own}, source, prefix)
+    kw = {}
+    if "use_camera" in data:
+        if not isinstance(data["use_camera"], bool):
+            raise ConfigError(source, f"{prefix}use_camera", f"expected true or false, got {data['use_camera']!r}")
+        kw["use_camera"] = data["use_camera"]
+    if "recentre_margin_m" in data:
+        v = as_float(data["recentre_margin_m"], f"{prefix}recentre_margin_m", source, min_value=0.0)
+        if v >= grid.size_m / 2:
+            raise ConfigError(source, f"{prefix}recentre_margin_m",
+                              f"expected less than half the grid (size_m / 2 = {grid.size_m / 2:g}), got {v:g}")
+        kw["recentre_margin_m"] = v
+    if "min_valid_share" in data:
+        kw["min_valid_share"] = as_float(data["min_valid_share"], f"{prefix}min_valid_share", source,
+                                         min_value=0.0, max_value=1.0)
+    if "stale_s" in data:
+        kw["stale_s"] = as_float(data["stale_s"], f"{prefix}stale_s", source, positive=True)
+    return BevConfig(grid=grid, sensors=sensor_suite_config(sensors, source, sensors_prefix, sensor_extra_keys), **kw)
+
+
+class BevPerception:
+    """Range sensors + camera -> occupancy grid, as a block (see the module docstring).
+
+    Parameters
+    ----------
+    config : BevConfig
+    hull : HullShape
+    centre_n : array_like, shape (2,)
+        Where the grid starts (the vessel's position).
+    obstacles : ObstacleMap, optional
+        The scene geometry the simulated sensors ray-cast; needed unless ``sensors`` is given.
+    sensors : list of RangeSensor, optional
+        Sensors to use instead of the simulated ones of ``config.sensors`` (e.g. replays).
+    seed : int
+        Seed of the simulated sensors (LiDAR ``seed``, radar ``seed + 1``).
+    """
+
+    def __init__(self, config: BevConfig, hull: HullShape, centre_n, obstacles: ObstacleMap | None = None,
+                 sensors: list | None = None, seed: int = 0):
+        self.config = config
+        self.hull = hull
+        self.grid = OccupancyGrid(config.grid, centre_n)
+        if sensors is None:
+            if obstacles is None:
+                raise ConfigError("BevPerception", "obstacles", "simulated sensors need the scene's obstacles")
+            sensors = []
+            if config.sensors.lidar is not None:
+                sensors.append(SimulatedLidar(config.sensors.lidar, obstacles, seed))
+            if config.sensors.radar is not None:
+                sensors.append(SimulatedRadar(config.sensors.radar, obstacles, seed + 1))
+        for s in sensors:
+            if not isinstance(s, RangeSensor):
+                raise ConfigError("BevPerception", "sensors", f"expected RangeSensor objects, got {type(s).__name__}")
+        self.sensors = list(sensors)
+        self.reset()
+
+    def reset(self) -> None:
+        self._next = {s.name: -math.inf for s in self.sensors}
+        self._last_ok = {s.name: -math.inf for s in self.sensors}
+        self._degraded: dict = {}
+        self.scans_fused = {s.name: 0 for s in self.sensors}
+        self.frames_fused = 0
+
+    def _health_event(self, t, name, ok, reason, events):
+        if not ok and name not in self._degraded:
+            self._degraded[name] = reason
+            events.append({"event": "sensor_degraded", "t_s": float(t), "sensor": name, "reason": reason})
+        elif ok and name in self._degraded:
+            del self._degraded[name]
+            events.append({"event": "sensor_recovered", "t_s": float(t), "sensor": name})
+
+    def step(self, t: float, dt: float, inputs: dict) -> dict:
+        """Fuse what is due at ``t``.
+
+        ``inputs``: ``x`` (state [N, E, psi, ...]) or ``pose``; optionally ``image`` (H, W, 3) uint8,
+        ``water_mask`` (H, W) bool and ``camera`` (:class:`~lookout.camera.Camera`) of a camera frame.
+
+        Returns
+        -------
+        dict
+            ``updated`` (bool), ``scans`` (list of the scans taken, fused or not), ``events``
+            (``sensor_degraded`` / ``sensor_recovered``), ``trusted`` (bool), ``degraded`` (dict
+            sensor -> reason).
+        """
+        pose = np.asarray(inputs["pose"] if "pose" in inputs else inputs["x"], float)[:3]
+        g = self.grid
+        events, scans = [], []
+        g.ensure_inside(pose[:2], self.config.recentre_margin_m)
+        updated = False
+        for s in self.sensors:
+            if t + 1e-9 < self._next[s.name]:
+                continue
+            self._next[s.name] = (t if math.isinf(self._next[s.name]) else self._next[s.name]) + 1.0 / s.rate_hz
+            try:
+                scan = s.scan(t, pose)
+            except LookupError as exc:          # a replay before its first scan
+                self._health_event(t, s.name, False, str(exc), events)
+                continue
+            scans.append(scan)
+            ok, reason = scan_health(scan, self.config.min_valid_share)
+            self._health_event(t, s.name, ok, reason, events)
+            if ok:
+                g.update_scan(scan)
+                self._last_ok[s.name] = t
+                self.scans_fused[s.name] += 1
+                updated = True
+        if self.config.use_camera and inputs.get("water_mask") is not None and inputs.get("camera") is not None:
+            image = inputs.get("image")
+            fh = frame_health(image) if image is not None else None
+            ok = fh is None or fh.usable
+            self._health_event(t, "camera", ok, "" if ok else f"camera: {fh.reason}", events)
+            if ok:
+                g.update_camera(inputs["water_mask"], inputs["camera"], pose)
+                self.frames_fused += 1
+                updated = True
+        if updated:
+            g.update_own_hull(self.hull.outline_world(pose))
+        return {"updated": updated, "scans": scans, "events": events, "trusted": self.trusted(t),
+                "degraded": dict(self._degraded)}
+
+    def trusted(self, t: float) -> bool:
+        """At least one range sensor fused a scan within ``stale_s``."""
+        return any(t - v <= self.config.stale_s for v in self._last_ok.values())

@@ -1,0 +1,217 @@
+"""Metric gating: a predicted track survives only if the swept hull plus a margin stays in observed free space.
+
+A track is a sequence of poses (T, 3) [N, E, psi] in {n} (a straight leg
+from :func:`leg_track`, a turn-to-look primitive, or any prediction such as
+the closed loop's track predictor). The check, per :class:`TrackGate`:
+
+1. the track is resampled so that no cover disk of the hull
+   (:class:`~lookout.geometry.HullShape`) moves more than ``spacing_m``
+   between samples (:meth:`TrackGate.densify`);
+2. the exact distance field of the grid's free cells
+   (:meth:`~lookout.bev.grid.OccupancyGrid.clearance_window`, over the
+   window the track can reach) gives, for every disk centre p in cell c, a
+   lower bound on the distance from p to anything not observed free:
+   ``field(c) - |p - c| - res / sqrt 2`` (the last term: the extent of the
+   non-free cell);
+3. the free clearance of a sample is the smallest bound over its disks less
+   the disk radius; the track is clear when every sample has at least
+   ``margin_m + spacing_m / 2`` (between two samples a disk is within half
+   the spacing of one of them).
+
+Every step of the bound errs on the safe side (the disks hold the hull, the
+cells' extents are subtracted, unknown counts as blocked), so a track that
+passes keeps the hull plus the margin in cells the sensors saw free.
+
+:func:`ground_truth_clearance` gives the same tracks' verdict from the
+scene's polygons (:class:`~lookout.geometry.ContactModel`), to measure the
+false rejects and to check that no accepted track touches an object.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from vessel_model.config import ConfigError, as_array, as_float
+
+from ..geometry.contact import DEFAULT_MARGIN_M, ContactModel
+from ..geometry.hull import HullShape
+from .grid import OccupancyGrid
+
+__all__ = ["TrackGate", "GateVerdict", "densify_track", "leg_track", "turn_track", "ground_truth_clearance", "wrap_angle"]
+
+
+def wrap_angle(a):
+    """Angles wrapped to [-pi, pi)."""
+    return (np.asarray(a, float) + math.pi) % (2 * math.pi) - math.pi
+
+
+@dataclass(frozen=True)
+class GateVerdict:
+    """The result of gating one track.
+
+    Attributes
+    ----------
+    clear : bool
+        Every sample keeps the hull plus the margin in observed free space.
+    first_blocked : int
+        Index (into ``poses``) of the first sample that does not; -1 when clear.
+    min_clearance_m : float
+        Smallest free clearance over the samples [m] (a lower bound; may be negative).
+    poses : ndarray, shape (T, 3)
+        The resampled track.
+    clearance_m : ndarray, shape (T,)
+        Free clearance of every sample [m].
+    """
+
+    clear: bool
+    first_blocked: int
+    min_clearance_m: float
+    poses: np.ndarray
+    clearance_m: np.ndarray
+
+
+class TrackGate:
+    """Tracks against one occupancy grid (which it reads at each call: the latest fused state).
+
+    Parameters
+    ----------
+    grid : OccupancyGrid
+    hull : HullShape
+    margin_m : float
+        Required clearance of the hull to anything not observed free [m], >= 0 (default 1.0).
+    spacing_m : float
+        Largest motion of a cover disk between samples [m], > 0 (default 0.2).
+    """
+
+    def __init__(self, grid: OccupancyGrid, hull: HullShape, margin_m: float = DEFAULT_MARGIN_M,
+                 spacing_m: float = 0.2):
+        self.grid = grid
+        self.hull = hull
+        self.margin_m = as_float(margin_m, "margin_m", "TrackGate", min_value=0.0)
+        self.spacing_m = as_float(spacing_m, "spacing_m", "TrackGate", positive=True)
+
+    @property
+    def required_m(self) -> float:
+        """Free clearance every sample needs [m]: the margin plus half the sample spacing."""
+        return self.margin_m + 0.5 * self.spacing_m
+
+    def densify(self, poses) -> np.ndarray:
+        """The track resampled for this gate's hull and spacing (:func:`densify_track`)."""
+        return densify_track(poses, self.hull, self.spacing_m)
+
+    def clearance(self, poses, dense: bool = False) -> tuple[np.ndarray, np.ndarray]:
+        """Free clearance (T,) [m] of the hull at each sample of the (resampled) track, and the samples.
+
+        ``dense``: the poses are already spaced (skip :meth:`densify`).
+        """
+        p = np.asarray(poses, float) if dense else self.densify(poses)
+        g = self.grid
+        disks = self.hull.disks_world(p)                            # (T, n, 2)
+        reach = self.hull.disk_radius_m + self.required_m + 2 * g.res
+        lo = np.floor(g.to_cell(disks.reshape(-1, 2).min(axis=0) - reach)).astype(int)
+        hi = np.ceil(g.to_cell(disks.reshape(-1, 2).max(axis=0) + reach)).astype(int) + 1
+        field, lo_c = g.clearance_window(lo, hi)
+        q = g.to_cell(disks)                                        # fractional cells
+        cell = np.floor(q).astype(np.intp)
+        r = cell[..., 0] - lo_c[0]
+        c = cell[..., 1] - lo_c[1]
+        inside = (r >= 0) & (r < field.shape[0]) & (c >= 0) & (c < field.shape[1])
+        f = np.zeros(r.shape, np.float32)
+        f[inside] = field[r[inside], c[inside]]
+        off = np.hypot(q[..., 0] - cell[..., 0] - 0.5, q[..., 1] - cell[..., 1] - 0.5) * g.res
+        bound = np.where(inside & (f > 0), f - off - g.res * math.sqrt(0.5), -np.inf)
+        return bound.min(axis=1) - self.hull.disk_radius_m, p
+
+    def check(self, poses, dense: bool = False) -> GateVerdict:
+        """Gate one track (T, 3) [N, E, psi]; see the module docstring."""
+        cl, p = self.clearance(poses, dense)
+        bad = np.flatnonzero(cl < self.required_m)
+        first = int(bad[0]) if len(bad) else -1
+        return GateVerdict(first < 0, first, float(cl.min()) if len(cl) else math.inf, p, cl)
+
+    def track_clear(self, poses) -> bool:
+        """The runtime shield's question: does the hull plus the margin stay in observed free space?"""
+        cl, _ = self.clearance(poses)
+        return bool(len(cl) == 0 or cl.min() >= self.required_m)
+
+
+def densify_track(poses, hull: HullShape, spacing_m: float) -> np.ndarray:
+    """Poses (T', 3) with at most ``spacing_m`` of cover-disk motion between consecutive samples.
+
+    Each segment of ``poses`` (T, 3) [N, E, psi] is split evenly into ``ceil((|dp| + |dpsi| a) / spacing)``
+    parts, ``a`` the largest disk offset from the body origin; headings follow the shorter turn.
+    """
+    p = np.atleast_2d(np.asarray(poses, float))
+    if p.ndim != 2 or p.shape[1] != 3 or not np.all(np.isfinite(p)):
+        raise ConfigError("track", "poses", f"expected finite poses of shape (T, 3), got {p.shape}")
+    if len(p) < 2:
+        return p.copy()
+    arm = float(np.max(np.abs(hull.disk_centres_body_m[:, 0]))) if len(hull.disk_centres_body_m) else 0.0
+    d = np.diff(p, axis=0)
+    d[:, 2] = wrap_angle(d[:, 2])
+    move = np.hypot(d[:, 0], d[:, 1]) + np.abs(d[:, 2]) * arm
+    n = np.maximum(1, np.ceil(move / spacing_m).astype(int))
+    idx = np.repeat(np.arange(len(d)), n)
+    frac = (np.arange(int(n.sum())) - np.repeat(np.cumsum(n) - n, n)) / np.repeat(n, n)
+    out = p[idx] + frac[:, None] * d[idx]
+    return np.vstack([out, p[-1:]])
+
+
+def leg_track(pose0, end_n, turn_rate_rad_s: float = 0.2, speed_m_s: float = 0.5144,
+              astern: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """A kinematic straight leg: turn on the spot to the leg's bearing, then move to ``end_n`` along it.
+
+    Parameters
+    ----------
+    pose0 : array_like, shape (3,)
+        Start pose [N, E, psi] in {n} [m, m, rad].
+    end_n : array_like, shape (2,)
+        Endpoint [N, E] [m].
+    turn_rate_rad_s, speed_m_s : float
+        Yaw rate of the turn [rad/s] and speed along the leg [m/s] (for the times only).
+    astern : bool
+        A leg more than 90 deg off the bow is run stern first (the ferry is double-ended): the turn is
+        to the reciprocal bearing.
+
+    Returns
+    -------
+    poses : ndarray, shape (4, 3)
+        Start, after the turn, the endpoint (heading along the leg), and the endpoint again; dense
+        sampling is :meth:`TrackGate.densify`'s job.
+    t_s : ndarray, shape (4,)
+        Time of each pose from the start [s].
+    """
+    p0 = as_array(pose0, "pose0", (3,), "leg_track")
+    e = as_array(end_n, "end_n", (2,), "leg_track")
+    d = e - p0[:2]
+    dist = float(np.hypot(d[0], d[1]))
+    bearing = math.atan2(d[1], d[0]) if dist > 1e-9 else float(p0[2])
+    if astern and abs(float(wrap_angle(bearing - p0[2]))) > math.pi / 2:
+        bearing = bearing + math.pi
+    dpsi = float(wrap_angle(bearing - p0[2]))
+    psi1 = p0[2] + dpsi
+    t_turn = abs(dpsi) / max(turn_rate_rad_s, 1e-9)
+    t_leg = dist / max(speed_m_s, 1e-9)
+    poses = np.array([p0, [p0[0], p0[1], psi1], [e[0], e[1], psi1], [e[0], e[1], psi1]])
+    return poses, np.array([0.0, t_turn, t_turn + t_leg, t_turn + t_leg])
+
+
+def turn_track(pose0, dpsi_rad: float, ahead_m: float = 0.0) -> np.ndarray:
+    """A turn-to-look primitive: turn on the spot by ``dpsi_rad`` then (optionally) go ``ahead_m`` along the new heading.
+
+    Returns poses (3, 3) [N, E, psi]: the start, after the turn, and the end of the leg.
+    """
+    p0 = as_array(pose0, "pose0", (3,), "turn_track")
+    psi1 = p0[2] + float(dpsi_rad)
+    end = p0[:2] + ahead_m * np.array([math.cos(psi1), math.sin(psi1)])
+    return np.array([p0, [p0[0], p0[1], psi1], [end[0], end[1], psi1]])
+
+
+def ground_truth_clearance(model: ContactModel, poses) -> np.ndarray:
+    """Signed clearance (T,) [m] of the hull to the scene's obstacles at every pose (T, 3) (exact, per pose)."""
+    p = np.atleast_2d(np.asarray(poses, float))
+    if not len(model.obstacles):
+        return np.full(len(p), np.inf)
+    return model.clearance_many(p)
