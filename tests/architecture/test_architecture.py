@@ -16,7 +16,7 @@ import pytest
 from layers import MAX_MODULE_LINES, ROOT, graph, module_cycles, module_lines, private_imports
 
 #: modules over the limit whose split is under way; an entry here must name the module and go soon
-SPLIT_PENDING = {"lookout/scenes/render.py", "allocation/qp.py"}
+SPLIT_PENDING = {"allocation/qp.py"}
 
 
 @pytest.fixture(scope="module")
