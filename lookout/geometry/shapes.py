@@ -10,19 +10,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from vessel_model.config import ConfigError
+from ..scenes.polygons import signed_area, validate_polygon
 
 __all__ = ["signed_area", "ccw", "is_convex", "validate_polygon", "polygon_edges", "point_edge_distances",
            "points_in_polygon", "points_in_convex", "segments_cross", "sample_outline", "circle_outline"]
-
-
-def signed_area(poly: np.ndarray) -> float:
-    """Signed area [m^2] of ``poly`` (n, 2) with the (N, E) axes: positive when N -> E turns clockwise on a map.
-
-    The sign convention only matters relative to :func:`ccw`, which orders a polygon so that this is positive.
-    """
-    p = np.asarray(poly, float)
-    return float(0.5 * np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1]))
 
 
 def ccw(poly: np.ndarray) -> np.ndarray:
@@ -39,31 +30,6 @@ def is_convex(poly: np.ndarray, tol: float = 1e-9) -> bool:
     return bool(np.all(cross >= -tol * max(1.0, float(np.abs(cross).max()))))
 
 
-def validate_polygon(poly, source=None, key: str | None = None, min_area_m2: float = 1e-6) -> np.ndarray:
-    """A checked float copy (n, 2) of a polygon, or a :class:`ConfigError` naming ``source`` and ``key``.
-
-    Checks: numbers of shape (n, 2) with n >= 3, all finite, non-zero area, and a simple outline
-    (no edge crosses or touches another except its neighbours at the shared vertex), tested with shapely.
-    """
-    try:
-        p = np.array(poly, dtype=float)
-    except (TypeError, ValueError):
-        raise ConfigError(source, key, f"expected a polygon [[N, E], ...] of numbers, got {poly!r}") from None
-    if p.ndim != 2 or p.shape[1] != 2 or len(p) < 3:
-        raise ConfigError(source, key, f"expected a polygon of at least 3 [N, E] points, got shape {p.shape}")
-    if not np.all(np.isfinite(p)):
-        raise ConfigError(source, key, "expected finite polygon coordinates (found NaN or inf)")
-    if abs(signed_area(p)) < min_area_m2:
-        raise ConfigError(source, key, "polygon has zero area")
-    import shapely
-
-    ring = shapely.LinearRing(p)
-    if not ring.is_simple:
-        reason = shapely.is_valid_reason(shapely.Polygon(p))      # e.g. "Self-intersection[5 0]"
-        where = reason[reason.find("["):] if "[" in reason else ""
-        raise ConfigError(source, key, f"polygon is self-intersecting{' at ' + where if where else ''}; expected a "
-                                       "simple outline (edges meet only at consecutive vertices)")
-    return p
 
 
 def polygon_edges(poly: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

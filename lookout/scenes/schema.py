@@ -43,6 +43,7 @@ import numpy as np
 from vessel_model.config import ConfigError, as_array, as_float, load_yaml, reject_unknown, require
 
 from ..camera import DEFAULT_CAMERA, Camera
+from .polygons import validate_polygon
 
 __all__ = [
     "HazardKind", "SafeSide", "Colour", "Sky", "Water", "Light", "Haze", "Skyline", "Quay", "Pier",
@@ -304,14 +305,8 @@ class _Ctx:
 
     def polygon(self, m, key, prefix):
         poly = as_array(require(m, key, self.source, prefix), f"{prefix}{key}", (None, 2), self.source)
-        if len(poly) < 3:
-            raise self.err(f"{prefix}{key}", f"expected a polygon of at least 3 [N, E] points, got {len(poly)}")
-        area = 0.5 * np.sum(poly[:, 0] * np.roll(poly[:, 1], -1) - np.roll(poly[:, 0], -1) * poly[:, 1])
-        if abs(area) < 1e-6:
-            raise self.err(f"{prefix}{key}", "polygon has zero area")
-        # a crossing outline has no inside for the renderer, the contact model or the sensors
-        from ..geometry.shapes import validate_polygon   # (lookout.geometry reads this package: imported on use)
-
+        # finite, >= 3 points, non-zero area, not self-intersecting: a crossing outline has no inside for
+        # the renderer, the contact model or the sensors
         return validate_polygon(poly, self.source, f"{prefix}{key}")
 
     def colour(self, m, key, prefix, default):
