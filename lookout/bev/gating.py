@@ -39,7 +39,7 @@ from ..geometry.contact import DEFAULT_MARGIN_M, ContactModel
 from ..geometry.hull import HullShape
 from .grid import OccupancyGrid
 
-__all__ = ["TrackGate", "GateVerdict", "densify_track", "leg_track", "turn_track", "ground_truth_clearance", "wrap_angle"]
+__all__ = ["TrackGate", "GateVerdict", "densify_track", "resample_track", "leg_track", "turn_track", "ground_truth_clearance", "wrap_angle"]
 
 
 def wrap_angle(a):
@@ -91,6 +91,11 @@ class TrackGate:
         self.hull = hull
         self.margin_m = as_float(margin_m, "margin_m", "TrackGate", min_value=0.0)
         self.spacing_m = as_float(spacing_m, "spacing_m", "TrackGate", positive=True)
+        self._dx = hull.disk_centres_body_m[None, :, 0].copy()
+        self._dy = hull.disk_centres_body_m[None, :, 1].copy()
+        self._arm = float(np.max(np.abs(hull.disk_centres_body_m[:, 0]))) if len(hull.disk_centres_body_m) else 0.0
+        self._cell_extent = grid.res * math.sqrt(0.5)
+        self._reach_cells = (hull.disk_radius_m + self.required_m) / grid.res + 2.0
 
     @property
     def required_m(self) -> float:
@@ -99,7 +104,7 @@ class TrackGate:
 
     def densify(self, poses) -> np.ndarray:
         """The track resampled for this gate's hull and spacing (:func:`densify_track`)."""
-        return densify_track(poses, self.hull, self.spacing_m)
+        return resample_track(poses, self._arm, self.spacing_m)
 
     def clearance(self, poses, dense: bool = False) -> tuple[np.ndarray, np.ndarray]:
         """Free clearance (T,) [m] of the hull at each sample of the (resampled) track, and the samples.
@@ -107,21 +112,36 @@ class TrackGate:
         ``dense``: the poses are already spaced (skip :meth:`densify`).
         """
         p = np.asarray(poses, float) if dense else self.densify(poses)
+        if p.ndim != 2 or p.shape[1] != 3:
+            p = np.reshape(p, (-1, 3))
         g = self.grid
-        disks = self.hull.disks_world(p)                            # (T, n, 2)
-        reach = self.hull.disk_radius_m + self.required_m + 2 * g.res
-        lo = np.floor(g.to_cell(disks.reshape(-1, 2).min(axis=0) - reach)).astype(int)
-        hi = np.ceil(g.to_cell(disks.reshape(-1, 2).max(axis=0) + reach)).astype(int) + 1
+        res = g.res
+        # cover-disk centres (T, n) in fractional cells, straight from the poses (hull.disks_world inlined)
+        c, s = np.cos(p[:, 2:3]), np.sin(p[:, 2:3])
+        qn = (p[:, 0:1] + c * self._dx - s * self._dy - g.origin[0]) * (1.0 / res)
+        qe = (p[:, 1:2] + s * self._dx + c * self._dy - g.origin[1]) * (1.0 / res)
+        # the window the disks can reach: their bounding box plus the disk radius, the requirement and 2 cells
+        reach = self._reach_cells
+        lo = (int(math.floor(qn.min() - reach)), int(math.floor(qe.min() - reach)))
+        hi = (int(math.ceil(qn.max() + reach)) + 1, int(math.ceil(qe.max() + reach)) + 1)
         field, lo_c = g.clearance_window(lo, hi)
-        q = g.to_cell(disks)                                        # fractional cells
-        cell = np.floor(q).astype(np.intp)
-        r = cell[..., 0] - lo_c[0]
-        c = cell[..., 1] - lo_c[1]
-        inside = (r >= 0) & (r < field.shape[0]) & (c >= 0) & (c < field.shape[1])
-        f = np.zeros(r.shape, np.float32)
-        f[inside] = field[r[inside], c[inside]]
-        off = np.hypot(q[..., 0] - cell[..., 0] - 0.5, q[..., 1] - cell[..., 1] - 0.5) * g.res
-        bound = np.where(inside & (f > 0), f - off - g.res * math.sqrt(0.5), -np.inf)
+        rn, re_ = np.floor(qn), np.floor(qe)
+        r = rn.astype(np.intp) - lo_c[0]
+        col = re_.astype(np.intp) - lo_c[1]
+        h, w = field.shape
+        if h == 0 or w == 0:
+            return np.full(len(p), -np.inf), p
+        inside = (r >= 0) & (r < h) & (col >= 0) & (col < w)
+        clipped = not inside.all()
+        if clipped:                       # the track leaves the grid: nothing is known there
+            r = np.clip(r, 0, h - 1)
+            col = np.clip(col, 0, w - 1)
+        f = field[r, col]
+        off = np.hypot(qn - rn - 0.5, qe - re_ - 0.5) * res
+        bound = f - off - self._cell_extent
+        bound[f <= 0] = -np.inf
+        if clipped:
+            bound[~inside] = -np.inf
         return bound.min(axis=1) - self.hull.disk_radius_m, p
 
     def check(self, poses, dense: bool = False) -> GateVerdict:
@@ -143,18 +163,33 @@ def densify_track(poses, hull: HullShape, spacing_m: float) -> np.ndarray:
     Each segment of ``poses`` (T, 3) [N, E, psi] is split evenly into ``ceil((|dp| + |dpsi| a) / spacing)``
     parts, ``a`` the largest disk offset from the body origin; headings follow the shorter turn.
     """
-    p = np.atleast_2d(np.asarray(poses, float))
-    if p.ndim != 2 or p.shape[1] != 3 or not np.all(np.isfinite(p)):
+    arm = float(np.max(np.abs(hull.disk_centres_body_m[:, 0]))) if len(hull.disk_centres_body_m) else 0.0
+    return resample_track(poses, arm, spacing_m)
+
+
+def resample_track(poses, arm_m: float, spacing_m: float) -> np.ndarray:
+    """:func:`densify_track` for a body point at most ``arm_m`` from the body origin (the hull's disks)."""
+    p = np.asarray(poses, float)
+    if p.ndim == 1:
+        p = p[None]
+    if p.ndim != 2 or p.shape[1] != 3 or not np.isfinite(p).all():
         raise ConfigError("track", "poses", f"expected finite poses of shape (T, 3), got {p.shape}")
     if len(p) < 2:
         return p.copy()
-    arm = float(np.max(np.abs(hull.disk_centres_body_m[:, 0]))) if len(hull.disk_centres_body_m) else 0.0
-    d = np.diff(p, axis=0)
-    d[:, 2] = wrap_angle(d[:, 2])
-    move = np.hypot(d[:, 0], d[:, 1]) + np.abs(d[:, 2]) * arm
-    n = np.maximum(1, np.ceil(move / spacing_m).astype(int))
+    d = p[1:] - p[:-1]
+    d[:, 2] = (d[:, 2] + math.pi) % (2 * math.pi) - math.pi
+    move = np.hypot(d[:, 0], d[:, 1]) + np.abs(d[:, 2]) * arm_m
+    n = np.ceil(move * (1.0 / spacing_m)).astype(np.intp)
+    np.maximum(n, 1, out=n)
+    if len(d) == 1:
+        k = int(n[0])
+        out = np.empty((k + 1, 3))
+        out[:k] = p[0] + (np.arange(k) * (1.0 / k))[:, None] * d[0]
+        out[k] = p[-1]
+        return out
     idx = np.repeat(np.arange(len(d)), n)
-    frac = (np.arange(int(n.sum())) - np.repeat(np.cumsum(n) - n, n)) / np.repeat(n, n)
+    first = np.cumsum(n) - n
+    frac = (np.arange(int(n.sum())) - first[idx]) / n[idx]
     out = p[idx] + frac[:, None] * d[idx]
     return np.vstack([out, p[-1:]])
 

@@ -383,20 +383,24 @@ class OccupancyGrid:
         cell, and a lower bound otherwise (the grid's border is not free either: outside it nothing is
         known). The last window of each grid version is cached.
         """
-        lo = np.clip(np.asarray(lo, int), 0, self.n)
-        hi = np.clip(np.asarray(hi, int), 0, self.n)
-        key = (self.version, int(lo[0]), int(lo[1]), int(hi[0]), int(hi[1]))
+        n = self.n
+        i0, j0 = min(max(int(lo[0]), 0), n), min(max(int(lo[1]), 0), n)
+        i1, j1 = min(max(int(hi[0]), 0), n), min(max(int(hi[1]), 0), n)
+        key = (self.version, i0, j0, i1, j1)
         if self._field is not None and self._field[0] == key:
-            return self._field[1], lo
-        if np.any(hi <= lo):
-            field = np.zeros((max(0, hi[0] - lo[0]), max(0, hi[1] - lo[1])), np.float32)
+            return self._field[1], self._field[2]
+        lo, hi = (i0, j0), (i1, j1)
+        if i1 <= i0 or j1 <= j0:
+            field = np.zeros((max(0, i1 - i0), max(0, j1 - j0)), np.float32)
         else:
-            free = np.zeros((hi[0] - lo[0] + 2, hi[1] - lo[1] + 2), np.uint8)
-            inner = self.cells[lo[0]:hi[0], lo[1]:hi[1]] < self._free_q
-            free[1:-1, 1:-1] = inner            # the zero frame: cells outside the window are not free
-            field = cv2.distanceTransform(free, cv2.DIST_L2, cv2.DIST_MASK_PRECISE)[1:-1, 1:-1] * np.float32(self.res)
-        self._field = (key, field)
-        return field, lo
+            free = np.zeros((i1 - i0 + 2, j1 - j0 + 2), np.uint8)
+            # the zero frame: cells outside the window are not free
+            np.less(self.cells[i0:i1, j0:j1], self._free_q, out=free[1:-1, 1:-1].view(bool))
+            field = cv2.distanceTransform(free, cv2.DIST_L2, cv2.DIST_MASK_PRECISE)[1:-1, 1:-1]
+            field *= np.float32(self.res)
+        lo_a = np.array(lo)
+        self._field = (key, field, lo_a)
+        return field, lo_a
 
     def clearance_field(self) -> np.ndarray:
         """The distance field of :meth:`clearance_window` over the whole grid, (n, n) float32 [m]."""
