@@ -5,7 +5,7 @@ The JSON form (``candidates.json``) is::
     {"image_size": [w, h], "d_min_px": 40, "station_keeping_id": 0,
      "candidates": [{"id": 1, "endpoint_body_m": [x, y], "endpoint_px": [u, v],
                      "polyline_body_m": [[x, y], ...], "polyline_px": [[u, v], ...],
-                     "min_clearance_px": 57.2}, ...],
+                     "min_clearance_px": 57.2, "min_clearance_m": 3.1}, ...],
      "params": {...generation parameters...}}
 
 ``polyline_px`` holds the projections of the visible part of
@@ -22,7 +22,9 @@ predicted turn-in point, where the vessel is when the decision arrives) and
 turn-to-look primitives add ``heading_change_rad`` (station keeping at the
 anchor with that heading change; their endpoint is the anchor). The set adds
 ``station_track_body_m`` / ``station_track_t_s``: the predicted track of id
-0. Straight candidates have none of these (the paper's set).
+0. Straight candidates have none of these (the paper's set). BEV-gated
+candidates (:meth:`lookout.bev.MetricCandidateSet.to_candidate_set`) add
+``min_clearance_m``, the metric clearance of the swept hull along the track.
 """
 from __future__ import annotations
 
@@ -44,7 +46,7 @@ STATION_KEEPING_ID = 0
 MAX_CANDIDATES = 20
 
 CANDIDATE_KEYS = ("id", "endpoint_body_m", "endpoint_px", "polyline_body_m", "polyline_px", "min_clearance_px",
-                  "first_visible", "anchor_body_m", "track_t_s", "heading_change_rad")
+                  "first_visible", "anchor_body_m", "track_t_s", "heading_change_rad", "min_clearance_m")
 SET_KEYS = ("image_size", "d_min_px", "station_keeping_id", "candidates", "params", "station_track_body_m",
             "station_track_t_s")
 
@@ -78,6 +80,9 @@ class Candidate:
     heading_change_rad : float or None
         Turn-to-look primitive: station keeping with this heading change [rad]
         (its polyline is the track it opens); None for a leg.
+    min_clearance_m : float or None
+        Metric clearance of the swept hull to anything the BEV did not observe free along the
+        track [m] (a lower bound, :class:`lookout.bev.TrackGate`); None for the camera-gated sets.
     """
 
     id: int
@@ -90,6 +95,7 @@ class Candidate:
     anchor_body_m: np.ndarray | None = None
     track_t_s: np.ndarray | None = None
     heading_change_rad: float | None = None
+    min_clearance_m: float | None = None
 
     @property
     def anchor(self) -> np.ndarray:
@@ -123,7 +129,8 @@ class Candidate:
                 "first_visible": int(self.first_visible),
                 **({} if self.anchor_body_m is None else {"anchor_body_m": [float(v) for v in self.anchor_body_m]}),
                 **({} if self.track_t_s is None else {"track_t_s": np.round(self.track_t_s, 3).tolist()}),
-                **({} if self.heading_change_rad is None else {"heading_change_rad": float(self.heading_change_rad)})}
+                **({} if self.heading_change_rad is None else {"heading_change_rad": float(self.heading_change_rad)}),
+                **({} if self.min_clearance_m is None else {"min_clearance_m": round(float(self.min_clearance_m), 4)})}
 
     @classmethod
     def from_dict(cls, d: dict, source="<memory>", index: int = 0) -> "Candidate":
@@ -158,7 +165,9 @@ class Candidate:
                    track_t_s=None if d.get("track_t_s") is None
                    else as_array(d["track_t_s"], f"{key}.track_t_s", (len(poly_b),), source),
                    heading_change_rad=None if d.get("heading_change_rad") is None
-                   else as_float(d["heading_change_rad"], f"{key}.heading_change_rad", source))
+                   else as_float(d["heading_change_rad"], f"{key}.heading_change_rad", source),
+                   min_clearance_m=None if d.get("min_clearance_m") is None
+                   else as_float(d["min_clearance_m"], f"{key}.min_clearance_m", source))
 
 
 @dataclass(frozen=True)

@@ -28,14 +28,19 @@ import numpy as np
 from vessel_model.config import ConfigError, as_array, as_float, reject_unknown
 from vessel_model.params import KNOT
 
-from ..candidates import farthest_point_thinning
+from ..camera import Camera, body_to_world, world_to_body
+from ..candidate_set import Candidate, CandidateSet
+from ..candidates import PredictedTracks, farthest_point_thinning
 from ..geometry.contact import DEFAULT_MARGIN_M, ContactModel
 from ..geometry.hull import HullShape
 from .gating import TrackGate, densify_track, leg_track, wrap_angle
 from .grid import OccupancyGrid
 
 __all__ = ["AroundParams", "around_params", "MetricCandidate", "MetricCandidateSet", "generate_around",
-           "audit_against_truth", "TruthAudit"]
+           "audit_against_truth", "TruthAudit", "gate_predicted", "PredictedVerdicts", "OFF_IMAGE_PX"]
+
+#: The ``endpoint_px`` of a candidate out of the camera's view (drawn nowhere on the overlay).
+OFF_IMAGE_PX = (-10000.0, -10000.0)
 
 
 @dataclass(frozen=True)
@@ -189,6 +194,46 @@ class MetricCandidateSet:
                 return c
         raise KeyError(f"no candidate with id {cid} (ids are {[c.id for c in self.candidates]})")
 
+    def clearances(self) -> dict:
+        """``{id: min_clearance_m}`` of every candidate (the BEV clearance the offline selectors rank by)."""
+        return {c.id: c.min_clearance_m for c in self.candidates}
+
+    def to_candidate_set(self, camera: Camera | None = None, image_size=None) -> CandidateSet:
+        """The set as a :class:`~lookout.candidate_set.CandidateSet` in {b} of the start pose (same ids).
+
+        Every candidate's polyline is its gated track (``track_t_s`` its times, the anchor the start
+        pose), with ``min_clearance_m`` the BEV clearance, so the offline selectors and the oracle read
+        it like a dynamics-aware set. With a ``camera``, the visible tail of each track is projected
+        (``polyline_px``, ``endpoint_px``) for the camera overlay; a candidate whose endpoint is out of
+        view gets no pixels (an empty ``polyline_px`` and an off-image ``endpoint_px``: it is numbered
+        in the BEV image only). ``min_clearance_px`` is 0 (no camera gating).
+        """
+        if camera is not None:
+            size = tuple(int(v) for v in camera.image_size)
+        else:
+            size = tuple(int(v) for v in (image_size or (640, 480)))
+        out = []
+        for c in self.candidates:
+            poly_b = world_to_body(c.poses[:, :2], self.pose)
+            end_px, poly_px, first = np.array(OFF_IMAGE_PX), np.zeros((0, 2)), len(poly_b) - 1
+            if camera is not None:
+                pix, vis = camera.project(poly_b)
+                if vis[-1]:
+                    hidden = np.flatnonzero(~vis)
+                    first = int(hidden[-1]) + 1 if len(hidden) else 0
+                    poly_px, end_px = pix[first:], pix[-1]
+            out.append(Candidate(id=c.id, endpoint_body_m=poly_b[-1], endpoint_px=end_px, polyline_body_m=poly_b,
+                                 polyline_px=poly_px, min_clearance_px=0.0, first_visible=first,
+                                 anchor_body_m=np.zeros(2), track_t_s=np.asarray(c.t_s, float),
+                                 min_clearance_m=c.min_clearance_m))
+        T = max([float(c.t_s[-1]) for c in self.candidates], default=0.0)
+        params = {"model": "bev", "t_anchor_s": 0.0, "k": self.params.k, "r_min_m": self.params.r_min_m,
+                  "r_max_m": self.params.r_max_m, "n_bearings": self.params.n_bearings,
+                  "n_radii": self.params.n_radii, "margin_m": self.params.margin_m,
+                  "station_clear": self.station_clear}
+        return CandidateSet(candidates=tuple(out), image_size=size, d_min_px=0.0, params=params,
+                            station_track_body_m=np.zeros((2, 2)), station_track_t_s=np.array([0.0, max(T, 1.0)]))
+
 
 def _bearing_legs(pose, params: AroundParams, hull: HullShape):
     """Dense legs to r_max for every bearing: poses (concatenated), owner bearing, along-leg distance, times."""
@@ -332,3 +377,64 @@ def audit_against_truth(result: MetricCandidateSet, model: ContactModel, hull: H
     return TruthAudit(raw=int(acc.size), accepted=int(acc.sum()), truth_clear=tcn,
                       unsafe_accepts=int((acc & ~true_clear).sum()), false_rejects=fr,
                       false_reject_rate=(fr / tcn) if tcn else None, min_true_clearance_m=min_c, nearest_object=obj)
+
+
+@dataclass(frozen=True)
+class PredictedVerdicts:
+    """The gate's verdicts on predicted tracks (one per endpoint of a :class:`~lookout.candidates.PredictedTracks`).
+
+    Attributes
+    ----------
+    clear : ndarray, shape (n,), bool
+        The track keeps the hull plus the margin in observed free space over its whole horizon.
+    min_clearance_m : ndarray, shape (n,)
+        Smallest free clearance along each track [m] (a lower bound).
+    station_clear : bool
+        The station-keeping track (id 0) is clear.
+    station_clearance_m : float
+    """
+
+    clear: np.ndarray
+    min_clearance_m: np.ndarray
+    station_clear: bool
+    station_clearance_m: float
+
+
+def gate_predicted(gate: TrackGate, pose, tracks: PredictedTracks) -> PredictedVerdicts:
+    """Gate dynamics-aware predicted tracks (braking, turn-in and leg as the vessel model predicts them).
+
+    Parameters
+    ----------
+    gate : TrackGate
+        The gate on the latest grid.
+    pose : array_like, shape (3,)
+        The frame pose [N, E, psi] the tracks are relative to.
+    tracks : PredictedTracks
+        Positions in {b} of ``pose`` (n, T, 2) and headings relative to its heading (n, T), or None
+        (then each sample's heading is the direction of motion, the start heading while at rest).
+    """
+    pose = as_array(pose, "pose", (3,), "gate_predicted")
+
+    def world(track_b, heading_rel):
+        pts = body_to_world(track_b, pose)
+        if heading_rel is None:
+            d = np.diff(pts, axis=0)
+            moving = np.hypot(d[:, 0], d[:, 1]) > 1e-6
+            psi = np.full(len(pts), pose[2])
+            ang = np.arctan2(d[:, 1], d[:, 0])
+            for i in range(1, len(pts)):
+                psi[i] = ang[i - 1] if moving[i - 1] else psi[i - 1]
+        else:
+            psi = pose[2] + np.asarray(heading_rel, float)
+        return np.column_stack([pts, psi])
+
+    tb = np.asarray(tracks.tracks_body_m, float)
+    hd = None if tracks.headings_rad is None else np.asarray(tracks.headings_rad, float)
+    clear = np.zeros(len(tb), bool)
+    mins = np.full(len(tb), -np.inf)
+    for i in range(len(tb)):
+        v = gate.check(world(tb[i], None if hd is None else hd[i]))
+        clear[i], mins[i] = v.clear, v.min_clearance_m
+    st = gate.check(world(np.asarray(tracks.station_body_m, float), None))
+    return PredictedVerdicts(clear=clear, min_clearance_m=mins, station_clear=st.clear,
+                             station_clearance_m=st.min_clearance_m)

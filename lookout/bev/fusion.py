@@ -12,9 +12,12 @@ passes again). The water under the own hull is marked free at every update
 recentres on the vessel when it comes within ``recentre_margin_m`` of the
 border.
 
-``trusted`` in the output says whether the BEV may be used for gating: at
-least one range sensor healthy and updated within ``stale_s``. When it is
-False the consumer keeps station (nothing is trustworthy).
+``trust`` in the output (:class:`SensorTrust`) says which sensors the BEV
+may rely on now: a sensor is trusted when its last check passed and it fused
+within ``stale_s``. The gating may use the grid when at least one source is
+trusted (a range sensor, or the camera when ``camera_alone`` allows it);
+otherwise ``station_keeping_only`` is True and the consumer keeps station
+(nothing is trustworthy), recording the reasons.
 """
 from __future__ import annotations
 
@@ -33,7 +36,48 @@ from ..sensors.health import frame_health, scan_health
 from ..sensors.scan import RangeSensor, SimulatedLidar, SimulatedRadar
 from .grid import GRID_KEYS, GridConfig, OccupancyGrid, grid_config
 
-__all__ = ["BevConfig", "bev_config", "BevPerception"]
+__all__ = ["BevConfig", "bev_config", "BevPerception", "SensorTrust"]
+
+
+@dataclass(frozen=True)
+class SensorTrust:
+    """Which sensors the BEV relies on at one time (the supervisor's input for degraded modes).
+
+    Attributes
+    ----------
+    t_s : float
+        Time of the verdict [s].
+    trusted : tuple of str
+        Sensors whose last check passed and that fused within ``stale_s`` (``lidar``, ``radar``, ``camera``).
+    degraded : dict
+        Sensor -> reason of its last failed check (``"camera: dark"``, ``"lidar: 12% valid rays (< 50%)"``).
+    stale : tuple of str
+        Sensors without a degraded verdict that have not fused within ``stale_s`` (or never).
+    range_trusted : bool
+        At least one range sensor (LiDAR, radar) is trusted.
+    station_keeping_only : bool
+        Nothing the gating may use is trusted: only station keeping may be offered.
+    """
+
+    t_s: float
+    trusted: tuple
+    degraded: dict
+    stale: tuple
+    range_trusted: bool
+    station_keeping_only: bool
+
+    @property
+    def reason(self) -> str:
+        """One line for an event: why the BEV is (not) usable."""
+        if not self.station_keeping_only:
+            return "trusted: " + ", ".join(self.trusted)
+        parts = [self.degraded[k] for k in sorted(self.degraded)] + [f"{k}: no data" for k in self.stale]
+        return "no trustworthy sensor (" + ("; ".join(parts) or "no sensors") + ")"
+
+    def to_dict(self) -> dict:
+        return {"t_s": self.t_s, "trusted": list(self.trusted), "degraded": dict(self.degraded),
+                "stale": list(self.stale), "range_trusted": self.range_trusted,
+                "station_keeping_only": self.station_keeping_only}
 
 
 @dataclass(frozen=True)
@@ -51,7 +95,12 @@ class BevConfig:
     min_valid_share : float
         A scan with fewer valid rays is not fused (0..1).
     stale_s : float
-        A range sensor without a fused scan for this long no longer makes the BEV trusted [s].
+        A sensor without a fused scan or frame for this long is no longer trusted [s].
+    camera_alone : bool
+        The camera alone (no range sensor trusted) may make the BEV usable for gating. Off by default:
+        the segmenter's errors (dark quay walls labelled water) are what the range sensors guard against.
+    max_echoes_per_bearing : float
+        A radar sweep with more echoes per bearing is clutter and not fused (:func:`~lookout.sensors.scan_health`).
     """
 
     grid: GridConfig = field(default_factory=GridConfig)
@@ -60,6 +109,8 @@ class BevConfig:
     recentre_margin_m: float = 40.0
     min_valid_share: float = 0.5
     stale_s: float = 3.0
+    camera_alone: bool = False
+    max_echoes_per_bearing: float = 2.0
 
 
 def bev_config(data: Mapping | None, sensors: Mapping | None = None, source=None,
@@ -67,19 +118,21 @@ def bev_config(data: Mapping | None, sensors: Mapping | None = None, source=None
     """A :class:`BevConfig` from the ``perception.bev`` mapping and the ``sensors`` mapping of a file.
 
     ``data`` may hold the grid keys (:data:`lookout.bev.grid.GRID_KEYS`) and ``use_camera``,
-    ``recentre_margin_m``, ``min_valid_share``, ``stale_s``.
+    ``camera_alone``, ``recentre_margin_m``, ``min_valid_share`` (0..1), ``stale_s`` (> 0).
     """
     data = {} if data is None else data
     if not isinstance(data, Mapping):
         raise ConfigError(source, prefix.rstrip("."), f"expected a mapping, got {data!r}")
-    own = {"use_camera", "recentre_margin_m", "min_valid_share", "stale_s"}
+    own = {"use_camera", "recentre_margin_m", "min_valid_share", "stale_s", "camera_alone",
+           "max_echoes_per_bearing"}
     reject_unknown(data, set(GRID_KEYS) | own, source, prefix)
     grid = grid_config({k: v for k, v in data.items() if k not in own}, source, prefix)
     kw = {}
-    if "use_camera" in data:
-        if not isinstance(data["use_camera"], bool):
-            raise ConfigError(source, f"{prefix}use_camera", f"expected true or false, got {data['use_camera']!r}")
-        kw["use_camera"] = data["use_camera"]
+    for key in ("use_camera", "camera_alone"):
+        if key in data:
+            if not isinstance(data[key], bool):
+                raise ConfigError(source, f"{prefix}{key}", f"expected true or false, got {data[key]!r}")
+            kw[key] = data[key]
     if "recentre_margin_m" in data:
         v = as_float(data["recentre_margin_m"], f"{prefix}recentre_margin_m", source, min_value=0.0)
         if v >= grid.size_m / 2:
@@ -89,6 +142,9 @@ def bev_config(data: Mapping | None, sensors: Mapping | None = None, source=None
     if "min_valid_share" in data:
         kw["min_valid_share"] = as_float(data["min_valid_share"], f"{prefix}min_valid_share", source,
                                          min_value=0.0, max_value=1.0)
+    if "max_echoes_per_bearing" in data:
+        kw["max_echoes_per_bearing"] = as_float(data["max_echoes_per_bearing"], f"{prefix}max_echoes_per_bearing",
+                                                source, positive=True)
     if "stale_s" in data:
         kw["stale_s"] = as_float(data["stale_s"], f"{prefix}stale_s", source, positive=True)
     return BevConfig(grid=grid, sensors=sensor_suite_config(sensors, source, sensors_prefix, sensor_extra_keys), **kw)
@@ -133,6 +189,7 @@ class BevPerception:
     def reset(self) -> None:
         self._next = {s.name: -math.inf for s in self.sensors}
         self._last_ok = {s.name: -math.inf for s in self.sensors}
+        self._last_ok["camera"] = -math.inf
         self._degraded: dict = {}
         self.scans_fused = {s.name: 0 for s in self.sensors}
         self.frames_fused = 0
@@ -155,8 +212,8 @@ class BevPerception:
         -------
         dict
             ``updated`` (bool), ``scans`` (list of the scans taken, fused or not), ``events``
-            (``sensor_degraded`` / ``sensor_recovered``), ``trusted`` (bool), ``degraded`` (dict
-            sensor -> reason).
+            (``sensor_degraded`` / ``sensor_recovered``), ``trust`` (:class:`SensorTrust`), ``trusted``
+            (bool: ``not trust.station_keeping_only``), ``degraded`` (dict sensor -> reason).
         """
         pose = np.asarray(inputs["pose"] if "pose" in inputs else inputs["x"], float)[:3]
         g = self.grid
@@ -173,7 +230,7 @@ class BevPerception:
                 self._health_event(t, s.name, False, str(exc), events)
                 continue
             scans.append(scan)
-            ok, reason = scan_health(scan, self.config.min_valid_share)
+            ok, reason = scan_health(scan, self.config.min_valid_share, self.config.max_echoes_per_bearing)
             self._health_event(t, s.name, ok, reason, events)
             if ok:
                 g.update_scan(scan)
@@ -187,13 +244,26 @@ class BevPerception:
             self._health_event(t, "camera", ok, "" if ok else f"camera: {fh.reason}", events)
             if ok:
                 g.update_camera(inputs["water_mask"], inputs["camera"], pose)
+                self._last_ok["camera"] = t
                 self.frames_fused += 1
                 updated = True
         if updated:
             g.update_own_hull(self.hull.outline_world(pose))
-        return {"updated": updated, "scans": scans, "events": events, "trusted": self.trusted(t),
-                "degraded": dict(self._degraded)}
+        trust = self.trust(t)
+        return {"updated": updated, "scans": scans, "events": events, "trusted": not trust.station_keeping_only,
+                "trust": trust, "degraded": dict(self._degraded)}
+
+    def trust(self, t: float) -> SensorTrust:
+        """The :class:`SensorTrust` verdict at ``t`` (module docstring)."""
+        stale_s = self.config.stale_s
+        names = [s.name for s in self.sensors] + (["camera"] if self.config.use_camera else [])
+        fresh = tuple(n for n in names if n not in self._degraded and t - self._last_ok.get(n, -math.inf) <= stale_s)
+        stale = tuple(n for n in names if n not in self._degraded and n not in fresh)
+        ranged = any(n != "camera" for n in fresh)
+        usable = ranged or ("camera" in fresh and self.config.camera_alone)
+        return SensorTrust(t_s=float(t), trusted=fresh, degraded=dict(self._degraded), stale=stale,
+                           range_trusted=ranged, station_keeping_only=not usable)
 
     def trusted(self, t: float) -> bool:
-        """At least one range sensor fused a scan within ``stale_s``."""
-        return any(t - v <= self.config.stale_s for v in self._last_ok.values())
+        """The grid may be used for gating at ``t`` (``not trust(t).station_keeping_only``)."""
+        return not self.trust(t).station_keeping_only

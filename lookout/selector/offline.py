@@ -12,7 +12,9 @@ name                choice
 ``keep-course``     smallest |bearing| of the endpoint from the anchor
 ``keep-starboard``  largest bearing (most to starboard, bearing > 0 starboard)
 ``forward``         largest endpoint x in {b}
-``clearance``       largest minimum clearance along the path [px]
+``clearance``       largest minimum clearance along the path: the BEV's
+                    metric clearance [m] when every candidate has one
+                    (``min_clearance_m``), else the camera's [px]
 ``oracle``          largest standoff from the known hazards (the nearest one
                     counts) ``horizon_s`` = 30 s into the maneuver at 1 kn,
                     0 included (station keeping stays at the anchor);
@@ -94,6 +96,8 @@ class Clearance(OfflineSelector):
     name = "clearance"
 
     def choose(self, candidates):
+        if all(c.min_clearance_m is not None for c in candidates):
+            return _argbest(candidates, lambda c: float(c.min_clearance_m))
         return _argbest(candidates, lambda c: float(c.min_clearance_px))
 
 

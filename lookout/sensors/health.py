@@ -3,7 +3,7 @@
 The BEV fuses only what passes: a camera frame that is black (a failed
 camera or cable), too dark (night without light) or without contrast (thick
 fog, a wet lens) adds no free space; a scan with too few valid rays (LiDAR
-dropout, a radar in heavy clutter) adds none either. The consumer decides
+dropout, a radar in heavy sea clutter) adds none either. The consumer decides
 what to do (fuse the other sensors, or keep station when nothing remains)
 and records an event with the reason.
 
@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .scan import Scan
+from .scan import Scan, SensorKind
 
 __all__ = ["FrameHealth", "frame_health", "scan_health"]
 
@@ -57,9 +57,20 @@ def frame_health(image, black_luma: float = 12.0, dark_luma: float = 35.0, min_c
     return FrameHealth(True, "", p99, med, contrast)
 
 
-def scan_health(scan: Scan, min_valid_share: float = 0.5) -> tuple[bool, str]:
-    """``(ok, reason)``: a scan is trusted when at least ``min_valid_share`` of its rays are valid."""
+def scan_health(scan: Scan, min_valid_share: float = 0.5, max_echoes_per_bearing: float = 2.0) -> tuple[bool, str]:
+    """``(ok, reason)``: is a scan trustworthy?
+
+    A scan is trusted when at least ``min_valid_share`` of its rays are valid (a return or a clear
+    "no return"; LiDAR dropout and a radar blinded close in fail this) and, for a radar sweep, when it
+    holds at most ``max_echoes_per_bearing`` echoes per bearing on average: a target gives one echo per
+    bearing (the first; what lies behind is in its shadow), so many more is sea clutter (or rain) that
+    the sweep cannot tell from targets.
+    """
     share = scan.valid_share()
     if share < min_valid_share:
         return False, f"{scan.kind.value}: {share:.0%} valid rays (< {min_valid_share:.0%})"
+    if scan.kind is SensorKind.RADAR and scan.n:
+        per = len(scan.echo_ray) / scan.n
+        if per > max_echoes_per_bearing:
+            return False, f"radar: clutter, {per:.1f} echoes per bearing (> {max_echoes_per_bearing:g})"
     return True, ""
