@@ -16,6 +16,7 @@ import numpy as np
 from vessel_model.config import as_array
 
 from ..camera import Camera, body_to_world, world_to_body
+from .conditions import frame_noise
 from .geometry import Layer, billboard_faces, build_objects
 from .ordering import FootprintSet, draw_order
 from .raster import (LUT_N, LUT_STEP_DEG, MAX_PX, NEAR, SHIFT, camera_geometry, clip_near, remap_wrapped,
@@ -263,6 +264,8 @@ class SceneRenderer:
             water_region = cv2.remap(water_region.astype(np.uint8), mx, my, cv2.INTER_NEAREST,
                                      borderMode=cv2.BORDER_REPLICATE).astype(bool)
             bboxes = None
+        if sc.conditions.noise_std > 0:       # a night frame: the camera's high-gain sensor noise
+            frame_noise(img, sc.conditions.noise_std, sc.seed, pose)
         free = labels == 0
         water_mask = water_region & free
         sky_mask = ~water_region & free

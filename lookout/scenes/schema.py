@@ -18,6 +18,8 @@ Top-level keys (see ``docs/scenes.md`` for the full reference)::
     water: {colour: [r,g,b], ripple_amplitude: 0.12, ripple_scale_m: 1.5, ripple_heading_deg: 0, reflections: 0.35}
     light: {sun_elevation_deg: 35, sun_azimuth_deg: 200, brightness: 1.0, ambient: 0.45}
     haze: {colour: [r,g,b], visibility_m: 1500}
+    weather: {fog_visibility_m: 40}     # optional fog (lookout.scenes.conditions)
+    lighting: day                       # day | dusk | night
     skyline: {distance_m: 700, height_m: 25, colour: [r,g,b]}   # optional distant hills
     quays:     [{polygon: [[N,E],...], height_m: 1.6, colour: ..., wall_colour: ...}]
     piers:     [{start: [N,E], end: [N,E], width_m: 3, height_m: 1.0, colour: ...}]
@@ -43,24 +45,15 @@ import numpy as np
 from vessel_model.config import ConfigError, as_array, as_float, load_yaml, reject_unknown, require
 
 from ..camera import DEFAULT_CAMERA, Camera
+from .colours import PALETTE, Colour, parse_colour
+from .conditions import Conditions, apply_conditions, conditions_from
 from .polygons import validate_polygon
 
 __all__ = [
     "HazardKind", "SafeSide", "Colour", "Sky", "Water", "Light", "Haze", "Skyline", "Quay", "Pier",
     "Building", "Boat", "Buoy", "Hazard", "GroundTruth", "Scene", "load_scene", "scene_from_dict",
-    "PALETTE", "HAZARD_KINDS",
+    "PALETTE", "HAZARD_KINDS", "parse_colour",
 ]
-
-PALETTE = {
-    "white": (240, 240, 236), "black": (25, 25, 28), "grey": (128, 128, 128), "gray": (128, 128, 128),
-    "dark_grey": (70, 72, 76), "light_grey": (190, 190, 186), "red": (196, 36, 32), "dark_red": (120, 28, 26),
-    "orange": (245, 120, 20), "yellow": (240, 200, 30), "green": (40, 120, 60), "dark_green": (40, 70, 45),
-    "blue": (30, 70, 170), "navy": (25, 35, 80), "light_blue": (120, 170, 220), "brown": (110, 75, 45),
-    "beige": (205, 190, 160), "ochre": (200, 150, 60), "teal": (30, 110, 120), "concrete": (150, 148, 140),
-    "asphalt": (85, 86, 88), "wood": (140, 105, 70), "rust": (150, 70, 40), "alpha_blue": (20, 60, 170),
-}
-
-Colour = tuple  # (r, g, b) floats 0..255
 
 
 class HazardKind(str, Enum):
@@ -223,7 +216,9 @@ class GroundTruth:
 class Scene:
     """A loaded scene (immutable; compared and hashed by identity so renderers can cache it).
 
-    ``pose`` is the default vessel pose [N, E, psi] with psi in radians.
+    ``pose`` is the default vessel pose [N, E, psi] with psi in radians. ``conditions`` are the weather
+    and lighting (:mod:`lookout.scenes.conditions`), already folded into ``sky``, ``light``, ``haze`` and
+    ``water``; ``clear_day`` keeps the values of the file without them.
     """
 
     name: str
@@ -244,6 +239,8 @@ class Scene:
     hazards: tuple = ()
     ground_truth: GroundTruth = field(default_factory=GroundTruth)
     source: str = "<memory>"
+    conditions: Conditions = field(default_factory=Conditions)
+    clear_day: "Scene | None" = None        # the scene before its conditions (None: they are a clear day)
 
     def hazard_positions(self) -> np.ndarray:
         """World positions (n_hazards, 2) [m] of the hazards, in file order."""
@@ -332,26 +329,8 @@ class _Ctx:
         return v
 
 
-def parse_colour(value, key="colour", source=None) -> Colour:
-    """An RGB colour from ``[r, g, b]`` (0..255), ``"#rrggbb"`` or a :data:`PALETTE` name."""
-    if isinstance(value, str):
-        s = value.strip().lower()
-        if s in PALETTE:
-            return tuple(float(c) for c in PALETTE[s])
-        if s.startswith("#") and len(s) == 7:
-            try:
-                return tuple(float(int(s[i:i + 2], 16)) for i in (1, 3, 5))
-            except ValueError:
-                pass
-        raise ConfigError(source, key, f"unknown colour {value!r}; expected [r, g, b], '#rrggbb' or one of {sorted(PALETTE)}")
-    arr = as_array(value, key, (3,), source)
-    if np.any(arr < 0) or np.any(arr > 255):
-        raise ConfigError(source, key, f"expected colour components in 0..255, got {value!r}")
-    return tuple(float(c) for c in arr)
-
-
 _TOP_KEYS = {"name", "description", "seed", "camera", "pose", "sky", "water", "light", "haze", "skyline",
-             "quays", "piers", "buildings", "boats", "buoys", "hazards", "ground_truth"}
+             "quays", "piers", "buildings", "boats", "buoys", "hazards", "ground_truth", "weather", "lighting"}
 
 
 def load_scene(path) -> Scene:
@@ -518,10 +497,12 @@ def scene_from_dict(data: Mapping[str, Any], source: str = "<memory>", base_dir=
         gt = GroundTruth(safe_side=side, avoid_radius_m=avoid, notes=c.text(m, "notes", "ground_truth."))
 
     description = c.text(data, "description", "", "")
-    return Scene(name=name, pose=pose, camera=camera, description=description, seed=seed, sky=sky, water=water,
+    scene = Scene(name=name, pose=pose, camera=camera, description=description, seed=seed, sky=sky, water=water,
                  light=light, haze=haze, skyline=skyline, quays=tuple(quays), piers=tuple(piers),
                  buildings=tuple(buildings), boats=tuple(boats), buoys=tuple(buoys), hazards=tuple(hazards),
                  ground_truth=gt, source=source)
+    conditions = conditions_from(data, source)
+    return scene if conditions.clear_day else apply_conditions(scene, conditions)
 
 
 def _parse_camera(value, c: _Ctx, base_dir) -> Camera:
