@@ -144,7 +144,9 @@ class Candidate:
         if isinstance(cid, bool) or not isinstance(cid, (int, np.integer)):
             raise ConfigError(source, f"{key}.id", f"expected an integer id 1..K, got {cid!r}")
         poly_b = as_array(d["polyline_body_m"], f"{key}.polyline_body_m", (None, 2), source)
-        poly_px = as_array(d["polyline_px"], f"{key}.polyline_px", (None, 2), source)
+        # an empty list: the candidate is out of the camera's view (a BEV candidate astern)
+        poly_px = np.zeros((0, 2)) if d["polyline_px"] == [] else as_array(d["polyline_px"], f"{key}.polyline_px",
+                                                                           (None, 2), source)
         if len(poly_b) < 2:
             raise ConfigError(source, f"{key}.polyline_body_m", "expected at least 2 samples (anchor to endpoint)")
         if len(poly_px) > len(poly_b):

@@ -188,6 +188,16 @@ class MetricCandidateSet:
     def K(self) -> int:
         return len(self.candidates)
 
+    def __len__(self) -> int:
+        return len(self.candidates)
+
+    def __iter__(self):
+        return iter(self.candidates)
+
+    @property
+    def ids(self) -> list:
+        return [c.id for c in self.candidates]
+
     def get(self, cid: int) -> MetricCandidate:
         for c in self.candidates:
             if c.id == cid:

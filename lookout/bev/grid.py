@@ -341,25 +341,41 @@ class OccupancyGrid:
             self.updates["camera"] += 1
             return 0
         cam_xy = camera.r_cb[:2]
-        rng_far = np.hypot(far_b[:, 0] - cam_xy[0], far_b[:, 1] - cam_xy[1])
+        d_far = far_b - cam_xy
+        rng_far = np.hypot(d_far[:, 0], d_far[:, 1])
         lim = cfg.camera_max_range_m
-        scale = np.where(rng_far > lim, lim / np.maximum(rng_far, 1e-9), 1.0)
-        far_c = cam_xy + (far_b - cam_xy) * scale[:, None]
         # the obstacle foot: the run stopped at a non-water pixel below the horizon, within the trusted range
         foot = ok & (run < H) & (v_far > horizon + 1.0) & (rng_far <= lim)
         near_c = near_b
         keep = ok & (np.hypot(near_c[:, 0] - cam_xy[0], near_c[:, 1] - cam_xy[1]) < lim)
-        if keep.sum() >= 2:
-            poly_b = np.vstack([far_c[keep], near_c[keep][::-1]])
-            self._add_polygon(body_to_world(poly_b, pose), cfg.q("l_free_camera"))
+        # free water along each column's ray: to the far end less one cell, and no farther than either
+        # neighbour column's (an object's corner between two columns stays out of the polygon, as for the
+        # range scans); one polygon per run of neighbouring columns (a column without water splits the fan)
+        reach = np.minimum(rng_far, lim) - self.res
+        unit = d_far / np.maximum(rng_far, 1e-9)[:, None]
+        k = np.flatnonzero(keep)
+        used = 0
+        if len(k) >= 2:
+            breaks = np.flatnonzero(np.diff(cols[k]) != cfg.camera_column_step_px) + 1
+            for run_k in np.split(k, breaks):
+                if len(run_k) < 2:
+                    continue
+                r = reach[run_k]
+                g = np.concatenate([[r[0]], r, [r[-1]]])
+                r = np.minimum(r, np.minimum(g[:-2], g[2:]))
+                near_r = np.hypot(near_c[run_k, 0] - cam_xy[0], near_c[run_k, 1] - cam_xy[1])
+                if np.all(r <= near_r):
+                    continue
+                far_pts = cam_xy + unit[run_k] * np.maximum(r, near_r)[:, None]
+                poly_b = np.vstack([far_pts, near_c[run_k][::-1]])
+                self._add_polygon(body_to_world(poly_b, pose), cfg.q("l_free_camera"))
+                used += len(run_k)
         if foot.any():
             # half a cell beyond the last water pixel: the foot itself, not the water before it
-            d = far_b[foot] - cam_xy
-            d /= np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-9)[:, None]
-            self._add_points(body_to_world(far_b[foot] + 0.5 * self.res * d, pose), cfg.q("l_occ_camera"))
+            self._add_points(body_to_world(far_b[foot] + 0.5 * self.res * unit[foot], pose), cfg.q("l_occ_camera"))
         self.version += 1
         self.updates["camera"] += 1
-        return int(keep.sum())
+        return used
 
     # ------------------------------------------------------------ queries
     def classes(self) -> np.ndarray:
