@@ -16,14 +16,16 @@ gating (:mod:`lookout.bev.gating`).
 Updates (all evidence weights are keys of :class:`GridConfig`):
 
 - **range scans** (:meth:`OccupancyGrid.update_scan`): the free space of a
-  scan is the star-shaped polygon around the sensor whose ray ``k`` reaches
+  scan is the star-shaped polygon around the sensor whose vertex on ray ``k`` is at
   ``min(f_{k-1}, f_k, f_{k+1})``, each ``f`` being the ray's range less one
   cell (and less half a range bin for the radar), the full ``max_range_m``
   (LiDAR: ``lidar_free_range_m``) for a ray without a return, and 0 for an
   invalid ray; taking the neighbours' minimum keeps an obstacle's corner that
   falls between two rays out of the free polygon. It is filled with
   ``cv2.fillPoly`` (one call per scan), less the sensor's blind disk of
-  ``min_range_m``. Every return (LiDAR) or echo (radar, clutter included)
+  ``min_range_m``, and eroded by one cell (a free polygon marks only cells
+  it holds together with their eight neighbours, so no cell whose centre
+  lies outside it). Every return (LiDAR) or echo (radar, clutter included)
   adds occupied evidence to its cell (once per scan).
 - **camera water mask** (:meth:`OccupancyGrid.update_camera`): in every
   ``camera_column_step_px``-th column the run of water pixels from the
@@ -59,6 +61,7 @@ FREE, UNKNOWN, OCCUPIED = 0, 1, 2
 #: Log-odds per int8 unit of the stored grid.
 LOGODDS_STEP = 0.05
 _SHIFT = 3                       # fillPoly sub-cell bits
+_ERODE = np.ones((3, 3), np.uint8)
 
 
 @dataclass(frozen=True)
@@ -245,6 +248,10 @@ class OccupancyGrid:
             hc = self.to_cell(hole_centre) - 0.5
             cv2.circle(m, (int(round((hc[1] - j0) * (1 << _SHIFT))), int(round((hc[0] - i0) * (1 << _SHIFT)))),
                        int(math.ceil(hole_radius / self.res * (1 << _SHIFT))), 0, -1, cv2.LINE_8, _SHIFT)
+        if value < 0:
+            # free evidence only for cells the polygon holds with their neighbours: fillPoly's scanlines take
+            # in cells whose centres lie up to about half a cell outside an edge, the 3 x 3 erosion drops them
+            m[...] = cv2.erode(m, _ERODE, borderType=cv2.BORDER_CONSTANT, borderValue=0)
         roi = self.cells[i0:hi[0], j0:hi[1]]
         cv2.add(roi, int(value), dst=roi, mask=m)                   # saturating int8
         if value < 0:
@@ -258,7 +265,9 @@ class OccupancyGrid:
             return
         q = np.floor(self.to_cell(points_n)).astype(np.intp)
         ok = (q[:, 0] >= 0) & (q[:, 0] < self.n) & (q[:, 1] >= 0) & (q[:, 1] < self.n)
-        flat = np.unique(q[ok, 0] * self.n + q[ok, 1])
+        # a cell hit twice is read twice from the same old value and written twice with the same new one:
+        # the evidence counts once per update without a sort (np.unique)
+        flat = q[ok, 0] * self.n + q[ok, 1]
         L = self.cells.reshape(-1)
         L[flat] = np.clip(L[flat].astype(np.int16) + value, self._lmin, self._lmax).astype(np.int8)
 
@@ -273,16 +282,14 @@ class OccupancyGrid:
         clear = (cfg.lidar_free_range_m or scan.max_range_m) if lidar else scan.max_range_m
         f = np.where(np.isnan(r), 0.0, np.where(np.isinf(r), clear, np.maximum(r - pad, 0.0)))
         if scan.full_circle:
-            f = np.minimum(f, np.minimum(np.roll(f, 1), np.roll(f, -1)))
+            g = np.concatenate([f[-1:], f, f[:1]])
         else:
             g = np.concatenate([[0.0], f, [0.0]])
-            f = np.minimum(g[1:-1], np.minimum(g[:-2], g[2:]))
+        f = np.minimum(g[1:-1], np.minimum(g[:-2], g[2:]))
         if np.any(f > scan.min_range_m):
+            # one vertex per ray: the chord between rays k and k + 1 stays within min(f_k, f_k+1) of the sensor
             a = scan.angles_rad
-            half = 0.5 * scan.dtheta_rad
-            ang = np.stack([a - half, a + half], axis=1).reshape(-1)
-            rr = np.repeat(f, 2)
-            poly = np.column_stack([scan.origin_n[0] + rr * np.cos(ang), scan.origin_n[1] + rr * np.sin(ang)])
+            poly = np.column_stack([scan.origin_n[0] + f * np.cos(a), scan.origin_n[1] + f * np.sin(a)])
             if not scan.full_circle:
                 poly = np.vstack([scan.origin_n[None], poly])
             self._add_polygon(poly, l_free, scan.origin_n, scan.min_range_m)
