@@ -519,11 +519,12 @@ class ChatClient:
         return run_coroutine(self.acomplete_many(requests))
 
 
-def user_message(text: str, image_data_url: str | None = None) -> list:
-    """A one-message chat: the prompt text and, when given, the image."""
+def user_message(text: str, image_data_url: str | None = None, *more_image_urls: str) -> list:
+    """A one-message chat: the prompt text and, when given, the image (then any further images, in order)."""
     parts = [{"type": "text", "text": text}]
-    if image_data_url is not None:
-        parts.append({"type": "image_url", "image_url": {"url": image_data_url}})
+    for url in (image_data_url, *more_image_urls):
+        if url is not None:
+            parts.append({"type": "image_url", "image_url": {"url": url}})
     return [{"role": "user", "content": parts}]
 
 

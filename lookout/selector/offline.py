@@ -44,8 +44,8 @@ class OfflineSelector:
     def choose(self, candidates: CandidateSet) -> int:  # pragma: no cover - abstract
         raise NotImplementedError
 
-    def select(self, candidates: CandidateSet, overlay=None) -> Decision:
-        """Choose 0..K (the overlay is not used)."""
+    def select(self, candidates: CandidateSet, overlay=None, bev=None) -> Decision:
+        """Choose 0..K (the overlay and the BEV map are not used)."""
         t0 = time.perf_counter()
         if candidates.K == 0:
             choice, reason = 0, FallbackReason.NO_CANDIDATES

@@ -27,11 +27,16 @@ _FILE_RE = re.compile(r"^(?P<name>[a-z_]+)\.v(?P<version>\d+)\.txt$")
 
 
 class PromptVariant(str, Enum):
-    """The selector prompt variants (conservative is the default)."""
+    """The selector prompt variants (conservative is the default).
+
+    ``bev`` is the conservative prompt for two images: the camera overlay and the BEV map
+    (:func:`lookout.bev.render_bev`) with the same numbers, for candidates gated all around the vessel.
+    """
 
     CONSERVATIVE = "conservative"
     NEUTRAL = "neutral"
     PROACTIVE = "proactive"
+    BEV = "bev"
 
 
 @dataclass(frozen=True)

@@ -10,7 +10,9 @@ fails or returns a non-conforming reply votes 0 (see
 Inputs that leave nothing to ask about give 0 without calling the model:
 K = 0 (``no_candidates``), and an overlay that is missing or unreadable
 (also ``no_candidates``: the candidates cannot be shown; every call record
-says ``overlay missing``).
+says ``overlay missing``). The ``bev`` prompt sends two images, the overlay
+and the BEV map with the same numbers (``bev=`` of :meth:`VLMSelector.select`);
+without a readable map it gives 0 the same way (``bev image missing``).
 """
 from __future__ import annotations
 
@@ -41,7 +43,8 @@ class VLMSelector:
     votes : int
         n: 1 for FB-1 (run time), 3 for FB-3 (evaluation).
     prompt : str or PromptVariant
-        ``conservative`` (default), ``neutral`` or ``proactive``.
+        ``conservative`` (default), ``neutral``, ``proactive``, or ``bev`` (two images: the overlay and
+        the BEV map).
     prompt_version : int, optional
         Prompt file version; the newest when omitted.
     timeout_s : float
@@ -93,7 +96,12 @@ class VLMSelector:
         """The decision fields that say how the model was asked."""
         return {"prompt_id": self.prompt.id, "request_options": dict(self.client.config.request_options)}
 
-    async def aselect(self, candidates: CandidateSet, overlay=None) -> Decision:
+    @property
+    def needs_bev(self) -> bool:
+        """The prompt asks about two images: the overlay and the BEV map."""
+        return self.prompt.name == PromptVariant.BEV.value
+
+    async def aselect(self, candidates: CandidateSet, overlay=None, bev=None) -> Decision:
         """Asynchronous :meth:`select`."""
         t0 = time.perf_counter()
         K = candidates.K
@@ -108,8 +116,16 @@ class VLMSelector:
             url = encode_image_data_url(overlay, self.image_format)
         except (OSError, ValueError) as exc:
             return self._station(t0, FallbackReason.NO_CANDIDATES, f"overlay unreadable: {exc}; no call made")
+        more = ()
+        if self.needs_bev:
+            if bev is None or (isinstance(bev, (str, Path)) and not Path(bev).is_file()):
+                return self._station(t0, FallbackReason.NO_CANDIDATES, f"bev image missing: {bev}; no call made")
+            try:
+                more = (encode_image_data_url(bev, self.image_format),)
+            except (OSError, ValueError) as exc:
+                return self._station(t0, FallbackReason.NO_CANDIDATES, f"bev image unreadable: {exc}; no call made")
         turns = [(c.id, math.degrees(c.heading_change_rad)) for c in candidates if c.is_turn]
-        messages = user_message(self.prompt.render(K, n_paths=K - len(turns), turns=turns), url)
+        messages = user_message(self.prompt.render(K, n_paths=K - len(turns), turns=turns), url, *more)
         schema = selection_schema(K)
         results = await self.client.acomplete_many(
             {"messages": messages, "seed": self.seed + i, "schema": schema, "schema_name": "fallback_choice"}
@@ -138,7 +154,7 @@ class VLMSelector:
 
     _record = call_record  # older name, kept for callers
 
-    def select(self, candidates: CandidateSet, overlay=None) -> Decision:
+    def select(self, candidates: CandidateSet, overlay=None, bev=None) -> Decision:
         """Choose 0..K for one overlay.
 
         Parameters
@@ -147,10 +163,12 @@ class VLMSelector:
             The gated, thinned candidates (K = ``candidates.K``).
         overlay : str, Path, bytes or ndarray (H, W, 3) uint8 RGB
             The numbered overlay image.
+        bev : str, Path, bytes or ndarray (H, W, 3) uint8 RGB, optional
+            The BEV map with the same numbers; sent with the ``bev`` prompt only (ignored otherwise).
 
         Returns
         -------
         Decision
             Never raises for server or reply problems: those give 0 with a reason.
         """
-        return run_coroutine(self.aselect(candidates, overlay))
+        return run_coroutine(self.aselect(candidates, overlay, bev))

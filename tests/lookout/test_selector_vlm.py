@@ -302,3 +302,28 @@ def test_request_states_the_turn_ids(chat_server, overlay):
     text = " ".join(srv.requests[0].text_parts)
     assert "ids 1 to 5." in text and "Ids 6 to 7 are not paths but turns on the spot" in text
     assert "6: 60 degrees to port, 7: 60 degrees to starboard" in text and "from 0 to 7" in text
+
+
+def test_bev_prompt_sends_the_overlay_and_the_map(chat_server, overlay, tmp_path):
+    import numpy as np
+
+    srv = chat_server([selection_json(choice_id=2)])
+    sel = get_selector("vlm", base_url=srv.url, model="test-vlm", prompt="bev")
+    bev = np.zeros((64, 64, 3), np.uint8)
+    bev[20:40, 20:40] = (40, 170, 70)
+    d = sel.select(FAN, overlay, bev=bev)
+    assert d.choice_id == 2 and d.prompt_id == "bev.v1"
+    first, second = srv.requests[0].image_urls            # the overlay, then the map
+    with open(overlay, "rb") as fh:
+        assert base64.b64decode(first.split(",", 1)[1]) == fh.read()
+    assert second.startswith("data:image/png;base64,") and first != second
+    text = "\n".join(srv.requests[0].text_parts)
+    assert "map seen from above" in text and "ids 1 to 5" in text and "{K}" not in text
+    # without the map nothing is asked: keep station
+    d = sel.select(FAN, overlay)
+    assert d.choice_id == 0 and d.fallback_reason is FallbackReason.NO_CANDIDATES
+    assert "bev image missing" in d.calls[0].error and len(srv.requests) == 1
+    # the one-image prompts ignore a map
+    srv2 = chat_server([selection_json(choice_id=1)])
+    d = get_selector("vlm", base_url=srv2.url, model="test-vlm").select(FAN, overlay, bev=bev)
+    assert d.choice_id == 1 and len(srv2.requests[0].image_urls) == 1
