@@ -35,7 +35,10 @@ Updates (all evidence weights are keys of :class:`GridConfig`):
   to ``camera_max_range_m`` from the camera, and a far end that stops at a
   non-water pixel below the horizon is weak occupied evidence (the foot of
   what stands there). The segmenter's errors are why the camera's weights
-  are the smallest: a LiDAR or radar return outweighs it.
+  are the smallest: a LiDAR or radar return outweighs it, and a column's
+  free water ends before the first cell a range sensor found occupied along
+  its ray (the camera does not see through what the LiDAR hit, so a
+  segmenter that takes a quay wall for water cannot open the land behind).
 
 The grid is world-frozen memory: it keeps its cells across updates (the
 whole fallback), and :meth:`OccupancyGrid.recentre` shifts it by whole cells
@@ -62,6 +65,12 @@ FREE, UNKNOWN, OCCUPIED = 0, 1, 2
 LOGODDS_STEP = 0.05
 _SHIFT = 3                       # fillPoly sub-cell bits
 _ERODE = np.ones((3, 3), np.uint8)
+
+
+def _rot(psi: float) -> np.ndarray:
+    """Rotation {b} -> {n} of the heading ``psi`` [rad] (2 x 2)."""
+    c, s = math.cos(psi), math.sin(psi)
+    return np.array([[c, -s], [s, c]])
 
 
 @dataclass(frozen=True)
@@ -360,6 +369,11 @@ class OccupancyGrid:
         # range scans); one polygon per run of neighbouring columns (a column without water splits the fan)
         reach = np.minimum(rng_far, lim) - self.res
         unit = d_far / np.maximum(rng_far, 1e-9)[:, None]
+        # the camera does not see through what a range sensor found: each column's free water ends before
+        # the first occupied cell along its ray (a segmenter that takes a quay wall for water cannot open
+        # the land behind the wall's returns)
+        reach = np.minimum(reach, self._occupied_along(body_to_world(cam_xy[None], pose)[0],
+                                                       unit @ _rot(pose[2]).T, np.minimum(rng_far, lim)) - self.res)
         k = np.flatnonzero(keep)
         used = 0
         if len(k) >= 2:
@@ -383,6 +397,23 @@ class OccupancyGrid:
         self.version += 1
         self.updates["camera"] += 1
         return used
+
+    def _occupied_along(self, origin_n, dirs_n, length_m) -> np.ndarray:
+        """Distance [m] along each ray ``origin_n + s dirs_n[k]`` to its first occupied cell (``length_m`` if none).
+
+        The rays are sampled every half cell up to their ``length_m`` (k,).
+        """
+        step = 0.5 * self.res
+        n = int(np.ceil(float(np.max(length_m, initial=0.0)) / step)) + 1
+        s = np.arange(n) * step
+        pts = origin_n[None, None, :] + s[None, :, None] * dirs_n[:, None, :]        # (k, n, 2)
+        q = np.floor((pts - self.origin) / self.res).astype(np.intp)
+        ok = (q[..., 0] >= 0) & (q[..., 0] < self.n) & (q[..., 1] >= 0) & (q[..., 1] < self.n)
+        occ = np.zeros(ok.shape, bool)
+        occ[ok] = self.cells[q[ok][:, 0], q[ok][:, 1]] > self._occ_q
+        occ &= s[None, :] <= np.asarray(length_m)[:, None]
+        first = np.where(occ.any(axis=1), np.argmax(occ, axis=1), n)
+        return np.where(first < n, s[np.minimum(first, n - 1)], np.asarray(length_m, float))
 
     # ------------------------------------------------------------ queries
     def classes(self) -> np.ndarray:

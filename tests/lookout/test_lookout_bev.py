@@ -73,6 +73,27 @@ def test_no_free_cell_inside_an_object_of_the_demo_scene():
     assert counts["free"] > 100_000 and counts["occupied"] > 300
 
 
+def test_a_segmenter_that_takes_the_quay_for_water_opens_no_land():
+    """The worst segmenter (everything below the horizon is water) over 5 s beside a quay: the LiDAR's returns
+    on the wall end the camera's free water, no cell on land becomes free, no candidate enters the quay."""
+    scene = load_scene(ROOT / "scenarios/scenes/sign_port_quay.yaml")
+    om = obstacles_from_scene(scene)
+    frame = render_scene(scene)
+    pose = np.asarray(frame.pose, float)
+    W, H = frame.camera.image_size
+    all_water = np.arange(H)[:, None] > frame.camera.horizon_row(np.arange(W) + 0.5)[None, :] + 1
+    assert (all_water & ~frame.water_mask).mean() > 0.05                 # 5.8 % of the frame is false water
+    bev, _ = fused(om, pose, 5.0, image=frame.image, water_mask=all_water, camera=frame.camera)
+    g = bev.grid
+    centres = g.cell_centres(*np.nonzero(g.free_mask()))
+    for o in om.obstacles:
+        if o.land:
+            a = o.polygon
+            assert not points_in_polygon(centres, a, np.roll(a, -1, axis=0) - a).any(), o.name
+    audit = audit_against_truth(generate_around(g, HULL, pose), ContactModel(om, HULL))
+    assert audit.unsafe_accepts == 0 and audit.min_true_clearance_m >= 1.0
+
+
 def test_camera_water_mask_frees_the_water_ahead_only():
     scene = load_scene(ROOT / "scenarios/scenes/nominal_basin.yaml")
     frame = render_scene(scene)
