@@ -401,19 +401,26 @@ class OccupancyGrid:
     def _occupied_along(self, origin_n, dirs_n, length_m) -> np.ndarray:
         """Distance [m] along each ray ``origin_n + s dirs_n[k]`` to its first occupied cell (``length_m`` if none).
 
-        The rays are sampled every half cell up to their ``length_m`` (k,).
+        The rays are sampled every half cell up to their ``length_m`` (k,); outside the grid counts as not occupied.
         """
+        length_m = np.asarray(length_m, float)
         step = 0.5 * self.res
         n = int(np.ceil(float(np.max(length_m, initial=0.0)) / step)) + 1
-        s = np.arange(n) * step
-        pts = origin_n[None, None, :] + s[None, :, None] * dirs_n[:, None, :]        # (k, n, 2)
-        q = np.floor((pts - self.origin) / self.res).astype(np.intp)
-        ok = (q[..., 0] >= 0) & (q[..., 0] < self.n) & (q[..., 1] >= 0) & (q[..., 1] < self.n)
-        occ = np.zeros(ok.shape, bool)
-        occ[ok] = self.cells[q[ok][:, 0], q[ok][:, 1]] > self._occ_q
-        occ &= s[None, :] <= np.asarray(length_m)[:, None]
-        first = np.where(occ.any(axis=1), np.argmax(occ, axis=1), n)
-        return np.where(first < n, s[np.minimum(first, n - 1)], np.asarray(length_m, float))
+        s = (np.arange(n) * step).astype(np.float32)
+        o = ((np.asarray(origin_n, float) - self.origin) / self.res).astype(np.float32)
+        d = (np.asarray(dirs_n, float) / self.res).astype(np.float32)
+        qi = np.floor(o[0] + d[:, :1] * s[None, :]).astype(np.intp)              # (k, n) rows
+        qj = np.floor(o[1] + d[:, 1:] * s[None, :]).astype(np.intp)              # (k, n) cols
+        N = self.n
+        out = (qi < 0) | (qi >= N) | (qj < 0) | (qj >= N)
+        np.clip(qi, 0, N - 1, out=qi)
+        np.clip(qj, 0, N - 1, out=qj)
+        occ = self.cells.reshape(-1)[qi * N + qj] > self._occ_q
+        occ &= ~out
+        occ &= s[None, :] <= length_m[:, None]
+        hit = occ.any(axis=1)
+        first = np.argmax(occ, axis=1)
+        return np.where(hit, s[first].astype(float), length_m)
 
     # ------------------------------------------------------------ queries
     def classes(self) -> np.ndarray:
