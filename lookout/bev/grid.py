@@ -18,7 +18,8 @@ Updates (all evidence weights are keys of :class:`GridConfig`):
 - **range scans** (:meth:`OccupancyGrid.update_scan`): the free space of a
   scan is the star-shaped polygon around the sensor whose vertex on ray ``k`` is at
   ``min(f_{k-1}, f_k, f_{k+1})``, each ``f`` being the ray's range less one
-  cell (and less half a range bin for the radar), the full ``max_range_m``
+  cell and three sigma of its range noise (and less half a range bin for
+  the radar), the full ``max_range_m``
   (LiDAR: ``lidar_free_range_m``) for a ray without a return, and 0 for an
   invalid ray; taking the neighbours' minimum keeps an obstacle's corner that
   falls between two rays out of the free polygon. It is filled with
@@ -287,7 +288,7 @@ class OccupancyGrid:
         l_free = cfg.q("l_free_lidar" if lidar else "l_free_radar")
         l_occ = cfg.q("l_occ_lidar" if lidar else "l_occ_radar")
         r = scan.ranges_m
-        pad = self.res + (0.0 if lidar else 0.5 * scan.range_bin_m)
+        pad = self.res + 3.0 * scan.range_noise_m + (0.0 if lidar else 0.5 * scan.range_bin_m)
         clear = (cfg.lidar_free_range_m or scan.max_range_m) if lidar else scan.max_range_m
         f = np.where(np.isnan(r), 0.0, np.where(np.isinf(r), clear, np.maximum(r - pad, 0.0)))
         if scan.full_circle:

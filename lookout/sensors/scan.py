@@ -70,6 +70,8 @@ class Scan:
         Radar: range of every echo (a bin centre) [m].
     sensor : str
         The sensor's name (for logs).
+    range_noise_m : float
+        1-sigma range noise of the returns [m] (the grid keeps free space 3 sigma short of a return).
     """
 
     kind: SensorKind
@@ -85,6 +87,7 @@ class Scan:
     echo_ray: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.intp))
     echo_range_m: np.ndarray = field(default_factory=lambda: np.zeros(0))
     sensor: str = ""
+    range_noise_m: float = 0.0
 
     @property
     def n(self) -> int:
@@ -116,7 +119,8 @@ class Scan:
                 "pose": [round(float(v), 6) for v in self.pose], "origin_n": [round(float(v), 6) for v in self.origin_n],
                 "theta0_rad": self.theta0_rad, "dtheta_rad": self.dtheta_rad, "ranges_m": r,
                 "max_range_m": self.max_range_m, "min_range_m": self.min_range_m, "range_bin_m": self.range_bin_m,
-                "echo_ray": self.echo_ray.tolist(), "echo_range_m": np.round(self.echo_range_m, 4).tolist()}
+                "echo_ray": self.echo_ray.tolist(), "echo_range_m": np.round(self.echo_range_m, 4).tolist(),
+                "range_noise_m": self.range_noise_m}
 
     @classmethod
     def from_dict(cls, d: dict, source="<memory>", index: int = 0) -> "Scan":
@@ -146,7 +150,8 @@ class Scan:
                    origin_n=as_array(d["origin_n"], f"{key}.origin_n", (2,), source), theta0_rad=float(d["theta0_rad"]),
                    dtheta_rad=dth, ranges_m=ranges, max_range_m=float(d["max_range_m"]),
                    min_range_m=float(d["min_range_m"]), range_bin_m=float(d.get("range_bin_m", 0.0)),
-                   echo_ray=er, echo_range_m=erm, sensor=str(d.get("sensor", "")))
+                   echo_ray=er, echo_range_m=erm, sensor=str(d.get("sensor", "")),
+                   range_noise_m=float(d.get("range_noise_m", 0.0)))
 
 
 def sensor_origin(mount: MountPose, pose) -> tuple[np.ndarray, float]:
@@ -205,7 +210,7 @@ class SimulatedLidar(RangeSensor):
         if cfg.dropout_prob > 0:
             r[self.rng.random(self._n) < cfg.dropout_prob] = np.nan
         return Scan(SensorKind.LIDAR, float(t), pose.copy(), o, theta0, self._dtheta, r, cfg.max_range_m,
-                    cfg.min_range_m, 0.0, sensor=self.name)
+                    cfg.min_range_m, 0.0, sensor=self.name, range_noise_m=cfg.noise_std_m)
 
 
 class SimulatedRadar(RangeSensor):
