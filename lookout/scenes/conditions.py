@@ -177,14 +177,28 @@ def apply_conditions(scene, conditions: Conditions):
 def scene_with_conditions(scene, data: Mapping | None, source=None, prefix: str = ""):
     """``scene`` under the ``weather`` / ``lighting`` keys of ``data`` (a scenario's), over the scene's own.
 
-    ``data`` None or without either key returns ``scene`` itself (so the renderer cache keeps it).
+    ``data`` None or without either key returns ``scene`` itself, and the same scene under the same
+    conditions is the same object every call (the renderers are cached per scene object).
     """
     if not data or not any(k in data for k in ("weather", "lighting")):
         return scene
     cond = conditions_from(data, source, prefix, base=scene.conditions)
     if cond == scene.conditions:
         return scene
-    return apply_conditions(scene, cond)
+    # the same scene under the same conditions is the same object (its renderer is prepared once)
+    key = (id(scene), cond)
+    hit = _WITH.get(key)
+    if hit is not None and hit[0] is scene:
+        return hit[1]
+    out = apply_conditions(scene, cond)
+    _WITH[key] = (scene, out)
+    while len(_WITH) > 32:
+        _WITH.pop(next(iter(_WITH)))
+    return out
+
+
+#: Scenes under conditions, by (id of the scene, conditions); the scene is kept so its id stays its own.
+_WITH: dict = {}
 
 
 def frame_noise(image: np.ndarray, std: float, seed: int, pose) -> None:
