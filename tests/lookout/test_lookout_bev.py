@@ -12,7 +12,7 @@ from lookout.bev import (FREE, OCCUPIED, UNKNOWN, AroundParams, BevPerception, O
 from lookout.candidates import PredictedTracks
 from lookout.geometry import ContactModel, Obstacle, ObstacleKind, ObstacleMap, hull_shape, obstacles_from_scene
 from lookout.geometry.shapes import points_in_polygon
-from lookout.overlay import candidate_colour
+from lookout.overlay import candidate_colour, draw_overlay
 from lookout.scenes import load_scene, render_scene
 from lookout.selector.offline import Clearance
 from lookout.sensors import LidarConfig, RadarConfig, SensorSuiteConfig, SimulatedLidar
@@ -163,6 +163,13 @@ def test_candidate_set_for_the_selectors_and_the_bev_image():
     visible = [c for c in cs if len(c.polyline_px)]
     assert visible and len(visible) < cs.K                       # some are out of the camera's view
     type(cs).from_dict(cs.to_dict())                             # a valid candidates.json
+    # the camera overlay numbers the candidates in view with the same colours
+    frame = render_scene(scene, pose)
+    over = draw_overlay(frame.image, cs)
+    for c in visible:
+        u, v = np.rint(c.endpoint_px).astype(int)
+        patch = over[max(v - 4, 0):v + 5, max(u - 4, 0):u + 5].reshape(-1, 3).astype(int)
+        assert (np.abs(patch - candidate_colour(c.id)).sum(axis=1) < 10).any(), c.id
     img = render_bev(bev.grid, pose, HULL, res, truth=om)
     assert img.shape == (640, 640, 3) and img.dtype == np.uint8
     # each numbered disc is drawn in the candidate's overlay colour at its endpoint
@@ -245,3 +252,15 @@ def test_suite_without_sensors_is_not_trusted():
     out = bev.step(0.0, 0.1, {"pose": [0.0, 0.0, 0.0]})
     assert out["trust"].station_keeping_only and not out["updated"]
     assert RadarConfig().n_bearings == 360
+
+
+def test_grid_keeps_its_cells_in_the_world_when_it_recentres():
+    g = OccupancyGrid(grid_config({"size_m": 40.0}), [0.0, 0.0])
+    g.update_own_hull(HULL.outline_world([0.0, 0.0, 0.0]))
+    g.update_own_hull(HULL.outline_world([0.0, 0.0, 0.0]))
+    assert g.state_at([[0.0, 0.0]])[0] == FREE
+    assert not g.ensure_inside([5.0, 0.0], margin_m=10.0)           # far from the border: no shift
+    assert g.ensure_inside([15.0, 3.0], margin_m=10.0)
+    assert g.state_at([[0.0, 0.0], [15.0, 3.0]]).tolist() == [FREE, UNKNOWN]   # the same world cell, still free
+    g.recentre([200.0, 0.0])                                        # everything falls off
+    assert g.counts()["free"] == 0
