@@ -20,7 +20,8 @@ those it rejected although the truth was clear (the false rejects).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
+from functools import partial
 from typing import Mapping
 
 import numpy as np
@@ -37,8 +38,13 @@ from .gating import TrackGate, densify_track, leg_track, wrap_angle
 from .grid import OccupancyGrid
 
 __all__ = ["AroundParams", "around_params", "MetricCandidate", "MetricCandidateSet", "generate_around",
-           "audit_against_truth", "TruthAudit", "gate_predicted", "PredictedVerdicts", "OFF_IMAGE_PX"]
+           "audit_against_truth", "TruthAudit", "gate_predicted", "PredictedVerdicts", "predicted_poses",
+           "OFF_IMAGE_PX", "POOL_FACTOR", "CLEARANCE_CAP_M"]
 
+#: Candidate clearances are exact up to and reported capped at this value [m] (the ranking range).
+CLEARANCE_CAP_M = 5.0
+#: Dynamics-aware sets: how many pre-gated endpoints per candidate are predicted and gated on their tracks.
+POOL_FACTOR = 3
 #: The ``endpoint_px`` of a candidate out of the camera's view (drawn nowhere on the overlay).
 OFF_IMAGE_PX = (-10000.0, -10000.0)
 
@@ -136,7 +142,7 @@ class MetricCandidate:
     t_s : ndarray, shape (T,)
         Time of every pose from the start [s].
     min_clearance_m : float
-        Smallest free clearance along the track (a lower bound) [m].
+        Smallest free clearance along the track (a lower bound) [m], capped at :data:`CLEARANCE_CAP_M`.
     """
 
     id: int
@@ -173,6 +179,13 @@ class MetricCandidateSet:
     accepted : ndarray, shape (n_bearings, n_radii), bool
         The raw endpoints that survived the gate.
     params : AroundParams
+    anchor_body_m : ndarray, shape (2,), or None
+        Dynamics-aware sets: the predicted turn-in point in {b} of ``pose`` where every leg starts
+        (the decision's arrival); None: the legs start at ``pose``.
+    t_anchor_s : float
+        When the vessel is at the anchor, from ``pose``'s time [s] (0 for the kinematic legs).
+    station_poses, station_t_s : ndarray, shapes (T, 3) and (T,), or None
+        Dynamics-aware sets: the predicted track of station keeping (id 0) in {n} and its times.
     """
 
     candidates: tuple
@@ -183,6 +196,10 @@ class MetricCandidateSet:
     reach_m: np.ndarray
     accepted: np.ndarray
     params: AroundParams = field(default_factory=AroundParams)
+    anchor_body_m: np.ndarray | None = None
+    t_anchor_s: float = 0.0
+    station_poses: np.ndarray | None = None
+    station_t_s: np.ndarray | None = None
 
     @property
     def K(self) -> int:
@@ -232,17 +249,24 @@ class MetricCandidateSet:
                     hidden = np.flatnonzero(~vis)
                     first = int(hidden[-1]) + 1 if len(hidden) else 0
                     poly_px, end_px = pix[first:], pix[-1]
-            out.append(Candidate(id=c.id, endpoint_body_m=poly_b[-1], endpoint_px=end_px, polyline_body_m=poly_b,
-                                 polyline_px=poly_px, min_clearance_px=0.0, first_visible=first,
-                                 anchor_body_m=np.zeros(2), track_t_s=np.asarray(c.t_s, float),
-                                 min_clearance_m=c.min_clearance_m))
+            anchor = np.zeros(2) if self.anchor_body_m is None else np.asarray(self.anchor_body_m, float)
+            out.append(Candidate(id=c.id, endpoint_body_m=world_to_body(c.endpoint_n[None], self.pose)[0],
+                                 endpoint_px=end_px, polyline_body_m=poly_b, polyline_px=poly_px,
+                                 min_clearance_px=0.0, first_visible=first, anchor_body_m=anchor,
+                                 track_t_s=np.asarray(c.t_s, float), min_clearance_m=c.min_clearance_m))
         T = max([float(c.t_s[-1]) for c in self.candidates], default=0.0)
-        params = {"model": "bev", "t_anchor_s": 0.0, "k": self.params.k, "r_min_m": self.params.r_min_m,
-                  "r_max_m": self.params.r_max_m, "n_bearings": self.params.n_bearings,
-                  "n_radii": self.params.n_radii, "margin_m": self.params.margin_m,
-                  "station_clear": self.station_clear}
+        params = {"model": "bev" if self.anchor_body_m is None else "bev-dynamics", "t_anchor_s": self.t_anchor_s,
+                  "k": self.params.k, "r_min_m": self.params.r_min_m, "r_max_m": self.params.r_max_m,
+                  "n_bearings": self.params.n_bearings, "n_radii": self.params.n_radii,
+                  "margin_m": self.params.margin_m, "station_clear": self.station_clear}
+        if self.anchor_body_m is not None:
+            params["anchor_body_m"] = [float(v) for v in self.anchor_body_m]
+        if self.station_poses is not None:
+            st_b, st_t = world_to_body(self.station_poses[:, :2], self.pose), np.asarray(self.station_t_s, float)
+        else:
+            st_b, st_t = np.zeros((2, 2)), np.array([0.0, max(T, 1.0)])
         return CandidateSet(candidates=tuple(out), image_size=size, d_min_px=0.0, params=params,
-                            station_track_body_m=np.zeros((2, 2)), station_track_t_s=np.array([0.0, max(T, 1.0)]))
+                            station_track_body_m=st_b, station_track_t_s=st_t)
 
 
 def _bearing_legs(pose, params: AroundParams, hull: HullShape):
@@ -267,8 +291,8 @@ def _bearing_legs(pose, params: AroundParams, hull: HullShape):
     return bearings, np.concatenate(chunks), np.concatenate(owner), np.concatenate(along), np.concatenate(times)
 
 
-def generate_around(grid: OccupancyGrid, hull: HullShape, pose, params: AroundParams | None = None
-                    ) -> MetricCandidateSet:
+def generate_around(grid: OccupancyGrid, hull: HullShape, pose, params: AroundParams | None = None,
+                    predictor=None) -> MetricCandidateSet:
     """Gate endpoints all around the vessel on ``grid`` and thin the survivors to K (module docstring).
 
     Parameters
@@ -279,10 +303,20 @@ def generate_around(grid: OccupancyGrid, hull: HullShape, pose, params: AroundPa
     pose : array_like, shape (3,)
         Where the maneuvers start [N, E, psi] (the vessel's pose, or its predicted turn-in point).
     params : AroundParams, optional
+    predictor : object, optional
+        A track predictor (the interface of :func:`lookout.candidates.generate_candidates`: ``anchor_body_m``
+        and ``predict(endpoints_body_m) -> PredictedTracks`` in {b} of ``pose``, e.g. the closed loop's
+        ``TrackPredictor``). Then the candidates are dynamics-aware: the endpoints lie around the predicted
+        anchor, the kinematic legs from the anchor pre-gate them, the first ``3 K`` of their
+        farthest-point order are predicted, and a candidate survives only if its whole predicted track
+        (the hold until the decision arrives, braking, turn-in, the leg) keeps the hull plus the margin
+        in observed free space; the survivors are thinned to K.
     """
     params = params or AroundParams()
     pose = as_array(pose, "pose", (3,), "generate_around")
-    gate = TrackGate(grid, hull, params.margin_m, params.spacing_m)
+    if predictor is not None:
+        return _generate_predicted(grid, hull, pose, params, predictor)
+    gate = TrackGate(grid, hull, params.margin_m, params.spacing_m, CLEARANCE_CAP_M)
     station = gate.check(pose[None], dense=True)
     bearings, P, owner, along, times = _bearing_legs(pose, params, hull)
     cl, _ = gate.clearance(P, dense=True)
@@ -410,6 +444,60 @@ class PredictedVerdicts:
     station_clearance_m: float
 
 
+def predicted_poses(pose, track_body_m, heading_rel_rad=None) -> np.ndarray:
+    """World poses (T, 3) of a predicted track in {b} of ``pose`` (T, 2), headings relative to its heading (T,).
+
+    Without headings each sample takes the direction of motion (the start heading while at rest).
+    """
+    pose = np.asarray(pose, float)
+    pts = body_to_world(np.asarray(track_body_m, float), pose)
+    if heading_rel_rad is not None:
+        return np.column_stack([pts, pose[2] + np.asarray(heading_rel_rad, float)])
+    d = np.diff(pts, axis=0)
+    moving = np.hypot(d[:, 0], d[:, 1]) > 1e-6
+    ang = np.arctan2(d[:, 1], d[:, 0])
+    psi = np.full(len(pts), float(pose[2]))
+    for i in range(1, len(pts)):
+        psi[i] = ang[i - 1] if moving[i - 1] else psi[i - 1]
+    return np.column_stack([pts, psi])
+
+
+def _generate_predicted(grid, hull, pose, params: AroundParams, predictor) -> MetricCandidateSet:
+    """:func:`generate_around` with a track predictor (its docstring)."""
+    anchor_b = np.asarray(predictor.anchor_body_m, float).reshape(2)
+    a_n = body_to_world(anchor_b[None], pose)[0]
+    a_pose = np.array([a_n[0], a_n[1], pose[2] + float(getattr(predictor, "anchor_heading_rad", 0.0))])
+    pre = generate_around(grid, hull, a_pose, replace(params, k=POOL_FACTOR * params.k))
+    gate = TrackGate(grid, hull, params.margin_m, params.spacing_m, CLEARANCE_CAP_M)
+    pool = list(pre.candidates)
+    ends_b = world_to_body(np.array([c.endpoint_n for c in pool]).reshape(-1, 2), pose)
+    pred = predictor.predict(ends_b)
+    t_s = np.asarray(pred.t_s, float)
+    tracks = np.asarray(pred.tracks_body_m, float).reshape(len(pool), len(t_s), 2)
+    heads = None if pred.headings_rad is None else np.asarray(pred.headings_rad, float)
+    world = [predicted_poses(pose, tracks[i], None if heads is None else heads[i]) for i in range(len(pool))]
+    station_poses = predicted_poses(pose, np.asarray(pred.station_body_m, float))
+    # every track resampled, then one distance field over the window they all reach
+    dense = [gate.densify(w) for w in world] + [gate.densify(station_poses)]
+    cl, _ = gate.clearance(np.concatenate(dense), dense=True)
+    parts = np.split(cl, np.cumsum([len(d) for d in dense])[:-1])
+    mins = np.array([float(c.min()) if len(c) else math.inf for c in parts])
+    clear = mins >= gate.required_m
+    station_clear = bool(clear[-1])
+    ok = np.flatnonzero(clear[:-1])
+    order = ok[farthest_point_thinning(np.array([pool[i].endpoint_n for i in ok]).reshape(-1, 2), params.k,
+                                       params.min_separation_m)] if len(ok) else ok
+    cands = []
+    for cid, i in enumerate(order, start=1):
+        c = pool[int(i)]
+        cands.append(MetricCandidate(id=cid, endpoint_n=c.endpoint_n, bearing_rad=c.bearing_rad, length_m=c.length_m,
+                                     poses=world[int(i)], t_s=t_s.copy(), min_clearance_m=float(mins[int(i)])))
+    return MetricCandidateSet(candidates=tuple(cands), pose=pose, station_clear=station_clear,
+                              bearings_rad=pre.bearings_rad, radii_m=pre.radii_m, reach_m=pre.reach_m,
+                              accepted=pre.accepted, params=params, anchor_body_m=anchor_b,
+                              t_anchor_s=float(pred.t_anchor_s), station_poses=station_poses, station_t_s=t_s.copy())
+
+
 def gate_predicted(gate: TrackGate, pose, tracks: PredictedTracks) -> PredictedVerdicts:
     """Gate dynamics-aware predicted tracks (braking, turn-in and leg as the vessel model predicts them).
 
@@ -424,19 +512,7 @@ def gate_predicted(gate: TrackGate, pose, tracks: PredictedTracks) -> PredictedV
         (then each sample's heading is the direction of motion, the start heading while at rest).
     """
     pose = as_array(pose, "pose", (3,), "gate_predicted")
-
-    def world(track_b, heading_rel):
-        pts = body_to_world(track_b, pose)
-        if heading_rel is None:
-            d = np.diff(pts, axis=0)
-            moving = np.hypot(d[:, 0], d[:, 1]) > 1e-6
-            psi = np.full(len(pts), pose[2])
-            ang = np.arctan2(d[:, 1], d[:, 0])
-            for i in range(1, len(pts)):
-                psi[i] = ang[i - 1] if moving[i - 1] else psi[i - 1]
-        else:
-            psi = pose[2] + np.asarray(heading_rel, float)
-        return np.column_stack([pts, psi])
+    world = partial(predicted_poses, pose)
 
     tb = np.asarray(tracks.tracks_body_m, float)
     hd = None if tracks.headings_rad is None else np.asarray(tracks.headings_rad, float)

@@ -39,7 +39,8 @@ from ..geometry.contact import DEFAULT_MARGIN_M, ContactModel
 from ..geometry.hull import HullShape
 from .grid import OccupancyGrid
 
-__all__ = ["TrackGate", "GateVerdict", "densify_track", "resample_track", "leg_track", "turn_track", "ground_truth_clearance", "wrap_angle"]
+__all__ = ["TrackGate", "GateVerdict", "densify_track", "resample_track", "leg_track", "turn_track",
+           "ground_truth_clearance", "wrap_angle"]
 
 
 def wrap_angle(a):
@@ -83,10 +84,15 @@ class TrackGate:
         Required clearance of the hull to anything not observed free [m], >= 0 (default 1.0).
     spacing_m : float
         Largest motion of a cover disk between samples [m], > 0 (default 0.2).
+    clearance_cap_m : float, optional
+        Clearances are computed exactly (as the bound above) up to this value and reported capped at it
+        [m], so a track's figure does not depend on the window the other tracks of the same call make
+        the distance field over. Default (None): the requirement itself, the smallest window and the
+        fastest check (the shield's yes / no); the candidates ask for 5 m to rank by clearance.
     """
 
     def __init__(self, grid: OccupancyGrid, hull: HullShape, margin_m: float = DEFAULT_MARGIN_M,
-                 spacing_m: float = 0.2):
+                 spacing_m: float = 0.2, clearance_cap_m: float | None = None):
         self.grid = grid
         self.hull = hull
         self.margin_m = as_float(margin_m, "margin_m", "TrackGate", min_value=0.0)
@@ -95,7 +101,10 @@ class TrackGate:
         self._dy = hull.disk_centres_body_m[None, :, 1].copy()
         self._arm = float(np.max(np.abs(hull.disk_centres_body_m[:, 0]))) if len(hull.disk_centres_body_m) else 0.0
         self._cell_extent = grid.res * math.sqrt(0.5)
-        self._reach_cells = (hull.disk_radius_m + self.required_m) / grid.res + 2.0
+        cap = 0.0 if clearance_cap_m is None else as_float(clearance_cap_m, "clearance_cap_m", "TrackGate",
+                                                           positive=True)
+        self.clearance_cap_m = max(cap, self.required_m)
+        self._reach_cells = (hull.disk_radius_m + self.clearance_cap_m) / grid.res + 2.0
 
     @property
     def required_m(self) -> float:
@@ -142,7 +151,8 @@ class TrackGate:
         bound[f <= 0] = -np.inf
         if clipped:
             bound[~inside] = -np.inf
-        return bound.min(axis=1) - self.hull.disk_radius_m, p
+        # exact up to the cap whatever the window (it reaches the cap beyond every disk), capped there
+        return np.minimum(bound.min(axis=1) - self.hull.disk_radius_m, self.clearance_cap_m), p
 
     def check(self, poses, dense: bool = False) -> GateVerdict:
         """Gate one track (T, 3) [N, E, psi]; see the module docstring."""
@@ -234,7 +244,7 @@ def leg_track(pose0, end_n, turn_rate_rad_s: float = 0.2, speed_m_s: float = 0.5
 
 
 def turn_track(pose0, dpsi_rad: float, ahead_m: float = 0.0) -> np.ndarray:
-    """A turn-to-look primitive: turn on the spot by ``dpsi_rad`` then (optionally) go ``ahead_m`` along the new heading.
+    """A turn-to-look primitive: turn on the spot by ``dpsi_rad``, then (optionally) ``ahead_m`` along the new heading.
 
     Returns poses (3, 3) [N, E, psi]: the start, after the turn, and the end of the leg.
     """

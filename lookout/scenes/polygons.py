@@ -18,7 +18,8 @@ __all__ = ["signed_area", "validate_polygon"]
 def signed_area(poly: np.ndarray) -> float:
     """Signed area [m^2] of ``poly`` (n, 2) with the (N, E) axes: positive when N -> E turns clockwise on a map.
 
-    The sign convention only matters relative to :func:`ccw`, in :mod:`lookout.geometry.shapes`, which orders a polygon so that this is positive.
+    The sign convention only matters relative to ``ccw`` of :mod:`lookout.geometry.shapes`, which orders a
+    polygon so that this is positive.
     """
     p = np.asarray(poly, float)
     return float(0.5 * np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1]))

@@ -116,7 +116,8 @@ class Scan:
     def to_dict(self) -> dict:
         r = [None if math.isnan(v) else ("inf" if math.isinf(v) else round(v, 4)) for v in self.ranges_m.tolist()]
         return {"kind": self.kind.value, "sensor": self.sensor, "t_s": self.t_s,
-                "pose": [round(float(v), 6) for v in self.pose], "origin_n": [round(float(v), 6) for v in self.origin_n],
+                "pose": [round(float(v), 6) for v in self.pose],
+                "origin_n": [round(float(v), 6) for v in self.origin_n],
                 "theta0_rad": self.theta0_rad, "dtheta_rad": self.dtheta_rad, "ranges_m": r,
                 "max_range_m": self.max_range_m, "min_range_m": self.min_range_m, "range_bin_m": self.range_bin_m,
                 "echo_ray": self.echo_ray.tolist(), "echo_range_m": np.round(self.echo_range_m, 4).tolist(),

@@ -190,7 +190,8 @@ def test_turn_to_look_and_predicted_tracks_are_gated():
     # {b}: straight ahead (east, along the quay at 2.2 m) and to port (north, into it); id 0 stays
     tracks = PredictedTracks(t_s=t, tracks_body_m=np.stack([np.column_stack([0.5 * t, np.zeros(21)]),
                                                             np.column_stack([np.zeros(21), -0.5 * t])]),
-                             headings_rad=None, station_body_m=np.zeros((21, 2)), anchor_body_m=np.zeros(2), t_anchor_s=0.0)
+                             headings_rad=None, station_body_m=np.zeros((21, 2)), anchor_body_m=np.zeros(2),
+                             t_anchor_s=0.0)
     v = gate_predicted(gate, pose, tracks)
     assert v.clear.tolist() == [True, False]
     assert v.min_clearance_m[0] < 2.2 - 1.4 + 1.0 and v.min_clearance_m[1] < 0
@@ -264,3 +265,49 @@ def test_grid_keeps_its_cells_in_the_world_when_it_recentres():
     assert g.state_at([[0.0, 0.0], [15.0, 3.0]]).tolist() == [FREE, UNKNOWN]   # the same world cell, still free
     g.recentre([200.0, 0.0])                                        # everything falls off
     assert g.counts()["free"] == 0
+
+
+class DriftThenLeg:
+    """A kinematic track predictor (the interface of lookout.candidates): the vessel drifts ahead at u0 until the
+    decision arrives (latency), then runs a straight leg to each endpoint at 0.5 m/s and holds there."""
+
+    def __init__(self, u0=0.3, latency_s=6.0, speed=0.5, horizon_s=90.0, dt=0.5):
+        self.t = np.arange(0.0, horizon_s + dt / 2, dt)
+        self.latency_s, self.speed = latency_s, speed
+        self.drift = np.column_stack([np.minimum(self.t, latency_s) * u0, np.zeros_like(self.t)])
+        self.anchor_body_m = self.drift[-1].copy()
+
+    def predict(self, ends):
+        after = np.maximum(self.t - self.latency_s, 0.0)
+        d = ends - self.anchor_body_m
+        L = np.hypot(d[:, 0], d[:, 1])
+        frac = np.minimum(after[None, :] * self.speed / np.maximum(L, 1e-9)[:, None], 1.0)
+        tracks = self.anchor_body_m + frac[..., None] * d[:, None, :]
+        return PredictedTracks(t_s=self.t, tracks_body_m=tracks, headings_rad=None, station_body_m=self.drift,
+                               anchor_body_m=self.anchor_body_m, t_anchor_s=self.latency_s)
+
+
+def test_dynamics_aware_candidates_gate_the_whole_predicted_track():
+    scene = load_scene(DEMO)
+    om = obstacles_from_scene(scene)
+    pose = np.array([148.0, 32.0, 0.0])
+    bev, _ = fused(om, pose)
+    pred = DriftThenLeg()
+    res = generate_around(bev.grid, HULL, pose, predictor=pred)
+    assert res.K == 15 and res.station_clear and res.t_anchor_s == 6.0
+    np.testing.assert_allclose(res.anchor_body_m, [1.8, 0.0])
+    truth = ContactModel(om, HULL)
+    for c in res.candidates:
+        assert len(c.poses) == len(pred.t)                          # the predicted track itself, hold included
+        assert truth.clearance_many(c.poses).min() >= 1.0
+        assert TrackGate(bev.grid, HULL).track_clear(c.poses)
+    cs = res.to_candidate_set(scene.camera)
+    assert cs.params["t_anchor_s"] == 6.0 and cs.station_track_body_m.shape == (len(pred.t), 2)
+    np.testing.assert_allclose(cs.get(1).anchor, [1.8, 0.0])
+    # drifting 8 m ahead during the latency ends with the hull 0.1 m from the pier's head (E = 40): every
+    # track shares that hold, so nothing survives, station keeping included
+    pose = np.array([150.0, 38.5, 0.0])
+    bev, _ = fused(om, pose)
+    res = generate_around(bev.grid, HULL, pose, predictor=DriftThenLeg(u0=1.0, latency_s=8.0))
+    assert res.K == 0 and not res.station_clear
+    assert generate_around(bev.grid, HULL, pose, predictor=DriftThenLeg(u0=0.0)).K > 0   # no drift: legs exist
