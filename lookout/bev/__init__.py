@@ -10,6 +10,7 @@ Public API::
     out["trust"]                                   # SensorTrust: trusted / degraded sensors, station_keeping_only
     out["events"]                                  # sensor_degraded / sensor_recovered (with the reason)
     result = generate_around(bev.grid, hull, pose, AroundParams())      # MetricCandidateSet, ids 1..K
+    result = generate_around(bev.grid, hull, pose, params, predictor=track_predictor)   # dynamics-aware
     result.clearances()                            # {id: BEV clearance [m]}
     cs = result.to_candidate_set(camera)           # CandidateSet for the selectors / camera overlay
     gate = TrackGate(bev.grid, hull, margin_m=1.0)
@@ -20,8 +21,9 @@ Public API::
     render_bev(bev.grid, pose, hull, result)       # the BEV image with the same numbers (RGB uint8)
     audit_against_truth(result, ContactModel(obstacles, hull))          # TruthAudit vs the scene polygons
 """
-from .around import (OFF_IMAGE_PX, AroundParams, MetricCandidate, MetricCandidateSet, PredictedVerdicts, TruthAudit,
-                     around_params, audit_against_truth, gate_predicted, generate_around)
+from .around import (CLEARANCE_CAP_M, OFF_IMAGE_PX, POOL_FACTOR, AroundParams, MetricCandidate, MetricCandidateSet,
+                     PredictedVerdicts, TruthAudit, around_params, audit_against_truth, gate_predicted,
+                     generate_around, predicted_poses)
 from .fusion import BevConfig, BevPerception, SensorTrust, bev_config
 from .gating import (GateVerdict, TrackGate, densify_track, ground_truth_clearance, leg_track, resample_track,
                      turn_track, wrap_angle)
@@ -32,4 +34,5 @@ __all__ = ["GridConfig", "grid_config", "OccupancyGrid", "FREE", "UNKNOWN", "OCC
            "BevConfig", "bev_config", "BevPerception", "SensorTrust", "TrackGate", "GateVerdict", "densify_track",
            "resample_track", "leg_track", "turn_track", "ground_truth_clearance", "wrap_angle", "AroundParams",
            "around_params", "MetricCandidate", "MetricCandidateSet", "generate_around", "audit_against_truth",
-           "TruthAudit", "gate_predicted", "PredictedVerdicts", "OFF_IMAGE_PX", "render_bev", "BEV_COLOURS"]
+           "TruthAudit", "gate_predicted", "PredictedVerdicts", "predicted_poses", "OFF_IMAGE_PX", "POOL_FACTOR",
+           "CLEARANCE_CAP_M", "render_bev", "BEV_COLOURS"]
