@@ -190,6 +190,7 @@ class BevPerception:
         self._next = {s.name: -math.inf for s in self.sensors}
         self._last_ok = {s.name: -math.inf for s in self.sensors}
         self._last_ok["camera"] = -math.inf
+        self._last_scan_t: dict = {}
         self._degraded: dict = {}
         self.scans_fused = {s.name: 0 for s in self.sensors}
         self.frames_fused = 0
@@ -223,18 +224,22 @@ class BevPerception:
         for s in self.sensors:
             if t + 1e-9 < self._next[s.name]:
                 continue
-            self._next[s.name] = (t if math.isinf(self._next[s.name]) else self._next[s.name]) + 1.0 / s.rate_hz
+            period = 1.0 / s.rate_hz if s.rate_hz > 0 else 0.0      # a replay of one scan: look every step
+            self._next[s.name] = (t if math.isinf(self._next[s.name]) else self._next[s.name]) + period
             try:
                 scan = s.scan(t, pose)
             except LookupError as exc:          # a replay before its first scan
                 self._health_event(t, s.name, False, str(exc), events)
                 continue
+            if scan.t_s == self._last_scan_t.get(s.name):
+                continue                        # a replay's latest scan again: its evidence counts once
+            self._last_scan_t[s.name] = scan.t_s
             scans.append(scan)
             ok, reason = scan_health(scan, self.config.min_valid_share, self.config.max_echoes_per_bearing)
             self._health_event(t, s.name, ok, reason, events)
             if ok:
                 g.update_scan(scan)
-                self._last_ok[s.name] = t
+                self._last_ok[s.name] = min(t, scan.t_s)      # a recorded scan is as old as its measurement
                 self.scans_fused[s.name] += 1
                 updated = True
         if self.config.use_camera and inputs.get("water_mask") is not None and inputs.get("camera") is not None:

@@ -311,3 +311,16 @@ def test_dynamics_aware_candidates_gate_the_whole_predicted_track():
     res = generate_around(bev.grid, HULL, pose, predictor=DriftThenLeg(u0=1.0, latency_s=8.0))
     assert res.K == 0 and not res.station_clear
     assert generate_around(bev.grid, HULL, pose, predictor=DriftThenLeg(u0=0.0)).K > 0   # no drift: legs exist
+
+
+def test_replayed_scans_are_fused_once_and_go_stale(tmp_path):
+    from lookout.sensors import ReplaySensor, write_scans
+
+    om = ObstacleMap.build([Obstacle("quays[0]", ObstacleKind.QUAY, box(10.0, 14.0, -60.0, 60.0))])
+    lidar = SimulatedLidar(LidarConfig(), om, seed=1)
+    write_scans(tmp_path / "lidar.jsonl", [lidar.scan(0.1 * k, [0.0, 0.0, 0.0]) for k in range(5)], lidar.config)
+    bev = BevPerception(bev_config({}, {}), HULL, [0.0, 0.0], sensors=[ReplaySensor(tmp_path / "lidar.jsonl")])
+    trust = [bev.step(0.05 * k, 0.05, {"pose": [0.0, 0.0, 0.0]})["trust"] for k in range(100)]
+    assert bev.scans_fused["lidar"] == 5                        # five recorded scans, each once
+    assert trust[20].trusted == ("lidar",)
+    assert trust[-1].station_keeping_only and trust[-1].stale == ("lidar", "camera")   # the log ended 4.6 s ago
