@@ -12,6 +12,11 @@ distance is within the reach. The survivors are thinned by farthest-point
 thinning on their world endpoints (:func:`lookout.candidates.farthest_point_thinning`)
 to K, numbered 1..K in selection order; 0 stays station keeping.
 
+With a track predictor (``generate_around(..., predictor=...)``) the
+candidates are dynamics-aware: the kinematic legs from the predicted turn-in
+point pre-gate the endpoints, and each candidate's whole predicted track is
+gated (the function's docstring).
+
 :func:`audit_against_truth` replays the same legs against the scene's
 polygons (the contact model) and counts the raw endpoints the gate accepted
 although the hull plus the margin would touch an object (must be none) and
