@@ -55,7 +55,7 @@ def _label(img, centre, text, colour, r):
 
 def render_bev(grid: OccupancyGrid, pose, hull: HullShape | None = None, candidates=None, size_px: int = 640,
                extent_m: float = 80.0, ring_m: float = 10.0, truth: ObstacleMap | None = None,
-               chosen: int | None = None, caption: str | None = None) -> np.ndarray:
+               chosen: int | None = None, caption: str | None = None, trust=None) -> np.ndarray:
     """Draw the BEV around ``pose``.
 
     Parameters
@@ -76,6 +76,8 @@ def render_bev(grid: OccupancyGrid, pose, hull: HullShape | None = None, candida
         True obstacle outlines (evaluation images only).
     chosen : int, optional
         The chosen id (drawn thick; 0: a "KEEP STATION" caption).
+    trust : SensorTrust, optional
+        Written in a second caption line: the sensors the map rests on and the degraded ones.
 
     Returns
     -------
@@ -145,4 +147,13 @@ def render_bev(grid: OccupancyGrid, pose, hull: HullShape | None = None, candida
     (tw, th), base = cv2.getTextSize(text, _FONT, 0.45, 1)
     cv2.rectangle(img, (4, 4), (12 + tw, 12 + th + base), (40, 40, 40), -1)
     cv2.putText(img, text, (8, 8 + th), _FONT, 0.45, (255, 255, 255), 1, cv2.LINE_AA)
+    if trust is not None:
+        line = "sensors: " + (", ".join(trust.trusted) or "none")
+        if trust.degraded:
+            line += "; degraded: " + ", ".join(sorted(trust.degraded))
+        (tw2, th2), base2 = cv2.getTextSize(line, _FONT, 0.45, 1)
+        y0 = 16 + th + base
+        cv2.rectangle(img, (4, y0), (12 + tw2, y0 + 8 + th2 + base2), (40, 40, 40), -1)
+        cv2.putText(img, line, (8, y0 + 4 + th2), _FONT, 0.45, (255, 220, 120) if trust.degraded else
+                    (255, 255, 255), 1, cv2.LINE_AA)
     return img

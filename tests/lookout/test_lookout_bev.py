@@ -215,6 +215,9 @@ def test_degraded_sensors_leave_station_keeping_only():
     assert bev.grid.counts()["free"] == 0                      # nothing was fused
     res = generate_around(bev.grid, HULL, pose)
     assert res.K == 0 and not res.station_clear
+    plain = render_bev(bev.grid, pose, HULL, res)
+    noted = render_bev(bev.grid, pose, HULL, res, trust=trust)       # a second caption line names the sensors
+    assert (noted[28:60, :300] != plain[28:60, :300]).any()
     # the LiDAR alone (radar off) keeps the BEV usable
     ok = bev_config({}, {"radar": None})
     bev2, out2 = fused(om, pose, 0.5, config=ok)
