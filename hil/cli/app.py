@@ -153,7 +153,7 @@ def build_parser() -> argparse.ArgumentParser:
     for p in _subparsers(parser):
         if p is not parser:
             p.is_subcommand = True
-            apply_conventions(p)
+            apply_conventions(p, p.prog[len(PROG) + 1:])
         if p is not parser and "--verbose" not in p._option_string_actions:
             flags = ["--verbose"] + ([] if "-v" in p._option_string_actions else ["-v"])
             p.add_argument(*flags, action="store_true", default=argparse.SUPPRESS,

@@ -22,7 +22,7 @@ import sys
 
 from vessel_model.config import did_you_mean
 
-__all__ = ["CANONICAL", "DEPRECATED", "apply_conventions", "deprecated_alias", "unknown_option_message",
+__all__ = ["CANONICAL", "DEPRECATED", "DEPRECATED_ON", "apply_conventions", "deprecated_alias", "unknown_option_message",
            "invalid_choice_message", "warned"]
 
 #: The shared options, their one spelling and what they mean everywhere.
@@ -30,12 +30,22 @@ CANONICAL = {
     "--out": "the output folder (metavar DIR), or the output file where a command writes one file",
     "--no-plots": "writes no figure, PNG or GIF",
     "--quiet": "no progress bar, no summary on stdout",
+    "--vessel": "a vessel parameter file (YAML; default milliAmpere1)",
+    "--decision-latency": "the selector's decision latency in simulated time [s]",
 }
 
 #: Old spelling -> canonical spelling (hidden aliases; each warns once).
 DEPRECATED = {
     "--no-plot": "--no-plots",
     "--no-frames": "--no-plots",
+    "--latency": "--decision-latency",      # demo's name for what evaluate called --decision-latency
+    "--params": "--vessel",                 # fmu build's name for capability's vessel parameter file
+}
+
+#: Old spellings that only ever existed on some subcommands: the alias is added there only.
+DEPRECATED_ON = {
+    "--latency": {"demo"},
+    "--params": {"fmu build"},
 }
 
 #: The deprecated spellings used in this process (each warned about once).
@@ -47,7 +57,9 @@ class _DeprecatedAlias(argparse.Action):
 
     def __init__(self, option_strings, dest, target: argparse.Action, canonical: str, **kw):
         kw.pop("nargs", None)
-        super().__init__(option_strings, dest, nargs=target.nargs, help=argparse.SUPPRESS, **kw)
+        # the canonical option's value conversion, choices and metavar: the old spelling takes the same values
+        super().__init__(option_strings, dest, nargs=target.nargs, type=target.type, choices=target.choices,
+                         metavar=target.metavar, help=argparse.SUPPRESS, **kw)
         self.target = target
         self.canonical = canonical
 
@@ -66,12 +78,17 @@ def deprecated_alias(parser: argparse.ArgumentParser, old: str, canonical: str) 
     parser._add_action(_DeprecatedAlias([old], target.dest, target=target, canonical=canonical))
 
 
-def apply_conventions(parser: argparse.ArgumentParser) -> None:
-    """Bring one parser to the conventions (see the module docstring)."""
+def apply_conventions(parser: argparse.ArgumentParser, command: str = "") -> None:
+    """Bring one parser (of the subcommand ``command``, e.g. ``"fmu build"``) to the conventions.
+
+    See the module docstring; an alias of :data:`DEPRECATED_ON` is added on its subcommands only.
+    """
     for action in parser._actions:
         if "--out" in action.option_strings and action.metavar is None:
             action.metavar = "DIR"
     for old, canonical in DEPRECATED.items():
+        if old in DEPRECATED_ON and command not in DEPRECATED_ON[old]:
+            continue
         if canonical in parser._option_string_actions and old not in parser._option_string_actions:
             deprecated_alias(parser, old, canonical)
 

@@ -113,7 +113,7 @@ CASES = [
     Case("simulate-nan", ("simulate", "{nan.yaml}", "--out", "out"), err=("duration_s", "finite")),
     Case("cosim-undecodable", ("cosim", "{random.bin}", "--out", "out"), err=("not UTF-8",)),
     Case("render-scene-undecodable", ("render-scene", "{random.bin}", "--out", "out"), err=("not UTF-8",)),
-    Case("fmu-build-bad-params", ("fmu", "build", "--only", "native", "--params", "{random.bin}", "--out", "out"),
+    Case("fmu-build-bad-params", ("fmu", "build", "--only", "native", "--vessel", "{random.bin}", "--out", "out"),
          err=("not UTF-8",), rc=None),
     Case("anomaly-calibrate-latin1", ("anomaly", "calibrate", "{latin1.txt}", "--out", "c.npz",
                                       "--embedder", "hashing"), out="c.npz", err=("not UTF-8",)),

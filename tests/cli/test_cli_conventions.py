@@ -87,12 +87,16 @@ def test_unknown_subcommand_did_you_mean(argv, expect, capsys):
 
 
 DEPRECATED_ROWS = [(" ".join(path), old, new) for path, p in COMMANDS.items()
-                   for old, new in DEPRECATED.items() if new in p._option_string_actions]
+                   for old, new in DEPRECATED.items() if new in p._option_string_actions
+                   and old in p._option_string_actions]
 
 
 def test_deprecated_rows_exist():
     commands = {c for c, _, _ in DEPRECATED_ROWS}
-    assert {"demo", "simulate", "capability", "evaluate"} <= commands
+    assert {"demo", "simulate", "capability", "evaluate", "fmu build"} <= commands
+    # a spelling that only one subcommand ever had is an alias there only
+    assert [c for c, o, _ in DEPRECATED_ROWS if o == "--latency"] == ["demo"]
+    assert [c for c, o, _ in DEPRECATED_ROWS if o == "--params"] == ["fmu build"]
 
 
 @pytest.mark.parametrize("command,old,new", DEPRECATED_ROWS)
@@ -100,10 +104,14 @@ def test_deprecated_alias_warns_once_and_acts_as_canonical(command, old, new, ca
     p = COMMANDS[tuple(command.split())]
     warned.discard(old)
     action = p._option_string_actions[new]
+    alias = p._option_string_actions[old]
+    assert (alias.dest, alias.nargs, alias.type, alias.choices) == (action.dest, action.nargs, action.type,
+                                                                     action.choices)
     ns = argparse.Namespace(**{action.dest: action.default})
-    p._option_string_actions[old](p, ns, [], old)
-    p._option_string_actions[old](p, ns, [], old)
-    assert getattr(ns, action.dest) is True
+    value = [] if action.nargs == 0 else "7"
+    alias(p, ns, value, old)
+    alias(p, ns, value, old)
+    assert getattr(ns, action.dest) == (True if action.nargs == 0 else "7")
     err = capsys.readouterr().err.strip().splitlines()
     assert err == [f"semantic-lookout {command}: warning: {old} is deprecated, use {new} ({CANONICAL[new]})"]
     # hidden from the help, the canonical spelling shown
@@ -118,6 +126,22 @@ def test_deprecated_alias_on_the_real_command_line(tmp_path, capsys):
     err = capsys.readouterr().err
     assert err.count("--no-plot is deprecated, use --no-plots") == 1
     assert not list((tmp_path / "o").glob("*.png"))      # it did what --no-plots does
+
+
+@pytest.mark.parametrize("argv,dest,value", [
+    (["demo", "--latency", "5", "--out", "o"], "latency", "5"),
+    (["fmu", "build", "--params", "v.yaml", "--out", "o"], "params", "v.yaml"),
+])
+def test_renamed_options_parse_through_the_old_spelling(argv, dest, value, capsys):
+    """--latency and --params became --decision-latency and --vessel (the spellings other subcommands use)."""
+    for old in ("--latency", "--params"):
+        warned.discard(old)
+    ns = PARSER.parse_args(argv)
+    assert str(getattr(ns, dest)) == value
+    assert "is deprecated, use --" in capsys.readouterr().err
+    with pytest.raises(SystemExit):
+        PARSER.parse_args(["evaluate", "x", "--latency", "5", "--out", "o"])    # never an evaluate option
+    assert "did you mean '--decision-latency'?" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize("command", [" ".join(k) for k, p in COMMANDS.items() if "--out" in p._option_string_actions])

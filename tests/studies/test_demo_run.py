@@ -112,7 +112,7 @@ def test_cli_rejects_bad_arguments(tmp_path, capsys):
     assert "--model needs --vlm-url" in capsys.readouterr().err
     assert main(["demo", "--out", str(tmp_path / "b"), "--selector", "bogus"]) == 2
     assert "unknown offline selector" in capsys.readouterr().err
-    assert main(["demo", "--out", str(tmp_path / "c"), "--latency", "soon"]) == 2
+    assert main(["demo", "--out", str(tmp_path / "c"), "--decision-latency", "soon"]) == 2
     bad = tmp_path / "bad.yaml"
     text = SCENARIO.read_text().replace("roc:\n", "rock: 1\nroc:\n")
     bad.write_text(text)

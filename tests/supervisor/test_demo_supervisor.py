@@ -168,7 +168,7 @@ def test_demo_with_a_real_vlm_server(tmp_path, chat_server):
     scen = _short_demo(tmp_path)
     out = tmp_path / "vlm"
     rc = main(["demo", "--out", str(out), "--scenario", str(scen), "--vlm-url", srv.url, "--model", "test-vlm",
-               "--latency", "5", "--no-plots", "--request-option", "reasoning_effort=low"])
+               "--decision-latency", "5", "--no-plots", "--request-option", "reasoning_effort=low"])
     assert rc == 0
     assert len(srv.requests) == 1  # one decision
     assert srv.requests[0].image_urls[0].startswith("data:image/")

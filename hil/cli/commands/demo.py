@@ -38,9 +38,9 @@ def register(subparsers) -> None:
     p.add_argument("--model", default=None, help="model name for --vlm-url")
     p.add_argument("--votes", type=int, default=1, help="FB-n votes of the VLM selector (default 1)")
     add_request_option(p)
-    p.add_argument("--latency", default=None, metavar="S|measured",
+    p.add_argument("--decision-latency", dest="latency", default=None, metavar="S|measured",
                    help="decision latency in simulated time [s], or 'measured' (default: the scenario's; "
-                        "'measured' with --vlm-url)")
+                        "'measured' with --vlm-url; --latency: deprecated spelling)")
     p.add_argument("--no-plots", action="store_true",
                    help="write no figure: no map.png, hmi_wrenches.png, thrusters.png, ROC frames or GIF "
                         "(--no-frames: deprecated spelling)")
@@ -93,9 +93,9 @@ def run(args) -> int:
             try:
                 lat = float(args.latency)
             except ValueError:
-                raise UsageError(f"--latency: expected seconds or 'measured', got {args.latency!r}") from None
+                raise UsageError(f"--decision-latency: expected seconds or 'measured', got {args.latency!r}") from None
             if not (math.isfinite(lat) and lat >= 0):
-                raise UsageError(f"--latency: expected a number >= 0, got {args.latency!r}")
+                raise UsageError(f"--decision-latency: expected a number >= 0, got {args.latency!r}")
             sup = dataclasses.replace(sup, latency_s=lat)
     elif args.vlm_url:
         sup = dataclasses.replace(sup, latency_s=None)

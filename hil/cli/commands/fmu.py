@@ -24,7 +24,8 @@ def register(subparsers) -> None:
     b.add_argument("--only", default=",".join(("native", "python", "control", "control-python", "supervisor")),
                    help="comma-separated subset of native (Vessel), python (VesselPython), control "
                         "(MotionControl, native), control-python (MotionControlPython), supervisor (default: all)")
-    b.add_argument("--params", type=Path, default=None, help="vessel parameter YAML (default milliAmpere1)")
+    b.add_argument("--vessel", dest="params", type=Path, default=None, metavar="YAML",
+                   help="vessel parameter file (default milliAmpere1; --params: deprecated spelling)")
     b.add_argument("--n-sub", type=int, default=1, help="plant RK4 sub-steps per communication step")
     b.add_argument("--scenario", type=input_file("scenario"), default=None, metavar="SCENARIO",
                    help="scenario bundled into MotionControl/Supervisor (sensors, seed, tuning, start path): a file "
