@@ -87,3 +87,146 @@ def test_capability_plot_failures_distinct_and_ring_labels_off_the_curves(capabi
             hits += int(inside.any())
     real_close(fig)
     assert hits == 0
+
+
+# ------------------------------------------------------------------ thrusters.png
+def _keep_figure(monkeypatch):
+    """Capture the figure a plot function closes (and close it at the end of the test)."""
+    import matplotlib.pyplot as plt
+
+    captured = {}
+    monkeypatch.setattr(plt, "close", lambda fig=None: captured.setdefault("fig", fig))
+    return captured
+
+
+def test_thrusters_plot_breaks_at_the_wrap_and_marks_every_thruster(tmp_path, monkeypatch):
+    from hil.views.plots import plot_thrusters
+    from vessel_model.params import milliampere
+
+    params = milliampere()
+    t = np.arange(0.0, 20.0, 0.05)
+    log = {"t": t}
+    for i in range(1, params.thrusters.n + 1):
+        log[f"f{i}"] = 100.0 * np.sin(0.3 * t + i)
+        log[f"f_cmd{i}"] = log[f"f{i}"] + 1.0
+        log[f"a{i}"] = np.radians(180.0 + (1 if i % 2 else -1) * (2.0 * t - 20.0 + i))   # crosses +-180 deg
+    captured = _keep_figure(monkeypatch)
+    plot_thrusters(log, params, tmp_path / "thrusters.png")
+    fig = captured["fig"]
+    assert (tmp_path / "thrusters.png").stat().st_size > 10_000
+    azimuth_ax = fig.axes[1]
+    wraps = 0
+    for ln in azimuth_ax.get_lines():
+        y = np.asarray(ln.get_ydata(), dtype=float)
+        if len(y) != len(t):
+            continue
+        finite_pairs = np.isfinite(y[1:]) & np.isfinite(y[:-1])
+        assert np.all(np.abs(np.diff(y)[finite_pairs]) < 90.0), ln.get_label()      # no vertical wrap line
+        wraps += int(np.count_nonzero(np.isnan(y)))
+        assert np.all((y[np.isfinite(y)] >= -180.0) & (y[np.isfinite(y)] < 180.0))
+    assert wraps >= params.thrusters.n                # every azimuth crossed +-180 deg and was cut there
+    hull = fig.axes[2]
+    marks = [(float(ln.get_xdata()[0]), float(ln.get_ydata()[0])) for ln in hull.get_lines()
+             if ln.get_marker() == "o"]
+    want = [(float(y), float(x)) for x, y in params.thrusters.positions_m]          # (starboard, forward)
+    assert sorted(marks) == sorted(want)
+    numbers = sorted(tx.get_text() for tx in hull.texts if tx.get_text().isdigit())
+    assert numbers == [str(i) for i in range(1, params.thrusters.n + 1)]
+    import matplotlib.pyplot as plt
+    plt.close("all")
+
+
+# ------------------------------------------------------------------ handback.png
+def _handback_case(shift: float, excursion: float, overshoot: float):
+    t = np.arange(0.0, 40.0, 0.1)
+    psi = np.radians(3.0 * np.exp(-t / 5.0) * np.cos(t / 3.0) + shift)
+    e = 0.5 * np.exp(-t / 6.0) * np.cos(t / 4.0) + shift
+    log = {"t": t, "psi": psi, "cross_track_m": e}
+    hb = {"t_handback_s": 2.0, "heading_excursion_deg": excursion, "cross_track_overshoot_m": overshoot,
+          "settling_time_s": 12.0}
+    return log, np.zeros_like(t), {"handback": hb}
+
+
+def test_handback_plot_every_curve_visible_and_says_what_it_measures(tmp_path, monkeypatch):
+    from hil.views.handback import plot_handback
+
+    cases = {"steady_push": _handback_case(0.0, 1.2, 0.1), "flicker": _handback_case(0.0, 1.2, 0.1),
+             "loss_of_signal": _handback_case(0.3, 2.0, 0.2)}
+    logs = {k: (v[0], None) for k, v in cases.items()}
+    courses = {k: v[1] for k, v in cases.items()}
+    results = {k: v[2] for k, v in cases.items()}
+    limits = {"settle_band_m": 0.1, "settling_time_s": 30.0, "heading_excursion_deg": 5.0,
+              "cross_track_overshoot_m": 0.3}
+    captured = _keep_figure(monkeypatch)
+    plot_handback(logs, courses, results, limits, tmp_path / "handback.png")
+    fig = captured["fig"]
+    top, bottom = fig.axes[:2]
+    curves = [ln for ln in top.get_lines() if len(ln.get_xdata()) > 10]
+    assert len(curves) == 2                                         # the coinciding pair drawn once ...
+    labels = [ln.get_label() for ln in curves]
+    assert any("steady push = flicker" in lb for lb in labels), labels   # ... and named together
+    assert len({(ln.get_color(), str(ln.get_linestyle())) for ln in curves}) == 2
+    for lb in labels:
+        assert "excursion" in lb and "overshoot" in lb and "settled" in lb
+    title = top.get_title()
+    assert "excursion <= 5 deg" in title and "overshoot <= 0.3 m" in title and "30 s" in title
+    # the markers show where each metric is measured: one excursion and one overshoot marker per curve
+    assert len([ln for ln in top.get_lines() if ln.get_marker() in ("^", "v") and len(ln.get_xdata()) == 1]) == 2
+    assert len([ln for ln in bottom.get_lines() if ln.get_marker() == "X" and len(ln.get_xdata()) == 1]) == 2
+    legend = " ".join(tx.get_text() for tx in bottom.get_legend().get_texts())
+    assert "overshoot" in legend and "settling bound 30 s" in legend
+    import matplotlib.pyplot as plt
+    plt.close("all")
+
+
+# ------------------------------------------------------------------ ROC frames
+class _Render:
+    def __init__(self, image, hazards):
+        self.image = image
+        self.pose = np.array([0.0, 0.0, 0.0])
+        self.camera = None
+        self.hazards = hazards
+
+
+def _row():
+    return {"t": 30.0, "mode": 1, "alpha": 0.0, "human_weight": 0.5, "autonomy_weight": 1.0,
+            "joystick_active": False, "order": 0, "speed_m_s": 0.5, "choice_id": None}
+
+
+@pytest.mark.parametrize("bbox", [(0, 0, 1279, 719), (-20, 300, 40, 400), (1250, -10, 1300, 60)])
+def test_roc_hazard_box_drawn_whole_at_the_image_edge(bbox):
+    """A hazard box at or past the image edge: all four sides of its frame are inside the camera image."""
+    from hil.views.roc_view import annotate_frame
+
+    H, W = 720, 1280
+    hz = {"kind": "fire", "position_body": np.array([40.0, 5.0]), "position_n": np.array([40.0, 5.0]),
+          "bbox": bbox, "visible": True}
+    out = annotate_frame(_Render(np.zeros((H, W, 3), np.uint8), [hz]), _row())
+    bh = int(84 * W / 1280.0)
+    cam = out[bh:bh + H]
+    red = (cam[..., 0] > 200) & (cam[..., 1] < 90) & (cam[..., 2] < 90)
+    u0, v0 = max(bbox[0] - 4, 0), max(bbox[1] - 4, 0)
+    u1, v1 = min(bbox[2] + 4, W - 1), min(bbox[3] + 4, H - 1)
+    rows, cols = np.nonzero(red)
+    assert rows.size
+    # each side has red pixels within a few pixels of where it belongs, none cut off by the border
+    assert abs(rows.min() - v0) <= 4 and abs(rows.max() - v1) <= 4
+    assert abs(cols.min() - u0) <= 4 and abs(cols.max() - u1) <= 4
+    for side in (red[:, cols.min()], red[:, cols.max()], red[rows.min(), :], red[rows.max(), :]):
+        assert np.count_nonzero(side) > 5
+
+
+def test_roc_decision_frame_ranges_from_the_pose_at_the_decision():
+    """The decision frame keeps the alert's image but measures the hazard's distance from where the
+    vessel is at the decision (and says so)."""
+    from hil.views.roc_view import _hazards_at
+
+    hz = {"kind": "fire", "position_n": np.array([100.0, 0.0]), "position_body": np.array([100.0, 0.0]),
+          "bbox": (600, 300, 680, 380), "visible": True}
+    pose_now = np.array([60.0, 0.0, 0.0])                    # 40 m closer than at the alert
+    moved = _hazards_at([hz], pose_now)[0]
+    assert np.hypot(*moved["position_body"]) == pytest.approx(40.0)
+    assert moved["bbox"] == hz["bbox"]                         # the box stays the image's
+    np.testing.assert_allclose(moved["range_pose"], pose_now)
+    turned = _hazards_at([hz], np.array([0.0, 0.0, math.pi / 2]))[0]
+    assert math.degrees(math.atan2(turned["position_body"][1], turned["position_body"][0])) == pytest.approx(-90.0)
