@@ -9,6 +9,8 @@ does, and a folder ``--out`` shows ``DIR``.
 from __future__ import annotations
 
 import argparse
+import io
+import sys
 
 import pytest
 
@@ -196,3 +198,23 @@ def test_override_timing_table_has_units_bounds_and_explains_stale_input(tmp_pat
     assert len(note) == 1 and "loss-of-signal" in note[0] and "hands-off" in note[0]
     assert not [line for line in lines if line.startswith("t=")]     # no bare warning lines
     assert "wrote" in captured.out and "blend_profiles.png" in captured.out
+
+
+class _Terminal(io.StringIO):
+    """stderr as a terminal (progress bars are drawn on terminals only)."""
+
+    def isatty(self):
+        return True
+
+
+def test_override_timing_shows_its_stages_on_a_terminal(tmp_path, monkeypatch):
+    term = _Terminal()
+    monkeypatch.setattr(sys, "stderr", term)
+    rc = main(["override-timing", "--no-transients", "--out", str(tmp_path / "o")])
+    assert rc == 0
+    text = term.getvalue().replace("\r", "\n")
+    for stage in ("joystick profiles through the blend", "blend_profiles.png",
+                  "shared-control heading loop: poles and margins",
+                  "shared_loop_margins.png", "timing.json"):
+        assert f"override-timing: {stage}" in text, text[-800:]
+    assert "(5/5 stages done" in text

@@ -116,14 +116,36 @@ def run(args) -> int:
     return 0 if report["all_pass"] else 1
 
 
+def _stages(n: int):
+    """A bar over the stages of the run on stderr (a terminal only, as the closed loop's): ``next(name)``."""
+    from tqdm import tqdm
+
+    bar = tqdm(total=n, desc="override-timing", unit="stage", file=sys.stderr, disable=not sys.stderr.isatty(),
+               leave=False, bar_format="{desc} ({n}/{total} stages done, {elapsed})")
+    started = []
+
+    def step(name: str) -> None:
+        if started:
+            bar.update(1)
+        started.append(name)
+        bar.set_description_str(f"override-timing: {name}")
+        if bar.n == n:
+            bar.close()
+    return step
+
+
 def _run_all(args, cfg, out) -> dict:
     from hil.studies import timing
 
+    stage = _stages(5 if args.no_transients else 7)
+    stage("joystick profiles through the blend")
     runs = timing.run_profiles(cfg, args.rate, seed=args.seed)
     report = timing.timing_report(runs, cfg, args.rate)
+    stage("blend_profiles.png")
     timing.plot_profiles(runs, cfg, out / "blend_profiles.png")
     from hil.hmi import DockingOperator
 
+    stage("shared-control heading loop: poles and margins")
     fs = cfg.full_scale()
     analyses = {
         "proportional steerer": timing.shared_heading_analysis(
@@ -132,11 +154,14 @@ def _run_all(args, cfg, out) -> dict:
             reaction_delay_s=args.reaction_delay, full_scale=fs,
             human_rate_gain=DockingOperator.yaw_rate_gain * float(fs[2])),
     }
+    stage("shared_loop_margins.png")
     timing.plot_linear(analyses, out / "shared_loop_margins.png")
     report["linear_analysis"] = analyses
     report["plots"] = ["blend_profiles.png", "shared_loop_margins.png"]
     if not args.no_transients:
+        stage("closed-loop transients, transients_los.png, handback.png")
         tr = timing.transient_runs(cfg, args.rate, out, seed=args.seed)
+        stage("hand-back requirements")
         report["transients"] = tr
         report["plots"] += tr.get("plots", [])
         report["handback"] = {name: r["handback"] for name, r in tr["runs"].items()}
@@ -144,7 +169,9 @@ def _run_all(args, cfg, out) -> dict:
                                             for name, r in tr["informational"].items()}
         report["requirements"].update(timing.handback_requirements(tr))
         report["all_pass"] = all(bool(r["pass"]) for r in report["requirements"].values())
+    stage("timing.json")
     timing.write_json_atomic(out / "timing.json", report)
+    stage("done")
     return report
 
 
