@@ -174,6 +174,34 @@ def test_selector_name_did_you_mean(argv, expect, tmp_path, capsys):
     assert not (tmp_path / "o").exists()
 
 
+@pytest.mark.parametrize("argv,expect", [
+    (["simulate", "dp_hld"], "did you mean 'dp_hold'?"),                               # shipped scenario
+    (["cosim", "los_transt"], "did you mean 'los_transit'?"),
+    (["fmu", "build", "--scenario", "los_transt"], "did you mean 'los_transit'?"),
+    (["demo", "--scenario", "demo_harbor"], "did you mean 'demo_harbour'?"),
+    (["render-scene", "harbour_demo_fir"], "did you mean 'harbour_demo_fire'?"),       # shipped scene
+    (["campaign", "dp_gain_swep"], "did you mean 'dp_gain_sweep'?"),                  # shipped campaign
+    (["candidates", "{img}", "--camera", "milliampere1_forwrd"], "did you mean 'milliampere1_forward'?"),
+    (["select", "{dir}", "--selector", "clearence"], "did you mean 'clearance'?"),     # selector
+    (["evaluate", "{dir}", "--methods", "oracle,forwad"], "did you mean 'forward'?"),  # method list
+    (["cosim", "los_transit", "--engine", "libcosm"], "did you mean 'libcosim'?"),    # a choice
+    (["capability", "--gust-spectrum", "harriss"], "did you mean 'harris'?"),
+])
+def test_names_did_you_mean_on_every_subcommand(argv, expect, tmp_path, capsys):
+    (tmp_path / "img.png").write_bytes(b"")
+    argv = [a.replace("{img}", str(tmp_path / "img.png")).replace("{dir}", str(tmp_path)) for a in argv]
+    out = tmp_path / ("o.json" if argv[0] == "select" else "o")
+    try:
+        rc = main(argv + ["--out", str(out)])            # a check in the handler
+    except SystemExit as e:                              # or argparse's
+        rc = e.code
+    assert rc == 2
+    err = capsys.readouterr().err.strip()
+    assert expect in err and "\n" not in err and "Traceback" not in err
+    assert err.endswith(f"(see 'semantic-lookout {' '.join(argv[:2] if argv[0] == 'fmu' else argv[:1])} --help')")
+    assert not out.exists()
+
+
 def test_selector_registry_and_methods_did_you_mean():
     from lookout.evaluation import parse_methods
     from lookout.selector import get_selector
