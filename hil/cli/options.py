@@ -1,8 +1,10 @@
 """The command line's conventions, in one place every subcommand goes through.
 
 - :data:`CANONICAL`: the one spelling of the options several subcommands share
-  (``--out DIR``, ``--no-plots``, ``--quiet``), and :data:`DEPRECATED`: the old
-  spellings, accepted but hidden from ``--help``, each warning once per run;
+  (``--out DIR``, ``--no-plots``, ``--quiet``, ``--vessel``, ``--decision-latency``),
+  and :data:`DEPRECATED`: the old spellings, accepted but hidden from ``--help``,
+  each warning once per run (on the subcommands of :data:`DEPRECATED_ON` only, for
+  a spelling only those ever had);
 - :func:`apply_conventions`: run on every (sub)command parser by
   :func:`hil.cli.app.build_parser` once the subcommands are registered: a
   folder ``--out`` without a metavar gets ``DIR``, every deprecated spelling of
@@ -22,8 +24,8 @@ import sys
 
 from vessel_model.config import did_you_mean
 
-__all__ = ["CANONICAL", "DEPRECATED", "DEPRECATED_ON", "apply_conventions", "deprecated_alias", "unknown_option_message",
-           "invalid_choice_message", "warned"]
+__all__ = ["CANONICAL", "DEPRECATED", "DEPRECATED_ON", "apply_conventions", "deprecated_alias",
+           "unknown_option_message", "invalid_choice_message", "warned"]
 
 #: The shared options, their one spelling and what they mean everywhere.
 CANONICAL = {
