@@ -205,6 +205,11 @@ CASES = [
     Case("select-oracle-far-hazard", ("select", "{cand_nan}", "--selector", "oracle", "--hazard-body-m",
                                       "1e300,1", "--out", "d.json"), out="d.json", err=("--hazard-body-m",)),
     Case("fmu-build-n-sub-1e9", ("fmu", "build", "--n-sub", "1000000000", "--out", "out"), err=("--n-sub",)),
+    # VesselPython declares n_sub in 1..100 (above that a host's write is refused): the build takes the same
+    Case("fmu-build-n-sub-above-declared", ("fmu", "build", "--n-sub", "101", "--out", "out"),
+         err=("--n-sub", "1..100")),
+    Case("fmu-build-n-sub-0", ("fmu", "build", "--n-sub", "0", "--out", "out"), err=("--n-sub", "1..100")),
+    Case("fmu-build-only-unknown", ("fmu", "build", "--only", "native,vesel", "--out", "out"), err=("--only",)),
     Case("candidates-d-min-1e9", ("candidates", "{taken}", "--camera", "{taken}", "--d-min", "1e9",
                                   "--out", "out"), err=("--d-min",)),
     Case("fmu-build-scenario-names-the-users-file", ("fmu", "build", "--only", "control", "--scenario",
