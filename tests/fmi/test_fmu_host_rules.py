@@ -139,8 +139,17 @@ def test_supervisor_order_output_cannot_be_overwritten(tmp_path_factory):
 
 
 # ------------------------------------------------------------------ n_sub and the heading
-def test_n_sub_bounded_and_no_compile_at_init(tmp_path_factory):
+def test_n_sub_bounded_and_no_compile_at_init(tmp_path_factory, monkeypatch):
     fmus = built_fmus(tmp_path_factory, ("native", "python"))
+    import subprocess as sp
+
+    compiles = []          # pythonfmu runs the slave in this interpreter: a compiler it starts passes here
+    real_run = sp.run
+
+    def watched(cmd, *a, **kw):
+        if isinstance(cmd, (list, tuple)) and cmd and Path(str(cmd[0])).name in ("gcc", "cc", "clang"):
+            compiles.append(cmd)
+        return real_run(cmd, *a, **kw)
     nat = {v.name: v for v in read_model_description(str(fmus / "Vessel.fmu")).modelVariables}
     assert (nat["n_sub"].min, nat["n_sub"].max) == ("1", "1")     # the count it was built with
     py = {v.name: v for v in read_model_description(str(fmus / "VesselPython.fmu")).modelVariables}
@@ -151,10 +160,26 @@ def test_n_sub_bounded_and_no_compile_at_init(tmp_path_factory):
     s.setInteger([vr["n_sub"]], [N_SUB_MAX + 1])    # refused (range), so the step after init fails once
     assert s.getInteger([vr["n_sub"]]) == [1]
     s.setInteger([vr["n_sub"]], [N_SUB_MAX])
+    monkeypatch.setattr(sp, "run", watched)
     t0 = time.perf_counter()
     s.exitInitializationMode()
-    assert time.perf_counter() - t0 < 8.0           # no gcc run (a compile at this count takes minutes)
+    monkeypatch.setattr(sp, "run", real_run)
+    assert compiles == []                            # no gcc run (a compile at this count takes minutes)
+    assert time.perf_counter() - t0 < 60.0          # (1.6 s on a quiet machine, 6 s at load 20)
     assert not _step_ok(s, 0.0)
+    assert _step_ok(s, 0.0)
+    s.terminate()
+    s.freeInstance()
+    # the watch sees a compile when there is one: a small count with an empty cache of compiled steps
+    monkeypatch.setenv("SEMANTIC_LOOKOUT_CACHE", str(tmp_path_factory.mktemp("empty_cache")))
+    s, vr, _ = _open(fmus / "VesselPython.fmu", "VesselPython", name="y")
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.setInteger([vr["n_sub"]], [2])
+    monkeypatch.setattr(sp, "run", watched)
+    s.exitInitializationMode()
+    monkeypatch.setattr(sp, "run", real_run)
+    assert len(compiles) == 1
     assert _step_ok(s, 0.0)
     s.terminate()
     s.freeInstance()
