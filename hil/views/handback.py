@@ -6,12 +6,16 @@ import math
 import numpy as np
 
 from hil.views.plots import pyplot, save_figure
+from vessel_model import KNOT
 
 __all__ = ["plot_handback"]
 
 
 def plot_handback(logs: dict, courses: dict, results: dict, limits: dict, path) -> None:
     """Heading relative to the path and cross-track error after the last hand-back, per profile.
+
+    ``logs``, ``courses``, ``results``: profile -> ... for one speed, or speed key -> profile -> ...
+    for several (one column per speed, e.g. ``{"1kn": {...}, "2kn": {...}}``).
 
     What the requirements measure is drawn on the curves: a marker where the heading leaves furthest
     the interval between its value at the hand-back and the path course (the *excursion*; the recovery
@@ -20,7 +24,34 @@ def plot_handback(logs: dict, courses: dict, results: dict, limits: dict, path) 
     together; the others differ in colour and line style, so that every curve stays visible.
     """
     plt = pyplot()
-    fig, axs = plt.subplots(2, 1, figsize=(10, 7.2), sharex=True)
+    nested = bool(logs) and all(isinstance(v, dict) for v in logs.values())
+    columns = [(logs[k], courses[k], results[k]) for k in logs] if nested else [(logs, courses, results)]
+    fig, axs = plt.subplots(2, len(columns), figsize=(10 if len(columns) == 1 else 7.5 * len(columns), 7.2),
+                            sharex=True, squeeze=False)
+    for c, (clogs, ccourses, cresults) in enumerate(columns):
+        _column(axs[0, c], axs[1, c], clogs, ccourses, cresults, limits)
+    fig.tight_layout()
+    save_figure(fig, path)
+    plt.close(fig)
+
+
+def _speed_kn(logs: dict, results: dict):
+    """The speed of one column [kn]: the runs' ``speed_kn``, else the median surge speed of the logs."""
+    for r in results.values():
+        if r.get("speed_kn") is not None:
+            return float(r["speed_kn"])
+    u = []
+    for log, _ in logs.values():
+        try:
+            u.append(float(np.median(np.asarray(log["u"], dtype=float))))
+        except (KeyError, ValueError, IndexError):
+            continue
+    return round(float(np.median(u)) / KNOT, 1) if u else None
+
+
+def _column(ax_psi, ax_e, logs: dict, courses: dict, results: dict, limits: dict) -> None:
+    """One speed: the curves, the markers where the metrics are measured, the bounds."""
+    axs = (ax_psi, ax_e)
     band = limits["settle_band_m"]
     curves = []
     for name, (log, _) in logs.items():
@@ -77,10 +108,9 @@ def plot_handback(logs: dict, courses: dict, results: dict, limits: dict, path) 
         ax.grid(alpha=0.3)
     axs[0].legend(fontsize=7, loc="upper right")
     axs[1].legend(fontsize=7, loc="upper right")
-    axs[0].set_title(f"Hand-back at 1 kn, the transient once autonomy takes over again: excursion <= "
+    kn = _speed_kn(logs, results)
+    at = "" if kn is None else f" at {kn:g} kn"
+    axs[0].set_title(f"Hand-back{at}, the transient once autonomy takes over again: excursion <= "
                      f"{limits['heading_excursion_deg']:g} deg, overshoot <= {limits['cross_track_overshoot_m']:g} m, "
                      f"settled within {limits['settling_time_s']:g} s\n(the return from where the operator left "
                      "the vessel is the recovery, not an excursion)", fontsize=9)
-    fig.tight_layout()
-    save_figure(fig, path)
-    plt.close(fig)

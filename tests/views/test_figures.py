@@ -230,3 +230,27 @@ def test_roc_decision_frame_ranges_from_the_pose_at_the_decision():
     np.testing.assert_allclose(moved["range_pose"], pose_now)
     turned = _hazards_at([hz], np.array([0.0, 0.0, math.pi / 2]))[0]
     assert math.degrees(math.atan2(turned["position_body"][1], turned["position_body"][0])) == pytest.approx(-90.0)
+
+
+def test_handback_plot_one_column_per_speed(tmp_path, monkeypatch):
+    """speed key -> profile -> ...: a column per speed, each titled with its speed and its own curves."""
+    from hil.views.handback import plot_handback
+
+    logs, courses, results = {}, {}, {}
+    for key, kn, shift in (("1kn", 1.0, 0.0), ("2kn", 2.0, 0.2)):
+        cases = {"push_release": _handback_case(shift, 1.0, 0.1), "retouch": _handback_case(shift + 0.1, 1.5, 0.1)}
+        logs[key] = {k: (v[0], None) for k, v in cases.items()}
+        courses[key] = {k: v[1] for k, v in cases.items()}
+        results[key] = {k: dict(v[2], speed_kn=kn) for k, v in cases.items()}
+    limits = {"settle_band_m": 0.1, "settling_time_s": 30.0, "heading_excursion_deg": 5.0,
+              "cross_track_overshoot_m": 0.3}
+    captured = _keep_figure(monkeypatch)
+    plot_handback(logs, courses, results, limits, tmp_path / "handback.png")
+    fig = captured["fig"]
+    assert len(fig.axes) == 4
+    tops = [ax for ax in fig.axes if ax.get_title()]
+    assert [t.get_title().split(",")[0] for t in tops] == ["Hand-back at 1 kn", "Hand-back at 2 kn"]
+    for ax in tops:
+        assert len([ln for ln in ax.get_lines() if len(ln.get_xdata()) > 10]) == 2
+    import matplotlib.pyplot as plt
+    plt.close("all")
