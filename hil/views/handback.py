@@ -29,7 +29,9 @@ def plot_handback(logs: dict, courses: dict, results: dict, limits: dict, path) 
     fig, axs = plt.subplots(2, len(columns), figsize=(10 if len(columns) == 1 else 7.5 * len(columns), 7.2),
                             sharex=True, squeeze=False)
     for c, (clogs, ccourses, cresults) in enumerate(columns):
-        _column(axs[0, c], axs[1, c], clogs, ccourses, cresults, limits)
+        _column(axs[0, c], axs[1, c], clogs, ccourses, cresults, limits, bounds_in_title=len(columns) == 1)
+    if len(columns) > 1:            # the bounds once for all columns (each column's title names its speed)
+        fig.suptitle(f"the transient once autonomy takes over again: {_bounds(limits)}\n{_RECOVERY}", fontsize=9)
     fig.tight_layout()
     save_figure(fig, path)
     plt.close(fig)
@@ -49,7 +51,16 @@ def _speed_kn(logs: dict, results: dict):
     return round(float(np.median(u)) / KNOT, 1) if u else None
 
 
-def _column(ax_psi, ax_e, logs: dict, courses: dict, results: dict, limits: dict) -> None:
+_RECOVERY = "(the return from where the operator left the vessel is the recovery, not an excursion)"
+
+
+def _bounds(limits: dict) -> str:
+    return (f"excursion <= {limits['heading_excursion_deg']:g} deg, overshoot <= "
+            f"{limits['cross_track_overshoot_m']:g} m, settled within {limits['settling_time_s']:g} s")
+
+
+def _column(ax_psi, ax_e, logs: dict, courses: dict, results: dict, limits: dict,
+            bounds_in_title: bool = True) -> None:
     """One speed: the curves, the markers where the metrics are measured, the bounds."""
     axs = (ax_psi, ax_e)
     band = limits["settle_band_m"]
@@ -110,7 +121,8 @@ def _column(ax_psi, ax_e, logs: dict, courses: dict, results: dict, limits: dict
     axs[1].legend(fontsize=7, loc="upper right")
     kn = _speed_kn(logs, results)
     at = "" if kn is None else f" at {kn:g} kn"
-    axs[0].set_title(f"Hand-back{at}, the transient once autonomy takes over again: excursion <= "
-                     f"{limits['heading_excursion_deg']:g} deg, overshoot <= {limits['cross_track_overshoot_m']:g} m, "
-                     f"settled within {limits['settling_time_s']:g} s\n(the return from where the operator left "
-                     "the vessel is the recovery, not an excursion)", fontsize=9)
+    if bounds_in_title:
+        axs[0].set_title(f"Hand-back{at}, the transient once autonomy takes over again: {_bounds(limits)}\n"
+                         f"{_RECOVERY}", fontsize=9)
+    else:
+        axs[0].set_title(f"Hand-back{at}", fontsize=10)

@@ -249,7 +249,9 @@ def test_handback_plot_one_column_per_speed(tmp_path, monkeypatch):
     fig = captured["fig"]
     assert len(fig.axes) == 4
     tops = [ax for ax in fig.axes if ax.get_title()]
-    assert [t.get_title().split(",")[0] for t in tops] == ["Hand-back at 1 kn", "Hand-back at 2 kn"]
+    assert [t.get_title() for t in tops] == ["Hand-back at 1 kn", "Hand-back at 2 kn"]
+    sup = fig._suptitle.get_text()                      # the bounds once, above both columns
+    assert "excursion <= 5 deg" in sup and "overshoot <= 0.3 m" in sup and "30 s" in sup
     for ax in tops:
         assert len([ln for ln in ax.get_lines() if len(ln.get_xdata()) > 10]) == 2
     import matplotlib.pyplot as plt
