@@ -224,8 +224,10 @@ def main(argv=None) -> int:
         status = int(args.func(args) or 0)
     except (ConfigError, UsageError) as exc:
         end_outputs(f"error: {_one_line(exc)}", remove_if_empty=True)
-        # a bad option value: the subcommand's help says what it takes (a bad file names the file instead)
-        see = f" (see '{name} --help')" if isinstance(exc, UsageError) and not isinstance(exc, ConfigError) else ""
+        # a bad option value (a UsageError, or a range check naming the option): the subcommand's help says
+        # what it takes; a bad file names the file instead
+        option = not isinstance(exc, ConfigError) or _one_line(exc).startswith("--")
+        see = f" (see '{name} --help')" if option else ""
         print(f"{name}: error: {_one_line(exc)}{see}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

@@ -32,7 +32,7 @@ CANONICAL = {
     "--out": "the output folder (metavar DIR), or the output file where a command writes one file",
     "--no-plots": "writes no figure, PNG or GIF",
     "--quiet": "no progress bar, no summary on stdout",
-    "--vessel": "a vessel parameter file (YAML; default milliAmpere1)",
+    "--vessel": "a vessel parameter file in YAML; default milliAmpere1",
     "--decision-latency": "the selector's decision latency in simulated time [s]",
 }
 

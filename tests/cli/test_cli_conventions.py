@@ -246,3 +246,26 @@ def test_override_timing_shows_its_stages_on_a_terminal(tmp_path, monkeypatch):
                   "shared_loop_margins.png", "timing.json"):
         assert f"override-timing: {stage}" in text, text[-800:]
     assert "(5/5 stages done" in text
+
+
+@pytest.mark.parametrize("argv,option", [
+    (["override-timing", "--rate", "1e6"], "--rate"),                    # a range check of vessel_model.limits
+    (["tune", "dp", "--bandwidth", "5"], "--bandwidth"),
+    (["capability", "--directions", "2"], "--directions"),               # a UsageError of the handler
+    (["fmu", "build", "--n-sub", "101"], "--n-sub"),
+])
+def test_bad_option_value_names_the_help(argv, option, tmp_path, capsys):
+    rc = main(argv + ["--out", str(tmp_path / "o")])
+    assert rc == 2
+    err = capsys.readouterr().err.strip()
+    command = " ".join(argv[:2] if argv[0] in ("tune", "fmu") else argv[:1])
+    assert err.startswith(f"semantic-lookout {command}: error: {option}: expected")
+    assert err.endswith(f"(see 'semantic-lookout {command} --help')") and "\n" not in err
+
+
+def test_bad_file_names_the_file_not_the_help(tmp_path, capsys):
+    bad = tmp_path / "s.yaml"
+    bad.write_text("just a string\n")
+    assert main(["simulate", str(bad), "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert str(bad) in err and "--help" not in err
