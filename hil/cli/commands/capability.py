@@ -24,6 +24,10 @@ import time
 from pathlib import Path
 
 
+#: The co-linear current of the command (and of the figures in README.md and docs/capability.md) [m/s].
+DEFAULT_CURRENT_M_S = 0.2
+
+
 def register(subparsers) -> None:
     p = subparsers.add_parser(
         "capability", help="DP capability plot: the strongest wind held per direction, intact and per lost thruster",
@@ -40,8 +44,9 @@ def register(subparsers) -> None:
     p.add_argument("--level", type=int, choices=(1, 3), default=1, help="1: static balance (default); 3: time domain")
     p.add_argument("--directions", type=int, default=36, metavar="N",
                    help="number of equally spaced wind directions, >= 4 (default 36: every 10 deg)")
-    p.add_argument("--current-m-s", type=float, default=0.0, metavar="C",
-                   help="current speed co-linear with the wind [m/s], >= 0 (default 0)")
+    p.add_argument("--current-m-s", type=float, default=DEFAULT_CURRENT_M_S, metavar="C",
+                   help=f"current speed co-linear with the wind [m/s], >= 0 (default {DEFAULT_CURRENT_M_S:g}: the "
+                        "current of the documented figures; 0 for wind alone)")
     p.add_argument("--failure", choices=("none", "each"), default="none",
                    help="none: intact only (default); each: also every single thruster lost (thrust 0)")
     p.add_argument("--utilisation", type=float, default=None, metavar="U",
@@ -62,7 +67,7 @@ def register(subparsers) -> None:
                         "in this process)")
     p.add_argument("--scheduler", default=None, metavar="ADDRESS",
                    help="Level 3: run the cases on a running Dask scheduler (tcp://HOST:PORT) instead")
-    p.add_argument("--no-plot", action="store_true", help="skip capability.png")
+    p.add_argument("--no-plots", action="store_true", help="skip capability.png (--no-plot: deprecated spelling)")
     p.add_argument("--out", required=True, metavar="DIR", help="output directory (created if missing)")
     p.set_defaults(func=run)
 
@@ -125,6 +130,12 @@ def run(args) -> int:
     util = DEFAULT_UTILISATION if args.utilisation is None else args.utilisation
     begin_output_dir(args.out, command="capability")   # INCOMPLETE.json until the outputs are written
     dirs = directions_deg(args.directions)
+    if args.level == 3:
+        n_cond = 1 + (params.thrusters.n if args.failure == "each" else 0)
+        print(f"semantic-lookout capability: level 3, {len(dirs)} directions x {n_cond} condition(s) = "
+              f"{len(dirs) * n_cond} cases, each a bisection over closed-loop DP runs (about 5 to 15 s of CPU "
+              "a case); level 1 first, then the cluster starts and a progress bar counts the cases",
+              file=sys.stderr, flush=True)
     t0 = time.perf_counter()
     rows = level1_rows(params, dirs, args.current_m_s, args.failure, util)
     t_l1 = time.perf_counter() - t0
@@ -158,7 +169,7 @@ def run(args) -> int:
                                     "to tol_m_s; a run holds when the true position stays within radius_m and "
                                     "the heading within heading_band_deg for the whole run"}
         rows = rows + list(rows3)
-    write_outputs(args.out, rows, meta, plot=not args.no_plot, title=f"{params.name}: DP capability")
+    write_outputs(args.out, rows, meta, plot=not args.no_plots, title=f"{params.name}: DP capability")
     worst = [r for r in rows if r["level"] == args.level]
     lo = min(worst, key=lambda r: r["max_wind_m_s"])
     print(f"semantic-lookout capability: level {args.level}, {len(dirs)} directions, "
