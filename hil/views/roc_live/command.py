@@ -82,7 +82,7 @@ def _scenario_path(value):
     try:
         return ad.resolve(value or DEFAULT_SCENARIO, "scenario")
     except ValueError as exc:  # UnknownExample
-        raise ConfigError(None, "SCENARIO", str(exc)) from None
+        raise ConfigError(None, None, f"SCENARIO: {exc}") from None
 
 
 def check_args(args) -> None:

@@ -175,7 +175,7 @@ def status_doc(hub, session, camera=None) -> dict:
                     "paused": session.paused, "finished": session.finished, "error": session.error,
                     "mode": st.get("mode"), "alpha": st.get("alpha"), "gate": session.arbiter.gate.status,
                     "pacing": jsonable(session.pacing), "n_steps": session.n_steps,
-                    "perf_counter": time.perf_counter()})
+                    "perf_counter": time.perf_counter(), "stick": session.joystick.describe()})
         if camera is not None:
             doc["camera"] = {"fps_target": camera.fps, "frames": camera.seq}
     return doc

@@ -5,11 +5,11 @@
 page drives:
 
 - :class:`WebJoystick`, the stick of the viewer at the helm: each checked
-  ``input`` message becomes a :class:`hil.hmi.JoystickSample` stamped with
-  the loop time at which it arrived. Nothing else refreshes it, so when the
-  helm's connection drops the sample ages, the gate calls it stale after the
-  blend's ``joystick_timeout_s`` and the blend holds and phases out exactly as
-  for any lost joystick (hands-off);
+  ``input`` message becomes a :class:`hil.hmi.JoystickSample` whose age is
+  the wall time since the message arrived. Nothing else refreshes it, so when
+  the helm's connection drops the sample ages, the gate calls it stale after
+  the blend's ``joystick_timeout_s`` and the blend holds and phases out
+  exactly as for any lost joystick (hands-off);
 - :class:`AlertSwitch`, the scenario's alert (scripted, or the fast monitor)
   or'ed with an alert raised by hand from the page.
 
@@ -49,9 +49,9 @@ __all__ = ["WebJoystick", "AlertSwitch", "LiveSession", "MAX_SPEED", "ORDER_TEXT
 
 _log = logging.getLogger("hil.views.roc_live")
 
-#: Fastest simulated-time factor a live session accepts: at 20x the loop steps 400 times a second (a few
-#: per cent of a core here) and the blend's 0.5 s joystick timeout is 25 ms of wall time, the period at
-#: which the page refreshes its stick; faster, a held stick would flicker stale.
+#: Fastest simulated-time factor a live session accepts: at 20x the loop steps 400 times a second (about
+#: a tenth of a core here, more while the selector's frame is processed); a person at the helm cannot
+#: follow a faster run.
 MAX_SPEED = 20.0
 #: Most steps run back to back before the thread publishes and looks at its commands again.
 MAX_BURST = 40
@@ -73,10 +73,18 @@ class _Stick:
     seq: int
     tc_ms: Optional[float]  # the browser's epoch time of the press [ms]
     src: str
+    wall_s: float           # monotonic wall time it arrived [s]
 
 
 class WebJoystick:
     """The helm's stick (an operator input: ``read(t, x) -> JoystickSample | None``).
+
+    A sample's age is the *wall* time since its message arrived (the link
+    is real time, whatever the simulation speed): :meth:`read` stamps the
+    sample ``t - age``, so the gate calls it stale exactly when no message
+    has come for longer than the blend's ``joystick_timeout_s`` of wall time
+    (at speed 1, the loop time as well). The page refreshes its stick every
+    40 ms while it holds the helm.
 
     Parameters
     ----------
@@ -84,11 +92,14 @@ class WebJoystick:
         Wrench of a full deflection [N, N, N m] (the blend's).
     clock : callable
         Loop time now [s] (read by the server thread when a message arrives).
+    wall : callable, optional
+        Monotonic wall clock [s] (default ``time.monotonic``).
     """
 
-    def __init__(self, full_scale, clock):
+    def __init__(self, full_scale, clock, wall=time.monotonic):
         self.full_scale = np.asarray(full_scale, dtype=float).reshape(3)
         self.clock = clock
+        self.wall = wall
         self._stick: Optional[_Stick] = None
         self._centred = False
         self._last_seq = -1
@@ -97,11 +108,11 @@ class WebJoystick:
 
     def submit(self, surge: float, sway: float, yaw: float, seq: int, tc_ms: Optional[float] = None,
                src: str = "keyboard") -> float:
-        """A new deflection of the helm's stick; returns the loop time it is stamped with [s]."""
+        """A new deflection of the helm's stick; returns the loop time it arrived at [s]."""
         t = float(self.clock())
         fs = self.full_scale
         tau = (float(surge) * fs[0], float(sway) * fs[1], float(yaw) * fs[2])
-        self._stick = _Stick(ad.JoystickSample(t, tau, f"web-{src}"), int(seq), tc_ms, src)
+        self._stick = _Stick(ad.JoystickSample(t, tau, f"web-{src}"), int(seq), tc_ms, src, self.wall())
         self._centred = False
         return t
 
@@ -121,14 +132,24 @@ class WebJoystick:
                 self.latencies.append((st.seq, st.tc_ms, _now_ms(), float(t)))
                 if len(self.latencies) > 10000:
                     del self.latencies[:5000]
-        return st.sample
+        age = max(0.0, self.wall() - st.wall_s)
+        return ad.JoystickSample(float(t) - age, st.sample.tau_h, st.sample.source)
 
-    def age(self, t: float) -> Optional[float]:
-        """Loop time since the last sample arrived [s] (0 while centred); None before the first."""
+    def describe(self) -> dict:
+        """The stick as the status page shows it: centred, or the last sample's seq, source and deflection."""
+        st = self._stick
+        if self._centred or st is None:
+            return {"centred": self._centred, "seq": None, "src": None, "deflection": [0.0, 0.0, 0.0]}
+        fs = self.full_scale
+        return {"centred": False, "seq": st.seq, "src": st.src, "t_stamp": st.sample.t_stamp,
+                "deflection": [float(v / f) for v, f in zip(st.sample.tau_h, fs)]}
+
+    def age(self, t: float = 0.0) -> Optional[float]:
+        """Wall time since the last sample arrived [s] (0 while centred); None before the first."""
         if self._centred:
             return 0.0
         st = self._stick
-        return None if st is None else float(t) - st.sample.t_stamp
+        return None if st is None else max(0.0, self.wall() - st.wall_s)
 
 
 class _WithScripted:
@@ -256,10 +277,10 @@ class LiveSession:
         self.on_finish = []              # callables run in this thread when the run ends (recorder)
 
     # ------------------------------------------------------------------ commands (any thread)
-    def command(self, name: str, **kw) -> None:
+    def command(self, what: str, **kw) -> None:
         """Queue a command for the loop thread: ``pause``, ``resume``, ``step`` (n), ``alert`` (raise),
         ``ack`` (id, by), ``roc_event`` (name, fields)."""
-        self._commands.put((name, kw))
+        self._commands.put((what, kw))
 
     def start(self) -> None:
         self._thread = threading.Thread(target=self.run, name="roc-live-loop", daemon=True)

@@ -1,0 +1,166 @@
+"""Shared pieces of the live ROC tests: a real server in a subprocess and Debian's chromium for Playwright.
+
+Import the fixtures by name into a test module (``from roc_live_fixtures import
+browser_type_launch_args, browser_context_args``): they point pytest-playwright
+at ``/usr/bin/chromium`` (Debian's package; a Playwright browser download
+cannot work here) and skip, saying why, only where that browser is absent.
+"""
+from __future__ import annotations
+
+import json
+import os
+import re
+import select
+import signal
+import subprocess
+import sys
+import time
+import urllib.request
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+CHROMIUM = Path("/usr/bin/chromium")
+CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                 "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+#: The command under test (the CLI's ``roc`` subcommand runs the same code).
+ROC_COMMAND = [sys.executable, "-m", "hil.views.roc_live"]
+_URL = re.compile(r"roc: serving (http://\S+?)/?(\?token=\S+)? \(")
+DOCS = ROOT / "docs"
+
+
+def chromium_missing_reason():
+    """Why the browser tests cannot run here, or None."""
+    if not CHROMIUM.exists():
+        return (f"Debian's chromium is not installed ({CHROMIUM}); 'apt-get install -y chromium' (.ci/run does it "
+                "as root)")
+    return None
+
+
+@pytest.fixture(scope="session")
+def browser_type_launch_args():
+    reason = chromium_missing_reason()
+    if reason:
+        pytest.skip(reason)
+    return {"executable_path": str(CHROMIUM), "args": CHROMIUM_ARGS, "headless": True}
+
+
+@pytest.fixture(scope="session")
+def browser_context_args():
+    return {"viewport": {"width": 1280, "height": 720}}
+
+
+class RocServer:
+    """``roc`` started as its own process on a free port; stopped with SIGINT (as Ctrl-C)."""
+
+    def __init__(self, *args, timeout: float = 40.0):
+        env = dict(os.environ, PYTHONUNBUFFERED="1", MPLBACKEND="Agg")
+        env["PYTHONPATH"] = str(ROOT) + os.pathsep + env.get("PYTHONPATH", "")
+        self.args = list(args)
+        self.proc = subprocess.Popen(ROC_COMMAND + ["--port", "0", *self.args], cwd=ROOT, env=env,
+                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        self.stderr_lines = []
+        self.url = None
+        self.token = None
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            if self.proc.poll() is not None:
+                rest = self.proc.stderr.read()
+                raise RuntimeError(f"roc exited with {self.proc.returncode}: {''.join(self.stderr_lines)}{rest}")
+            r, _, _ = select.select([self.proc.stderr], [], [], 0.2)
+            if r:
+                line = self.proc.stderr.readline()
+                self.stderr_lines.append(line)
+                m = _URL.search(line)
+                if m:
+                    self.url = m.group(1)
+                    self.token = m.group(2)[len("?token="):] if m.group(2) else None
+                    return
+        self.stop()
+        raise RuntimeError(f"roc did not say where it serves within {timeout} s: {''.join(self.stderr_lines)}")
+
+    @property
+    def page_url(self) -> str:
+        return self.url + "/" + (f"?token={self.token}" if self.token else "")
+
+    @property
+    def ws_url(self) -> str:
+        return self.url.replace("http://", "ws://") + "/ws" + (f"?token={self.token}" if self.token else "")
+
+    def api(self, name: str) -> dict:
+        q = f"?token={self.token}" if self.token else ""
+        with urllib.request.urlopen(f"{self.url}/api/{name}{q}", timeout=10) as r:
+            return json.loads(r.read())
+
+    def status(self) -> dict:
+        return self.api("status")
+
+    def events(self) -> list:
+        return self.api("events")["events"]
+
+    def wait_for(self, predicate, timeout: float = 20.0, what: str = "condition"):
+        """Poll ``predicate(status)`` until it is truthy; returns its value."""
+        end = time.monotonic() + timeout
+        last = None
+        while time.monotonic() < end:
+            last = self.status()
+            got = predicate(last)
+            if got:
+                return got
+            time.sleep(0.05)
+        raise AssertionError(f"timed out waiting for {what}; last status t = {last and last.get('t')}")
+
+    def wait_event(self, name: str, timeout: float = 20.0, after: float = -1.0) -> dict:
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            for e in self.events():
+                if e["event"] == name and e["t"] > after:
+                    return e
+            time.sleep(0.05)
+        raise AssertionError(f"no {name!r} event within {timeout} s; events: {[e['event'] for e in self.events()]}")
+
+    def stop(self, timeout: float = 30.0) -> int:
+        if self.proc.poll() is None:
+            self.proc.send_signal(signal.SIGINT)
+            try:
+                self.proc.wait(timeout)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait(5)
+        return self.proc.returncode
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.stop()
+
+
+def wait_text(page, selector: str, predicate, timeout: float = 20.0) -> str:
+    """Poll the text of ``selector`` in ``page`` until ``predicate(text)``; returns the text."""
+    end = time.monotonic() + timeout
+    text = None
+    while time.monotonic() < end:
+        text = page.text_content(selector)
+        if text is not None and predicate(text):
+            return text
+        page.wait_for_timeout(50)
+    raise AssertionError(f"{selector}: text {text!r} did not meet the condition within {timeout} s")
+
+
+def shoot(page, tmp_path, name: str) -> Path:
+    """A screenshot into ``tmp_path``; also into docs/ as ``roc_<name>.png`` when ROC_DOCS_SCREENSHOTS=1."""
+    out = tmp_path / f"roc_{name}.png"
+    page.screenshot(path=str(out))
+    if os.environ.get("ROC_DOCS_SCREENSHOTS") == "1":
+        page.screenshot(path=str(DOCS / f"roc_{name}.png"))
+    return out
+
+
+def png_size(path) -> tuple:
+    """(width, height) of a PNG file (from its IHDR chunk)."""
+    data = Path(path).read_bytes()[:24]
+    if data[:8] != b"\x89PNG\r\n\x1a\n":
+        raise ValueError(f"{path}: not a PNG")
+    return int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")
