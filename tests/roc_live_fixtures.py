@@ -24,8 +24,8 @@ ROOT = Path(__file__).resolve().parents[1]
 CHROMIUM = Path("/usr/bin/chromium")
 CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                  "--disable-background-networking", "--disable-component-update", "--disable-sync"]
-#: The command under test (the CLI's ``roc`` subcommand runs the same code).
-ROC_COMMAND = [sys.executable, "-m", "hil.views.roc_live"]
+#: The command under test (``semantic-lookout roc``, as ``python -m hil roc``).
+ROC_COMMAND = [sys.executable, "-m", "hil", "roc"]
 _URL = re.compile(r"roc: serving (http://\S+?)/?(\?token=\S+)? \(")
 DOCS = ROOT / "docs"
 

@@ -5,12 +5,12 @@ import sys
 
 import pytest
 
-from hil.views.roc_live.command import main
+from hil.cli import main
 from roc_live_fixtures import ROC_COMMAND, ROOT
 
 
 def _run(argv, capsys):
-    rc = main(argv)
+    rc = main(["roc", *argv])
     err = capsys.readouterr().err.strip().splitlines()
     return rc, err
 
@@ -34,7 +34,7 @@ def test_bad_input_exits_2_with_one_line(argv, says, capsys):
     rc, err = _run(argv + ["--port", "0"], capsys)
     assert rc == 2
     assert len(err) == 1, err
-    assert err[0].startswith("roc: error: ")
+    assert err[0].startswith("semantic-lookout roc: error: ")
     assert says in err[0]
 
 

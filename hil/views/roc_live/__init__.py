@@ -11,9 +11,10 @@ Modules, each importing only what is below it in this list:
 - :mod:`.recorder`: ``--record`` (the demo's outputs plus inputs and frames);
 - :mod:`.replay`: ``--replay`` (a recorded run or a demo folder, by time);
 - :mod:`.hub`: the viewers, the helm, fan-out that drops frames, not steps;
-- :mod:`.server`: the Starlette application and the uvicorn server;
-- :mod:`.command`: the command's options and run.
+- :mod:`.server`: the Starlette application and the uvicorn server.
 
-The page is ``static/`` (built from ``frontend/roc`` with OpenBridge web
-components; see docs/roc.md).
+The command's options and wiring are :mod:`hil.cli.commands.roc`. The page
+is ``static/`` (built from ``frontend/roc`` with OpenBridge web components;
+see docs/roc.md). This file imports nothing, so that the command's options
+(:mod:`.protocol` only) cost nothing at ``semantic-lookout --help``.
 """

@@ -7,17 +7,17 @@ modules move, only the imports below change.
 """
 from __future__ import annotations
 
-# the loop layer (the HMI closed loop, the demo scenario and its factories, the log)
-from hil.demo import (CSV_RENAME, MODE_CODES, ORDER_CODES, DemoSetup, HmiClosedLoop, SelectorConfig,
-                      check_decision_in_run, load_demo, make_alert, make_operator, make_selector)
-from hil.closed_loop import ClosedLoopError
-from hil.log import summarize
+# the loop layer (the HMI closed loop, the demo scenario sections and their factories, the log)
+from hil.loop import (CSV_RENAME, MODE_CODES, ORDER_CODES, ClosedLoopError, DemoSetup, HmiClosedLoop,
+                      SelectorConfig, check_decision_in_run, load_demo, make_alert, make_operator, make_selector,
+                      summarize)
+# the shipped example files (a scenario name or a path)
 from hil.examples import input_file, resolve
 # the supervisor and HMI layers
 from hil.supervisor import Order, Supervisor
 from hil.hmi import Arbiter, GateStatus, JoystickSample, Mode, NullInput
-# the views layer beside this package (the after-the-run ROC frames and plots of --record)
-from hil import roc_view
+# the views layer this package is part of (the after-the-run ROC frames and plots of --record)
+from hil.views import roc_view
 
 __all__ = ["CSV_RENAME", "MODE_CODES", "ORDER_CODES", "DemoSetup", "HmiClosedLoop", "SelectorConfig",
            "check_decision_in_run", "load_demo", "make_alert", "make_operator", "make_selector", "ClosedLoopError",

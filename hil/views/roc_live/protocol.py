@@ -46,10 +46,14 @@ from dataclasses import dataclass, field
 
 __all__ = ["ProtocolError", "ClientMessage", "parse_client_message", "TokenBucket", "pack_binary",
            "unpack_binary", "MAX_MESSAGE_BYTES", "MAX_SINGLE_STEPS", "INPUT_SOURCES", "HELM_ONLY",
-           "MESSAGE_RATE_HZ", "MESSAGE_BURST"]
+           "MESSAGE_RATE_HZ", "MESSAGE_BURST", "MAX_SPEED"]
 
 #: Longest text frame a client may send [bytes]; a longer one is dropped unparsed.
 MAX_MESSAGE_BYTES = 2048
+#: Fastest simulated-time factor a live session accepts: at 20x the loop steps 400 times a second (about
+#: a tenth of a core here, more while the selector's frame is processed); a person at the helm cannot
+#: follow a faster run.
+MAX_SPEED = 20.0
 #: Most steps one ``step`` message may ask for.
 MAX_SINGLE_STEPS = 200
 #: Sustained messages per second a connection may send, and the burst above it (a token bucket).

@@ -43,16 +43,13 @@ import numpy as np
 from vessel_model import KNOT
 
 from . import adapter as ad
+from .protocol import MAX_SPEED
 
 __all__ = ["WebJoystick", "AlertSwitch", "LiveSession", "MAX_SPEED", "ORDER_TEXT", "alarm_for_event", "jsonable", "static_info", "scene_geometry",
            "MODE_NAMES", "ORDER_NAMES"]
 
 _log = logging.getLogger("hil.views.roc_live")
 
-#: Fastest simulated-time factor a live session accepts: at 20x the loop steps 400 times a second (about
-#: a tenth of a core here, more while the selector's frame is processed); a person at the helm cannot
-#: follow a faster run.
-MAX_SPEED = 20.0
 #: Most steps run back to back before the thread publishes and looks at its commands again.
 MAX_BURST = 40
 
