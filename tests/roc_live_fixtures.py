@@ -14,6 +14,7 @@ import select
 import signal
 import subprocess
 import sys
+import threading
 import time
 import urllib.request
 from pathlib import Path
@@ -76,9 +77,15 @@ class RocServer:
                 if m:
                     self.url = m.group(1)
                     self.token = m.group(2)[len("?token="):] if m.group(2) else None
+                    # the rest of the server's log, kept (and printed at the stop: a failing test shows it)
+                    threading.Thread(target=self._drain, daemon=True).start()
                     return
         self.stop()
         raise RuntimeError(f"roc did not say where it serves within {timeout} s: {''.join(self.stderr_lines)}")
+
+    def _drain(self):
+        for line in self.proc.stderr:
+            self.stderr_lines.append(line)
 
     @property
     def page_url(self) -> str:
@@ -128,6 +135,7 @@ class RocServer:
             except subprocess.TimeoutExpired:
                 self.proc.kill()
                 self.proc.wait(5)
+        print("roc server log:\n" + "".join(self.stderr_lines[-60:]))
         return self.proc.returncode
 
     def __enter__(self):

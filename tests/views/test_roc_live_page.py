@@ -29,8 +29,9 @@ def test_page_loads_streams_the_camera_and_map_and_names_the_selector(page, tmp_
         wait_text(page, "#mode", lambda s: s == "AUTONOMY")
         assert page.text_content("#selector-name") == "oracle"
         assert "offline selector" in page.text_content("#selector-detail")
-        page.wait_for_function("Number(document.getElementById('camera').dataset.seq || 0) >= 3", timeout=15000)
-        page.wait_for_function("window.__roc.metrics.mapTimes.length >= 10", timeout=15000)
+        page.wait_for_function("() => Number(document.getElementById('camera').dataset.seq || 0) >= 3",
+                               timeout=15000)
+        page.wait_for_function("() => window.__roc.metrics.mapTimes.length >= 10", timeout=15000)
         size = page.evaluate("[document.getElementById('camera').naturalWidth, "
                              "document.getElementById('camera').naturalHeight]")
         assert size == [1280, 720]
@@ -40,12 +41,12 @@ def test_page_loads_streams_the_camera_and_map_and_names_the_selector(page, tmp_
         # the OpenBridge palettes: the page's colours change with the theme
         bg_day = page.evaluate("getComputedStyle(document.getElementById('banner')).backgroundColor")
         page.click("obc-toggle-button-option[value=night]")
-        page.wait_for_function("document.documentElement.dataset.obcTheme === 'night'")
+        page.wait_for_function("() => document.documentElement.dataset.obcTheme === 'night'")
         bg_night = page.evaluate("getComputedStyle(document.getElementById('banner')).backgroundColor")
         assert bg_night != bg_day
         shoot(page, tmp_path, "autonomy_night")
         page.click("obc-toggle-button-option[value=dusk]")
-        page.wait_for_function("document.documentElement.dataset.obcTheme === 'dusk'")
+        page.wait_for_function("() => document.documentElement.dataset.obcTheme === 'dusk'")
         status = srv.status()
         assert status["viewers"] and status["frames_published"]["camera"] >= 3
         assert status["t"] > 0.5
@@ -63,7 +64,7 @@ def test_alert_decision_take_over_and_hand_back_are_recorded_at_their_times(page
         alert = srv.wait_event("alert")
         assert srv.wait_event("alert_raised_by_operator")["t"] <= alert["t"] + DT + 1e-9
         wait_text(page, "#countdown", lambda s: s.startswith("decision in"))
-        page.wait_for_function("document.querySelectorAll('#alarms obc-alert-menu-item').length >= 1")
+        page.wait_for_function("() => document.querySelectorAll('#alarms obc-alert-menu-item').length >= 1")
         shoot(page, tmp_path, "fallback_deciding")
         # the decision arrives (8 s of loop time later) with the selector's name
         text = wait_text(page, "#decision", lambda s: "by oracle" in s)
@@ -82,7 +83,7 @@ def test_alert_decision_take_over_and_hand_back_are_recorded_at_their_times(page
         full = srv.wait_event("full_override")
         assert abs(full["t"] - ov["t"] - T) <= DT + 1e-9
         wait_text(page, "#mode", lambda s: s == "MANUAL")
-        assert page.text_content("#operator-weight") == "1.00"
+        wait_text(page, "#operator-weight", lambda s: s == "1.00")
         shoot(page, tmp_path, "manual_override")
         # release hands back: hold T, phase out over T, autonomy back (the alert is still active: FALLBACK)
         page.keyboard.up("KeyW")
@@ -96,7 +97,7 @@ def test_alert_decision_take_over_and_hand_back_are_recorded_at_their_times(page
         for _ in range(10):
             if not page.query_selector("#alarms obc-alert-menu-item[data-acked=no]"):
                 break
-            page.locator("#alarms obc-alert-menu-item[data-acked=no]").first.get_by_text("ACK").click()
+            page.locator("#alarms obc-alert-menu-item[data-acked=no]").first.locator("obc-button").click()
             page.wait_for_timeout(300)
         assert page.query_selector("#alarms obc-alert-menu-item[data-acked=no]") is None
         assert any(e["event"] == "alarm_acknowledged" for e in srv.events())
@@ -140,8 +141,11 @@ def test_a_second_viewer_cannot_take_the_helm_and_its_keys_do_not_command(browse
         b.wait_for_timeout(600)
         b.keyboard.up("KeyW")
         st = srv.status()
-        assert st["mode"] == "AUTONOMY" and st["stick"]["seq"] is None      # nothing reached the loop
-        assert st["refused_total"] > before                                 # the take_helm and nothing else
+        # nothing of b reached the loop: the stick is the helm's (centred, or a's own refresh), never b's W
+        assert st["mode"] == "AUTONOMY" and st["stick"]["deflection"] == [0.0, 0.0, 0.0]
+        assert st["stick"]["seq"] is None or st["stick"]["src"] == "none"
+        # b's page sends no input without the helm (the server would refuse it: test_malformed_...)
+        assert st["refused_total"] == before
         # the helm holder commands
         a.keyboard.down("KeyD")
         srv.wait_for(lambda s: s["mode"] in ("SHARED", "MANUAL"), what="the helm's take-over")

@@ -201,7 +201,7 @@ def run(args) -> int:
 
     def stop():
         camera.stop()
-        session.stop()
+        session.stop(timeout=120.0)            # the loop thread may be writing the --record outputs
         if recorder is not None:
             recorder.finish(session, hub, camera)
         if hasattr(session.operator, "close"):

@@ -233,6 +233,7 @@ class Hub:
         self.helm = None
         if lost:
             # nothing refreshes the stick any more: the gate calls it stale after the timeout
+            _log.warning("%s at the helm lost its connection: loss of joystick signal", v.label)
             self._roc_event("helm_lost", client=v.client, viewer=v.id)
             self._broadcast_helm(f"viewer {v.id} lost its connection: loss of joystick signal")
         else:
@@ -324,13 +325,18 @@ class Hub:
         """The websocket handler: hello, sender task, the receive loop; cleans up on any exit."""
         origin = ws.headers.get("origin")
         host = ws.headers.get("host")
+        refusal = None
         if not self.token_ok(ws.query_params.get("token")):
-            await ws.close(code=4401, reason="token required")
-            return
-        if origin is not None and host is not None and origin.split("://", 1)[-1].rstrip("/") != host:
-            await ws.close(code=4403, reason="cross-origin connection refused")
-            return
+            refusal = (4401, "token required")
+        elif origin is not None and host is not None and origin.split("://", 1)[-1].rstrip("/") != host:
+            refusal = (4403, "cross-origin connection refused")
+        # accepted, then closed with the reason: a page can tell "refused" (no retry) from a network loss
+        # (a close before the handshake is an HTTP 403 the browser reports as code 1006, like a lost link)
         await ws.accept()
+        if refusal is not None:
+            _log.warning("websocket from %s refused: %s", ws.client.host if ws.client else "?", refusal[1])
+            await ws.close(code=refusal[0], reason=refusal[1])
+            return
         client = ws.client
         v = Viewer(next(self._ids), ws, f"{client.host}:{client.port}" if client else "?")
         self.viewers[v.id] = v

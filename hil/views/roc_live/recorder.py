@@ -56,6 +56,7 @@ class Recorder:
         self.n_states = 0
         self.done = False
         self._files = {}
+        self._finishing = threading.Lock()     # a second finish (the server's stop) waits for the first
 
     def begin(self) -> None:
         """Create the folder (marked incomplete) and open the streams."""
@@ -109,10 +110,20 @@ class Recorder:
             self._files = {}
 
     def finish(self, session, hub=None, camera=None) -> dict:
-        """Write the end-of-run outputs of ``session`` (module docstring); returns the summary. Idempotent."""
-        if self.done:
-            return {}
-        self.done = True
+        """Write the end-of-run outputs of ``session`` (module docstring); returns the summary.
+
+        Idempotent: a second call (the run's end in the loop thread, then the server's stop) returns
+        once the first has written everything, so the process never ends half-way through the outputs.
+        """
+        with self._finishing:
+            if self.done:
+                return {}
+            try:
+                return self._finish(session, hub)
+            finally:
+                self.done = True
+
+    def _finish(self, session, hub) -> dict:
         self._close_streams()
         loop, setup, sup = session.loop, session.setup, session.supervisor
         out = self.out
