@@ -28,7 +28,7 @@ CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic"
 #: The command under test (``semantic-lookout roc``, as ``python -m hil roc``).
 ROC_COMMAND = [sys.executable, "-m", "hil", "roc"]
 _URL = re.compile(r"roc: serving (http://\S+?)/?(\?token=\S+)? \(")
-DOCS = ROOT / "docs"
+DOCS_IMG = ROOT / "docs" / "img"
 
 
 def chromium_missing_reason():
@@ -158,11 +158,16 @@ def wait_text(page, selector: str, predicate, timeout: float = 20.0) -> str:
 
 
 def shoot(page, tmp_path, name: str) -> Path:
-    """A screenshot into ``tmp_path``; also into docs/ as ``roc_<name>.png`` when ROC_DOCS_SCREENSHOTS=1."""
+    """A screenshot into ``tmp_path``; also into docs/img/ as ``roc_<name>.png`` when ROC_DOCS_SCREENSHOTS=1.
+
+    docs/roc.md's pictures: ``ROC_DOCS_SCREENSHOTS=1 python -m pytest -q tests/views/test_roc_live_page.py
+    tests/views/test_roc_live_replay.py``.
+    """
     out = tmp_path / f"roc_{name}.png"
     page.screenshot(path=str(out))
     if os.environ.get("ROC_DOCS_SCREENSHOTS") == "1":
-        page.screenshot(path=str(DOCS / f"roc_{name}.png"))
+        DOCS_IMG.mkdir(parents=True, exist_ok=True)
+        page.screenshot(path=str(DOCS_IMG / f"roc_{name}.png"))
     return out
 
 

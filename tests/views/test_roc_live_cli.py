@@ -20,6 +20,8 @@ def _run(argv, capsys):
     (["--speed", "-2"], "--speed: expected a factor in (0, 20]"),
     (["--speed", "1000"], "--speed: expected a factor in (0, 20]"),
     (["--speed", "nan"], "--speed"),
+    (["--speed", "inf"], "--speed: expected a factor in (0, 20]"),
+    (["--port", "70000"], "--port: expected a port 0..65535"),
     (["--fps", "0.5"], "--fps: expected 1..30"),
     (["no_such_scenario"], "SCENARIO: 'no_such_scenario' is neither a file nor a shipped scenario name"),
     (["--host", "0.0.0.0"], "--host: 0.0.0.0 is not a loopback address: serving it needs --token"),
@@ -31,7 +33,7 @@ def _run(argv, capsys):
     (["--replay", str(ROOT / "scenarios"), "demo_harbour"], "--replay: plays a recorded run: SCENARIO does not apply"),
 ])
 def test_bad_input_exits_2_with_one_line(argv, says, capsys):
-    rc, err = _run(argv + ["--port", "0"], capsys)
+    rc, err = _run(argv + ([] if "--port" in argv else ["--port", "0"]), capsys)
     assert rc == 2
     assert len(err) == 1, err
     assert err[0].startswith("semantic-lookout roc: error: ")
@@ -63,3 +65,15 @@ def test_non_loopback_bind_without_token_exits_2_as_a_process():
     lines = r.stderr.strip().splitlines()
     assert len(lines) == 1 and "needs --token" in lines[0]
     assert "roc: serving" not in r.stderr
+
+
+@pytest.mark.parametrize("content, says", [
+    ("", "log.csv has no rows"),
+    ("t,north\n0.0,abc\n", "log.csv: expected numbers"),
+    ("north,east\n1,2\n", "no time column 't'"),
+])
+def test_replay_of_a_broken_log_exits_2_naming_the_file(tmp_path, capsys, content, says):
+    (tmp_path / "log.csv").write_text(content)
+    rc, err = _run(["--replay", str(tmp_path), "--port", "0"], capsys)
+    assert rc == 2 and len(err) == 1, err
+    assert str(tmp_path / "log.csv") in err[0] and says in err[0]
