@@ -135,7 +135,7 @@ class RocServer:
             except subprocess.TimeoutExpired:
                 self.proc.kill()
                 self.proc.wait(5)
-        print("roc server log:\n" + "".join(self.stderr_lines[-60:]))
+        print("roc server log:\n" + "".join(self.stderr_lines[-60:]), file=sys.stderr)
         return self.proc.returncode
 
     def __enter__(self):

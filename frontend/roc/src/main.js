@@ -83,18 +83,38 @@ function onBinary(buf) {
     return;
   }
   metrics.framesReceived++;
+  showFrame({url, header, bytes});
+}
+
+// The camera image: one frame decoding at a time, the newest waiting (older waiting ones are dropped),
+// so a slow decode shows fewer frames, never none (a src replaced before it loaded never shows).
+let loading = null;
+let waiting = null;
+function showFrame(f) {
+  if (loading) {
+    if (waiting) URL.revokeObjectURL(waiting.url);
+    waiting = f;
+    return;
+  }
+  loading = f;
   const img = document.getElementById('camera');
-  img.onload = () => {
-    if (cameraUrl && cameraUrl !== url) URL.revokeObjectURL(cameraUrl);
-    cameraUrl = url;
+  const done = () => {
+    if (cameraUrl && cameraUrl !== f.url) URL.revokeObjectURL(cameraUrl);
+    cameraUrl = f.url;
     keep(metrics.frameTimes, performance.now());
+    loading = null;
+    if (waiting) { const w = waiting; waiting = null; showFrame(w); }
   };
+  img.onload = done;
+  img.onerror = done;
+  const header = f.header;
   img.dataset.seq = String(header.seq);
   img.dataset.t = String(header.t);
   img.dataset.file = header.file || '';
-  img.src = url;
+  img.src = f.url;
   document.getElementById('camera-meta').textContent =
     `camera t = ${header.t.toFixed(1)} s` + (header.file ? `  (${header.file})` : '');
+  const bytes = f.bytes;
   if (roc.mode === 'replay' && crypto.subtle) {
     crypto.subtle.digest('SHA-256', bytes).then((d) => {
       img.dataset.sha256 = [...new Uint8Array(d)].map((b) => b.toString(16).padStart(2, '0')).join('');

@@ -62,40 +62,52 @@ export class Panels {
     $('connection').dataset.status = text.startsWith('connected') ? 'ok' : 'down';
   }
 
+  // a DOM write only when the value changed: an unchanged write still costs a style recalculation
+  // of the page (the OpenBridge style sheet is large), at 20 states a second
+  put(id, prop, value) {
+    const key = id + '.' + prop;
+    if (this.shown[key] === value) return;
+    this.shown[key] = value;
+    const el = $(id);
+    if (prop === 'text') el.textContent = value;
+    else if (prop.startsWith('data-')) el.dataset[prop.slice(5)] = value;
+    else if (prop === 'width') el.style.width = value;
+    else el[prop] = value;
+  }
+
   state(st) {
+    if (!this.shown) this.shown = {};
     const mode = st.mode;
-    const m = $('mode');
-    m.textContent = mode;
-    document.body.dataset.rocMode = mode;
+    this.put('mode', 'text', mode);
+    if (document.body.dataset.rocMode !== mode) document.body.dataset.rocMode = mode;
     const hw = st.joystick_active ? st.human_weight : 0;
-    $('operator-weight').textContent = fmt(hw);
-    $('autonomy-weight').textContent = fmt(st.autonomy_weight);
-    $('alpha').textContent = fmt(st.alpha);
-    $('alpha-bar').style.width = `${Math.round(100 * st.alpha)}%`;
-    $('order').textContent = st.order_text;
-    $('sim-time').textContent = `t ${fmt(st.t, 1)} / ${fmt(st.duration_s, 0)} s`;
+    this.put('operator-weight', 'text', fmt(hw));
+    this.put('autonomy-weight', 'text', fmt(st.autonomy_weight));
+    this.put('alpha', 'text', fmt(st.alpha));
+    this.put('alpha-bar', 'width', `${Math.round(100 * st.alpha)}%`);
+    this.put('order', 'text', st.order_text);
+    this.put('sim-time', 'text', `t ${fmt(st.t, 1)} / ${fmt(st.duration_s, 0)} s`);
     const speed = Math.hypot(st.x[3], st.x[4]) / 0.514444;
-    $('sog').value = speed;
-    $('hdg').value = ((st.x[2] * 180 / Math.PI) % 360 + 360) % 360;
+    this.put('sog', 'value', Math.round(speed * 10) / 10);
+    this.put('hdg', 'value', Math.round((((st.x[2] * 180 / Math.PI) % 360 + 360) % 360) * 2) / 2);
     const run = st.replay ? 'replay' : (st.finished ? 'run ended' : (st.paused ? 'PAUSED' : `x${fmt(st.speed, 1)}`));
-    $('run-state').textContent = run;
-    $('pause').textContent = st.paused ? 'Resume' : 'Pause';
-    $('step').disabled = !st.paused;
-    $('gate').textContent = st.gate;
-    $('viewers').textContent = st.viewers === undefined ? '' : `${st.viewers} viewer${st.viewers === 1 ? '' : 's'}`;
-    $('raise-alert').textContent = st.manual_alert ? 'Clear hand alert' : 'Raise alert';
+    this.put('run-state', 'text', run);
+    this.put('pause', 'text', st.paused ? 'Resume' : 'Pause');
+    this.put('step', 'disabled', !st.paused);
+    this.put('gate', 'text', st.gate);
+    this.put('viewers', 'text', st.viewers === undefined ? '' : `${st.viewers} viewer${st.viewers === 1 ? '' : 's'}`);
+    this.put('raise-alert', 'text', st.manual_alert ? 'Clear hand alert' : 'Raise alert');
     // countdown of the decision latency (loop time)
-    const cd = $('countdown');
     if (st.t_decision !== null && st.t_decision !== undefined && !st.decided) {
       const left = Math.max(0, st.t_decision - st.t);
-      cd.textContent = `decision in ${left.toFixed(1)} s`;
-      cd.dataset.state = 'pending';
+      this.put('countdown', 'text', `decision in ${left.toFixed(1)} s`);
+      this.put('countdown', 'data-state', 'pending');
     } else if (st.decided) {
-      cd.textContent = 'decided';
-      cd.dataset.state = 'decided';
+      this.put('countdown', 'text', 'decided');
+      this.put('countdown', 'data-state', 'decided');
     } else {
-      cd.textContent = 'no alert';
-      cd.dataset.state = 'idle';
+      this.put('countdown', 'text', 'no alert');
+      this.put('countdown', 'data-state', 'idle');
     }
     if (st.replay) this.showDecisionAt(st.t);
   }

@@ -124,7 +124,8 @@ class Hub:
         self._call(self._fan_state, text)
 
     def events(self, events: list) -> None:
-        self._call(self._fan_reliable, _dumps({"type": "events", "events": events}))
+        """New loop events (the loop thread, right after the step that made them); ``tw`` = published [epoch ms]."""
+        self._call(self._fan_reliable, _dumps({"type": "events", "events": events, "tw": time.time() * 1000.0}))
 
     def alarms(self, alarms: list) -> None:
         self._call(self._fan_reliable, _dumps({"type": "alarms", "alarms": alarms}))
