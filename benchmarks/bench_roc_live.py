@@ -14,12 +14,15 @@ drives the stick by keyboard: W held ``--press-s``, released, S held, released
   the page's event list (wall epoch clocks of one machine; the page takes the
   time one animation frame after the DOM change);
 - ``state_to_dom_ms``: the same for every state message (the banner, 20 Hz);
+- ``event_recv_ms`` and ``state_recv_ms``: the part of these up to the
+  page's message handler (the server's queue and the socket), so the rest is
+  the page's own work and its wait for a paint;
 - ``key_to_loop_ms``: the browser's key event -> the first loop step that
   reads that stick sample (``/api/metrics``);
 - ``pacing``: simulated time against the server's monotonic wall clock over
   the whole window (``drift_pct``, target <= 1 %), and the largest lag;
-- ``camera_fps`` and ``map_hz``: frames shown and map redraws per second in
-  the page over the window;
+- ``camera_fps`` and ``map_hz``: frames shown and map redraws that drew a
+  new state, per second in the page over the window;
 - ``server_cpu_cores``: the server process's user + system CPU time over the
   window divided by the wall time (target <= 1 core).
 
@@ -86,8 +89,8 @@ def main(argv=None) -> int:
         page.wait_for_timeout(1000)
         # the window: everything before it (start-up, first frames) is left out
         page.evaluate("""() => { const m = window.__roc.metrics;
-            m.eventLatencyMs.length = 0; m.stateLatencyMs.length = 0; m.frameTimes.length = 0;
-            m.mapTimes.length = 0; }""")
+            for (const k of ['eventLatencyMs', 'stateLatencyMs', 'eventRecvMs', 'stateRecvMs', 'frameTimes',
+                             'mapTimes']) m[k].length = 0; }""")
         pid = srv.proc.pid
         st0 = srv.status()
         cpu0, wall0 = _cpu_s(pid), time.monotonic()
@@ -117,8 +120,8 @@ def main(argv=None) -> int:
         cpu1 = _cpu_s(pid)
         st1 = srv.status()
         m = page.evaluate("""() => { const m = window.__roc.metrics;
-            return {ev: m.eventLatencyMs, st: m.stateLatencyMs, fr: m.frameTimes, mp: m.mapTimes,
-                    reconnects: m.reconnects}; }""")
+            return {ev: m.eventLatencyMs, st: m.stateLatencyMs, evr: m.eventRecvMs, str: m.stateRecvMs,
+                    fr: m.frameTimes, mp: m.mapTimes, reconnects: m.reconnects}; }""")
         keys_lat = srv.api("metrics")["key_to_loop"][n_keys0:]
         if args.screenshots:
             page.screenshot(path=str(DOCS_IMG / "roc_bench_end.png"))
@@ -140,7 +143,8 @@ def main(argv=None) -> int:
         "machine": {"python": platform.python_version(), "cpus": os.cpu_count(),
                     "load_avg": [round(x, 2) for x in os.getloadavg()]},
         "window_wall_s": round(window, 1), "speed": args.speed, "viewport": [1280, 720], "key_presses": i,
-        "event_to_dom_ms": ev, "state_to_dom_ms": _stats(m["st"]), "key_to_loop_ms": key,
+        "event_to_dom_ms": ev, "state_to_dom_ms": _stats(m["st"]),
+        "event_recv_ms": _stats(m["evr"]), "state_recv_ms": _stats(m["str"]), "key_to_loop_ms": key,
         "pacing": {"sim_s": round(sim, 3), "server_wall_s": round(wall_srv, 3), "drift_pct": round(drift_pct, 3),
                    "max_lag_s": st1["pacing"]["max_lag_s"], "paused": paused},
         "camera_fps": rate(m["fr"]), "map_hz": rate(m["mp"]),

@@ -33,8 +33,11 @@ const clientId = sessionStorage.getItem('roc-client') ||
 const metrics = {
   stateLatencyMs: [], // state produced in the loop -> banner painted
   eventLatencyMs: [], // event in the loop -> its DOM update painted
+  stateRecvMs: [], // state produced in the loop -> its message handled by the page (server + socket)
+  eventRecvMs: [], // event in the loop -> its message handled by the page
   frameTimes: [], // performance.now() of each camera frame shown
-  mapTimes: [], // performance.now() of each map redraw with a new state
+  mapTimes: [], // performance.now() of each map redraw that drew a new state
+  bevTimes: [], // performance.now() of each BEV image shown (bev perception mode)
   statesReceived: 0,
   framesReceived: 0,
   reconnects: 0,
@@ -76,6 +79,11 @@ function onBinary(buf) {
   const bytes = new Uint8Array(buf, 4 + n);
   const blob = new Blob([bytes], {type: header.mime || 'image/jpeg'});
   const url = URL.createObjectURL(blob);
+  if (header.kind === 'bev') {
+    keep(metrics.bevTimes, performance.now());
+    map.setBev(url, header);
+    return;
+  }
   if (header.kind === 'selector_view') {
     if (selectorUrl) URL.revokeObjectURL(selectorUrl);
     selectorUrl = url;
@@ -144,13 +152,14 @@ function onMessage(msg) {
       metrics.statesReceived++;
       roc.state = msg;
       panels.state(msg);
+      if (msg.tw) keep(metrics.stateRecvMs, Date.now() - msg.tw);
       map.state(msg, roc.mode === 'replay');
-      keep(metrics.mapTimes, performance.now());
       if (msg.tw) afterPaint(() => keep(metrics.stateLatencyMs, Date.now() - msg.tw));
       if (roc.mode === 'replay') replayBar.showState(msg);
       break;
     }
     case 'events':
+      if (msg.tw) keep(metrics.eventRecvMs, Date.now() - msg.tw);
       for (const e of msg.events) roc.events.push(e);
       panels.addEvents(msg.events);
       if (msg.tw) afterPaint(() => keep(metrics.eventLatencyMs, Date.now() - msg.tw));
@@ -213,7 +222,8 @@ function connect() {
 }
 
 function init() {
-  map = new MapView(document.getElementById('map'));
+  map = new MapView(document.getElementById('map'), document.getElementById('bev'));
+  map.onDraw = () => keep(metrics.mapTimes, performance.now());
   panels = new Panels(roc);
   stick = new Stick(roc, document.getElementById('pad'), document.getElementById('yaw'));
   replayBar = new ReplayBar(roc);

@@ -6,6 +6,9 @@
 // point), the chosen path once the decision is in, the track coloured by
 // mode and the vessel's outline at its pose. Colours come from the OpenBridge
 // palette in force (CSS variables), so the map follows day / dusk / night.
+// In bev perception mode the server also sends the supervisor's occupancy
+// grid as an image (lookout.bev.render_bev: north up, the vessel at the
+// centre, the numbered candidates); it is shown in the map's corner.
 
 const MODE_VAR = {AUTONOMY: '--roc-mode-autonomy', FALLBACK: '--roc-mode-fallback', SHARED: '--roc-mode-shared',
   MANUAL: '--roc-mode-manual'};
@@ -16,8 +19,12 @@ const CANDIDATE = ['#ff3b30', '#ffcc00', '#34c759', '#00c7ff', '#ff2daa', '#ff95
 export function candidateColour(id) { return CANDIDATE[(id - 1) % CANDIDATE.length]; }
 
 export class MapView {
-  constructor(canvas) {
+  constructor(canvas, bevImg) {
     this.canvas = canvas;
+    this.bevImg = bevImg || null;
+    this.bevUrl = null;
+    this.onDraw = null;       // called after each draw that showed a new state
+    this.drawnSt = null;
     this.ctx = canvas.getContext('2d');
     this.static = null;
     this.plan = null;
@@ -62,6 +69,18 @@ export class MapView {
     this.canvas.style.width = `${r.width}px`;
     this.canvas.style.height = `${r.height}px`;
     this.redraw();
+  }
+
+  setBev(url, header) {
+    if (!this.bevImg) { URL.revokeObjectURL(url); return; }
+    const old = this.bevUrl;
+    this.bevUrl = url;
+    this.bevImg.onload = () => { if (old) URL.revokeObjectURL(old); };
+    this.bevImg.src = url;
+    this.bevImg.dataset.t = String(header.t);
+    this.bevImg.title = `BEV occupancy at t = ${Number(header.t).toFixed(1)} s (${header.extent_m ?? '?'} m square, ` +
+      'north up, the vessel at the centre; white: free, grey: unknown, black: occupied)';
+    this.bevImg.hidden = false;
   }
 
   setStatic(s) { this.static = s; this.redraw(); }
@@ -232,6 +251,10 @@ export class MapView {
     ctx.fillText(`${bar} m`, 10 * dpr, H - 20 * dpr);
     ctx.fillText('N \u2191', W - 34 * dpr, 18 * dpr);
     this.draws++;
+    if (st && st !== this.drawnSt) {
+      this.drawnSt = st;
+      if (this.onDraw) this.onDraw();
+    }
   }
 
   hull(n, e, psi, L, B, fill, X, Y, filled, edge) {

@@ -13,7 +13,9 @@ gave it (:func:`lookout.overlay.candidate_colour`), while the selector
 decides; after the decision the chosen path alone, thick, and a badge naming
 the choice (0: keep station, the station point marked). Hazards in view get
 a red box. The exact frame the selector was given (its own overlay) is sent
-once per alert as a ``selector_view`` image.
+once per alert as a ``selector_view`` image. In bev perception mode the
+newest copy of the supervisor's BEV (:mod:`hil.views.roc_live.bev`) is sent
+as a ``bev`` image whenever the loop has taken a new one.
 """
 from __future__ import annotations
 
@@ -27,6 +29,8 @@ import numpy as np
 
 from lookout.camera import world_to_body
 from lookout.overlay import candidate_colour
+
+from .bev import render_snapshot
 
 __all__ = ["CameraStreamer", "draw_live_overlay", "encode_jpeg"]
 
@@ -160,6 +164,7 @@ class CameraStreamer:
         self._thread: Optional[threading.Thread] = None
         self._last_key = None
         self._selector_view_sent = None
+        self._bev_sent = None
         self.sink = None   # frame(kind, header, payload)
 
     def start(self) -> None:
@@ -205,6 +210,14 @@ class CameraStreamer:
         return {"kind": "selector_view", "seq": self.seq, "t": float(p.t_alert), "tw": time.time() * 1000.0,
                 "K": int(p.candidates.K)}, encode_jpeg(np.asarray(p.overlay), 85)
 
+    def bev_view(self):
+        """The newest BEV copy of the loop (bev perception mode), once per copy; or None."""
+        snap = self.session.bev.latest
+        if snap is None or snap is self._bev_sent:
+            return None
+        self._bev_sent = snap
+        return render_snapshot(snap)
+
     def run(self) -> None:
         period = 1.0 / self.fps
         nxt = time.perf_counter()
@@ -216,6 +229,9 @@ class CameraStreamer:
                 fr = self.frame_now()
                 if fr is not None and self.sink is not None:
                     self.sink.frame(*fr)
+                bv = self.bev_view()
+                if bv is not None and self.sink is not None:
+                    self.sink.frame(*bv)
             except Exception:  # noqa: BLE001 - a frame that fails is skipped, the stream goes on
                 _log.exception("live camera: frame failed")
             nxt += period

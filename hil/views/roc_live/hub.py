@@ -43,7 +43,7 @@ _log = logging.getLogger("hil.views.roc_live")
 
 #: Reliable messages a viewer may have unsent before it is disconnected (it cannot keep up at all).
 MAX_RELIABLE_BACKLOG = 2000
-_FRAME_KINDS = ("selector_view", "camera")
+_FRAME_KINDS = ("selector_view", "camera", "bev")
 
 
 def _dumps(obj) -> str:

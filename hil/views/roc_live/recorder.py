@@ -12,8 +12,9 @@ short keeps them):
   press [ms]);
 - ``states.jsonl``: every state message published (one a line, as sent);
 - ``sent_frames/NNNNNN_TTTT.TTs.jpg`` and ``sent_frames/index.csv`` (``seq``,
-  ``kind``, ``t``, ``tw``, ``file``): every camera frame published, and the
-  selector's own overlay at each alert (``kind`` ``selector_view``).
+  ``kind``, ``t``, ``tw``, ``file``): every camera frame published, the
+  selector's own overlay at each alert (``kind`` ``selector_view``) and, in
+  bev perception mode, every BEV image (``kind`` ``bev``, ``..._bev.png``).
 
 Written when the run ends (the scenario's duration reached, or the server
 stopped): ``log.csv``, ``events.json`` (the demo's layout, with the page's
@@ -92,8 +93,8 @@ class Recorder:
 
     def frame(self, header: dict, payload: bytes) -> None:
         kind = header["kind"]
-        name = f"{int(header['seq']):06d}_{float(header['t']):08.2f}s" + ("_selector_view" if kind != "camera" else "")
-        name += ".jpg"
+        name = f"{int(header['seq']):06d}_{float(header['t']):08.2f}s" + (f"_{kind}" if kind != "camera" else "")
+        name += ".png" if header.get("mime") == "image/png" else ".jpg"
         with self._lock:
             f = self._files.get("frames")
             if f is None:

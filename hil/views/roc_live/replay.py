@@ -105,7 +105,8 @@ class ReplaySource:
                 for r in csv.DictReader(fh):
                     f = self.dir / "sent_frames" / r["file"]
                     if f.is_file():
-                        out.append((float(r["t"]), f, "image/jpeg", r["kind"]))
+                        mime = "image/png" if f.suffix == ".png" else "image/jpeg"
+                        out.append((float(r["t"]), f, mime, r["kind"]))
         else:
             out = [(t, f, "image/png", "camera") for t, f, _ in demo_frames(self.dir)]
         out.sort(key=lambda r: r[0])

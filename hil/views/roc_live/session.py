@@ -43,6 +43,7 @@ import numpy as np
 from vessel_model import KNOT
 
 from . import adapter as ad
+from .bev import BevSnapshots
 from .protocol import MAX_SPEED
 
 __all__ = ["WebJoystick", "AlertSwitch", "LiveSession", "MAX_SPEED", "ORDER_TEXT", "alarm_for_event", "jsonable", "static_info", "scene_geometry",
@@ -272,6 +273,7 @@ class LiveSession:
         self._last_state: Optional[dict] = None
         self.pacing = {"anchor_wall": None, "anchor_sim": 0.0, "wall_run_s": 0.0, "max_lag_s": 0.0}
         self.on_finish = []              # callables run in this thread when the run ends (recorder)
+        self.bev = BevSnapshots()        # bev perception mode: copies of the supervisor's grid for the page
 
     # ------------------------------------------------------------------ commands (any thread)
     def command(self, what: str, **kw) -> None:
@@ -439,10 +441,12 @@ class LiveSession:
             new.sort(key=lambda e: e["t"])
             self._publish_events(new)
         p = sup.perception
-        if p is not None and self._plan_sent is not p:
+        new_plan = p is not None and self._plan_sent is not p
+        if new_plan:
             self._plan_sent = p
             if self.sink is not None:
                 self.sink.plan(self.plan_message())
+        self.bev.take(self.loop.t, sup, self.loop.plant_out["x"], force=new_plan)
         status = arb.gate.status
         if status != self._gate_status:
             prev, self._gate_status = self._gate_status, status
