@@ -23,8 +23,9 @@ drives the stick by keyboard: W held ``--press-s``, released, S held, released
   the whole window (``drift_pct``, target <= 1 %), and the largest lag;
 - ``camera_fps`` and ``map_hz``: frames shown and map redraws that drew a
   new state, per second in the page over the window;
-- ``server_cpu_cores``: the server process's user + system CPU time over the
-  window divided by the wall time (target <= 1 core).
+- ``server_cpu_cores``: the user + system CPU time of the server process and
+  its camera worker process over the window divided by the wall time
+  (target <= 1 core).
 
 The machine is shared: ``load_avg`` says how busy it was. ``--screenshots``
 also writes docs/img/roc_bench_*.png (what the page looked like).
@@ -49,10 +50,37 @@ TARGETS = {"event_to_dom_p95_ms": 100.0, "key_to_loop_p95_ms": 100.0, "drift_pct
            "map_hz": 10.0, "server_cpu_cores": 1.0}
 
 
-def _cpu_s(pid: int) -> float:
-    """User + system CPU time of process ``pid`` [s] (Linux /proc)."""
-    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
-    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+def _proc_stat(pid: int) -> list:
+    return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+
+
+def _tree(pid: int) -> list:
+    """``pid`` and its descendants (the server and its camera worker process)."""
+    parents = {}
+    for p in Path("/proc").iterdir():
+        if p.name.isdigit():
+            try:
+                parents[int(p.name)] = int(_proc_stat(int(p.name))[1])
+            except (OSError, IndexError, ValueError):
+                pass
+    out, grew = {pid}, True
+    while grew:
+        new = {c for c, pp in parents.items() if pp in out and c not in out}
+        out |= new
+        grew = bool(new)
+    return sorted(out)
+
+
+def _cpu_s(pids) -> dict:
+    """User + system CPU time of each process in ``pids`` [s] (Linux /proc; a process gone is left out)."""
+    out = {}
+    for pid in pids:
+        try:
+            f = _proc_stat(pid)
+        except OSError:
+            continue
+        out[pid] = (int(f[11]) + int(f[12])) / os.sysconf("SC_CLK_TCK")
+    return out
 
 
 def _stats(values) -> dict:
@@ -93,7 +121,8 @@ def main(argv=None) -> int:
                              'mapTimes']) m[k].length = 0; }""")
         pid = srv.proc.pid
         st0 = srv.status()
-        cpu0, wall0 = _cpu_s(pid), time.monotonic()
+        pids = _tree(pid)
+        cpu0, wall0 = _cpu_s(pids), time.monotonic()
         n_keys0 = len(srv.api("metrics")["key_to_loop"])
         keys = ["KeyW", "KeyS"]
         i = 0
@@ -117,7 +146,7 @@ def main(argv=None) -> int:
                 page.screenshot(path=str(DOCS_IMG / "roc_bench_fallback.png"))
                 shots["fallback"] = True
         wall1 = time.monotonic()
-        cpu1 = _cpu_s(pid)
+        cpu1 = _cpu_s(pids)
         st1 = srv.status()
         m = page.evaluate("""() => { const m = window.__roc.metrics;
             return {ev: m.eventLatencyMs, st: m.stateLatencyMs, evr: m.eventRecvMs, str: m.stateRecvMs,
@@ -148,7 +177,8 @@ def main(argv=None) -> int:
         "pacing": {"sim_s": round(sim, 3), "server_wall_s": round(wall_srv, 3), "drift_pct": round(drift_pct, 3),
                    "max_lag_s": st1["pacing"]["max_lag_s"], "paused": paused},
         "camera_fps": rate(m["fr"]), "map_hz": rate(m["mp"]),
-        "server_cpu_cores": round((cpu1 - cpu0) / window, 3),
+        "server_cpu_cores": round(sum(cpu1[p] - cpu0[p] for p in cpu1 if p in cpu0) / window, 3),
+        "server_processes": len(pids),
         "reconnects": m["reconnects"], "events_in_run": [e["event"] for e in events][:60],
         "dropped": {"viewers": st1["viewers"]},
     }

@@ -58,12 +58,17 @@ def test_alert_decision_take_over_and_hand_back_are_recorded_at_their_times(page
         page.goto(srv.page_url)
         wait_text(page, "#mode", lambda s: s == "AUTONOMY")
         _helm(page)
+        # every text the countdown shows is kept (the loop catches up after the alert's perception step,
+        # so on a busy machine each value may be on screen for less than a poll of this test)
+        page.evaluate("""() => { window.__countdowns = [];
+            new MutationObserver(() => window.__countdowns.push(document.getElementById('countdown').textContent))
+                .observe(document.getElementById('countdown'), {childList: true, characterData: true,
+                                                                 subtree: true}); }""")
         # the alert button turns the banner to FALLBACK and starts the latency countdown
         page.click("#raise-alert")
         wait_text(page, "#mode", lambda s: s == "FALLBACK")
         alert = srv.wait_event("alert")
         assert srv.wait_event("alert_raised_by_operator")["t"] <= alert["t"] + DT + 1e-9
-        wait_text(page, "#countdown", lambda s: s.startswith("decision in"))
         page.wait_for_function("() => document.querySelectorAll('#alarms obc-alert-menu-item').length >= 1")
         shoot(page, tmp_path, "fallback_deciding")
         # the decision arrives (8 s of loop time later) with the selector's name
@@ -72,6 +77,8 @@ def test_alert_decision_take_over_and_hand_back_are_recorded_at_their_times(page
         assert abs(dec["t"] - alert["t"] - 8.0) < DT + 1e-9
         assert f"path {dec['choice_id']}" in text or "keep station" in text
         assert page.text_content("#countdown") == "decided"
+        shown = [float(c.split()[2]) for c in page.evaluate("window.__countdowns") if c.startswith("decision in")]
+        assert shown and all(0.0 <= v <= 8.0 for v in shown) and shown == sorted(shown, reverse=True), shown
         # a key press takes over: the operator's weight shows at once, the event is at the key's loop time
         page.keyboard.down("KeyW")
         wait_text(page, "#mode", lambda s: s in ("SHARED", "MANUAL"))

@@ -192,7 +192,7 @@ def run(args) -> int:
                           scripted_alert=not args.no_scripted_alert)
     recorder = Recorder(args.record) if args.record is not None else None
     hub = Hub(session, token=args.token, recorder=recorder)
-    camera = CameraStreamer(session, fps=args.fps)
+    camera = CameraStreamer(session, fps=args.fps, process=True)
     session.sink = hub
     camera.sink = hub
     if recorder is not None:

@@ -16,10 +16,18 @@ a red box. The exact frame the selector was given (its own overlay) is sent
 once per alert as a ``selector_view`` image. In bev perception mode the
 newest copy of the supervisor's BEV (:mod:`hil.views.roc_live.bev`) is sent
 as a ``bev`` image whenever the loop has taken a new one.
+
+Where the frames are drawn: ``process=True`` (what ``roc`` uses) renders,
+draws and encodes in one worker process of its own (spawned, the scene sent
+once), so the tens of milliseconds of a frame never hold the server's GIL:
+the loop thread and the websocket sends go on while a frame is drawn (with
+the camera in the server's threads, a busy machine stretched the state and
+event delivery several times over). ``process=False`` draws in this thread.
 """
 from __future__ import annotations
 
 import logging
+import multiprocessing
 import threading
 import time
 from typing import Optional
@@ -32,7 +40,7 @@ from lookout.overlay import candidate_colour
 
 from .bev import render_snapshot
 
-__all__ = ["CameraStreamer", "draw_live_overlay", "encode_jpeg"]
+__all__ = ["CameraStreamer", "draw_live_overlay", "encode_jpeg", "render_frame"]
 
 _log = logging.getLogger("hil.views.roc_live")
 _FONT = cv2.FONT_HERSHEY_SIMPLEX
@@ -142,6 +150,28 @@ def draw_live_overlay(render, plan: Optional[dict], choice_id: Optional[int], de
     return img
 
 
+_WORKER_SCENE = None
+
+
+def _worker_init(scene) -> None:
+    global _WORKER_SCENE
+    cv2.setNumThreads(1)
+    _WORKER_SCENE = scene
+
+
+def _worker_render(pose, plan, choice, deciding, quality):
+    return render_frame(_WORKER_SCENE, pose, plan, choice, deciding, quality)
+
+
+def render_frame(scene, pose, plan, choice, deciding, quality: int = 75) -> tuple[bytes, int, int]:
+    """One live frame: the scene rendered at ``pose``, the overlay drawn, JPEG-encoded: ``(jpeg, w, h)``."""
+    from lookout.scenes import render_scene
+
+    render = render_scene(scene, np.asarray(pose, dtype=float))
+    img = draw_live_overlay(render, plan, choice, deciding)
+    return encode_jpeg(img, quality), int(img.shape[1]), int(img.shape[0])
+
+
 class CameraStreamer:
     """Render, overlay and publish the live camera at ``fps`` (module docstring).
 
@@ -152,10 +182,14 @@ class CameraStreamer:
         Frames per wall second.
     quality : int
         JPEG quality (1..100).
+    process : bool
+        Draw the frames in a worker process (module docstring).
     """
 
-    def __init__(self, session, fps: float = 8.0, quality: int = 75):
+    def __init__(self, session, fps: float = 8.0, quality: int = 75, process: bool = False):
         self.session = session
+        self.process = bool(process)
+        self._pool = None
         self.fps = float(fps)
         self.quality = int(quality)
         self.seq = 0
@@ -175,11 +209,21 @@ class CameraStreamer:
         self._stop.set()
         if self._thread is not None:
             self._thread.join(timeout)
+        if self._pool is not None:
+            self._pool.terminate()
+            self._pool.join()
+            self._pool = None
+
+    def _draw(self, pose, plan, choice, deciding) -> tuple[bytes, int, int]:
+        if not self.process:
+            return render_frame(self.session.setup.scene, pose, plan, choice, deciding, self.quality)
+        if self._pool is None:
+            ctx = multiprocessing.get_context("spawn")
+            self._pool = ctx.Pool(1, initializer=_worker_init, initargs=(self.session.setup.scene,))
+        return self._pool.apply(_worker_render, (pose, plan, choice, deciding, self.quality))
 
     def frame_now(self):
         """Render one frame of the newest state; returns ``(header, jpeg)`` or None when nothing changed."""
-        from lookout.scenes import render_scene
-
         s = self.session
         st = s.last_state
         plan = s.plan_message() if s.supervisor.perception is not None else None
@@ -191,15 +235,13 @@ class CameraStreamer:
             return None
         self._last_key = key
         t0 = time.perf_counter()
-        render = render_scene(s.setup.scene, pose)
-        img = draw_live_overlay(render, plan, choice, deciding)
-        jpg = encode_jpeg(img, self.quality)
+        jpg, width, height = self._draw(pose, plan, choice, deciding)
         self.render_s.append(time.perf_counter() - t0)
         if len(self.render_s) > 2000:
             del self.render_s[:1000]
         self.seq += 1
         return {"kind": "camera", "seq": self.seq, "t": float(st["t"]), "tw": time.time() * 1000.0,
-                "width": int(img.shape[1]), "height": int(img.shape[0])}, jpg
+                "width": width, "height": height}, jpg
 
     def selector_view(self):
         """The overlay the selector was given at the latest alert frame, once per frame; or None."""
