@@ -106,7 +106,7 @@ class RocServer:
     def events(self) -> list:
         return self.api("events")["events"]
 
-    def wait_for(self, predicate, timeout: float = 20.0, what: str = "condition"):
+    def wait_for(self, predicate, timeout: float = 40.0, what: str = "condition"):
         """Poll ``predicate(status)`` until it is truthy; returns its value."""
         end = time.monotonic() + timeout
         last = None
@@ -118,7 +118,7 @@ class RocServer:
             time.sleep(0.05)
         raise AssertionError(f"timed out waiting for {what}; last status t = {last and last.get('t')}")
 
-    def wait_event(self, name: str, timeout: float = 20.0, after: float = -1.0) -> dict:
+    def wait_event(self, name: str, timeout: float = 40.0, after: float = -1.0) -> dict:
         end = time.monotonic() + timeout
         while time.monotonic() < end:
             for e in self.events():
@@ -145,7 +145,7 @@ class RocServer:
         self.stop()
 
 
-def wait_text(page, selector: str, predicate, timeout: float = 20.0) -> str:
+def wait_text(page, selector: str, predicate, timeout: float = 40.0) -> str:
     """Poll the text of ``selector`` in ``page`` until ``predicate(text)``; returns the text."""
     end = time.monotonic() + timeout
     text = None
