@@ -229,15 +229,21 @@ export class MapView {
     }
     // track by mode
     const rows = this.replayT === null ? this.track : this.track.filter((r) => r[0] <= this.replayT + 1e-6);
-    for (let i = 1; i < rows.length; i++) {
-      const a = rows[i - 1], z = rows[i];
+    // one path per run of rows in the same mode (a stroke per segment grew with the run: 1500 after 5 min)
+    ctx.lineWidth = 2.5 * dpr;
+    ctx.lineJoin = 'round';
+    for (let i = 1; i < rows.length;) {
+      const mode = rows[i][3];
       ctx.beginPath();
-      ctx.strokeStyle = c[z[3]] || c.dim;
-      ctx.lineWidth = 2.5 * dpr;
-      ctx.moveTo(X(a[2]), Y(a[1]));
-      ctx.lineTo(X(z[2]), Y(z[1]));
+      ctx.strokeStyle = c[mode] || c.dim;
+      ctx.moveTo(X(rows[i - 1][2]), Y(rows[i - 1][1]));
+      while (i < rows.length && rows[i][3] === mode) {
+        ctx.lineTo(X(rows[i][2]), Y(rows[i][1]));
+        i++;
+      }
       ctx.stroke();
     }
+    ctx.lineJoin = 'miter';
     if (st) {
       const v = s.vessel || {length_m: 8.45, beam_m: 2.8};
       this.hull(st.x[0], st.x[1], st.x[2], v.length_m, v.beam_m, c[st.mode] || c.vessel, X, Y, true, c.vessel);
