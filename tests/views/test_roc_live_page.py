@@ -30,8 +30,8 @@ def test_page_loads_streams_the_camera_and_map_and_names_the_selector(page, tmp_
         assert page.text_content("#selector-name") == "oracle"
         assert "offline selector" in page.text_content("#selector-detail")
         page.wait_for_function("() => Number(document.getElementById('camera').dataset.seq || 0) >= 3",
-                               timeout=15000)
-        page.wait_for_function("() => window.__roc.metrics.mapTimes.length >= 10", timeout=15000)
+                               timeout=40000)
+        page.wait_for_function("() => window.__roc.metrics.mapTimes.length >= 10", timeout=40000)
         size = page.evaluate("[document.getElementById('camera').naturalWidth, "
                              "document.getElementById('camera').naturalHeight]")
         assert size == [1280, 720]

@@ -202,6 +202,8 @@ class CameraStreamer:
         self.sink = None   # frame(kind, header, payload)
 
     def start(self) -> None:
+        if self.process and self._pool is None:
+            self._pool = self._new_pool()        # spawned now: it imports while the server comes up
         self._thread = threading.Thread(target=self.run, name="roc-live-camera", daemon=True)
         self._thread.start()
 
@@ -214,12 +216,15 @@ class CameraStreamer:
             self._pool.join()
             self._pool = None
 
+    def _new_pool(self):
+        ctx = multiprocessing.get_context("spawn")
+        return ctx.Pool(1, initializer=_worker_init, initargs=(self.session.setup.scene,))
+
     def _draw(self, pose, plan, choice, deciding) -> tuple[bytes, int, int]:
         if not self.process:
             return render_frame(self.session.setup.scene, pose, plan, choice, deciding, self.quality)
         if self._pool is None:
-            ctx = multiprocessing.get_context("spawn")
-            self._pool = ctx.Pool(1, initializer=_worker_init, initargs=(self.session.setup.scene,))
+            self._pool = self._new_pool()
         return self._pool.apply(_worker_render, (pose, plan, choice, deciding, self.quality))
 
     def frame_now(self):
