@@ -97,8 +97,8 @@ def _child(batch: int, workers: int) -> None:
     if workers:
         import psutil
 
-        from hil.studies.campaign.execute import _Dask
-        ex = _Dask(workers, None, "hil.studies.campaign.runners:warm_demo")
+        from hil.studies.campaign.executors import DaskExecutor
+        ex = DaskExecutor(workers, None, "hil.studies.campaign.runners:warm_demo")
         ex.client.run(_warm_case, cases[0].scenario)
         # their CPU is read from here, without a message that would itself keep the cluster busy
         procs = [psutil.Process(pid) for pid in ex.client.run(os.getpid).values()]

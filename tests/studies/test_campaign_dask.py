@@ -15,7 +15,8 @@ import pytest
 
 from campaign_fixtures import METRICS, ROOT, write_campaign
 from hil.studies.campaign import load_campaign, run_campaign
-from hil.studies.campaign.execute import LOCAL_CLUSTER_CONFIG, VOLATILE_KEYS, _Dask
+from hil.studies.campaign.execute import LOCAL_CLUSTER_CONFIG, VOLATILE_KEYS
+from hil.studies.campaign.executors import DaskExecutor
 from hil.cli import main
 from hil.studies.simulate import simulate
 from hil.loop.scenario import Scenario
@@ -49,7 +50,7 @@ def local_run(tmp_path_factory):
 
 def test_local_cluster_rows_equal_simulate_runs(local_run):
     f, out, res = local_run
-    assert res.status == "complete" and res.counts == {"ok": 6, "failed": 0, "incomplete": 0}
+    assert res.status == "complete" and res.counts == {"ok": 6, "failed": 0, "timeout": 0, "environment": 0, "incomplete": 0}
     info = json.loads((out / "campaign.json").read_text())
     assert info["scheduler"] == "local" and info["workers"] == 2 and info["status"] == "complete"
     assert info["sampler"] == {"sampling": "grid", "n": None, "seed": 0} and info["versions"]["distributed"]
@@ -150,7 +151,7 @@ def test_a_lost_worker_leaves_its_case_incomplete_and_a_rerun_finishes_it(tmp_pa
     assert status == {1: "ok", 2: "incomplete", 3: "ok"}
     lost = res.rows[1]
     assert lost["error"].startswith("KilledWorker") and "\n" not in lost["error"]
-    assert res.status == "incomplete" and res.counts == {"ok": 2, "failed": 0, "incomplete": 1}
+    assert res.status == "incomplete" and res.counts == {"ok": 2, "failed": 0, "timeout": 0, "environment": 0, "incomplete": 1}
     info = json.loads((out / "campaign.json").read_text())
     assert info["status"] == "incomplete" and info["counts"]["incomplete"] == 1
     assert not (out / "cases" / lost["case_id"] / "summary.json").exists()
@@ -208,7 +209,7 @@ def test_local_cluster_workers_run_with_the_quiet_settings():
 
     before = {k: dask.config.get(k) for k in LOCAL_CLUSTER_CONFIG}
     threads_before = cv2.getNumThreads()
-    ex = _Dask(1, None)
+    ex = DaskExecutor(1, None)
     try:
         got = ex.client.run(_worker_settings)
     finally:

@@ -146,7 +146,7 @@ def test_failure_is_isolated_in_process(tmp_path):
     assert status == {1: "ok", 2: "failed", 3: "ok"}
     err = res.rows[1]["error"]
     assert err.startswith("RuntimeError: thruster 3 driver fault") and "\n" not in err
-    assert res.status == "complete" and res.counts == {"ok": 2, "failed": 1, "incomplete": 0}
+    assert res.status == "complete" and res.counts == {"ok": 2, "failed": 1, "timeout": 0, "environment": 0, "incomplete": 0}
     rec = json.loads((tmp_path / "out" / "cases" / res.rows[1]["case_id"] / "summary.json").read_text())
     assert rec["status"] == "failed" and rec["error"] == err
     assert all(isinstance(r["dp_position_error_rms_m"], float) for r in res.rows if r["status"] == "ok")
@@ -238,7 +238,7 @@ def test_cosim_runner_case_reruns_from_its_own_folder(tmp_path):
     spec = CampaignSpec.build(name="cs", base=DP_HOLD, runner="cosim", set={"duration_s": 3.0},
                               vary={"seed": [1, 2]}, metrics=METRICS, options={"supervisor": False})
     res = run_campaign(spec, tmp_path / "out", workers=1, progress=False, keep_logs=True, report=False)
-    assert res.counts == {"ok": 2, "failed": 0, "incomplete": 0}
+    assert res.counts == {"ok": 2, "failed": 0, "timeout": 0, "environment": 0, "incomplete": 0}
     for row in res.rows:
         case = tmp_path / "out" / "cases" / row["case_id"]
         system = load_system(case / "system.yaml")

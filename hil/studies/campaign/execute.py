@@ -37,35 +37,58 @@ import math
 import os
 import platform
 import shutil
+import signal
 import sys
-import tempfile
+import threading
 import time
-import uuid
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from datetime import datetime, timezone
 from pathlib import Path
 
-import numpy as np
-
+from hil.studies.campaign.executors import (
+           CONNECT_TIMEOUT_S,
+           LOCAL_CLUSTER_CONFIG,
+           CampaignError,
+           DaskExecutor,
+           InProcessExecutor,
+           execute_case,
+           jsonable,
+           one_line,
+           check_scheduler_address,
+           single_threaded_worker,
+)
+from hil.studies.campaign.provenance import code_fingerprint, input_digests, referenced_files, stale_reasons
 from hil.studies.campaign.report import write_report
-from hil.studies.campaign.runners import callable_ref, get_runner, resolve_ref
+from hil.studies.campaign.runners import callable_ref, get_runner
 from hil.studies.campaign.spec import CampaignSpec, Case
-from vessel_model import interrupt
 from vessel_model.config import ConfigError
 from vessel_model.files import INCOMPLETE_MARKER, atomic_write_text
 
 __all__ = ["run_campaign", "prepare_cases", "execute_case", "CampaignResult", "CampaignError", "STATUSES",
-           "VOLATILE_KEYS", "read_case", "jsonable", "single_threaded_worker"]
+           "VOLATILE_KEYS", "read_case", "jsonable", "single_threaded_worker", "max_workers", "FAILED_SHARE_LIMIT",
+           "LOCAL_CLUSTER_CONFIG", "CONNECT_TIMEOUT_S", "FINISHED", "FLUSH_INTERVAL_S"]
 
-STATUSES = ("ok", "failed", "incomplete")
+#: Case statuses: ``ok``; ``failed`` (the runner raised or reported an incomplete run); ``timeout`` (over the
+#: case time limit); ``environment`` (the worker's fault: runner not importable there, a referenced file
+#: missing there; always run again); ``incomplete`` (not finished).
+STATUSES = ("ok", "failed", "timeout", "environment", "incomplete")
+#: Statuses of a finished case record (``summary.json``).
+FINISHED = ("ok", "failed", "timeout", "environment")
 #: Summary keys that depend on the machine and the moment, not on the case (left out of the metrics).
 VOLATILE_KEYS = frozenset({"wall_time_s", "real_time_factor", "demo_wall_time_s", "source", "outputs", "scene",
                            "complete", "run_complete", "steps", "dt_s"})
-CONNECT_TIMEOUT_S = 10.0
+#: The command exits 1 when more than this share of the cases failed or timed out (and always when all did).
+FAILED_SHARE_LIMIT = 0.5
+#: Hard ceiling of worker processes of a LocalCluster (besides 4 per CPU).
+MAX_WORKERS = 64
+#: ``cases.csv`` and ``campaign.json`` are rewritten at most this often while cases finish.
+FLUSH_INTERVAL_S = 2.0
 
 
-class CampaignError(ValueError):
-    """A campaign that cannot start (bad output folder, unreachable scheduler, ...): exit status 2."""
+def max_workers() -> int:
+    """The most LocalCluster worker processes a campaign starts: 4 per CPU, at most :data:`MAX_WORKERS`."""
+    return min(MAX_WORKERS, 4 * (os.cpu_count() or 1))
 
 
 @dataclass
@@ -79,9 +102,9 @@ class CampaignResult:
         ``worker`` and the metrics (the columns of ``cases.csv``).
     columns : list of str
     counts : dict
-        Cases by status.
+        Cases by status (every one of :data:`STATUSES`).
     status : str
-        ``complete`` (every case ok or failed) or ``incomplete``.
+        ``complete`` (every case ok, failed or timeout) or ``incomplete``.
     out_dir : Path
     ran : int
         Cases run by this call (the rest were resumed).
@@ -100,40 +123,15 @@ class CampaignResult:
     def column(self, name: str) -> list:
         return [r.get(name) for r in self.rows]
 
+    @property
+    def failed_share(self) -> float:
+        """Share of all cases that failed or timed out (0 when there are none)."""
+        n = len(self.rows)
+        return (self.counts.get("failed", 0) + self.counts.get("timeout", 0)) / n if n else 0.0
 
-# --------------------------------------------------------------------------- helpers
-
-def jsonable(o):
-    """A JSON-safe copy: numpy types to Python, non-finite floats to None, enums to their value."""
-    if isinstance(o, dict):
-        return {str(k): jsonable(v) for k, v in o.items()}
-    if isinstance(o, (list, tuple)):
-        return [jsonable(v) for v in o]
-    if isinstance(o, np.ndarray):
-        return jsonable(o.tolist())
-    if isinstance(o, np.generic):
-        o = o.item()
-    if isinstance(o, float):
-        return o if math.isfinite(o) else None
-    if isinstance(o, (str, int, bool)) or o is None:
-        return o
-    if hasattr(o, "value"):
-        return jsonable(o.value)
-    return str(o)
-
-
-def _one_line(msg: str, limit: int = 300) -> str:
-    s = " ".join(str(msg).split())
-    return s if len(s) <= limit else s[: limit - 3] + "..."
-
-
-def _worker_name() -> str:
-    try:
-        from distributed import get_worker
-        w = get_worker()
-    except (ImportError, ValueError):
-        return "in-process"
-    return str(w.name if w.name is not None else w.address)
+    def too_many_failed(self, limit: float = FAILED_SHARE_LIMIT) -> bool:
+        """Every case failed or timed out, or more than ``limit`` of them did."""
+        return bool(self.rows) and (self.failed_share >= 1.0 or self.failed_share > limit)
 
 
 def _now() -> str:
@@ -144,52 +142,7 @@ def _scalar(v) -> bool:
     return isinstance(v, (bool, int, float)) and not (isinstance(v, float) and not math.isfinite(v))
 
 
-def execute_case(runner, case_id: str, scenario: dict, keep_logs: bool = False, options: dict | None = None) -> dict:
-    """Run one case (on a worker or in process); never raises.
-
-    Parameters
-    ----------
-    runner : callable or str
-        The runner function or its ``module:function``.
-    case_id : str
-    scenario : dict
-        Resolved scenario.
-    keep_logs : bool
-        Give the runner a scratch directory and return the files it wrote.
-    options : dict
-        Runner options.
-
-    Returns
-    -------
-    dict
-        ``case_id``, ``status`` (ok | failed), ``error``, ``summary`` (the runner's dict, JSON-safe),
-        ``wall_s``, ``cpu_s`` (CPU time of the worker process during the case), ``worker``, ``files``
-        (name -> bytes, with ``keep_logs``).
-    """
-    t0 = time.perf_counter()
-    c0 = time.process_time()
-    worker = _worker_name()
-    tmp = tempfile.mkdtemp(prefix=f"case-{case_id}-") if keep_logs else None
-    status, error, summary, files = "ok", "", {}, {}
-    try:
-        fn = resolve_ref(runner)
-        out = fn(scenario, Path(tmp) if tmp else None, bool(keep_logs), **(options or {}))
-        if not isinstance(out, dict):
-            raise TypeError(f"runner returned {type(out).__name__}, expected a dict of metrics")
-        summary = jsonable(out)
-        if out.get("complete") is False:
-            status = "failed"
-            error = _one_line(out.get("error") or out.get("incomplete_reason") or "run not complete")
-    except Exception as exc:  # isolation: a case that raises is failed, the campaign goes on
-        status, error = "failed", _one_line(f"{type(exc).__name__}: {exc}")
-    finally:
-        if tmp is not None:
-            for p in sorted(Path(tmp).rglob("*")):
-                if p.is_file() and p.name != "summary.json":
-                    files[str(p.relative_to(tmp))] = p.read_bytes()
-            shutil.rmtree(tmp, ignore_errors=True)
-    return {"case_id": case_id, "status": status, "error": error, "summary": summary,
-            "wall_s": time.perf_counter() - t0, "cpu_s": time.process_time() - c0, "worker": worker, "files": files}
+_one_line = one_line
 
 
 # --------------------------------------------------------------------------- validation
@@ -240,7 +193,7 @@ def read_case(out: Path, cid: str):
         rec = json.loads(p.read_text(encoding="utf-8"))
     except (OSError, ValueError):
         return None
-    if not isinstance(rec, dict) or rec.get("case_id") != cid or rec.get("status") not in ("ok", "failed"):
+    if not isinstance(rec, dict) or rec.get("case_id") != cid or rec.get("status") not in FINISHED:
         return None
     return rec
 
@@ -350,165 +303,84 @@ def write_cases_csv(path: Path, columns: list, rows: list) -> None:
     atomic_write_text(path, buf.getvalue())
 
 
-# --------------------------------------------------------------------------- executors
-
-class _InProcess:
-    """Runs the cases one after the other in this process (``--workers 1``)."""
-
-    address = "in-process"
-    dashboard = None
-    n_workers = 1
-
-    def __init__(self, warm=None):
-        if warm is not None:
-            resolve_ref(warm)()
-
-    def run(self, runner_ref, cases, keep_logs, options):
-        # SIGINT stops after the running case: a KeyboardInterrupt raised inside a case can be lost (a C
-        # extension that clears a pending error while it tries overloads, as SWIG wrappers do), so the
-        # first SIGINT is recorded and checked between cases; a second one raises at once.
-
-        with interrupt.deferred("interrupt: stopping after the running case (Ctrl-C again to stop now)"):
-            for case in cases:
-                if interrupt.deferred_pending():
-                    raise KeyboardInterrupt
-                yield case, execute_case(runner_ref, case.case_id, case.scenario, keep_logs, options)
-            if interrupt.deferred_pending():
-                raise KeyboardInterrupt
-
-    def close(self):
-        pass
-
-
-def single_threaded_worker() -> None:
-    """Make this process a one-core campaign worker: OpenCV's own thread pool off (``cv2.setNumThreads(1)``).
-
-    Dask's nanny sets ``OMP_NUM_THREADS=1`` (and MKL's, OpenBLAS's) in its worker processes for the same
-    reason: a worker is one core's share of the machine, and a second thread of OpenCV's (the renderer's,
-    segmenter's and clearance map's parallel loops at an alert) only competes with the other workers. On
-    the demo case it saves 2.5 % of the CPU (paired runs, 24 cases), with bit-identical outputs.
-    """
-    try:
-        import cv2
-    except ImportError:       # pragma: no cover - a dependency; a runner that needs it says so itself
-        return
-    cv2.setNumThreads(1)
-
-
-def _probe_worker(warm=None):
-    """Run on each worker before the cases: can it import this package and its runners? Then warm up."""
-    import importlib
-    importlib.import_module("hil.studies.campaign.runners")
-    single_threaded_worker()
-    if warm is not None:
-        resolve_ref(warm)()
-    return {"python": platform.python_version(), "pid": os.getpid()}
-
-
-#: Dask settings of the campaign's LocalCluster. A campaign case is one long CPU-bound task, so the
-#: processes' periodic housekeeping is slowed down: each wake-up of a worker's event loop takes the GIL from
-#: the case and every process's CPU from the cores the cases run on. An idle 2-worker LocalCluster takes
-#: 9.9 % of a core with Dask's defaults and 1.7 % with these (20 s idle, all processes of the cluster;
-#: the event-loop health tick alone: 9.9 -> 4.1 %). The statistical profiler (a thread sampling every
-#: 10 ms) only feeds the dashboard. The memory monitor at 1 s still pauses or restarts a worker that runs
-#: out of memory, one second later at most. A scheduler started elsewhere keeps its own settings (set
-#: the same keys in its ``distributed.yaml``, see docs/campaign.md).
-LOCAL_CLUSTER_CONFIG = {
-    "distributed.worker.profile.enabled": False,
-    "distributed.admin.tick.interval": "1s",               # default 20 ms
-    "distributed.worker.memory.monitor-interval": "1s",    # default 100 ms
-    "distributed.admin.system-monitor.interval": "5s",     # default 500 ms (the dashboard's CPU/memory plots)
-}
-
-
-class _Dask:
-    """A Dask client on a LocalCluster or on a running scheduler."""
-
-    def __init__(self, workers: int | None, scheduler: str | None, warm=None, dashboard: bool = False):
-        import logging
-
-        from distributed import Client, LocalCluster
-
-        self.cluster = None
-        if scheduler:
-            try:
-                self.client = Client(scheduler, timeout=f"{CONNECT_TIMEOUT_S}s")
-            except (OSError, TimeoutError) as exc:
-                raise CampaignError(f"--scheduler {scheduler}: cannot connect within {CONNECT_TIMEOUT_S:g} s "
-                                    f"({_one_line(exc, 160)})") from None
-            try:
-                self.client.wait_for_workers(1, timeout=CONNECT_TIMEOUT_S)
-            except (TimeoutError, OSError):
-                self.client.close()
-                raise CampaignError(f"--scheduler {scheduler}: no worker joined within {CONNECT_TIMEOUT_S:g} s; "
-                                    f"start workers with 'dask worker {scheduler}'") from None
-            self.address = scheduler
-        else:
-            # the dashboard only when asked (with bokeh, its server costs these cases about 15 % of the
-            # throughput on 2 cores), on a free port (other clusters on a shared machine hold 8787);
-            # the worker processes keep glibc's own malloc trimming (the nanny's MALLOC_TRIM_THRESHOLD_=65536
-            # costs these cases about 20 % CPU); and the quiet event loops of LOCAL_CLUSTER_CONFIG
-            import dask
-            environ = {k: v for k, v in (dask.config.get("distributed.nanny.pre-spawn-environ") or {}).items()
-                       if k != "MALLOC_TRIM_THRESHOLD_"}
-            with dask.config.set({**LOCAL_CLUSTER_CONFIG, "distributed.nanny.pre-spawn-environ": environ}):
-                self.cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                            dashboard_address="127.0.0.1:0" if dashboard else None,
-                                            silence_logs=logging.ERROR)
-            self.client = Client(self.cluster)
-            self.address = "local"
-        self.dashboard = None
-        try:
-            import bokeh  # noqa: F401  (without it the scheduler serves no dashboard pages)
-            if (scheduler or dashboard) and "dashboard" in self.client.scheduler_info().get("services", {}):
-                self.dashboard = self.client.dashboard_link
-        except Exception:
-            self.dashboard = None
-        try:
-            probes = self.client.run(_probe_worker, warm)
-        except Exception as exc:
-            self.close()
-            raise CampaignError(f"{self.address}: a worker cannot import hil.studies.campaign (install semantic-lookout "
-                                f"on every worker): {_one_line(exc, 200)}") from None
-        self.n_workers = len(probes)
-        self.workers = sorted(probes)
-
-    def run(self, runner_ref, cases, keep_logs, options):
-        from distributed import as_completed
-
-        tag = uuid.uuid4().hex[:6]
-        futs = {}
-        for case in cases:
-            f = self.client.submit(execute_case, runner_ref, case.case_id, case.scenario, keep_logs, options,
-                                   key=f"case-{case.case_id}-{tag}", pure=False)
-            futs[f.key] = (f, case)
-        try:
-            for f in as_completed([f for f, _ in futs.values()]):
-                case = futs[f.key][1]
-                try:
-                    res = f.result()
-                except Exception as exc:  # lost worker (KilledWorker), cancelled: the case is not finished
-                    res = {"case_id": case.case_id, "status": "incomplete",
-                           "error": _one_line(f"{type(exc).__name__}: {exc}")}
-                yield case, res
-        finally:
-            for f, _ in futs.values():
-                if not f.done():
-                    f.cancel()
-
-    def close(self):
-        try:
-            self.client.close()
-        finally:
-            if self.cluster is not None:
-                self.cluster.close()
-
-
 # --------------------------------------------------------------------------- the campaign
+
+@contextmanager
+def _sigint_ignored(active: bool = True):
+    """Ctrl-C ignored while the campaign's files are made consistent (a second Ctrl-C must not cut them)."""
+    if not active or threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, old)
+
+
+def _quiet_dask() -> None:
+    """After an interrupt: Dask's own log lines about the cancelled tasks and closing comms are noise."""
+    import logging
+    for name in ("distributed", "tornado", "asyncio"):
+        logging.getLogger(name).setLevel(logging.CRITICAL)
+
+
+def _check_workers(workers) -> None:
+    if workers is None:
+        return
+    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+        raise CampaignError(f"--workers: expected an integer >= 1, got {workers!r}")
+    if workers > max_workers():
+        raise CampaignError(f"--workers {workers}: at most {max_workers()} worker processes (4 per CPU, at most "
+                            f"{MAX_WORKERS}) on this machine; for more, start a cluster and use --scheduler")
+
+
+def _check_timeout(case_timeout) -> None:
+    if case_timeout is None:
+        return
+    if (isinstance(case_timeout, bool) or not isinstance(case_timeout, (int, float))
+            or not math.isfinite(case_timeout) or case_timeout < 0 or 0 < case_timeout < 0.1):
+        raise CampaignError(f"--case-timeout: expected seconds >= 0.1 (0: no limit), got {case_timeout!r}")
+
+
+def _resume(spec, cases, out, fresh, retry_failed, digests, code, say) -> dict:
+    """The finished cases kept from ``out``: not stale, not an environment failure (nor failed/timeout with
+    ``retry_failed``)."""
+    if fresh:
+        return {}
+    done, stale, env, retried, n_stale = {}, {}, 0, 0, 0
+    for c in cases:
+        rec = read_case(out, c.case_id)
+        if rec is None:
+            continue
+        if rec["status"] == "environment":
+            env += 1
+            continue
+        if retry_failed and rec["status"] in ("failed", "timeout"):
+            retried += 1
+            continue
+        why = stale_reasons(rec, digests[c.case_id], code)
+        if why:
+            n_stale += 1
+            for w in why:
+                stale[w] = stale.get(w, 0) + 1
+            continue
+        done[c.case_id] = rec
+    if stale:
+        say(f"campaign {spec.name}: {n_stale} finished case{'s' if n_stale != 1 else ''} stale, run again: "
+            + "; ".join(f"{w} ({k} case{'s' if k != 1 else ''})" for w, k in sorted(stale.items())))
+    if env:
+        say(f"campaign {spec.name}: {env} case{'s' if env != 1 else ''} with an environment failure run again")
+    if retried:
+        say(f"campaign {spec.name}: --retry-failed: {retried} failed or timed-out case{'s' if retried != 1 else ''} "
+            "run again")
+    return done
+
 
 def run_campaign(spec: CampaignSpec, out_dir, *, workers: int | None = None, scheduler: str | None = None,
                  fresh: bool = False, keep_logs: bool = False, progress: bool = True, report: bool = True,
-                 log=None, on_start=None, in_process: bool | None = None, dashboard: bool = False) -> CampaignResult:
+                 log=None, on_start=None, in_process: bool | None = None, dashboard: bool = False,
+                 retry_failed: bool = False, case_timeout: float | None = None) -> CampaignResult:
     """Run every case of ``spec`` that ``out_dir`` does not hold yet; write the campaign outputs.
 
     Parameters
@@ -516,8 +388,8 @@ def run_campaign(spec: CampaignSpec, out_dir, *, workers: int | None = None, sch
     spec : CampaignSpec
     out_dir : path
     workers : int, optional
-        Worker processes of the LocalCluster (default: the CPU count); 1 without ``scheduler`` runs the
-        cases in this process without Dask.
+        Worker processes of the LocalCluster (default: the CPU count; at most :func:`max_workers`); 1
+        without ``scheduler`` runs the cases in this process without Dask.
     scheduler : str, optional
         Address of a running Dask scheduler (``tcp://HOST:PORT``); ``workers`` is then ignored.
     fresh : bool
@@ -539,6 +411,10 @@ def run_campaign(spec: CampaignSpec, out_dir, *, workers: int | None = None, sch
         Serve Dask's dashboard from the LocalCluster's scheduler (needs bokeh, the ``[dashboard]`` extra;
         its address is printed and kept in ``campaign.json``). Off by default: on 2 cores it costs the cases
         about 15 % of the throughput. A running ``scheduler`` serves its own (printed when it does).
+    retry_failed : bool
+        Run the ``failed`` and ``timeout`` cases of an earlier run again (``environment`` cases always are).
+    case_timeout : float, optional
+        Wall-time limit of each case in seconds (0: none); default: the runner's (``Runner.timeout_s``).
 
     Returns
     -------
@@ -554,21 +430,32 @@ def run_campaign(spec: CampaignSpec, out_dir, *, workers: int | None = None, sch
     say = log or (lambda msg: print(msg, file=sys.stderr))
     out = Path(out_dir)
     t0 = time.perf_counter()
+    _check_workers(workers)
+    _check_timeout(case_timeout)
+    if scheduler is not None:
+        check_scheduler_address(scheduler)
     runner, cases = prepare_cases(spec)
+    timeout_s = runner.timeout_s if case_timeout is None else (float(case_timeout) or None)
     t_valid = time.perf_counter()
-    if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int) or workers < 1):
-        raise CampaignError(f"--workers: expected an integer >= 1, got {workers!r}")
     _check_out(out, spec, fresh)
-    done = {} if fresh else {c.case_id: rec for c in cases if (rec := read_case(out, c.case_id)) is not None}
+    cache = {}
+    digests = {c.case_id: input_digests(c.scenario, cache) for c in cases}
+    runner_ref = callable_ref(runner.fn)
+    code = code_fingerprint(runner_ref.partition(":")[0] if isinstance(runner_ref, str) else None)
+    done = _resume(spec, cases, out, fresh, retry_failed, digests, code, say)
     pending = [c for c in cases if c.case_id not in done]
-    n_workers = workers or os.cpu_count() or 1
+    files = sorted({p for c in pending for p in referenced_files(c.scenario)})
+    n_workers = workers or min(os.cpu_count() or 1, max_workers())
     executor = None
     if pending:
         if in_process is None:
             in_process = scheduler is None and n_workers == 1
         if in_process and scheduler is not None:
             raise CampaignError("in_process: not with a scheduler")
-        executor = _InProcess(runner.warm) if in_process else _Dask(n_workers, scheduler, runner.warm, dashboard)
+        if in_process:
+            executor = InProcessExecutor(runner.warm, runner_ref, files)
+        else:
+            executor = DaskExecutor(n_workers, scheduler, runner.warm, dashboard, runner_ref, files)
     t_conn = time.perf_counter()
     try:
         if fresh:
@@ -583,20 +470,23 @@ def run_campaign(spec: CampaignSpec, out_dir, *, workers: int | None = None, sch
     info = {**spec.to_json(), "status": "incomplete", "running": True, "started": _now(), "finished": None,
             "scheduler": address, "workers": executor.n_workers if executor else 0,
             "dashboard": getattr(executor, "dashboard", None), "keep_logs": bool(keep_logs),
+            "case_timeout_s": timeout_s, "retry_failed": bool(retry_failed), "code": code,
             "cases_total": len(cases), "resumed": len(done), "ran": 0, "counts": {},
+            "executions": 0, "reruns": 0, "recomputed": 0,
             "versions": _versions(), "host": platform.node(),
             "timing_s": {"validate": t_valid - t0, "connect": t_conn - t_valid}}
     lost, interrupted, bar, ran = {}, None, None, 0
-    n_failed = sum(1 for r in done.values() if r["status"] == "failed")
+    n_failed = sum(1 for r in done.values() if r["status"] in ("failed", "timeout"))
     try:
         (out / "cases").mkdir(parents=True, exist_ok=True)
-        _write_json(out / "campaign.json", info)
+        _write_state(spec, cases, done, lost, out, info, ran)
         if executor is not None and executor.dashboard:
             say(f"campaign {spec.name}: Dask dashboard at {executor.dashboard}")
         if pending:
             say(f"campaign {spec.name}: {len(pending)} of {len(cases)} cases to run on "
                 f"{executor.address} ({executor.n_workers} worker{'s' if executor.n_workers != 1 else ''})"
-                + (f"; {len(done)} finished earlier" if done else ""))
+                + (f"; {len(done)} finished earlier" if done else "")
+                + (f"; case time limit {timeout_s:g} s" if timeout_s else ""))
             for c in pending:
                 d = _case_dir(out, c.case_id)
                 d.mkdir(parents=True, exist_ok=True)
@@ -605,35 +495,51 @@ def run_campaign(spec: CampaignSpec, out_dir, *, workers: int | None = None, sch
                 from tqdm import tqdm
                 bar = tqdm(total=len(cases), initial=len(done), desc=spec.name, unit="case", file=sys.stderr,
                            dynamic_ncols=True, smoothing=0.1)
-            for case, res in executor.run(callable_ref(runner.fn), pending, keep_logs, dict(spec.options)):
+            flushed = time.monotonic()
+            for case, res in executor.run(runner_ref, pending, keep_logs, dict(spec.options), timeout_s):
                 if res["status"] == "incomplete":
                     lost[case.case_id] = res["error"]
                 else:
-                    done[case.case_id] = _store(out, spec, case, res)
+                    done[case.case_id] = _store(out, spec, case, res, {"inputs": digests[case.case_id],
+                                                                        "code": code})
                     ran += 1
-                    n_failed += res["status"] == "failed"
+                    n_failed += res["status"] in ("failed", "timeout")
+                if time.monotonic() - flushed >= FLUSH_INTERVAL_S:
+                    _write_state(spec, cases, done, lost, out, info, ran)
+                    flushed = time.monotonic()
                 if bar is not None:
                     bar.update(1)
                     bar.set_postfix(failed=n_failed, lost=len(lost), refresh=False)
     except BaseException as exc:  # SIGINT, a lost scheduler: keep what is finished, mark the rest
         interrupted = exc
-    finally:
-        t_run = time.perf_counter()
+    t_run = time.perf_counter()
+    with _sigint_ignored(interrupted is not None):
         if bar is not None:
             bar.close()
+        if interrupted is not None:
+            _quiet_dask()
+            info["interrupted"] = _one_line(f"{type(interrupted).__name__}: {interrupted}") or "interrupted"
+            _write_state(spec, cases, done, lost, out, info, ran, running=False)   # consistent first
         if executor is not None:
+            try:
+                info.update(executor.stats(done))
+            except Exception:
+                pass
             try:
                 executor.close()
             except Exception:
                 pass
         info["timing_s"].update(run=t_run - t_conn, close=time.perf_counter() - t_run)
-    result = _finish(spec, cases, done, lost, out, info, ran, interrupted, report, say)
+        if info.get("recomputed"):
+            say(f"campaign {spec.name}: warning: Dask computed {info['recomputed']} collected "
+                f"case{'s' if info['recomputed'] != 1 else ''} again (a worker was lost)")
+        result = _finish(spec, cases, done, lost, out, info, ran, interrupted, report and interrupted is None, say)
     if interrupted is not None:
         raise interrupted
     return result
 
 
-def _store(out: Path, spec: CampaignSpec, case: Case, res: dict) -> dict:
+def _store(out: Path, spec: CampaignSpec, case: Case, res: dict, provenance: dict) -> dict:
     """Write a finished case: its files, then ``summary.json`` (atomic, last: the mark of a finished case)."""
     d = _case_dir(out, case.case_id)
     for name, blob in (res.get("files") or {}).items():
@@ -642,19 +548,19 @@ def _store(out: Path, spec: CampaignSpec, case: Case, res: dict) -> dict:
         tmpf = p.with_name(p.name + ".tmp")
         tmpf.write_bytes(blob)
         os.replace(tmpf, p)
-    rec = _record(spec, case, res)
+    rec = _record(spec, case, res, provenance)
     _write_json(d / "summary.json", rec)
     return rec
 
 
-def _record(spec: CampaignSpec, case: Case, res: dict) -> dict:
+def _record(spec: CampaignSpec, case: Case, res: dict, provenance: dict) -> dict:
     return {"case_id": case.case_id, "campaign": spec.name, "runner": spec.runner, "index": case.index,
             "status": res["status"], "error": res.get("error", ""), "params": case.params,
             "wall_s": res.get("wall_s"), "cpu_s": res.get("cpu_s"), "worker": res.get("worker"), "finished": _now(),
-            "files": sorted(res.get("files") or {}), "summary": res.get("summary") or {}}
+            "files": sorted(res.get("files") or {}), "provenance": provenance, "summary": res.get("summary") or {}}
 
 
-def _finish(spec, cases, done, lost, out, info, ran, interrupted, report, say) -> CampaignResult:
+def _state(spec, cases, done, lost):
     recs = [done.get(c.case_id) for c in cases]
     metrics = _metric_names(spec, [r for r in recs if r is not None])
     rows = [_row(c, r, metrics) for c, r in zip(cases, recs)]
@@ -662,20 +568,33 @@ def _finish(spec, cases, done, lost, out, info, ran, interrupted, report, say) -
         if row["status"] == "incomplete" and row["case_id"] in lost:
             row["error"] = lost[row["case_id"]]
     columns = ["case_id", *spec.keys, "status", "error", "wall_s", "worker", *metrics]
-    write_cases_csv(out / "cases.csv", columns, rows)
     counts = {s: sum(1 for r in rows if r["status"] == s) for s in STATUSES}
+    return recs, metrics, rows, columns, counts
+
+
+def _write_state(spec, cases, done, lost, out, info, ran, running: bool = True):
+    """``cases.csv`` and ``campaign.json`` as they stand (while running, and once more at the end)."""
+    recs, metrics, rows, columns, counts = _state(spec, cases, done, lost)
+    write_cases_csv(out / "cases.csv", columns, rows)
+    status = "complete" if counts["incomplete"] == 0 and counts["environment"] == 0 else "incomplete"
+    info.update(status=status if not running else "incomplete", running=running, ran=ran, counts=counts,
+                metrics=metrics, partial=counts["incomplete"] > 0,
+                **({"finished": _now()} if not running else {}))
+    _write_json(out / "campaign.json", info)
+    return recs, metrics, rows, columns, counts
+
+
+def _finish(spec, cases, done, lost, out, info, ran, interrupted, report, say) -> CampaignResult:
+    recs, metrics, rows, columns, counts = _write_state(spec, cases, done, lost, out, info, ran, running=False)
     missing = [m for m in metrics if spec.metrics and not any(
         m in ((r or {}).get("summary") or {}) for r in recs if r is not None and r["status"] == "ok")]
-    status = "complete" if counts["incomplete"] == 0 else "incomplete"
-    info.update(status=status, running=False, finished=_now(), ran=ran, counts=counts, metrics=metrics,
-                missing_metrics=missing)
-    if interrupted is not None:
-        info["interrupted"] = _one_line(f"{type(interrupted).__name__}: {interrupted}") or "interrupted"
+    status = info["status"]
+    info.update(missing_metrics=missing)
     if missing and counts["ok"]:
         say(f"campaign {spec.name}: warning: metrics {missing} are not in any ok case's summary "
             "(check the names against a case's summary.json)")
     t_rep = time.perf_counter()
-    if report and counts["ok"] + counts["failed"] > 0:
+    if report and sum(counts[s] for s in FINISHED) > 0:
         try:
             info["report"] = write_report(out, spec, rows, metrics, info)
         except Exception as exc:  # the report never hides the results

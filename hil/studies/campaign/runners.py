@@ -49,7 +49,8 @@ class Runner:
 
     ``fn``, ``check`` and ``warm`` are callables or ``"module:function"`` strings; ``warm()`` (optional)
     runs once per worker process before its first case (imports, compiled solvers), so the cases do
-    not pay it.
+    not pay it. ``timeout_s``: the default wall-time limit of one case (None: none), for runners that
+    call out (a VLM selector waiting on a URL); ``--case-timeout`` replaces it.
     """
 
     name: str
@@ -58,6 +59,7 @@ class Runner:
     options: tuple = ()
     description: str = ""
     warm: object = None
+    timeout_s: float | None = None
 
     def function(self) -> Callable:
         return resolve_ref(self.fn)
@@ -282,16 +284,21 @@ def timing_case(scenario: dict, source, out_dir: Path | None = None) -> dict:
 
 # --------------------------------------------------------------------------- registry
 
+#: Default case time limits of the runners that call out: the demo's selector may wait on a VLM URL (a
+#: demo case takes seconds); a co-simulation case also builds its FMUs (a minute or two on a busy machine).
+DEMO_TIMEOUT_S = 600.0
+COSIM_TIMEOUT_S = 1800.0
+
 BUILTIN_RUNNERS = {
     "simulate": Runner("simulate", "hil.studies.campaign.runners:run_simulate", "hil.studies.campaign.runners:check_simulate",
                        description="closed-loop scenario (hil.cli.commands.simulate.simulate)",
                        warm="hil.studies.campaign.runners:warm_closed_loop"),
     "demo": Runner("demo", "hil.studies.campaign.runners:run_demo_case", "hil.studies.campaign.runners:check_demo",
                    description="alert -> fallback -> override demo, no frames (hil.studies.demo.run_demo)",
-                   warm="hil.studies.campaign.runners:warm_demo"),
+                   warm="hil.studies.campaign.runners:warm_demo", timeout_s=DEMO_TIMEOUT_S),
     "cosim": Runner("cosim", "hil.studies.campaign.runners:run_cosim_case", "hil.studies.campaign.runners:check_cosim",
                     options=COSIM_OPTIONS, description="FMU co-simulation (hil.cli.commands.cosim.cosim_scenario)",
-                    warm="hil.studies.campaign.runners:warm_closed_loop"),
+                    warm="hil.studies.campaign.runners:warm_closed_loop", timeout_s=COSIM_TIMEOUT_S),
     "override-timing": Runner("override-timing", "hil.studies.campaign.runners:run_timing_case",
                               "hil.studies.campaign.runners:check_timing",
                               description="override blend timing requirements and shared-loop margins "
@@ -301,8 +308,10 @@ _REGISTRY: dict = {}
 
 
 def register_runner(name: str, fn, check=None, options=(), description: str = "", replace: bool = False,
-                    warm=None) -> Runner:
+                    warm=None, timeout_s: float | None = None) -> Runner:
     """Add a runner under ``name`` (``fn``/``check``/``warm``: callables or ``module:function`` strings).
+
+    ``timeout_s``: its default case time limit in seconds (None: none; see :class:`Runner`).
 
     Register from an importable module (not ``__main__``) so workers started elsewhere import it by name;
     a function defined in a script is shipped to the workers by value.
@@ -311,7 +320,11 @@ def register_runner(name: str, fn, check=None, options=(), description: str = ""
         raise ValueError(f"runner name: expected a non-empty name without ':', got {name!r}")
     if not replace and (name in BUILTIN_RUNNERS or name in _REGISTRY):
         raise ValueError(f"runner {name!r} is already registered (replace=True to override)")
-    r = Runner(name, callable_ref(fn), callable_ref(check), tuple(options), description, callable_ref(warm))
+    if timeout_s is not None and (isinstance(timeout_s, bool) or not isinstance(timeout_s, (int, float))
+                                  or not timeout_s > 0 or timeout_s == float("inf")):
+        raise ValueError(f"timeout_s: expected seconds > 0 or None, got {timeout_s!r}")
+    r = Runner(name, callable_ref(fn), callable_ref(check), tuple(options), description, callable_ref(warm),
+               None if timeout_s is None else float(timeout_s))
     _REGISTRY[name] = r
     return r
 
@@ -338,6 +351,6 @@ def get_runner(name: str, source: str = "<campaign>") -> Runner:
         check = getattr(module, f"check_{attr}", None)
         warm = getattr(module, f"warm_{attr}", None)
         return Runner(name, name, callable_ref(check) if check else None, tuple(getattr(fn, "campaign_options", ())),
-                      warm=callable_ref(warm) if warm else None)
+                      warm=callable_ref(warm) if warm else None, timeout_s=getattr(fn, "campaign_timeout_s", None))
     raise ConfigError(source, "runner", f"unknown runner {name!r}; expected one of {runner_names()} or "
                                         "module:function")

@@ -60,7 +60,7 @@ from hil.examples import UnknownExample, resolve
 from vessel_model.config import ConfigError, load_yaml, reject_unknown
 
 __all__ = ["Axis", "CampaignSpec", "Case", "load_campaign", "SAMPLERS", "DISTRIBUTIONS", "get_path", "set_path",
-           "PATH_KEYS", "case_hash"]
+           "PATH_KEYS", "case_hash", "MAX_CASES"]
 
 SAMPLERS = ("grid", "random", "sobol", "lhs")
 #: Axis kinds: the discrete ones work with every sampler, the rest only with random/sobol/lhs.
@@ -69,6 +69,10 @@ DISTRIBUTIONS = ("uniform", "normal", "choice", "integers")
 TOP_KEYS = ("name", "description", "base", "runner", "options", "sampling", "n", "seed", "set", "vary", "metrics")
 #: Scenario keys that name files, relative to the scenario file (made absolute in the resolved case).
 PATH_KEYS = ("vessel", "scene")
+#: The most cases a campaign has (``n``, a grid's product, one axis's values): refused above, at once.
+#: Validating a case takes about a millisecond and running one seconds to minutes; split a larger study
+#: into several campaigns.
+MAX_CASES = 10_000
 
 
 def _plain(v):
@@ -147,6 +151,8 @@ class Axis:
                 raise ConfigError(src, where, f"{kind}: expected a list, got {arg!r}")
             if not arg:
                 raise ConfigError(src, where, f"{kind}: empty list (the campaign would have no case)")
+            if len(arg) > MAX_CASES:
+                raise ConfigError(src, where, f"{kind}: {len(arg)} values; at most {MAX_CASES} (the case limit)")
             for v in arg:
                 if isinstance(v, float) and not math.isfinite(v):
                     raise ConfigError(src, where, f"{kind}: expected finite values, got {v!r}")
@@ -157,7 +163,11 @@ class Axis:
             if step == 0 or (stop - start) / step <= 0:
                 raise ConfigError(src, where, f"range: [start, stop, step] gives no value: {arg!r} "
                                               "(the product would be empty)")
-            count = int(math.ceil((stop - start) / step - 1e-9))
+            span = (stop - start) / step
+            if not math.isfinite(span) or span > MAX_CASES + 1:
+                raise ConfigError(src, where, f"range: {arg!r} gives about {span:.3g} values; at most {MAX_CASES} "
+                                              "(the case limit): use a larger step")
+            count = int(math.ceil(span - 1e-9))
             ints = all(float(x).is_integer() and not isinstance(x, float) for x in arg)
             vals = tuple(int(start + i * step) if ints else float(f"{start + i * step:.12g}") for i in range(count))
             return cls(key, "range", vals)
@@ -389,6 +399,8 @@ class CampaignSpec:
             if isinstance(n, bool) or not isinstance(n, int) or n < 1:
                 raise ConfigError(src, "n", f"sampling {sampling}: expected an integer number of cases >= 1, "
                                             f"got {n!r}")
+            if n > MAX_CASES:
+                raise ConfigError(src, "n", f"{n} cases; at most {MAX_CASES} per campaign (split the study)")
         seed = data.get("seed", 0)
         if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
             raise ConfigError(src, "seed", f"expected an integer >= 0, got {seed!r}")
@@ -406,6 +418,12 @@ class CampaignSpec:
             if key in overrides:
                 raise ConfigError(src, f"vary.{key}", "also fixed in set:; a key is either varied or set")
             axes.append(Axis.parse(key, spec, src, sampling))
+        if sampling == "grid":
+            size = math.prod(len(a.values) for a in axes)
+            if size > MAX_CASES:
+                raise ConfigError(src, "vary", f"the grid has {size} cases ("
+                                               + " x ".join(str(len(a.values)) for a in axes)
+                                               + f"); at most {MAX_CASES} per campaign")
         metrics = data.get("metrics") or []
         if not isinstance(metrics, (list, tuple)) or not all(isinstance(m, str) and m for m in metrics):
             raise ConfigError(src, "metrics", f"expected a list of metric names, got {metrics!r}")
