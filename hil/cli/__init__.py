@@ -10,6 +10,31 @@ The top layer: it may import every layer of ``hil``, and nothing imports it.
 A subcommand's module imports its stack inside the handler, so that
 ``--help`` and the discovery of every subcommand stay fast.
 """
-from hil.cli.app import LookoutParser, UsageError, build_parser, main
+import os
+import sys
 
 __all__ = ["main", "build_parser", "UsageError", "LookoutParser"]
+
+
+def main(argv=None) -> int:
+    """The ``semantic-lookout`` console entry: :func:`hil.cli.app.main`, imported here so that a Ctrl-C
+    during the start-up imports (numpy, CasADi, ...) ends in one line and status 130, not a traceback."""
+    try:
+        from hil.cli import app  # deferred: the import itself is what a Ctrl-C at start-up interrupts
+    except KeyboardInterrupt:
+        import signal
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+        print("semantic-lookout: interrupted", file=sys.stderr)
+        if argv is None:
+            sys.stderr.flush()
+            os._exit(130)
+        return 130
+    return app.main(argv)
+
+
+def __getattr__(name):
+    # the rest of the public names, loaded on first use (the console entry above must not import them)
+    if name in ("build_parser", "UsageError", "LookoutParser"):
+        from hil.cli import app  # deferred: see main
+        return getattr(app, name)
+    raise AttributeError(f"module 'hil.cli' has no attribute {name!r}")

@@ -159,10 +159,30 @@ def _os_error_message(exc: OSError) -> str:
     return _one_line(exc)
 
 
+def _interrupted_at_start(as_program: bool) -> int:
+    """Ctrl-C before the command started (imports, parsing): one line, status 130."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    print(f"{PROG}: interrupted", file=sys.stderr)
+    if as_program:
+        sys.stderr.flush()
+        os._exit(130)     # see main: an interrupt inside an import would otherwise end the process by SIGINT
+    return 130
+
+
 def main(argv=None) -> int:
+    """Run the command line ``argv`` (default ``sys.argv[1:]``); returns the exit status."""
+    as_program = argv is None
+    try:
+        return _main(argv, as_program)
+    except KeyboardInterrupt:       # during the start-up imports or the parsing
+        return _interrupted_at_start(as_program)
+
+
+def _main(argv, as_program: bool) -> int:
     from vessel_model.files import end_outputs
 
-    as_program = argv is None
     argv = list(sys.argv[1:] if argv is None else argv)
     # --debug is accepted anywhere before a lone "--"
     cut = argv.index("--") if "--" in argv else len(argv)

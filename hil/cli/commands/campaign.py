@@ -34,6 +34,15 @@ def register(subparsers) -> None:
     g.add_argument("--resume", dest="fresh", action="store_false",
                    help="keep every finished case in DIR and run the rest (default)")
     g.add_argument("--fresh", dest="fresh", action="store_true", help="remove DIR's campaign outputs, rerun all")
+    p.add_argument("--retry-failed", action="store_true",
+                   help="also run the failed and timed-out cases of an earlier run again (cases with an "
+                        "environment failure always are)")
+    p.add_argument("--case-timeout", type=float, default=None, metavar="S",
+                   help="wall-time limit of one case in seconds; over it the case is 'timeout' (default: none, "
+                        "600 for the demo runner and 1800 for cosim, whose selectors may call out; 0: no limit)")
+    p.add_argument("--max-failed-share", type=float, default=None, metavar="F",
+                   help="exit 1 when more than this share of the cases failed or timed out (default 0.5; "
+                        "all failed always exits 1)")
     p.add_argument("--keep-logs", action="store_true", help="keep each case's log.csv (and other run files)")
     p.add_argument("--no-report", action="store_true", help="skip report.md and the plots")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
@@ -46,25 +55,55 @@ def register(subparsers) -> None:
 
 def run(args) -> int:
     from hil.studies.campaign import CampaignError, load_campaign, run_campaign
+    from hil.studies.campaign.execute import FAILED_SHARE_LIMIT, max_workers
+    from hil.studies.campaign.executors import check_scheduler_address
     from vessel_model.files import begin_output_dir, check_output_dir, mark_incomplete
 
     if args.workers is not None and args.workers < 1:
         raise UsageError(f"--workers: expected an integer >= 1, got {args.workers}")
+    if args.workers is not None and args.workers > max_workers():
+        raise UsageError(f"--workers {args.workers}: at most {max_workers()} worker processes on this machine "
+                         "(4 per CPU, at most 64); for more, start a Dask cluster and use --scheduler")
     if args.scheduler is not None and args.workers is not None:
         raise UsageError("--workers: only for the local cluster; with --scheduler the cluster has its own workers")
+    if args.scheduler is not None:
+        try:
+            check_scheduler_address(args.scheduler)
+        except CampaignError as exc:
+            raise UsageError(str(exc)) from None
+    if args.case_timeout is not None and not (args.case_timeout == 0 or 0.1 <= args.case_timeout < 1e7):
+        raise UsageError(f"--case-timeout: expected seconds in [0.1, 1e7) (0: no limit), got {args.case_timeout:g}")
+    share = FAILED_SHARE_LIMIT if args.max_failed_share is None else args.max_failed_share
+    if not 0.0 <= share <= 1.0:
+        raise UsageError(f"--max-failed-share: expected a share in [0, 1], got {share:g}")
     check_output_dir(args.out)
     spec = load_campaign(args.campaign)
     try:
         res = run_campaign(spec, args.out, workers=args.workers, scheduler=args.scheduler, fresh=args.fresh,
                            keep_logs=args.keep_logs, progress=not args.quiet, report=not args.no_report,
-                           dashboard=args.dashboard,
+                           dashboard=args.dashboard, retry_failed=args.retry_failed, case_timeout=args.case_timeout,
                            on_start=lambda out: begin_output_dir(out, command="campaign"))
     except CampaignError as exc:
         raise UsageError(str(exc)) from None
-    if res.status != "complete":
-        mark_incomplete(f"{res.counts['incomplete']} of {len(res.rows)} cases not finished; rerun to finish them")
     c = res.counts
-    print(f"campaign {spec.name}: {res.status}: {c['ok']} ok, {c['failed']} failed, {c['incomplete']} incomplete "
-          f"({res.ran} run now, {len(res.rows) - res.ran - c['incomplete']} from before) -> {args.out / 'cases.csv'}"
+    if res.status != "complete":
+        mark_incomplete(f"{c['incomplete'] + c['environment']} of {len(res.rows)} cases not finished "
+                        f"({c['environment']} by an environment failure); rerun to finish them")
+    info = res.info
+    ex = "" if info.get("executions") is None else (
+        f"; {info['executions']} executions, {info.get('reruns') or 0} reruns after lost workers, "
+        f"{info.get('recomputed') or 0} recomputed")
+    extra = "".join(f", {c[s]} {s}" for s in ("timeout", "environment") if c[s])
+    print(f"campaign {spec.name}: {res.status}: {c['ok']} ok, {c['failed']} failed{extra}, {c['incomplete']} "
+          f"incomplete ({res.ran} run now, {info.get('resumed', 0)} from before{ex}) -> {args.out / 'cases.csv'}"
           + ("" if args.no_report or not (c["ok"] + c["failed"]) else f", {args.out / 'report.md'}"), file=sys.stderr)
-    return 0 if res.status == "complete" else 1
+    if c["environment"]:
+        print(f"campaign {spec.name}: {c['environment']} cases failed by their worker's environment (see cases.csv); "
+              "fix the workers and rerun", file=sys.stderr)
+    if res.status != "complete":
+        return 1
+    if res.too_many_failed(share):
+        print(f"campaign {spec.name}: {res.failed_share:.0%} of the cases failed or timed out (more than "
+              f"{share:.0%}, or all): exit 1; --retry-failed reruns them", file=sys.stderr)
+        return 1
+    return 0

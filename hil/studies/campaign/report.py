@@ -5,12 +5,15 @@ For the ok cases:
 - ``plots/metric_<name>.png``: the metric against each varied key, a
   scatter for a numeric key, a box per value for a categorical one (one
   panel per key);
-- sensitivity of each metric to each varied key, two measures side by side:
-  the first-order variance share S1 = Var(E[y | x]) / Var(y) (x binned in
-  up to 8 quantile bins when it has more distinct values; 0 = no effect, 1 =
-  the key explains all of the variance alone) and, for numeric keys, the
-  Spearman rank correlation rho (monotone trend and its sign). Keys are
-  ranked by S1; ``plots/sensitivity.png`` is the S1 heat map (metrics x keys);
+- sensitivity of each metric to each varied key: the first-order variance
+  share S1 = Var(E[y | x]) / Var(y) (x grouped by value, or in quantile
+  bins of about 4 cases, at most 8; 0 = no effect, 1 = the key explains all
+  of the variance alone), beside its permutation noise floor (the 95th
+  percentile of S1 over shuffles of y: the binned estimate is biased upward,
+  to 1.0 when every case is a group of its own, and an S1 at or below its
+  floor shows no effect) and, for numeric keys (not seeds), the Spearman
+  rank correlation rho (monotone trend and its sign). Keys above their floor
+  are ranked first; ``plots/sensitivity.png`` is the S1 heat map;
 - for each pass/fail metric (a boolean in the summaries) the failure map
   ``plots/failure_<name>.png``: the share of failing cases over the two most
   influential keys for that metric (cells = their values or bins, each
@@ -32,7 +35,7 @@ import numpy as np
 
 from vessel_model.files import atomic_path, atomic_write_text
 
-__all__ = ["write_report", "sensitivity", "first_order_share", "spearman"]
+__all__ = ["write_report", "sensitivity", "first_order_share", "noise_floor", "spearman", "is_seed_key"]
 
 MAX_BINS = 8
 #: Metric-against-key figures drawn at most (the rest are in the tables).
@@ -47,45 +50,90 @@ def _num(v):
     return math.nan
 
 
-def _is_numeric_key(values) -> bool:
+def is_seed_key(key: str) -> bool:
+    """A key that names a random seed (``seed``, ``*.seed``, ``*_seed``): a label, not a numeric factor."""
+    last = str(key).rsplit(".", 1)[-1]
+    return last == "seed" or last.endswith("_seed")
+
+
+def _is_numeric_key(values, key: str | None = None) -> bool:
+    if key is not None and is_seed_key(key):
+        return False
     vals = [v for v in values if v is not None]
     return bool(vals) and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in vals)
 
 
-def _codes(values):
+def max_bins(n: int) -> int:
+    """Quantile bins of a numeric key with many values: about 4 cases a bin, 2 to :data:`MAX_BINS`."""
+    return int(min(MAX_BINS, max(2, n // 4)))
+
+
+def _codes(values, key: str | None = None):
     """Integer group codes of ``values`` (bins for many distinct numbers) and the group labels."""
     vals = list(values)
-    if _is_numeric_key(vals):
+    if _is_numeric_key(vals, key):
         x = np.array([float(v) for v in vals])
         uniq = np.unique(x)
-        if len(uniq) <= MAX_BINS:
+        nb = max_bins(len(x))
+        if len(uniq) <= MAX_BINS and len(x) >= 2 * len(uniq):   # a grid axis: its values, each seen twice+
             return np.searchsorted(uniq, x), [f"{u:g}" for u in uniq]
-        edges = np.quantile(x, np.linspace(0, 1, MAX_BINS + 1))
+        edges = np.quantile(x, np.linspace(0, 1, nb + 1))
         edges = np.unique(edges)
         idx = np.clip(np.searchsorted(edges, x, side="right") - 1, 0, len(edges) - 2)
         return idx, [f"{edges[i]:.3g}..{edges[i + 1]:.3g}" for i in range(len(edges) - 1)]
-    labels = []
+    labels = {}
     for v in vals:
-        s = str(v)
-        if s not in labels:
-            labels.append(s)
-    return np.array([labels.index(str(v)) for v in vals]), labels
+        labels.setdefault(str(v), len(labels))
+    return np.array([labels[str(v)] for v in vals], dtype=int), list(labels)
 
 
-def first_order_share(x_values, y) -> float:
+def _share(codes: np.ndarray, y: np.ndarray) -> float:
+    """Var(E[y | group]) / Var(y) (weighted by the group sizes)."""
+    var = y.var()
+    if var <= 0:
+        return math.nan
+    count = np.bincount(codes)
+    used = count > 0
+    means = np.bincount(codes, weights=y)[used] / count[used]
+    between = float(np.sum(count[used] * (means - y.mean()) ** 2) / len(y))
+    share = float(np.clip(between / var, 0.0, 1.0))
+    return 0.0 if share < 1e-12 else share  # round-off of a key without effect
+
+
+def first_order_share(x_values, y, key: str | None = None) -> float:
     """S1 = Var(E[y | x]) / Var(y) with ``x`` grouped by value or quantile bin (nan if y is constant)."""
     y = np.asarray(y, dtype=float)
     ok = np.isfinite(y)
     if ok.sum() < 2:
         return math.nan
-    codes, _ = _codes([v for v, k in zip(x_values, ok) if k])
-    y = y[ok]
-    var = y.var()
-    if var <= 0:
+    codes, _ = _codes([v for v, k in zip(x_values, ok) if k], key)
+    return _share(codes, y[ok])
+
+
+#: Permutations of the noise floor, and its quantile.
+N_PERMUTATIONS = 200
+FLOOR_QUANTILE = 0.95
+
+
+def noise_floor(x_values, y, key: str | None = None, n_perm: int = N_PERMUTATIONS, seed: int = 0) -> float:
+    """The S1 a key without any effect reaches by chance with these groups: the 95th percentile of S1 over
+    ``n_perm`` random permutations of ``y`` (nan if y is constant).
+
+    The binned S1 is biased upward (with k groups of n cases, a key without effect gets about
+    (k - 1) / (n - 1); 1.0 when every case is a group of its own): an S1 at or below its floor does not
+    show an effect.
+    """
+    y = np.asarray(y, dtype=float)
+    ok = np.isfinite(y)
+    if ok.sum() < 2:
         return math.nan
-    means = np.array([y[codes == c].mean() for c in codes])
-    share = float(np.clip(means.var() / var, 0.0, 1.0))
-    return 0.0 if share < 1e-12 else share  # round-off of a key without effect
+    codes, _ = _codes([v for v, k in zip(x_values, ok) if k], key)
+    y = y[ok]
+    if y.var() <= 0:
+        return math.nan
+    rng = np.random.default_rng(seed)
+    sims = [_share(codes, rng.permutation(y)) for _ in range(n_perm)]
+    return float(np.quantile(sims, FLOOR_QUANTILE))
 
 
 def _ranks(a: np.ndarray) -> np.ndarray:
@@ -114,16 +162,24 @@ def spearman(x, y) -> float:
 
 
 def sensitivity(rows: list, keys: list, metric: str) -> list:
-    """``[(key, S1, rho)]`` for one metric over the ok rows, most influential first."""
+    """``[(key, S1, floor, rho)]`` for one metric over the ok rows, most influential first (S1 above its
+    noise floor first)."""
     ok = [r for r in rows if r["status"] == "ok"]
     y = [_num(r.get(metric)) for r in ok]
     out = []
     for k in keys:
         xv = [r.get(k) for r in ok]
-        s1 = first_order_share(xv, y)
-        rho = spearman([_num(v) for v in xv], y) if _is_numeric_key(xv) else math.nan
-        out.append((k, s1, rho))
-    return sorted(out, key=lambda t: (-(t[1] if math.isfinite(t[1]) else -1.0), t[0]))
+        s1 = first_order_share(xv, y, k)
+        floor = noise_floor(xv, y, k)
+        rho = spearman([_num(v) for v in xv], y) if _is_numeric_key(xv, k) else math.nan
+        out.append((k, s1, floor, rho))
+
+    def rank(t):
+        s1, floor = t[1], t[2]
+        above = math.isfinite(s1) and math.isfinite(floor) and s1 > floor
+        return (not above, -(s1 if math.isfinite(s1) else -1.0), t[0])
+
+    return sorted(out, key=rank)
 
 
 def _fmt(v) -> str:
@@ -154,10 +210,10 @@ def _plot_metric(path: Path, rows, keys, metric) -> None:
     for ax, k in zip(axes.ravel(), keys):
         xv = [r.get(k) for r in ok]
         y = np.array([_num(r.get(metric)) for r in ok])
-        if _is_numeric_key(xv):
+        if _is_numeric_key(xv, k):
             ax.scatter([float(v) for v in xv], y, s=14, alpha=0.7)
         else:
-            codes, labels = _codes(xv)
+            codes, labels = _codes(xv, k)
             data = [y[(codes == i) & np.isfinite(y)] for i in range(len(labels))]
             ax.boxplot(data, showmeans=True)
             ax.set_xticks(range(1, len(labels) + 1), labels, rotation=20)
@@ -179,17 +235,21 @@ def _plot_sensitivity(path: Path, table: dict, keys: list) -> None:
     import matplotlib.pyplot as plt
 
     metrics = list(table)
-    S = np.array([[dict((k, s) for k, s, _ in table[m]).get(k, math.nan) for k in keys] for m in metrics])
+    S = np.array([[dict((k, s) for k, s, _, _ in table[m]).get(k, math.nan) for k in keys] for m in metrics])
+    F = np.array([[dict((k, f) for k, _, f, _ in table[m]).get(k, math.nan) for k in keys] for m in metrics])
     fig, ax = plt.subplots(figsize=(1.6 + 1.3 * len(keys), 1.0 + 0.42 * len(metrics)))
     im = ax.imshow(np.nan_to_num(S, nan=0.0), vmin=0, vmax=1, cmap="viridis", aspect="auto")
     for i in range(len(metrics)):
         for j in range(len(keys)):
-            ax.text(j, i, _fmt(S[i, j]), ha="center", va="center", fontsize=8,
+            weak = not (S[i, j] > F[i, j])
+            ax.text(j, i, _fmt(S[i, j]) + ("\n(noise)" if weak and math.isfinite(S[i, j]) else ""),
+                    ha="center", va="center", fontsize=8,
                     color="white" if not (S[i, j] > 0.6) else "black")
     ax.set_xticks(range(len(keys)), keys, rotation=20, ha="right")
     ax.set_yticks(range(len(metrics)), metrics)
     fig.colorbar(im, ax=ax, label="first-order variance share S1")
-    ax.set_title("sensitivity of each metric to each varied key")
+    ax.set_title("sensitivity of each metric to each varied key\n"
+                 "(noise): S1 not above its permutation noise floor")
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         fig.tight_layout()
@@ -202,12 +262,12 @@ def _plot_failure_map(path: Path, rows, metric, k1, k2) -> None:
     import matplotlib.pyplot as plt
 
     ok = [r for r in rows if r["status"] == "ok" and isinstance(r.get(metric), bool)]
-    c1, l1 = _codes([r.get(k1) for r in ok])
+    c1, l1 = _codes([r.get(k1) for r in ok], k1)
     fail = np.array([not r[metric] for r in ok], dtype=float)
     if k2 is None:
         c2, l2 = np.zeros(len(ok), dtype=int), [""]
     else:
-        c2, l2 = _codes([r.get(k2) for r in ok])
+        c2, l2 = _codes([r.get(k2) for r in ok], k2)
     share = np.full((len(l2), len(l1)), np.nan)
     count = np.zeros_like(share)
     for i in range(len(l2)):
@@ -273,19 +333,30 @@ def write_report(out_dir, spec, rows: list, metrics: list, info: dict) -> dict:
                          if y.size else f"| `{m}` | - | - | - |")
         lines.append("")
     if passfail:
-        lines += ["## Pass/fail metrics", "", "| metric | pass | fail | pass share |", "|---|---|---|---|"]
+        not_ok = len(rows) - len(ok)
+        lines += ["## Pass/fail metrics", "",
+                  f"Shares over all {len(rows)} cases: a case that did not finish ok ({not_ok}: failed, timed out, "
+                  "environment failure or incomplete) counts as not passing; the last column is over the ok cases.",
+                  "", "| metric | pass | fail | not run ok | pass share (all cases) | pass share (ok cases) |",
+                  "|---|---|---|---|---|---|"]
         for m in passfail:
             v = [r[m] for r in ok if isinstance(r.get(m), bool)]
-            lines.append(f"| `{m}` | {sum(v)} | {len(v) - sum(v)} | {sum(v) / len(v):.0%} |")
+            lines.append(f"| `{m}` | {sum(v)} | {len(v) - sum(v)} | {len(rows) - len(v)} | "
+                         f"{sum(v) / len(rows):.0%} | {sum(v) / len(v):.0%} |" if v else f"| `{m}` | - | - | - | - | - |")
         lines.append("")
     if table and len(ok) >= 2:
         lines += ["## Sensitivity", "",
                   "First-order variance share S1 = Var(E[y | x]) / Var(y) of each varied key (x grouped by value, "
-                  f"or in up to {MAX_BINS} quantile bins), and the Spearman rank correlation rho for numeric keys. "
-                  "Keys ranked by S1 per metric.", "",
-                  "| metric | ranking (S1, rho) |", "|---|---|"]
+                  f"or in up to {MAX_BINS} quantile bins of about 4 cases), its permutation noise floor (the 95th "
+                  f"percentile of S1 over {N_PERMUTATIONS} shuffles of the metric: what a key without effect "
+                  "reaches by chance with these groups; S1 at or below it shows no effect), and the Spearman rank "
+                  "correlation rho for numeric keys (seed keys are labels). Keys ranked by S1, those above their "
+                  "floor first.", "",
+                  "| metric | ranking: key (S1 / noise floor, rho) |", "|---|---|"]
         for m, ranked in table.items():
-            lines.append(f"| `{m}` | " + "; ".join(f"`{k}` ({_fmt(s)}, {_fmt(r)})" for k, s, r in ranked) + " |")
+            lines.append(f"| `{m}` | " + "; ".join(
+                f"`{k}` ({_fmt(s)} / {_fmt(f)}{'' if (math.isfinite(s) and math.isfinite(f) and s > f) else ', noise'}"
+                f", {_fmt(r)})" for k, s, f, r in ranked) + " |")
         lines.append("")
         _plot_sensitivity(plots / "sensitivity.png", table, keys)
         written.append("plots/sensitivity.png")
@@ -305,7 +376,7 @@ def write_report(out_dir, spec, rows: list, metrics: list, info: dict) -> dict:
         lines += ["## Failure maps", ""]
         for m in failing:
             ranked = sensitivity(rows, keys, m)
-            top = [k for k, _, _ in ranked[:2]]
+            top = [k for k, _, _, _ in ranked[:2]]
             k1, k2 = top[0], (top[1] if len(top) > 1 else None)
             name = f"plots/failure_{_safe(m)}.png"
             _plot_failure_map(out / name, rows, m, k1, k2)
