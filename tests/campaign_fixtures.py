@@ -44,3 +44,36 @@ def run_crashing(scenario, case_dir, keep_logs):
         os._exit(3)
     from hil.studies.campaign.runners import run_simulate
     return run_simulate(scenario, case_dir, keep_logs)
+
+
+def write_plain_campaign(path: Path, n: int = 6, runner: str = "campaign_fixtures:run_sleepy", **base) -> Path:
+    """A campaign of ``n`` cases (``seed`` 1..n) on a base mapping read by :func:`run_sleepy`."""
+    data = {"name": "plain", "base": {"seed": 0, "sleep_s": 0.2, **base}, "runner": runner,
+            "vary": {"seed": list(range(1, n + 1))}}
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
+    return path
+
+
+def run_sleepy(scenario, case_dir, keep_logs):
+    """A case of ``sleep_s`` seconds. Its worker dies (once: the marker file is removed first) when its seed is
+    ``crash_seed`` and ``$LOOKOUT_TEST_CRASH_MARKER`` exists; it hangs in Python when its seed is in ``hang``
+    and in a socket read when in ``block``; it reads its ``scene`` file when it has one."""
+    import os
+    import socket
+    import time
+    seed = scenario.get("seed")
+    time.sleep(float(scenario.get("sleep_s", 0.2)))
+    marker = os.environ.get("LOOKOUT_TEST_CRASH_MARKER")
+    if seed == scenario.get("crash_seed") and marker and Path(marker).exists():
+        Path(marker).unlink()
+        os._exit(3)
+    if seed in (scenario.get("hang") or ()):
+        while True:
+            time.sleep(0.05)
+    if seed in (scenario.get("block") or ()):
+        a, b = socket.socketpair()
+        a.recv(1)           # nobody writes: blocked outside Python
+    out = {"value": float(seed) * 2.0, "pid": os.getpid(), "complete": True}
+    if scenario.get("scene"):
+        out["scene_bytes"] = len(Path(scenario["scene"]).read_bytes())
+    return out

@@ -98,8 +98,9 @@ def run(args) -> int:
           f"incomplete ({res.ran} run now, {info.get('resumed', 0)} from before{ex}) -> {args.out / 'cases.csv'}"
           + ("" if args.no_report or not (c["ok"] + c["failed"]) else f", {args.out / 'report.md'}"), file=sys.stderr)
     if c["environment"]:
-        print(f"campaign {spec.name}: {c['environment']} cases failed by their worker's environment (see cases.csv); "
-              "fix the workers and rerun", file=sys.stderr)
+        print(f"campaign {spec.name}: {c['environment']} cases had an environment failure (their worker misses a "
+              "file or cannot import the runner; see cases.csv): fix the workers and rerun, those cases run again",
+              file=sys.stderr)
     if res.status != "complete":
         return 1
     if res.too_many_failed(share):
