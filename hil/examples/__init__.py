@@ -278,18 +278,42 @@ def copy_examples(dest, force: bool = False, kinds=None) -> list:
     pairs = []
     for ex in list_examples(kinds):
         pairs.append((ex.path, dest / ex.path.relative_to(root)))
+    # a file where a folder must go, or a folder where a file must go: never overwritten, even with force
+    blocked = []
+    for _, d in pairs:
+        if d.is_dir():
+            blocked.append(f"{d} is a folder")
+        for parent in d.relative_to(dest).parents:
+            p = dest / parent
+            if parent != Path(".") and p.exists() and not p.is_dir():
+                blocked.append(f"{p} is a file")
+    if blocked:
+        uniq = list(dict.fromkeys(blocked))
+        shown = ", ".join(uniq[:3]) + (f" and {len(uniq) - 3} more" if len(uniq) > 3 else "")
+        raise FileExistsError(f"{dest}: {shown} where the examples need the other kind; nothing was written "
+                              "(move them away or choose another folder)")
     clash = [d for s, d in pairs if d.exists() and not (d.is_file() and filecmp.cmp(s, d, shallow=False))]
     if clash and not force:
         shown = ", ".join(str(d) for d in clash[:5]) + (f" and {len(clash) - 5} more" if len(clash) > 5 else "")
         raise FileExistsError(f"{len(clash)} file(s) in {dest} differ from the shipped ones: {shown} "
                               f"(--force overwrites them)")
+    todo = [(src, dst) for src, dst in pairs if not (dst.is_file() and filecmp.cmp(src, dst, shallow=False))]
+    # all or nothing: every file is copied beside its final name first, then all are renamed
+    parts = []
+    try:
+        for src, dst in todo:
+            dst.parent.mkdir(parents=True, exist_ok=True)
+            tmp = dst.with_name(dst.name + ".part")
+            shutil.copyfile(src, tmp)
+            parts.append((tmp, dst))
+    except BaseException:
+        for tmp, _ in parts:
+            tmp.unlink(missing_ok=True)
+        for _, dst in todo:
+            dst.with_name(dst.name + ".part").unlink(missing_ok=True)
+        raise
     written = []
-    for src, dst in pairs:
-        if dst.is_file() and filecmp.cmp(src, dst, shallow=False):
-            continue
-        dst.parent.mkdir(parents=True, exist_ok=True)
-        tmp = dst.with_name(dst.name + ".part")
-        shutil.copyfile(src, tmp)
+    for tmp, dst in parts:
         tmp.replace(dst)
         written.append(dst)
     return written

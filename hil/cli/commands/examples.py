@@ -1,6 +1,7 @@
 """``semantic-lookout examples``: list the shipped scenarios, scenes, campaigns and cameras, or copy them out."""
 from __future__ import annotations
 
+import argparse
 import shutil
 from pathlib import Path
 
@@ -19,6 +20,13 @@ references between them still hold, for editing.
 """
 
 
+def _folder(value: str) -> Path:
+    """argparse ``type`` of ``--copy``: a folder name, not empty (``''`` is not the current folder)."""
+    if not value.strip():
+        raise argparse.ArgumentTypeError("expected a folder name, got an empty one ('.' is the current folder)")
+    return Path(value)
+
+
 def register(subparsers) -> None:
     from hil.examples import KINDS
 
@@ -27,7 +35,8 @@ def register(subparsers) -> None:
     p.add_argument("--kind", action="append", choices=list(KINDS), metavar="KIND",
                    help=f"only this kind ({', '.join(KINDS)}); repeatable")
     p.add_argument("--paths", action="store_true", help="also print where each file is")
-    p.add_argument("--copy", type=Path, metavar="DIR", help="write the examples into DIR (created if missing)")
+    p.add_argument("--copy", type=_folder, metavar="DIR", help="write the examples into DIR (created if missing; "
+                                                               "'.' for the current folder)")
     p.add_argument("--force", action="store_true", help="with --copy: overwrite files in DIR that differ")
     p.set_defaults(func=_run)
 

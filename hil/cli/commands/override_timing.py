@@ -6,6 +6,7 @@ import sys
 from pathlib import Path
 
 from hil.cli import UsageError
+from hil.examples import input_file
 
 HELP = "verify the override blend timing (phase-in, hold, phase-out, loss of signal) and its transients"
 
@@ -35,7 +36,7 @@ def register(subparsers) -> None:
                    help="skip the closed-loop LOS transient runs and the hand-back figures "
                         "(blend and linear analysis only)")
     p.add_argument("--seed", type=int, default=0, help="seed of the flicker profiles (default 0)")
-    p.add_argument("--scenario", type=Path, default=None, metavar="FILE",
+    p.add_argument("--scenario", type=input_file("scenario"), default=None, metavar="FILE",
                    help="rerun one case of an override-timing campaign alone: its cases/<id>/scenario.yaml "
                         "(rate_hz, seed, blend, operator); writes the case's summary.json (the same as the "
                         "campaign's, bit for bit) and timing.json; the tuning options above do not apply")

@@ -37,8 +37,8 @@ from hil.loop.scenario import Scenario
 from hil.studies import timing
 from hil.studies.demo import run_demo
 from hil.studies.simulate import simulate
-from vessel_model import milliampere
-from vessel_model.config import ConfigError, UsageError, as_float, reject_unknown
+from vessel_model import limits, milliampere
+from vessel_model.config import ConfigError, UsageError, reject_unknown
 
 __all__ = ["Runner", "register_runner", "get_runner", "runner_names", "BUILTIN_RUNNERS", "resolve_ref"]
 
@@ -205,14 +205,24 @@ STEERERS = ("proportional", "damped")
 def _timing_setup(scenario: dict, source: str):
     if not isinstance(scenario, dict):
         raise ConfigError(source, None, f"expected a mapping, got {type(scenario).__name__}")
+    if not scenario:
+        raise ConfigError(source, None, "empty: expected an override-timing case (keys "
+                                        f"{list(TIMING_KEYS)}, e.g. the shipped override_timing.yaml)")
     reject_unknown(scenario, TIMING_KEYS, source)
-    rate = as_float(scenario.get("rate_hz", 20.0), "rate_hz", source, positive=True)
+    # the command line's ranges (vessel_model.limits), for a case file as for --rate and the other options
+    rate = limits.check_range(scenario.get("rate_hz", 20.0), "rate_hz", *limits.RATE_RANGE_HZ, source, unit="Hz")
     seed = scenario.get("seed", 0)
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise ConfigError(source, "seed", f"expected an integer >= 0, got {seed!r}")
     blend = scenario.get("blend") or {}
     if not isinstance(blend, dict):
         raise ConfigError(source, "blend", f"expected a mapping, got {blend!r}")
+    if "transition_time_s" in blend:
+        limits.check_range(blend["transition_time_s"], "blend.transition_time_s", *limits.TRANSITION_TIME_RANGE_S,
+                           source, unit="s")
+    if "joystick_timeout_s" in blend:
+        limits.check_range(blend["joystick_timeout_s"], "blend.joystick_timeout_s", *limits.JOYSTICK_TIMEOUT_RANGE_S,
+                           source, unit="s")
     try:
         cfg = BlendConfig.from_dict(blend, source, "blend.")
     except ConfigError:
@@ -226,7 +236,8 @@ def _timing_setup(scenario: dict, source: str):
     if not isinstance(op, dict):
         raise ConfigError(source, "operator", f"expected a mapping, got {op!r}")
     reject_unknown(op, TIMING_OPERATOR_KEYS, source, "operator.")
-    delay = as_float(op.get("reaction_delay_s", 0.4), "operator.reaction_delay_s", source, min_value=0.0)
+    delay = limits.check_range(op.get("reaction_delay_s", 0.4), "operator.reaction_delay_s",
+                               *limits.REACTION_DELAY_RANGE_S, source, unit="s")
     steerer = op.get("steerer", "proportional")
     if steerer not in STEERERS:
         raise ConfigError(source, "operator.steerer", f"expected one of {list(STEERERS)}, got {steerer!r}")
