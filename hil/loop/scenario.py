@@ -26,7 +26,7 @@ is told to do. Example (``scenarios/dp_hold.yaml``)::
       gust:                  # optional; constant wind without it
         spectrum: norsok     # norsok | harris | davenport
         seed: 3
-      ramp_s: 0.0            # optional: the wind rises linearly from 0 over the first ramp_s seconds
+      ramp_s: 0.0            # optional, 0..duration_s: the wind rises linearly from 0 over the first ramp_s seconds
     sensors:                 # optional; noise-free by default
       gnss_rate_hz: 5.0
       gnss_noise_std_m: 0.05
@@ -154,8 +154,9 @@ class WindConfig:
 
     ``speed_m_s`` [m/s] >= 0: mean speed; ``from_deg`` [deg]: compass
     direction the wind comes from; ``gust``: optional :class:`GustConfig`;
-    ``ramp_s`` [s] >= 0: the wind (mean and gust) rises linearly from zero
-    over the first ``ramp_s`` seconds (0: from the start).
+    ``ramp_s`` [s] in [0, duration_s]: the wind (mean and gust) rises linearly from zero
+    over the first ``ramp_s`` seconds (0: from the start). ``from_deg`` (here and in the
+    current) is taken in [-360, 360].
     """
 
     speed_m_s: float = 0.0
@@ -215,19 +216,28 @@ def _parse_current(d, src) -> CurrentConfig:
     reject_unknown(d, ("speed_m_s", "from_deg"), src, "current.")
     return CurrentConfig(
         speed_m_s=as_float(d.get("speed_m_s", 0.0), "current.speed_m_s", src, min_value=0.0),
-        from_deg=as_float(d.get("from_deg", 0.0), "current.from_deg", src))
+        from_deg=as_float(d.get("from_deg", 0.0), "current.from_deg", src, min_value=-DIRECTION_LIMIT_DEG,
+                          max_value=DIRECTION_LIMIT_DEG))
 
 
-def _parse_wind(d, src, params) -> WindConfig | None:
+#: Compass directions (``from_deg``) are taken in [-360, 360] deg: a wider value is a typing slip, not an angle.
+DIRECTION_LIMIT_DEG = 360.0
+
+
+def _parse_wind(d, src, params, duration_s: float | None = None) -> WindConfig | None:
     if d is None:
         return None
     if not isinstance(d, dict):
         raise ConfigError(src, "wind", f"expected a mapping, got {d!r}")
     reject_unknown(d, ("speed_m_s", "from_deg", "gust", "ramp_s"), src, "wind.")
     ramp = as_float(d.get("ramp_s", 0.0), "wind.ramp_s", src, min_value=0.0)
+    if duration_s is not None and ramp > duration_s:
+        raise ConfigError(src, "wind.ramp_s", f"expected a ramp no longer than the run (duration_s = {duration_s:g} s), "
+                                              f"got {ramp:g} s")
     speed = as_float(require(d, "speed_m_s", src, "wind."), "wind.speed_m_s", src, min_value=0.0,
                      max_value=60.0)
-    from_deg = as_float(require(d, "from_deg", src, "wind."), "wind.from_deg", src)
+    from_deg = as_float(require(d, "from_deg", src, "wind."), "wind.from_deg", src, min_value=-DIRECTION_LIMIT_DEG,
+                        max_value=DIRECTION_LIMIT_DEG)
     gust = None
     g = d.get("gust")
     if g is not None:
@@ -474,7 +484,7 @@ class Scenario:
         _check_step(duration, dt, n_sub, params, src)
         initial = _parse_initial(require(data, "initial", src), src, params.thrusters.n)
         current = _parse_current(data.get("current"), src)
-        wind = _parse_wind(data.get("wind"), src, params)
+        wind = _parse_wind(data.get("wind"), src, params, duration)
         sensors = _parse_sensors(data.get("sensors"), src)
         control = _parse_control(require(data, "control", src), src)
         if control.wind_feedforward and params.wind is None:
