@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import json
 import math
+import zipfile
 from dataclasses import dataclass
 from fractions import Fraction
 from pathlib import Path
@@ -71,10 +72,26 @@ def quantile_threshold(scores, alpha: float = DEFAULT_ALPHA) -> float:
     return float(s[max(k, 1) - 1])
 
 
+#: The longest caption taken [characters]: a caption is one sentence (the embedder reads 256 tokens at most).
+MAX_CAPTION_CHARS = 2000
+
+
 def read_captions(path) -> list:
-    """One caption a line; blank lines are skipped, surrounding whitespace stripped."""
+    """One caption a line; blank lines are skipped, surrounding whitespace stripped.
+
+    A line longer than :data:`MAX_CAPTION_CHARS` is refused (ConfigError naming the line): it is not a
+    caption but a file without line breaks or another kind of file.
+    """
     text = read_text(path, "a UTF-8 text file with one caption a line")
-    captions = [line.strip() for line in text.splitlines() if line.strip()]
+    captions = []
+    for i, line in enumerate(text.splitlines(), start=1):
+        line = line.strip()
+        if not line:
+            continue
+        if len(line) > MAX_CAPTION_CHARS:
+            raise ConfigError(path, None, f"line {i}: {len(line)} characters; expected one caption a line "
+                                          f"(one sentence, at most {MAX_CAPTION_CHARS} characters)")
+        captions.append(line)
     if not captions:
         raise ConfigError(path, None, "no captions (expected one caption a line)")
     return captions
@@ -122,13 +139,25 @@ class NominalCache:
             raise ConfigError(path, None, "file not found (expected a cache from 'semantic-lookout anomaly calibrate')")
         try:
             with np.load(path, allow_pickle=False) as z:
+                if not hasattr(z, "files"):
+                    raise ValueError("a single array, not an .npz archive")
                 meta = json.loads(str(z["meta"]))
-                return cls(embeddings=np.asarray(z["embeddings"], dtype=np.float32),
-                           captions=tuple(str(c) for c in z["captions"]), loo_scores=np.asarray(z["loo_scores"]),
-                           threshold=float(meta["threshold"]), alpha=float(meta["alpha"]),
-                           embedder_id=str(meta["embedder_id"]))
-        except (KeyError, ValueError, OSError) as exc:
-            raise ConfigError(path, None, f"not a nominal cache: {exc}") from None
+                cache = cls(embeddings=np.asarray(z["embeddings"], dtype=np.float32),
+                            captions=tuple(str(c) for c in z["captions"]), loo_scores=np.asarray(z["loo_scores"]),
+                            threshold=float(meta["threshold"]), alpha=float(meta["alpha"]),
+                            embedder_id=str(meta["embedder_id"]))
+        except (KeyError, ValueError, TypeError, OSError, EOFError, zipfile.BadZipFile) as exc:
+            what = "an empty file" if path.stat().st_size == 0 else f"{type(exc).__name__}: {exc}"
+            raise ConfigError(path, None, f"not a nominal cache ({what}); expected a cache from "
+                                          "'semantic-lookout anomaly calibrate'") from None
+        e = cache.embeddings
+        if e.ndim != 2 or e.shape[0] < 2 or e.shape[1] < 1 or len(cache.captions) != e.shape[0] \
+                or cache.loo_scores.shape != (e.shape[0],) or not math.isfinite(cache.threshold) \
+                or not np.all(np.isfinite(e)):
+            raise ConfigError(path, None, f"not a nominal cache: embeddings {e.shape}, {len(cache.captions)} captions, "
+                                          f"loo_scores {cache.loo_scores.shape}; expected N >= 2 finite rows and N "
+                                          "of each (recalibrate)")
+        return cache
 
 
 def calibrate(captions, embedder, alpha: float = DEFAULT_ALPHA) -> NominalCache:

@@ -16,6 +16,8 @@ import os
 import threading
 from pathlib import Path
 
+from vessel_model.config import ConfigError
+
 __all__ = ["ResponseCache", "request_hash"]
 
 
@@ -53,16 +55,35 @@ class ResponseCache:
             self._load()
 
     def _load(self) -> None:
-        with open(self.path, "r", encoding="utf-8") as fh:
-            for line in fh:
-                line = line.strip()
-                if not line:
-                    continue
-                try:
-                    entry = json.loads(line)
-                    self._data[str(entry["key"])] = entry["response"]
-                except (json.JSONDecodeError, KeyError, TypeError):
-                    self.torn_lines += 1
+        """Read the entries; a torn line (a write cut by a crash) is skipped and counted.
+
+        A file that is not a response cache at all (not UTF-8 text, or lines of which none is an entry, short
+        of one unterminated last line) raises :class:`~vessel_model.config.ConfigError`: the cache appends to
+        its file, and must not append to someone else's.
+        """
+        try:
+            with open(self.path, "r", encoding="utf-8") as fh:
+                text = fh.read()
+        except UnicodeDecodeError as exc:
+            raise ConfigError(self.path, None, f"not a response cache: not UTF-8 text (byte {exc.start}); expected "
+                                               "the JSON lines of an earlier evaluation, or a new file") from None
+        last_torn = False
+        for line in text.splitlines():
+            line = line.strip()
+            if not line:
+                continue
+            try:
+                entry = json.loads(line)
+                self._data[str(entry["key"])] = entry["response"]
+                last_torn = False
+            except (json.JSONDecodeError, KeyError, TypeError, IndexError):
+                self.torn_lines += 1
+                last_torn = True
+        if self.torn_lines and not self._data and not (self.torn_lines == 1 and last_torn
+                                                        and not text.endswith("\n")):
+            raise ConfigError(self.path, None, f"not a response cache: none of its {self.torn_lines} lines is a cache "
+                                               "entry ({\"key\": ..., \"response\": ...}); expected the JSON lines "
+                                               "of an earlier evaluation, or a new file")
 
     def __len__(self) -> int:
         return len(self._data)

@@ -78,7 +78,7 @@ from pathlib import Path
 
 import numpy as np
 
-from vessel_model.config import ConfigError
+from vessel_model.config import ConfigError, read_text
 from vessel_model.files import atomic_write_text
 
 from .dataset import CANDIDATE_DEFAULTS, CANDIDATES_FILE, META_FILE, OVERLAY_FILE, RATINGS_FILE, write_png
@@ -186,7 +186,7 @@ def _bases(scene_dir: Path, kinds=KINDS) -> dict:
         raise ConfigError(scene_dir, None, "no scene files (*.yaml) found")
     out = {k: [] for k in kinds}
     for f in files:
-        text = f.read_text(encoding="utf-8")
+        text = read_text(f, "a scene YAML file (UTF-8 text)")
         for k in kinds:
             if re.search(rf"\bkind:\s*['\"]?{k}\b", text):
                 out[k].append(f)

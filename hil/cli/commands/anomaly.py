@@ -71,8 +71,16 @@ def run_calibrate(args) -> int:
     if args.plot:
         check_output_file(args.plot, "--plot", suffixes=(".png",))
     captions = read_captions(args.captions)
-    if len(captions) < 2:
-        raise UsageError(f"{args.captions}: calibration needs at least 2 captions")
+    unique = list(dict.fromkeys(captions))
+    if len(unique) < 2:
+        raise UsageError(f"{args.captions}: calibration needs at least 2 different captions, got "
+                         f"{len(unique)} ({len(captions)} lines)")
+    if len(unique) < len(captions):
+        # a duplicate's leave-one-out score is 0 (its twin is in the cache): the threshold would drop
+        print(f"semantic-lookout anomaly calibrate: warning: {args.captions}: {len(captions) - len(unique)} duplicate "
+              f"caption line(s) dropped (a duplicate scores 0 against its twin and pulls the threshold down); "
+              f"calibrating on {len(unique)} captions", file=sys.stderr)
+        captions = unique
     try:
         embedder = get_embedder(args.embedder)
     except EmbedderUnavailable as exc:

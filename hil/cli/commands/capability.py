@@ -78,6 +78,10 @@ def _params(args):
     return params
 
 
+#: Level 3's hold test duration [s]: long enough for the DP loop to settle after the wind ramp, at most 2 h.
+DURATION_RANGE_S = (5.0, 7200.0)
+
+
 def _check(args):
     from hil.cli import UsageError
 
@@ -91,10 +95,25 @@ def _check(args):
         v = getattr(args, name)
         if v is not None and not (math.isfinite(v) and v > 0):
             raise UsageError(f"--{name.replace('_', '-')}: expected a positive number, got {v}")
+    if args.duration_s is not None and not DURATION_RANGE_S[0] <= args.duration_s <= DURATION_RANGE_S[1]:
+        raise UsageError(f"--duration-s: expected a hold test of {DURATION_RANGE_S[0]:g}..{DURATION_RANGE_S[1]:g} s "
+                         f"(each Level 3 run holds station this long), got {args.duration_s:g}")
     if args.gust_seed is not None and args.gust_seed < 0:
         raise UsageError(f"--gust-seed: expected an integer >= 0, got {args.gust_seed}")
     if args.workers is not None and args.workers < 1:
         raise UsageError(f"--workers: expected an integer >= 1, got {args.workers}")
+    if args.level == 3:
+        from hil.studies.campaign.execute import max_workers
+        from hil.studies.campaign.executors import CampaignError, check_scheduler_address
+
+        if args.workers is not None and args.workers > max_workers():
+            raise UsageError(f"--workers {args.workers}: at most {max_workers()} worker processes on this machine "
+                             "(4 per CPU, at most 64); for more, start a Dask cluster and use --scheduler")
+        if args.scheduler is not None:
+            try:
+                check_scheduler_address(args.scheduler)
+            except CampaignError as exc:
+                raise UsageError(str(exc)) from None
     if args.level == 1:
         for name in ("radius_m", "heading_band_deg", "duration_s", "gust_spectrum", "gust_seed", "workers",
                      "scheduler"):
@@ -146,10 +165,15 @@ def run(args) -> int:
             s3 = Level3Settings.from_args(args)
         except ValueError as exc:
             raise UsageError(f"--duration-s: {exc}") from None
+        from hil.studies.campaign import CampaignError
+
         t1 = time.perf_counter()
-        rows3 = level3_rows(params, dirs, args.failure, s3, vessel_file=args.vessel, workers=args.workers,
-                            scheduler=args.scheduler, level1_rows=rows, progress=True,
-                            out_dir=Path(args.out) / "level3")
+        try:
+            rows3 = level3_rows(params, dirs, args.failure, s3, vessel_file=args.vessel, workers=args.workers,
+                                scheduler=args.scheduler, level1_rows=rows, progress=True,
+                                out_dir=Path(args.out) / "level3")
+        except CampaignError as exc:     # an unreachable scheduler, too many workers: exit 2 as in campaign
+            raise UsageError(str(exc)) from None
         settings.update(s3.as_dict())
         meta["level3"] = {"settings": s3.as_dict(), "wall_s": round(time.perf_counter() - t1, 2),
                           "engine": rows3.engine, "closed_loop_runs": rows3.runs,
