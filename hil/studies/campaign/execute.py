@@ -151,6 +151,18 @@ def _format_params(params: dict) -> str:
     return ", ".join(f"{k}={v!r}" for k, v in params.items())
 
 
+def _validate(runner, scenario: dict, spec: CampaignSpec, what: str) -> None:
+    """The runner's validator on one scenario: ConfigError as it is, any other exception named (exit 2)."""
+    try:
+        runner.validate(scenario, "scenario.yaml", spec.options)
+    except ConfigError:
+        raise
+    except Exception as exc:  # a validator that raises: the campaign's input is unusable, one line
+        raise ConfigError(spec.source, "runner", f"the validator of runner {runner.name!r} raised on {what}: "
+                                                 f"{type(exc).__name__}: {_one_line(exc, 200)} (a validator "
+                                                 "raises ConfigError for a scenario it rejects)") from None
+
+
 def prepare_cases(spec: CampaignSpec) -> tuple:
     """``(runner, cases)``: expand the spec and validate every case (ConfigError names the case and key)."""
     runner = get_runner(spec.runner, spec.source)
@@ -160,8 +172,10 @@ def prepare_cases(spec: CampaignSpec) -> tuple:
     # unknown dotted paths: keys the base lacks are added; the runner's loader must know them
     written, resolved, added = spec.resolve(cases[0].params)
     try:
-        runner.validate(resolved, "scenario.yaml", spec.options)
+        _validate(runner, resolved, spec, "the first case")
     except ConfigError as exc:
+        if exc.source == spec.source and exc.key == "runner":
+            raise
         if exc.key and exc.key.startswith("options"):
             raise ConfigError(src, exc.key, exc.detail) from None
         bad = [k for k in added if exc.key and (k == exc.key or k.startswith(exc.key + ".")
@@ -172,8 +186,10 @@ def prepare_cases(spec: CampaignSpec) -> tuple:
                                                         f"{exc.detail.replace('unknown key; ', '')}") from None
     for case in cases:
         try:
-            runner.validate(case.scenario, "scenario.yaml", spec.options)
+            _validate(runner, case.scenario, spec, f"case {case.index}")
         except ConfigError as exc:
+            if exc.source == spec.source and exc.key == "runner":
+                raise
             key = exc.key or "?"
             raise ConfigError(src, "vary", f"case {case.index} ({_format_params(case.params)}): the {runner.name} "
                                            f"scenario rejects key {key!r}: {exc.detail}") from None
