@@ -205,16 +205,25 @@ def test_edited_scene_file_is_detected_on_resume(tmp_path):
 def test_ctrl_c_on_two_workers_is_one_line_and_leaves_consistent_files(tmp_path):
     """Ctrl-C (twice) while a 2-worker LocalCluster runs: one line on stderr, no Dask traceback, exit 130,
     campaign.json says running: false and partial, cases.csv lists every case."""
-    f = write_plain_campaign(tmp_path / "c.yaml", n=12, sleep_s=0.5)
+    f = write_plain_campaign(tmp_path / "c.yaml", n=16, sleep_s=0.5)
     out = tmp_path / "out"
     p = subprocess.Popen([sys.executable, "-m", "hil", "campaign", str(f), "--out", str(out), "--workers", "2",
                           "--quiet", "--no-report"], env=_env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                          text=True, preexec_fn=_default_sigint, start_new_session=True)
     t0 = time.monotonic()
-    while len(list(out.glob("cases/*/summary.json"))) < 2:
+
+    def progress():   # campaign.json and cases.csv are rewritten while the cases finish
+        try:
+            info = json.loads((out / "campaign.json").read_text())
+        except (OSError, ValueError):
+            return 0
+        return info["counts"].get("ok", 0) if info.get("running") else 0
+
+    while progress() < 2:
         assert p.poll() is None, p.communicate()
         assert time.monotonic() - t0 < 60
         time.sleep(0.05)
+    assert sum(r["status"] == "ok" for r in _rows(out / "cases.csv")) >= 2
     os.killpg(p.pid, signal.SIGINT)          # as a terminal does: to every process of the group, workers too
     time.sleep(0.1)
     os.killpg(p.pid, signal.SIGINT)
@@ -226,4 +235,5 @@ def test_ctrl_c_on_two_workers_is_one_line_and_leaves_consistent_files(tmp_path)
     info = json.loads((out / "campaign.json").read_text())
     assert info["running"] is False and info["partial"] is True and info["status"] == "incomplete"
     rows = _rows(out / "cases.csv")
-    assert len(rows) == 12 and {r["status"] for r in rows} <= {"ok", "incomplete"}
+    assert len(rows) == 16 and {r["status"] for r in rows} <= {"ok", "incomplete"}
+    assert sum(r["status"] == "ok" for r in rows) == len(list(out.glob("cases/*/summary.json"))) < 16
