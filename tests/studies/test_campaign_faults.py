@@ -237,3 +237,25 @@ def test_ctrl_c_on_two_workers_is_one_line_and_leaves_consistent_files(tmp_path)
     rows = _rows(out / "cases.csv")
     assert len(rows) == 16 and {r["status"] for r in rows} <= {"ok", "incomplete"}
     assert sum(r["status"] == "ok" for r in rows) == len(list(out.glob("cases/*/summary.json"))) < 16
+
+
+def test_no_port_8787_message_without_dashboard():
+    """Without --dashboard the scheduler's HTTP server takes a free port: no "Port 8787 is already in use"."""
+    import warnings
+
+    from hil.studies.campaign.executors import DaskExecutor
+
+    holder = socket.socket()
+    try:
+        holder.bind(("", 8787))        # taken here (or already by another cluster on this machine)
+        holder.listen(1)
+    except OSError:
+        pass
+    try:
+        with warnings.catch_warnings(record=True) as seen:
+            warnings.simplefilter("always")
+            ex = DaskExecutor(1, None)
+            ex.close()
+        assert not [w for w in seen if "8787" in str(w.message)], [str(w.message) for w in seen]
+    finally:
+        holder.close()

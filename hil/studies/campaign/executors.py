@@ -442,7 +442,7 @@ class DaskExecutor:
                 f.release()
                 del f
                 self.collected_at[case.case_id] = time.time()
-                if res.get("stuck") and res.get("address") and self.cluster is not None:
+                if res.get("stuck") and res.get("address"):
                     self._restart(res["address"])
                 yield case, res
         finally:
@@ -455,19 +455,33 @@ class DaskExecutor:
                     pass
 
     def _restart(self, address: str) -> None:
-        """Restart the worker whose timed-out case is still stuck in its thread (frees the core)."""
+        """Restart the worker whose timed-out case is still stuck in its thread (frees the core; a worker
+        without a nanny cannot be restarted and keeps the thread)."""
         try:
             self.client.restart_workers([address], timeout=30, raise_for_error=False)
-        except Exception:
+        except Exception:  # no nanny, or the worker is gone already: nothing more to do
             pass
 
     def stats(self, collected: dict | None = None) -> dict:
         """``executions`` (case starts on the workers), ``reruns`` (starts beyond the first of a case: a lost
         worker's case run again) and ``recomputed`` (starts of a case after its result was collected)."""
-        try:
-            events = self.client.get_events(f"campaign-{self.tag}")
-        except Exception:
-            return {"executions": None, "reruns": None, "recomputed": None}
+        unknown = {"executions": None, "reruns": None, "recomputed": None}
+        if getattr(self.client, "status", "running") != "running":
+            return unknown
+        box = {}
+
+        def fetch():      # in a thread: a scheduler lost in the meantime must not hold the command up
+            try:
+                box["events"] = self.client.get_events(f"campaign-{self.tag}")
+            except Exception:  # the counts are a report; the cases are written already
+                pass
+
+        t = threading.Thread(target=fetch, daemon=True)
+        t.start()
+        t.join(CONNECT_TIMEOUT_S)
+        events = box.get("events")
+        if events is None:
+            return unknown
         starts = {}
         for t, msg in events:
             if isinstance(msg, dict) and "case_id" in msg:
