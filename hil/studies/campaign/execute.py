@@ -1,32 +1,33 @@
-"""Running a campaign: validation, the output folder, resume, Dask execution, failure isolation.
+"""Running a campaign: validation, the output folder, resume, execution, failure isolation.
 
 :func:`run_campaign` does, in order:
 
-1. expands the spec into cases and validates every case with the runner's
-   own scenario loader (a bad key or value raises ConfigError before any
-   case runs and before ``out_dir`` is touched);
-2. connects to the executor: ``workers == 1`` without a scheduler runs the
-   cases in the calling process, one after the other (no Dask); otherwise
-   a :class:`distributed.LocalCluster` with ``workers`` processes of one
-   thread each, or the running Dask scheduler at ``scheduler``
-   (unreachable within 10 s, no worker within 10 s, or workers that cannot
-   import this package: :class:`CampaignError`);
-3. prepares ``out_dir``: ``resume`` (default) keeps every case whose
-   ``cases/<case_id>/summary.json`` is complete; ``fresh`` removes the
-   outputs of an earlier campaign; ``campaign.json`` is written at once
-   with ``status: incomplete``;
-4. writes ``cases/<case_id>/scenario.yaml`` and submits the pending cases;
-   each case runs :func:`execute_case` on a worker, which never raises: a
-   runner exception becomes ``status: failed`` with its one-line error.
-   The client writes the case's files and ``summary.json`` (last, atomic)
-   as results arrive, in any order;
-5. writes ``cases.csv`` (rows in case order), ``campaign.json`` (``status:
-   complete`` once every case is ok or failed) and the report.
+1. checks the limits (workers, case time limit, scheduler address), expands
+   the spec into cases and validates every case with the runner's own
+   scenario loader (a bad key or value raises ConfigError before any case
+   runs and before ``out_dir`` is touched);
+2. resumes: keeps every case whose ``cases/<case_id>/summary.json`` is
+   finished and up to date (the referenced files and the code as when it
+   ran, :mod:`.provenance`), not an ``environment`` failure, and not
+   ``failed``/``timeout`` with ``retry_failed``;
+3. connects to the executor (:mod:`.executors`): in this process
+   (``workers == 1``), a :class:`distributed.LocalCluster`, or a running
+   scheduler; every worker must import the runner and read the referenced
+   files (:class:`CampaignError` otherwise);
+4. writes ``campaign.json`` (``running: true``) and ``cases.csv`` at once,
+   then ``cases/<case_id>/scenario.yaml`` and submits the pending cases; the
+   results are written as they arrive, in any order (``summary.json`` last
+   and atomic), and ``cases.csv`` / ``campaign.json`` are rewritten every
+   :data:`FLUSH_INTERVAL_S` seconds;
+5. writes ``cases.csv``, ``campaign.json`` (``running: false``, ``status:
+   complete`` once no case is incomplete or an environment failure, the
+   executions and recomputations counted) and the report.
 
 An interruption (SIGINT, a lost scheduler) or a lost worker leaves every
 finished case in place, the cases not finished as ``incomplete`` in
-``cases.csv`` and ``campaign.json`` with ``status: incomplete``; running the
-same command again runs only those.
+``cases.csv`` and ``campaign.json`` with ``status: incomplete`` (written
+first, with further SIGINTs ignored); running the same command again runs
+only those.
 """
 from __future__ import annotations
 
