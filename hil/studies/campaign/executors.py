@@ -18,10 +18,12 @@
 from __future__ import annotations
 
 import ctypes
+import logging
 import math
 import os
 import platform
 import shutil
+import signal
 import socket
 import tempfile
 import threading
@@ -341,7 +343,6 @@ def _probe_dask_port(address: str, host: str, port: int, timeout: float) -> None
 def _ignore_sigint() -> None:
     """In a LocalCluster's worker process: leave Ctrl-C to the campaign (the terminal sends it to every
     process of the group; the campaign stops the workers itself, without their tracebacks)."""
-    import signal
     if threading.current_thread() is threading.main_thread():
         signal.signal(signal.SIGINT, signal.SIG_IGN)
 
@@ -351,10 +352,7 @@ class DaskExecutor:
 
     def __init__(self, workers: int | None, scheduler: str | None, warm=None, dashboard: bool = False,
                  runner=None, files=()):
-        import logging
-        import signal
-
-        from distributed import Client, LocalCluster
+        from distributed import Client, LocalCluster  # deferred: dask is imported only when a cluster is used
 
         self.cluster = None
         self.tag = uuid.uuid4().hex[:8]
