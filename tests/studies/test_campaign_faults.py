@@ -69,9 +69,10 @@ def test_dask_scheduler_worker_killed_mid_run_is_counted_and_unimportable_runner
                                str(port), "--no-dashboard"], env=env, stdout=subprocess.DEVNULL,
                               stderr=subprocess.DEVNULL)]
     try:
-        procs.append(subprocess.Popen([sys.executable, "-m", "dask", "worker", addr, "--nthreads", "1",
-                                       "--nworkers", "2", "--no-dashboard"], env=env,
-                                      stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=tmp_path))
+        for i in range(2):        # one process each (no nanny): the killed one is gone, the other finishes
+            procs.append(subprocess.Popen([sys.executable, "-m", "dask", "worker", addr, "--nthreads", "1",
+                                           "--no-nanny", "--no-dashboard", "--name", f"w{i}"], env=env,
+                                          stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=tmp_path))
         f = write_plain_campaign(tmp_path / "c.yaml", n=8, sleep_s=0.3, crash_seed=5)
         out = tmp_path / "out"
         run = subprocess.run([sys.executable, "-m", "hil", "campaign", str(f), "--out", str(out), "--scheduler",

@@ -1,11 +1,15 @@
 """Campaigns: one scenario turned into a study of many cases, run in parallel on Dask.
 
 Modules: :mod:`.spec` (the campaign file, varied keys, sampling, resolved
-cases), :mod:`.execute` (validation, output folder, resume, execution on a
-``distributed.LocalCluster``, a running Dask scheduler, or in process),
-:mod:`.report` (``report.md``, plots, sensitivity ranking, failure maps) and
-:mod:`.runners` (the runners: ``simulate``, ``demo``, ``cosim``,
-``override-timing``, and the registry).
+cases, the case limit), :mod:`.execute` (validation, output folder, resume,
+the campaign's files), :mod:`.executors` (one case with its time limit and
+failure class; in process, on a ``distributed.LocalCluster`` or a running
+Dask scheduler, with the workers' pre-flight and the execution counts),
+:mod:`.provenance` (referenced files' digests, the code fingerprint,
+staleness, environment failures), :mod:`.report` (``report.md``, plots,
+sensitivity ranking with noise floors, failure maps) and :mod:`.runners`
+(the runners: ``simulate``, ``demo``, ``cosim``, ``override-timing``, and
+the registry).
 
 Public API
 ----------
@@ -23,7 +27,7 @@ Build a spec from a file or in code, then run it::
     result = run_campaign(spec, "out/dp_current", workers=1)      # in this process, no Dask
     result = run_campaign(spec, "out/dp_current", scheduler="tcp://10.0.0.5:8786")
     result.rows       # one dict per case (the columns of cases.csv), in case order
-    result.counts     # {"ok": .., "failed": .., "incomplete": ..}
+    result.counts     # {"ok": .., "failed": .., "timeout": .., "environment": .., "incomplete": ..}
 
 Own runners: a function ``fn(scenario: dict, case_dir: Path | None,
 keep_logs: bool, **options) -> dict`` (the summary; its scalars are the
