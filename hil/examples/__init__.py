@@ -299,18 +299,21 @@ def copy_examples(dest, force: bool = False, kinds=None) -> list:
                               f"(--force overwrites them)")
     todo = [(src, dst) for src, dst in pairs if not (dst.is_file() and filecmp.cmp(src, dst, shallow=False))]
     # all or nothing: every file is copied beside its final name first, then all are renamed
-    parts = []
+    parts, made = [], []
     try:
         for src, dst in todo:
+            missing = [p for p in [dst.parent, *dst.parent.parents] if not p.exists()]
             dst.parent.mkdir(parents=True, exist_ok=True)
+            made.extend(reversed(missing))
             tmp = dst.with_name(dst.name + ".part")
-            shutil.copyfile(src, tmp)
             parts.append((tmp, dst))
+            shutil.copyfile(src, tmp)
     except BaseException:
         for tmp, _ in parts:
             tmp.unlink(missing_ok=True)
-        for _, dst in todo:
-            dst.with_name(dst.name + ".part").unlink(missing_ok=True)
+        for d in reversed(made):          # the folders this call created, deepest first
+            with contextlib.suppress(OSError):
+                d.rmdir()
         raise
     written = []
     for tmp, dst in parts:

@@ -287,3 +287,23 @@ def test_examples_copy_with_force_leaves_no_part_file_on_a_folder_clash(tmp_path
     with pytest.raises(FileExistsError, match="is a folder"):
         copy_examples(tmp_path, force=True)
     assert not list(tmp_path.rglob("*.part")) and [p for p in tmp_path.rglob("*") if p.is_file()] == []
+
+
+def test_examples_copy_cut_short_leaves_nothing(tmp_path, monkeypatch):
+    """A write that fails half-way (a full disk): the copied .part files and the new folders are removed."""
+    import shutil as sh
+
+    from hil import examples
+
+    real, calls = sh.copyfile, {"n": 0}
+
+    def failing_copy(src, dst):
+        calls["n"] += 1
+        if calls["n"] == 10:
+            raise OSError(28, "No space left on device", str(dst))
+        return real(src, dst)
+
+    monkeypatch.setattr(examples.shutil, "copyfile", failing_copy)
+    with pytest.raises(OSError, match="No space left"):
+        examples.copy_examples(tmp_path / "dest")
+    assert not (tmp_path / "dest").exists()
