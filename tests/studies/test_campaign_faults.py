@@ -203,6 +203,33 @@ def test_edited_scene_file_is_detected_on_resume(tmp_path):
     assert len(rec["provenance"]["code"]) == 12
 
 
+def test_changed_code_makes_finished_cases_stale_and_says_so(tmp_path, monkeypatch):
+    """A finished case recorded with another code fingerprint runs again, and the command says why."""
+    import hil.studies.campaign.execute as ex
+
+    f = write_plain_campaign(tmp_path / "c.yaml", n=2, sleep_s=0.0)
+    out = tmp_path / "out"
+    first = run_campaign(load_campaign(f), out, workers=1, progress=False, report=False)
+    code = first.info["code"]
+    assert first.ran == 2 and len(code) == 12
+    monkeypatch.setattr(ex, "code_fingerprint", lambda extra=None: "0123456789ab")
+    notes = []
+    again = run_campaign(load_campaign(f), out, workers=1, progress=False, report=False, log=notes.append)
+    assert again.ran == 2 and again.info["code"] == "0123456789ab"
+    assert any(f"2 finished cases stale, run again: code changed ({code} -> 0123456789ab) (2 cases)" in n
+               for n in notes), notes
+    monkeypatch.undo()
+    # a record from before provenance existed is stale too, with its own reason
+    rec_path = out / "cases" / again.rows[0]["case_id"] / "summary.json"
+    rec = json.loads(rec_path.read_text())
+    del rec["provenance"]
+    rec_path.write_text(json.dumps(rec))
+    notes.clear()
+    third = run_campaign(load_campaign(f), out, workers=1, progress=False, report=False, log=notes.append)
+    assert third.ran == 2
+    assert any("recorded without provenance (an older campaign) (1 case)" in n for n in notes), notes
+
+
 def test_ctrl_c_on_two_workers_is_one_line_and_leaves_consistent_files(tmp_path):
     """Ctrl-C (twice) while a 2-worker LocalCluster runs: one line on stderr, no Dask traceback, exit 130,
     campaign.json says running: false and partial, cases.csv lists every case."""
