@@ -75,9 +75,8 @@ def _closed_port() -> int:
         return s.getsockname()[1]
 
 
-@pytest.fixture(scope="module")
-def inputs(tmp_path_factory):
-    d = tmp_path_factory.mktemp("bounded_inputs")
+def build_inputs(d: Path) -> Path:
+    """Write every bad input of the table into ``d``."""
     _campaign(d, "n_million.yaml", sampling="random", n=1000000, vary={"current.speed_m_s": {"uniform": [0, 0.3]}})
     _campaign(d, "n_1e9.yaml", sampling="random", n=1.0e9, vary={"current.speed_m_s": {"uniform": [0, 0.3]}})
     _campaign(d, "range_1e8.yaml", vary={"current.from_deg": {"range": [0, 100000000, 1]}})
@@ -113,13 +112,18 @@ def inputs(tmp_path_factory):
     return d
 
 
+@pytest.fixture(scope="module")
+def inputs(tmp_path_factory):
+    return build_inputs(tmp_path_factory.mktemp("bounded_inputs"))
+
+
 SERVER = _BannerServer()
 CLOSED = _closed_port()
 
 CASES = [
     # --- campaign: bounded sizes, refused at once --------------------------------------------
     Case("campaign-workers-1000", ("campaign", "{ok.yaml}", "--out", "out", "--workers", "1000"),
-         err=("--workers 1000", "at most"), max_s=15),
+         err=("--workers 1000", "at most")),      # before any process starts: the wall is the imports
     Case("campaign-n-million", ("campaign", "{n_million.yaml}", "--out", "out"), err=("key 'n'", "at most 10000")),
     Case("campaign-n-1e9", ("campaign", "{n_1e9.yaml}", "--out", "out"), err=("key 'n'",)),
     Case("campaign-range-1e8", ("campaign", "{range_1e8.yaml}", "--out", "out"),
@@ -216,21 +220,34 @@ def results(inputs, tmp_path_factory):
     return {c.name: (c, case_dir, proc, wall) for c, case_dir, proc, wall in done}
 
 
+def problems(case: Case, case_dir: Path, proc, wall: float, inputs: Path) -> list:
+    """What is wrong with one run of the table (empty: exit status, one line naming the input, nothing written,
+    in time): ``traceback``, ``unexpected error``, ``lines``, ``exit``, ``message``, ``slow``, ``written``."""
+    lines = [ln for ln in proc.stderr.splitlines() if ln.strip()]
+    out = []
+    if "Traceback" in proc.stderr:
+        out.append("traceback")
+    if "unexpected error" in proc.stderr:
+        out.append("unexpected error")
+    if len(lines) != 1:
+        out.append(f"lines: {len(lines)}")
+    if proc.returncode != case.rc:
+        out.append(f"exit: {proc.returncode}")
+    if lines and not all(s in lines[0] for s in case.err):
+        out.append("message")
+    if wall >= case.max_s:
+        out.append(f"slow: {wall:.1f} s")
+    clash = inputs / "clash"
+    if ((case.out is not None and (case_dir / case.out).exists()) or list(case_dir.iterdir())
+            or sorted(p.name for p in clash.iterdir()) != ["scenes"] or list(clash.rglob("*.part"))):
+        out.append("written")
+    return out
+
+
 @pytest.mark.parametrize("name", [c.name for c in CASES])
 def test_bounded_input(results, inputs, name):
     case, case_dir, proc, wall = results[name]
-    lines = [ln for ln in proc.stderr.splitlines() if ln.strip()]
-    assert "Traceback" not in proc.stderr and "unexpected error" not in proc.stderr, proc.stderr
-    assert len(lines) == 1, proc.stderr
-    assert proc.returncode == case.rc, proc.stderr
-    for s in case.err:
-        assert s in lines[0], lines[0]
-    assert wall < case.max_s, f"took {wall:.1f} s"
-    if case.out is not None:
-        assert not (case_dir / case.out).exists()
-    assert not list(case_dir.iterdir()), "nothing written into the working folder"
-    clash = inputs / "clash"
-    assert sorted(p.name for p in clash.iterdir()) == ["scenes"] and not list(clash.rglob("*.part"))
+    assert problems(case, case_dir, proc, wall, inputs) == [], proc.stderr
 
 
 def test_anomaly_calibrate_drops_duplicates_with_a_warning(tmp_path):
