@@ -238,8 +238,9 @@ def problems(case: Case, case_dir: Path, proc, wall: float, inputs: Path) -> lis
     if wall >= case.max_s:
         out.append(f"slow: {wall:.1f} s")
     clash = inputs / "clash"
-    if ((case.out is not None and (case_dir / case.out).exists()) or list(case_dir.iterdir())
-            or sorted(p.name for p in clash.iterdir()) != ["scenes"] or list(clash.rglob("*.part"))):
+    touched = "{clash}" in case.argv and (sorted(p.name for p in clash.iterdir()) != ["scenes"]
+                                          or list(clash.rglob("*.part")))
+    if (case.out is not None and (case_dir / case.out).exists()) or list(case_dir.iterdir()) or touched:
         out.append("written")
     return out
 
