@@ -12,10 +12,12 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[2]
 
-# the console script's two lines (``from hil.cli import main``: two tiny modules, then ``main()``), with a
-# mark between them; the interpreter's own start-up before is Python's
+# the console script's lines as pip writes them (``from hil.cli import main``: two tiny modules, then
+# ``sys.exit(main())``: main reads sys.argv and ends the process itself), with a mark between them; the
+# interpreter's own start-up before is Python's. (``main(argv)`` is the in-process call: it returns 130 and
+# the interpreter's shutdown that follows, atexit handlers included, is the caller's.)
 START = ("import sys; from hil.cli import main; sys.stderr.write('go\\n'); sys.stderr.flush(); "
-         "sys.exit(main(sys.argv[1:]))")
+         "sys.exit(main())")
 
 
 def _default_sigint():
