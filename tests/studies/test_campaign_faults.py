@@ -287,3 +287,25 @@ def test_no_port_8787_message_without_dashboard():
         assert not [w for w in seen if "8787" in str(w.message)], [str(w.message) for w in seen]
     finally:
         holder.close()
+
+
+def test_recomputation_counts_from_the_event_log():
+    """The counts come from the case starts Dask logged: a second start is a rerun, a start after the
+    case's result was collected is a recomputation (what held futures made Dask do after a lost worker)."""
+    from hil.studies.campaign.executors import DaskExecutor
+
+    class Client:
+        status = "running"
+
+        def get_events(self, topic):
+            assert topic == "campaign-t0"
+            return [(1.0, {"case_id": "a", "t": 1.0}), (2.0, {"case_id": "b", "t": 2.0}),
+                    (3.0, {"case_id": "b", "t": 3.0}),            # b's worker lost before b finished
+                    (9.0, {"case_id": "a", "t": 9.0}),            # a again, after it was collected at 5
+                    (9.5, "not a case start")]
+
+    ex = object.__new__(DaskExecutor)
+    ex.client, ex.tag, ex.collected_at = Client(), "t0", {"a": 5.0, "b": 8.0}
+    assert ex.stats() == {"executions": 4, "reruns": 2, "recomputed": 1}
+    ex.client.status = "closed"
+    assert ex.stats() == {"executions": None, "reruns": None, "recomputed": None}
