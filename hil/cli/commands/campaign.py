@@ -54,10 +54,8 @@ def register(subparsers) -> None:
 
 
 def run(args) -> int:
-    from hil.studies.campaign import CampaignError, load_campaign, run_campaign
-    from hil.studies.campaign.execute import FAILED_SHARE_LIMIT, max_workers
-    from hil.studies.campaign.executors import check_scheduler_address
-    from vessel_model.files import begin_output_dir, check_output_dir, mark_incomplete
+    # the option checks first, with the light limits module: a refused option costs no import of the stack
+    from hil.studies.campaign_limits import FAILED_SHARE_LIMIT, CampaignError, check_scheduler_address, max_workers
 
     if args.workers is not None and args.workers < 1:
         raise UsageError(f"--workers: expected an integer >= 1, got {args.workers}")
@@ -76,6 +74,9 @@ def run(args) -> int:
     share = FAILED_SHARE_LIMIT if args.max_failed_share is None else args.max_failed_share
     if not 0.0 <= share <= 1.0:
         raise UsageError(f"--max-failed-share: expected a share in [0, 1], got {share:g}")
+    from hil.studies.campaign import load_campaign, run_campaign
+    from vessel_model.files import begin_output_dir, check_output_dir, mark_incomplete
+
     check_output_dir(args.out)
     spec = load_campaign(args.campaign)
     try:

@@ -103,8 +103,7 @@ def _check(args):
     if args.workers is not None and args.workers < 1:
         raise UsageError(f"--workers: expected an integer >= 1, got {args.workers}")
     if args.level == 3:
-        from hil.studies.campaign.execute import max_workers
-        from hil.studies.campaign.executors import CampaignError, check_scheduler_address
+        from hil.studies.campaign_limits import CampaignError, check_scheduler_address, max_workers
 
         if args.workers is not None and args.workers > max_workers():
             raise UsageError(f"--workers {args.workers}: at most {max_workers()} worker processes on this machine "

@@ -63,6 +63,7 @@ from hil.studies.campaign.provenance import code_fingerprint, input_digests, ref
 from hil.studies.campaign.report import write_report
 from hil.studies.campaign.runners import callable_ref, get_runner
 from hil.studies.campaign.spec import CampaignSpec, Case
+from hil.studies.campaign_limits import FAILED_SHARE_LIMIT, MAX_WORKERS, max_workers
 from vessel_model.config import ConfigError
 from vessel_model.files import INCOMPLETE_MARKER, atomic_write_text
 
@@ -79,17 +80,8 @@ FINISHED = ("ok", "failed", "timeout", "environment")
 #: Summary keys that depend on the machine and the moment, not on the case (left out of the metrics).
 VOLATILE_KEYS = frozenset({"wall_time_s", "real_time_factor", "demo_wall_time_s", "source", "outputs", "scene",
                            "complete", "run_complete", "steps", "dt_s"})
-#: The command exits 1 when more than this share of the cases failed or timed out (and always when all did).
-FAILED_SHARE_LIMIT = 0.5
-#: Hard ceiling of worker processes of a LocalCluster (besides 4 per CPU).
-MAX_WORKERS = 64
 #: ``cases.csv`` and ``campaign.json`` are rewritten at most this often while cases finish.
 FLUSH_INTERVAL_S = 2.0
-
-
-def max_workers() -> int:
-    """The most LocalCluster worker processes a campaign starts: 4 per CPU, at most :data:`MAX_WORKERS`."""
-    return min(MAX_WORKERS, 4 * (os.cpu_count() or 1))
 
 
 @dataclass

@@ -34,6 +34,7 @@ from pathlib import Path
 import numpy as np
 
 from hil.studies.campaign.provenance import environment_error, referenced_files, unreadable
+from hil.studies.campaign_limits import SCHEMES, CampaignError, check_scheduler_address
 from hil.studies.campaign.runners import resolve_ref
 from vessel_model import interrupt
 
@@ -44,12 +45,6 @@ __all__ = ["CampaignError", "execute_case", "InProcessExecutor", "DaskExecutor",
 CONNECT_TIMEOUT_S = 10.0
 #: Seconds a timed-out case's thread gets to stop after it was told to (then it is left behind).
 TIMEOUT_GRACE_S = 2.0
-SCHEMES = ("tcp", "tls", "ws", "wss", "inproc", "ucx")
-
-
-class CampaignError(ValueError):
-    """A campaign that cannot start (bad output folder, unreachable scheduler, ...): exit status 2."""
-
 
 class CaseTimeout(Exception):
     """Raised inside a case's thread when it is over its time limit."""
@@ -298,25 +293,6 @@ LOCAL_CLUSTER_CONFIG = {
     "distributed.worker.memory.monitor-interval": "1s",    # default 100 ms
     "distributed.admin.system-monitor.interval": "5s",     # default 500 ms (the dashboard's CPU/memory plots)
 }
-
-
-def check_scheduler_address(address) -> tuple:
-    """``(scheme, host, port)`` of a scheduler address, or CampaignError naming what was expected."""
-    expect = "expected tcp://HOST:PORT (or HOST:PORT), the address 'dask scheduler' prints"
-    if not isinstance(address, str) or not address.strip():
-        raise CampaignError(f"--scheduler {address!r}: empty; {expect}")
-    scheme, sep, rest = address.strip().partition("://")
-    if not sep:
-        scheme, rest = "tcp", address.strip()
-    if scheme not in SCHEMES:
-        raise CampaignError(f"--scheduler {address!r}: unknown protocol {scheme!r}; {expect}")
-    if scheme == "inproc":
-        return scheme, rest, None
-    host, colon, port = rest.rpartition(":")
-    host = host.strip("[]")
-    if not colon or not host or not port.isdigit() or not 0 < int(port) < 65536 or any(c.isspace() for c in rest):
-        raise CampaignError(f"--scheduler {address!r}: not an address; {expect}")
-    return scheme, host, int(port)
 
 
 def _probe_dask_port(address: str, host: str, port: int, timeout: float) -> None:
