@@ -37,7 +37,7 @@ CODE_PACKAGES = ("vessel_model", "allocation", "guidance", "lookout", "hil")
 #: Parts of ``hil`` that do not change what a case computes (left out of the fingerprint).
 _NOT_CASE_CODE = (("hil", "cli"), ("hil", "studies", "campaign", "execute.py"),
                   ("hil", "studies", "campaign", "executors.py"), ("hil", "studies", "campaign", "report.py"),
-                  ("hil", "studies", "campaign", "provenance.py"))
+                  ("hil", "studies", "campaign", "provenance.py"), ("hil", "studies", "campaign_limits.py"))
 
 
 def referenced_files(scenario: dict, keys=("vessel", "scene")) -> list:
