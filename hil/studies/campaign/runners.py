@@ -37,8 +37,8 @@ from hil.loop.scenario import Scenario
 from hil.studies import timing
 from hil.studies.demo import run_demo
 from hil.studies.simulate import simulate
-from vessel_model import milliampere
-from vessel_model.config import ConfigError, UsageError, as_float, reject_unknown
+from vessel_model import limits, milliampere
+from vessel_model.config import ConfigError, UsageError, reject_unknown
 
 __all__ = ["Runner", "register_runner", "get_runner", "runner_names", "BUILTIN_RUNNERS", "resolve_ref"]
 
@@ -49,7 +49,8 @@ class Runner:
 
     ``fn``, ``check`` and ``warm`` are callables or ``"module:function"`` strings; ``warm()`` (optional)
     runs once per worker process before its first case (imports, compiled solvers), so the cases do
-    not pay it.
+    not pay it. ``timeout_s``: the default wall-time limit of one case (None: none), for runners that
+    call out (a VLM selector waiting on a URL); ``--case-timeout`` replaces it.
     """
 
     name: str
@@ -58,6 +59,7 @@ class Runner:
     options: tuple = ()
     description: str = ""
     warm: object = None
+    timeout_s: float | None = None
 
     def function(self) -> Callable:
         return resolve_ref(self.fn)
@@ -203,14 +205,24 @@ STEERERS = ("proportional", "damped")
 def _timing_setup(scenario: dict, source: str):
     if not isinstance(scenario, dict):
         raise ConfigError(source, None, f"expected a mapping, got {type(scenario).__name__}")
+    if not scenario:
+        raise ConfigError(source, None, "empty: expected an override-timing case (keys "
+                                        f"{list(TIMING_KEYS)}, e.g. the shipped override_timing.yaml)")
     reject_unknown(scenario, TIMING_KEYS, source)
-    rate = as_float(scenario.get("rate_hz", 20.0), "rate_hz", source, positive=True)
+    # the command line's ranges (vessel_model.limits), for a case file as for --rate and the other options
+    rate = limits.check_range(scenario.get("rate_hz", 20.0), "rate_hz", *limits.RATE_RANGE_HZ, source, unit="Hz")
     seed = scenario.get("seed", 0)
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise ConfigError(source, "seed", f"expected an integer >= 0, got {seed!r}")
     blend = scenario.get("blend") or {}
     if not isinstance(blend, dict):
         raise ConfigError(source, "blend", f"expected a mapping, got {blend!r}")
+    if "transition_time_s" in blend:
+        limits.check_range(blend["transition_time_s"], "blend.transition_time_s", *limits.TRANSITION_TIME_RANGE_S,
+                           source, unit="s")
+    if "joystick_timeout_s" in blend:
+        limits.check_range(blend["joystick_timeout_s"], "blend.joystick_timeout_s", *limits.JOYSTICK_TIMEOUT_RANGE_S,
+                           source, unit="s")
     try:
         cfg = BlendConfig.from_dict(blend, source, "blend.")
     except ConfigError:
@@ -224,7 +236,8 @@ def _timing_setup(scenario: dict, source: str):
     if not isinstance(op, dict):
         raise ConfigError(source, "operator", f"expected a mapping, got {op!r}")
     reject_unknown(op, TIMING_OPERATOR_KEYS, source, "operator.")
-    delay = as_float(op.get("reaction_delay_s", 0.4), "operator.reaction_delay_s", source, min_value=0.0)
+    delay = limits.check_range(op.get("reaction_delay_s", 0.4), "operator.reaction_delay_s",
+                               *limits.REACTION_DELAY_RANGE_S, source, unit="s")
     steerer = op.get("steerer", "proportional")
     if steerer not in STEERERS:
         raise ConfigError(source, "operator.steerer", f"expected one of {list(STEERERS)}, got {steerer!r}")
@@ -282,16 +295,21 @@ def timing_case(scenario: dict, source, out_dir: Path | None = None) -> dict:
 
 # --------------------------------------------------------------------------- registry
 
+#: Default case time limits of the runners that call out: the demo's selector may wait on a VLM URL (a
+#: demo case takes seconds); a co-simulation case also builds its FMUs (a minute or two on a busy machine).
+DEMO_TIMEOUT_S = 600.0
+COSIM_TIMEOUT_S = 1800.0
+
 BUILTIN_RUNNERS = {
     "simulate": Runner("simulate", "hil.studies.campaign.runners:run_simulate", "hil.studies.campaign.runners:check_simulate",
                        description="closed-loop scenario (hil.cli.commands.simulate.simulate)",
                        warm="hil.studies.campaign.runners:warm_closed_loop"),
     "demo": Runner("demo", "hil.studies.campaign.runners:run_demo_case", "hil.studies.campaign.runners:check_demo",
                    description="alert -> fallback -> override demo, no frames (hil.studies.demo.run_demo)",
-                   warm="hil.studies.campaign.runners:warm_demo"),
+                   warm="hil.studies.campaign.runners:warm_demo", timeout_s=DEMO_TIMEOUT_S),
     "cosim": Runner("cosim", "hil.studies.campaign.runners:run_cosim_case", "hil.studies.campaign.runners:check_cosim",
                     options=COSIM_OPTIONS, description="FMU co-simulation (hil.cli.commands.cosim.cosim_scenario)",
-                    warm="hil.studies.campaign.runners:warm_closed_loop"),
+                    warm="hil.studies.campaign.runners:warm_closed_loop", timeout_s=COSIM_TIMEOUT_S),
     "override-timing": Runner("override-timing", "hil.studies.campaign.runners:run_timing_case",
                               "hil.studies.campaign.runners:check_timing",
                               description="override blend timing requirements and shared-loop margins "
@@ -301,8 +319,10 @@ _REGISTRY: dict = {}
 
 
 def register_runner(name: str, fn, check=None, options=(), description: str = "", replace: bool = False,
-                    warm=None) -> Runner:
+                    warm=None, timeout_s: float | None = None) -> Runner:
     """Add a runner under ``name`` (``fn``/``check``/``warm``: callables or ``module:function`` strings).
+
+    ``timeout_s``: its default case time limit in seconds (None: none; see :class:`Runner`).
 
     Register from an importable module (not ``__main__``) so workers started elsewhere import it by name;
     a function defined in a script is shipped to the workers by value.
@@ -311,7 +331,11 @@ def register_runner(name: str, fn, check=None, options=(), description: str = ""
         raise ValueError(f"runner name: expected a non-empty name without ':', got {name!r}")
     if not replace and (name in BUILTIN_RUNNERS or name in _REGISTRY):
         raise ValueError(f"runner {name!r} is already registered (replace=True to override)")
-    r = Runner(name, callable_ref(fn), callable_ref(check), tuple(options), description, callable_ref(warm))
+    if timeout_s is not None and (isinstance(timeout_s, bool) or not isinstance(timeout_s, (int, float))
+                                  or not timeout_s > 0 or timeout_s == float("inf")):
+        raise ValueError(f"timeout_s: expected seconds > 0 or None, got {timeout_s!r}")
+    r = Runner(name, callable_ref(fn), callable_ref(check), tuple(options), description, callable_ref(warm),
+               None if timeout_s is None else float(timeout_s))
     _REGISTRY[name] = r
     return r
 
@@ -338,6 +362,6 @@ def get_runner(name: str, source: str = "<campaign>") -> Runner:
         check = getattr(module, f"check_{attr}", None)
         warm = getattr(module, f"warm_{attr}", None)
         return Runner(name, name, callable_ref(check) if check else None, tuple(getattr(fn, "campaign_options", ())),
-                      warm=callable_ref(warm) if warm else None)
+                      warm=callable_ref(warm) if warm else None, timeout_s=getattr(fn, "campaign_timeout_s", None))
     raise ConfigError(source, "runner", f"unknown runner {name!r}; expected one of {runner_names()} or "
                                         "module:function")
