@@ -8,8 +8,9 @@ busy machine), so a refused option is refused at once. :mod:`hil.studies.campaig
 from __future__ import annotations
 
 import os
+import socket
 
-__all__ = ["CampaignError", "check_scheduler_address", "max_workers", "MAX_WORKERS", "FAILED_SHARE_LIMIT",
+__all__ = ["CampaignError", "check_scheduler_address", "probe_dask_port", "max_workers", "MAX_WORKERS", "FAILED_SHARE_LIMIT",
            "SCHEMES"]
 
 #: The command exits 1 when more than this share of the cases failed or timed out (and always when all did).
@@ -46,3 +47,24 @@ def check_scheduler_address(address) -> tuple:
     if not colon or not host or not port.isdigit() or not 0 < int(port) < 65536 or any(c.isspace() for c in rest):
         raise CampaignError(f"--scheduler {address!r}: not an address; {expect}")
     return scheme, host, int(port)
+
+
+def probe_dask_port(address: str, host: str, port: int, timeout: float) -> None:
+    """A Dask server writes its handshake as soon as a connection is accepted: refuse a port that does not."""
+    try:
+        with socket.create_connection((host, port), timeout=timeout) as s:
+            s.settimeout(timeout)
+            try:
+                data = s.recv(4096)
+            except socket.timeout:
+                data = None
+    except socket.timeout:
+        raise CampaignError(f"--scheduler {address}: cannot connect within {timeout:g} s") from None
+    except OSError as exc:
+        raise CampaignError(f"--scheduler {address}: cannot connect ({exc.strerror or exc})") from None
+    if data is None:
+        raise CampaignError(f"--scheduler {address}: the port answers but sent no Dask handshake within "
+                            f"{timeout:g} s: not a Dask scheduler")
+    if not data or not (b"compression" in data or b"pickle-protocol" in data or b"python" in data):
+        raise CampaignError(f"--scheduler {address}: the port answers but not as a Dask scheduler "
+                            f"(first bytes {data[:24]!r})")

@@ -108,14 +108,16 @@ def _check(args):
     if args.workers is not None and args.workers < 1:
         raise UsageError(f"--workers: expected an integer >= 1, got {args.workers}")
     if args.level == 3:
-        from hil.studies.campaign_limits import CampaignError, check_scheduler_address, max_workers
+        from hil.studies.campaign_limits import CampaignError, check_scheduler_address, max_workers, probe_dask_port
 
         if args.workers is not None and args.workers > max_workers():
             raise UsageError(f"--workers {args.workers}: at most {max_workers()} worker processes on this machine "
                              "(4 per CPU, at most 64); for more, start a Dask cluster and use --scheduler")
         if args.scheduler is not None:
             try:
-                check_scheduler_address(args.scheduler)
+                scheme, host, port = check_scheduler_address(args.scheduler)
+                if scheme == "tcp":      # refused before the plan line and Level 1, not after them
+                    probe_dask_port(args.scheduler, host, port, 10.0)
             except CampaignError as exc:
                 raise UsageError(str(exc)) from None
     if args.level == 1:

@@ -24,7 +24,6 @@ import os
 import platform
 import shutil
 import signal
-import socket
 import tempfile
 import threading
 import time
@@ -34,7 +33,7 @@ from pathlib import Path
 import numpy as np
 
 from hil.studies.campaign.provenance import environment_error, referenced_files, unreadable
-from hil.studies.campaign_limits import SCHEMES, CampaignError, check_scheduler_address
+from hil.studies.campaign_limits import SCHEMES, CampaignError, check_scheduler_address, probe_dask_port
 from hil.studies.campaign.runners import resolve_ref
 from vessel_model import interrupt
 
@@ -295,27 +294,6 @@ LOCAL_CLUSTER_CONFIG = {
 }
 
 
-def _probe_dask_port(address: str, host: str, port: int, timeout: float) -> None:
-    """A Dask server writes its handshake as soon as a connection is accepted: refuse a port that does not."""
-    try:
-        with socket.create_connection((host, port), timeout=timeout) as s:
-            s.settimeout(timeout)
-            try:
-                data = s.recv(4096)
-            except socket.timeout:
-                data = None
-    except socket.timeout:
-        raise CampaignError(f"--scheduler {address}: cannot connect within {timeout:g} s") from None
-    except OSError as exc:
-        raise CampaignError(f"--scheduler {address}: cannot connect ({exc.strerror or exc})") from None
-    if data is None:
-        raise CampaignError(f"--scheduler {address}: the port answers but sent no Dask handshake within "
-                            f"{timeout:g} s: not a Dask scheduler")
-    if not data or not (b"compression" in data or b"pickle-protocol" in data or b"python" in data):
-        raise CampaignError(f"--scheduler {address}: the port answers but not as a Dask scheduler "
-                            f"(first bytes {data[:24]!r})")
-
-
 def _ignore_sigint() -> None:
     """In a LocalCluster's worker process: leave Ctrl-C to the campaign (the terminal sends it to every
     process of the group; the campaign stops the workers itself, without their tracebacks)."""
@@ -335,7 +313,7 @@ class DaskExecutor:
         if scheduler is not None:
             scheme, host, port = check_scheduler_address(scheduler)
             if scheme in ("tcp", "tls"):
-                _probe_dask_port(scheduler, host, port, CONNECT_TIMEOUT_S)
+                probe_dask_port(scheduler, host, port, CONNECT_TIMEOUT_S)
             try:
                 self.client = Client(scheduler, timeout=f"{CONNECT_TIMEOUT_S}s")
             except (OSError, TimeoutError, ValueError) as exc:
