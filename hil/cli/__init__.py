@@ -15,22 +15,59 @@ A subcommand's module imports its stack inside the handler, so that
 import os
 import sys
 
-__all__ = ["main", "build_parser", "UsageError", "LookoutParser"]
+__all__ = ["main", "build_parser", "UsageError", "LookoutParser", "interrupted_at_start_up", "end_start_up"]
+
+
+_START_UP_SIGINTS: list = []
+
+
+def _start_up_sigint(signum, frame):
+    """SIGINT during the start-up imports: only remembered (raised inside an import, numpy's C part among
+    them, it surfaces as that import's ImportError or as an "Exception ignored" traceback); the command
+    stops with one line as soon as the imports are done (:func:`end_start_up`)."""
+    _START_UP_SIGINTS.append(signum)
+
+
+def interrupted_at_start_up() -> bool:
+    """True once a Ctrl-C arrived while the console entry was starting (:func:`main` as the program)."""
+    return bool(_START_UP_SIGINTS)
+
+
+def end_start_up() -> None:
+    """Give SIGINT back to Python's own handler once the start-up is over (the command installs its own);
+    a Ctrl-C remembered during the start-up raises ``KeyboardInterrupt`` here."""
+    import signal
+
+    if signal.getsignal(signal.SIGINT) is _start_up_sigint:
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+    if _START_UP_SIGINTS:
+        raise KeyboardInterrupt
+
+
+def _interrupted(argv) -> int:
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    print("semantic-lookout: interrupted", file=sys.stderr)
+    if argv is None:
+        sys.stderr.flush()
+        os._exit(130)
+    return 130
 
 
 def main(argv=None) -> int:
     """The ``semantic-lookout`` console entry: :func:`hil.cli.app.main`, imported here so that a Ctrl-C
     during the start-up imports (numpy, CasADi, ...) ends in one line and status 130, not a traceback."""
+    import signal
+
+    if argv is None and signal.getsignal(signal.SIGINT) is signal.default_int_handler:
+        signal.signal(signal.SIGINT, _start_up_sigint)
     try:
         from hil.cli import app  # deferred: the import itself is what a Ctrl-C at start-up interrupts
     except KeyboardInterrupt:
-        import signal
-        signal.signal(signal.SIGINT, signal.SIG_IGN)
-        print("semantic-lookout: interrupted", file=sys.stderr)
-        if argv is None:
-            sys.stderr.flush()
-            os._exit(130)
-        return 130
+        return _interrupted(argv)
+    if interrupted_at_start_up():
+        return _interrupted(argv)
     return app.main(argv)
 
 

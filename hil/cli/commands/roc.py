@@ -62,7 +62,7 @@ def add_arguments(p) -> None:
                    help="OpenAI-compatible chat-completions base URL; selects the VLM selector")
     p.add_argument("--model", default=None, help="model name for --vlm-url")
     p.add_argument("--votes", type=int, default=1, help="FB-n votes of the VLM selector (default 1)")
-    p.add_argument("--latency", default=None, metavar="S|measured",
+    p.add_argument("--decision-latency", dest="latency", default=None, metavar="S|measured",
                    help="decision latency in simulated time [s], or 'measured' (default: the scenario's; "
                         "'measured' with --vlm-url)")
     p.add_argument("--scripted-operator", action="store_true",
@@ -145,9 +145,9 @@ def _setup(args):
             try:
                 lat = float(args.latency)
             except ValueError:
-                raise UsageError(f"--latency: expected seconds or 'measured', got {args.latency!r}") from None
+                raise UsageError(f"--decision-latency: expected seconds or 'measured', got {args.latency!r}") from None
             if not (math.isfinite(lat) and lat >= 0):
-                raise UsageError(f"--latency: expected a number >= 0, got {args.latency!r}")
+                raise UsageError(f"--decision-latency: expected a number >= 0, got {args.latency!r}")
             sup = dataclasses.replace(sup, latency_s=lat)
     elif args.vlm_url:
         sup = dataclasses.replace(sup, latency_s=None)
