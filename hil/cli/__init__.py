@@ -15,33 +15,9 @@ A subcommand's module imports its stack inside the handler, so that
 import os
 import sys
 
-__all__ = ["main", "build_parser", "UsageError", "LookoutParser", "interrupted_at_start_up", "end_start_up"]
+from hil.cli.startup import interrupted_at_start_up, watch_start_up
 
-
-_START_UP_SIGINTS: list = []
-
-
-def _start_up_sigint(signum, frame):
-    """SIGINT during the start-up imports: only remembered (raised inside an import, numpy's C part among
-    them, it surfaces as that import's ImportError or as an "Exception ignored" traceback); the command
-    stops with one line as soon as the imports are done (:func:`end_start_up`)."""
-    _START_UP_SIGINTS.append(signum)
-
-
-def interrupted_at_start_up() -> bool:
-    """True once a Ctrl-C arrived while the console entry was starting (:func:`main` as the program)."""
-    return bool(_START_UP_SIGINTS)
-
-
-def end_start_up() -> None:
-    """Give SIGINT back to Python's own handler once the start-up is over (the command installs its own);
-    a Ctrl-C remembered during the start-up raises ``KeyboardInterrupt`` here."""
-    import signal
-
-    if signal.getsignal(signal.SIGINT) is _start_up_sigint:
-        signal.signal(signal.SIGINT, signal.default_int_handler)
-    if _START_UP_SIGINTS:
-        raise KeyboardInterrupt
+__all__ = ["main", "build_parser", "UsageError", "LookoutParser"]
 
 
 def _interrupted(argv) -> int:
@@ -58,10 +34,8 @@ def _interrupted(argv) -> int:
 def main(argv=None) -> int:
     """The ``semantic-lookout`` console entry: :func:`hil.cli.app.main`, imported here so that a Ctrl-C
     during the start-up imports (numpy, CasADi, ...) ends in one line and status 130, not a traceback."""
-    import signal
-
-    if argv is None and signal.getsignal(signal.SIGINT) is signal.default_int_handler:
-        signal.signal(signal.SIGINT, _start_up_sigint)
+    if argv is None:
+        watch_start_up()
     try:
         from hil.cli import app  # deferred: the import itself is what a Ctrl-C at start-up interrupts
     except KeyboardInterrupt:

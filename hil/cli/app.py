@@ -238,7 +238,7 @@ def _main(argv, as_program: bool) -> int:
         return 2
     name = _command_name(args)
     if as_program:
-        from hil.cli import end_start_up
+        from hil.cli.startup import end_start_up
         from vessel_model import interrupt
         end_start_up()
         interrupt.install()   # Ctrl-C recorded, so the long loops stop even where a C extension ate it
