@@ -12,7 +12,12 @@ Outputs (added to the evaluation's folder):
 
 - ``risk_relief_closed_loop.csv``: ``scene, category, method, horizon_s,
   delta_d_kinematic_m, delta_d_closed_loop_m, min_distance_m`` (the minimum
-  over [t_alert, t_alert + 60 s] of the closed-loop run);
+  over [t_alert, t_alert + 60 s] of the closed-loop run), then the contact
+  figures of the same run ``min_clearance_m, min_clearance_object, contacts,
+  groundings, time_in_contact_s``: the hull's true track placed on the
+  scene's objects (the synthetic scene named in ``meta.json`` ``scene``, seen
+  from its ``pose``; :func:`hil.fallback.execute.track_contacts`), empty for a
+  scene without that geometry (a real photo);
 - ``risk_relief_closed_loop.png``: closed-loop against kinematic relief, one
   panel per horizon, one colour per method;
 - ``skipped.json``: scenes without a hazard point are added with
@@ -28,16 +33,44 @@ from pathlib import Path
 
 import numpy as np
 
-from hil.fallback.execute import HORIZONS_S, run_fallback
+from hil.examples import folder
+from hil.fallback.execute import HORIZONS_S, run_fallback, track_contacts
+from lookout.geometry import ContactModel, hull_shape, obstacles_from_scene
+from lookout.scenes import load_scene
+from vessel_model.params import milliampere
 from lookout.evaluation.plots import pyplot, save_png
 from lookout.evaluation.report import fmt, write_csv, write_json, write_text
 from lookout.evaluation.risk_relief import relief_curve
 from vessel_model import KNOT
 
-__all__ = ["CLOSED_LOOP_COLUMNS", "closed_loop_rows", "write_closed_loop", "gap_table"]
+__all__ = ["CLOSED_LOOP_COLUMNS", "closed_loop_rows", "write_closed_loop", "gap_table", "contact_table",
+           "scene_geometry"]
 
 CLOSED_LOOP_COLUMNS = ("scene", "category", "method", "horizon_s", "delta_d_kinematic_m", "delta_d_closed_loop_m",
-                       "min_distance_m")
+                       "min_distance_m", "min_clearance_m", "min_clearance_object", "contacts", "groundings",
+                       "time_in_contact_s")
+_NO_GEOMETRY = (None, None, None, None, None)
+
+
+def scene_geometry(scene):
+    """``(ContactModel, pose)`` of a dataset scene made from a shipped synthetic scene, else None.
+
+    ``meta.json`` of a ``make-dataset`` scene names the scene (``scene``) and the camera pose
+    (``pose`` [N, E, psi_deg]); a scene file that is not shipped or a photo gives None.
+    """
+    meta_path = Path(scene.path) / "meta.json"
+    try:
+        meta = json.loads(meta_path.read_text())
+        name, pose = meta.get("scene"), meta.get("pose")
+        if not isinstance(name, str) or not isinstance(pose, list) or len(pose) != 3:
+            return None
+        sp = folder("scene") / f"{name}.yaml"
+        if not sp.is_file():
+            return None
+        model = ContactModel(obstacles_from_scene(load_scene(sp)), hull_shape(milliampere()))
+    except (OSError, ValueError):
+        return None
+    return model, np.array([float(pose[0]), float(pose[1]), math.radians(float(pose[2]))])
 
 
 def closed_loop_rows(scenes, decisions: dict, methods, *, initial_speed_kn: float = 2.0, latency_s: float = 8.0,
@@ -84,17 +117,26 @@ def closed_loop_rows(scenes, decisions: dict, methods, *, initial_speed_kn: floa
         from tqdm import tqdm
         bar = tqdm(total=len(jobs), desc="closed-loop relief", unit="run", file=sys.stderr,
                    disable=not sys.stderr.isatty())
-    runs, rows = {}, []
+    runs, rows, geometry = {}, [], {}
     for s, m, cid in jobs:
         key = (s.scene_id, cid)
         if key not in runs:
-            runs[key] = run_fallback(s.candidates, cid, s.hazard_body_m, initial_speed_m_s=initial_speed_kn * KNOT,
-                                     latency_s=latency_s, selector=m)
-        run = runs[key]
+            run = run_fallback(s.candidates, cid, s.hazard_body_m, initial_speed_m_s=initial_speed_kn * KNOT,
+                               latency_s=latency_s, selector=m)
+            if s.scene_id not in geometry:
+                geometry[s.scene_id] = scene_geometry(s)
+            g = geometry[s.scene_id]
+            cfig = _NO_GEOMETRY
+            if g is not None:
+                c = track_contacts(run, g[0], g[1])
+                cfig = (c["min_clearance_m"], c["min_clearance_object"], c["contacts"], c["groundings"],
+                        c["time_in_contact_s"])
+            runs[key] = (run, cfig)
+        run, cfig = runs[key]
         kin = relief_curve(s.candidates, cid, s.hazard_body_m, HORIZONS_S)
         for i, H in enumerate(HORIZONS_S):
             rows.append((s.scene_id, s.category.value, m, H, float(kin[i]), float(run.relief_m[H]),
-                         float(run.min_distance_m)))
+                         float(run.min_distance_m), *cfig))
         if bar is not None:
             bar.update(1)
     if bar is not None:
@@ -105,13 +147,45 @@ def closed_loop_rows(scenes, decisions: dict, methods, *, initial_speed_kn: floa
 def gap_table(rows) -> list:
     """``[(method, horizon_s, n, mean kinematic, mean closed loop, mean gap)]`` (gap = closed loop - kinematic) [m]."""
     out = {}
-    for _, _, m, H, k, c, _ in rows:
+    for _, _, m, H, k, c, *_ in rows:
         out.setdefault((m, H), []).append((k, c))
     table = []
     for (m, H), v in out.items():
         a = np.asarray(v, dtype=float)
         table.append((m, H, len(a), float(a[:, 0].mean()), float(a[:, 1].mean()), float((a[:, 1] - a[:, 0]).mean())))
     return table
+
+
+def contact_table(rows) -> list:
+    """``[(method, runs with geometry, contacts, groundings, time in contact [s], min clearance [m], its object)]``.
+
+    One run per scene and method (the rows of one horizon); runs without scene geometry are not counted.
+    """
+    out = {}
+    for r in rows:
+        if r[3] != HORIZONS_S[0] or r[7] is None:
+            continue
+        out.setdefault(r[2], []).append(r)
+    table = []
+    for m, rs in out.items():
+        worst = min(rs, key=lambda r: r[7])
+        table.append((m, len(rs), int(sum(r[9] for r in rs)), int(sum(r[10] for r in rs)),
+                      float(sum(r[11] for r in rs)), float(worst[7]), worst[8]))
+    return table
+
+
+def _contact_table(rows) -> list:
+    table = contact_table(rows)
+    if not table:
+        return ["", "Contacts: no scene with its synthetic geometry (meta.json `scene`, `pose`); not measured."]
+    L = ["", "Contacts of the same runs: the hull's true track against the scene's quays, piers, boats (the "
+         "burning one included) and buoys (`hil.fallback.execute.track_contacts`; contact = a water object, "
+         "grounding = land).", "",
+         "| method | runs | contacts | groundings | time in contact [s] | min clearance [m] | nearest object |",
+         "|---|---|---|---|---|---|---|"]
+    for m, n, c, g, tc, mc, obj in table:
+        L.append(f"| {m} | {n} | {c} | {g} | {fmt(tc)} | {fmt(mc)} | {obj} |")
+    return L
 
 
 def _plot(rows, methods, path: Path):
@@ -170,6 +244,7 @@ def write_closed_loop(res, out_dir, *, initial_speed_kn: float = 2.0, latency_s:
     if gaps:
         allg = np.array([r[5] - r[4] for r in rows], dtype=float)
         L += ["", f"Mean gap over every method, scene and horizon: {fmt(float(allg.mean()))} m."]
+    L += _contact_table(rows)
     if "risk_relief_closed_loop.png" in files:
         L += ["", "![Closed-loop against kinematic relief](risk_relief_closed_loop.png)"]
     rep = out / "report.md"

@@ -42,7 +42,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from hil.hmi import Arbiter, Mode
-from hil.loop import HmiClosedLoop
+from hil.loop import ContactWatch, HmiClosedLoop
 from hil.loop.closed_loop import ClosedLoopError
 from hil.loop.scenario import Scenario
 from hil.supervisor import Perception, Supervisor, SupervisorConfig
@@ -51,7 +51,7 @@ from lookout.selector import Decision, freeze
 from vessel_model import KNOT
 from vessel_model.params import milliampere
 
-__all__ = ["FallbackRun", "run_fallback", "relief_from_track", "closed_loop_relief", "HORIZONS_S",
+__all__ = ["FallbackRun", "run_fallback", "relief_from_track", "closed_loop_relief", "track_contacts", "HORIZONS_S",
            "RUN_IN_S"]
 
 #: Horizons of the relief tables [s] (the paper's).
@@ -285,3 +285,24 @@ def _run_kinematic(scen, sup, t_alert, u0):
 def closed_loop_relief(candidates, choice_id: int, hazard_body_m, **kwargs) -> dict:
     """``{H: Delta d_H}`` of :func:`run_fallback` (same keyword arguments)."""
     return run_fallback(candidates, choice_id, hazard_body_m, **kwargs).relief_m
+
+
+def track_contacts(run: FallbackRun, model, scene_pose, dt_s: float = 0.05, margin_m: float = 1.0) -> dict:
+    """Contact figures of a run's true track against a scene seen from ``scene_pose``.
+
+    The run's world frame is placed on the scene so that the true pose at the
+    alert (:attr:`FallbackRun.pose_at_alert`) is the scene's camera pose
+    ``scene_pose`` [N, E, psi] (the frame the candidates were drawn in); the
+    hull then goes through the scene's objects step by step
+    (:class:`hil.loop.ContactWatch`). Returns its summary keys
+    (``min_clearance_m``, ``contacts``, ``groundings``, ``time_in_contact_s``, ...).
+    """
+    sp = np.asarray(scene_pose, dtype=float)
+    body = world_to_body(run.track_n, run.pose_at_alert)
+    pts = body_to_world(body, sp)
+    psi = np.asarray(run.psi_rad, dtype=float) - float(run.pose_at_alert[2]) + float(sp[2])
+    watch = ContactWatch(model, margin_m=margin_m)
+    for k in range(len(pts)):
+        watch.step(float(run.t_s[k]), dt_s, np.array([pts[k, 0], pts[k, 1], psi[k]]))
+    return watch.summary()
+

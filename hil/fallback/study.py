@@ -22,7 +22,9 @@ and buoys removed; quays 100 m to each side) with a burning boat at the
 fire, so the camera, the water segmentation and the candidate gate see a
 real obstacle there. Metrics per method ``M``: ``relief_{10,30,60}_M``
 (d(t_alert + H) - d(t_alert) of the true track, [m]), ``min_distance_M``,
-``choice_M``, ``replaced_M`` (re-decisions that replaced the order) and, for
+``choice_M``, ``replaced_M`` (re-decisions that replaced the order), the
+contact figures of the run (``min_clearance_M`` [m] with ``min_clearance_object_M``,
+``contacts_M``, ``groundings_M``, ``time_in_contact_M`` [s]; :mod:`hil.loop.contacts`) and, for
 ``dynamics``, ``prediction_rms_m``: the predicted track of the chosen
 candidate against the closed loop over its execution (60 s from the alert).
 
@@ -198,6 +200,12 @@ def _run_method(method: str, p: dict, scene, hazard_n) -> dict:
     ev = sup.events
     out = {f"relief_{int(h)}": rel[h] for h in HORIZONS}
     out["min_distance"] = float(d[k0:].min())
+    cs = loop.contact_summary()         # the hull against the basin's quays and the burning boat, every step
+    out["min_clearance"] = cs.get("min_clearance_m")
+    out["min_clearance_object"] = cs.get("min_clearance_object")
+    out["contacts"] = cs.get("contacts", 0)
+    out["groundings"] = cs.get("groundings", 0)
+    out["time_in_contact"] = cs.get("time_in_contact_s", 0.0)
     dec = sup.perception.decision if sup.perception is not None else None
     out["choice"] = None if dec is None else int(dec.choice_id)
     out["replaced"] = sum(1 for e in ev if e["event"] == "fallback_replaced")

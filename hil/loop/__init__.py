@@ -24,11 +24,14 @@ Modules:
 - :mod:`hil.loop.scenario`: the strict scenario format (:class:`Scenario`);
 - :mod:`hil.loop.hmi_setup`: the HMI scenario sections (:func:`load_demo`);
 - :mod:`hil.loop.log`: the preallocated log, ``summary.json``;
+- :mod:`hil.loop.contacts`: the hull against every scene object every step
+  (contacts, groundings, clearance; :class:`ContactWatch`);
 
 This layer imports :mod:`hil.supervisor`, :mod:`hil.hmi` and the packages
 below ``hil``; never the fallback studies, FMI, views, studies or the CLI.
 """
 from hil.loop.closed_loop import ClosedLoop, ClosedLoopError
+from hil.loop.contacts import CONTACT_KEYS, ContactWatch, contact_watch
 from hil.loop.hmi_loop import (
                                 CSV_RENAME,
                                 HMI_COLUMNS,
@@ -55,4 +58,4 @@ from hil.loop.scenario import Scenario
 __all__ = ["ClosedLoop", "ClosedLoopError", "HmiClosedLoop", "MODE_CODES", "ORDER_CODES", "HMI_COLUMNS",
            "CSV_RENAME", "Scenario", "Log", "summarize", "write_results", "DEMO_KEYS", "AlertConfig",
            "MonitorAlert", "SelectorConfig", "RocConfig", "DemoSetup", "load_demo", "make_alert", "make_operator",
-           "make_selector", "check_decision_in_run"]
+           "make_selector", "check_decision_in_run", "ContactWatch", "CONTACT_KEYS", "contact_watch"]

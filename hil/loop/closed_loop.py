@@ -18,7 +18,9 @@ a co-simulation must reproduce it step for step):
    at t_k (mean + gust) becomes the plant's wind input for the step and the
    measured wind of the controller (its feed-forward); nothing otherwise.
 1. ``plant_out = self.plant_out``: the plant's outputs at t_k (true state
-   x_k, thrusts f_k, azimuths alpha_k, their wrench tau_k = B(alpha_k) f_k).
+   x_k, thrusts f_k, azimuths alpha_k, their wrench tau_k = B(alpha_k) f_k);
+   with a contact watch (``contacts=``, :mod:`hil.loop.contacts`), the hull's
+   signed clearance to every scene object at x_k and its events.
 2. ``nav = sense(t_k)``: sensors sample x_k (a sensor due at t_k gives a
    sample); the filter predicts over dt (not at k = 0) and fuses them.
 3. ``ctl = control(t_k, nav)``: the motion controller on (eta_hat, nu_hat).
@@ -86,14 +88,19 @@ class ClosedLoop:
         ``allocation.AzimuthAllocator(params, dt)``.
     arbitrate : callable, optional
         ``(t, tau_m, ctx) -> tau_d``; default identity.
+    contacts : hil.loop.contacts.ContactWatch, optional
+        The hull against the scene's objects every step (log column
+        ``clearance_m``, events in ``contacts.events``, summary keys
+        :data:`hil.loop.contacts.CONTACT_KEYS`); None: no scene, not measured.
     """
 
     #: Extra log columns of a subclass (values from :meth:`extra_values`).
     extra_columns: tuple = ()
 
     def __init__(self, scenario: Scenario, params: VesselParams | None = None,
-                 design: MotionDesign | None = None, allocator=None, arbitrate=None):
+                 design: MotionDesign | None = None, allocator=None, arbitrate=None, contacts=None):
         self.scenario = scenario
+        self.contacts = contacts
         self.params = params if params is not None else scenario.params()
         p = self.params
         tp = p.thrusters
@@ -141,7 +148,9 @@ class ClosedLoop:
         if arbitrate is not None:
             self.arbitrate = arbitrate
         self.wind_columns = () if self.wind_field is None else ("wind_speed", "wind_from")
-        self.columns = base_columns(self.n_thr) + list(self.wind_columns) + list(self.extra_columns)
+        self.contact_columns = () if contacts is None else ("clearance_m",)
+        self.columns = (base_columns(self.n_thr) + list(self.wind_columns) + list(self.contact_columns)
+                        + list(self.extra_columns))
         self.log = Log(self.columns, scenario.n_steps)
         self.k = 0
         self.t = 0.0
@@ -219,6 +228,8 @@ class ClosedLoop:
         t = self.t
         self.environment(t)
         po = self.plant_out
+        if self.contacts is not None:
+            self.contacts.step(t, self.dt, po["x"])
         nav = self.sense(t)
         ctl = self.control(t, nav)
         ctx = {"t": t, "plant": po, "nav": nav, "control": ctl}
@@ -257,6 +268,9 @@ class ClosedLoop:
                math.nan if c is None else float(c)]
         if self.wind_columns:
             row.extend((float(self._wind[0]), float(self._wind[1])))
+        if self.contact_columns:
+            c = self.contacts.last_clearance_m
+            row.append(c if math.isfinite(c) else math.nan)
         if self.extra_columns:
             row.extend(self.extra_values(ctx))
         self.log.append(row)
@@ -293,7 +307,13 @@ class ClosedLoop:
         return self.log
 
     def summary(self, complete: bool = True, error: str | None = None) -> dict:
-        """:func:`hil.loop.log.summarize` of the rows logged so far."""
-        return summarize(self.log, self.scenario, self.params,
-                         wall_time_s=getattr(self, "wall_time_s", 0.0), complete=complete,
-                         error=error, n_thrusters=self.n_thr)
+        """:func:`hil.loop.log.summarize` of the rows logged so far, with the contact figures."""
+        out = summarize(self.log, self.scenario, self.params,
+                        wall_time_s=getattr(self, "wall_time_s", 0.0), complete=complete,
+                        error=error, n_thrusters=self.n_thr)
+        out.update(self.contact_summary())
+        return out
+
+    def contact_summary(self) -> dict:
+        """The contact watch's summary keys (:data:`hil.loop.contacts.CONTACT_KEYS`); {} when not measured."""
+        return {} if self.contacts is None else self.contacts.summary()

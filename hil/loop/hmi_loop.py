@@ -27,6 +27,7 @@ import numpy as np
 
 from hil.hmi import Arbiter, Mode, NullInput
 from hil.loop.closed_loop import ClosedLoop
+from hil.loop.contacts import contact_watch
 from hil.loop.log import INT_COLUMNS, Log
 from hil.loop.scenario import Scenario
 from hil.supervisor import ORDER_CODE as ORDER_CODES
@@ -59,13 +60,19 @@ class HmiClosedLoop(ClosedLoop):
         The raw anomaly flag at time ``t`` with the true state ``x``; default never.
     params, design, allocator
         As for :class:`ClosedLoop`.
+    contacts : ContactWatch, None or ``"auto"``
+        The contact watch (:mod:`hil.loop.contacts`); ``"auto"`` (default) builds it from the
+        supervisor's scene (none without a supervisor or a scene), None measures nothing.
     """
 
     extra_columns = HMI_COLUMNS
 
     def __init__(self, scenario: Scenario, arbiter: Arbiter, operator=None, supervisor: Supervisor | None = None,
-                 alert=None, params=None, design=None, allocator=None):
-        super().__init__(scenario, params=params, design=design, allocator=allocator)
+                 alert=None, params=None, design=None, allocator=None, contacts="auto"):
+        if isinstance(contacts, str) and contacts == "auto":
+            p = params if params is not None else scenario.params()
+            contacts = contact_watch(getattr(supervisor, "scene", None), p)
+        super().__init__(scenario, params=params, design=design, allocator=allocator, contacts=contacts)
         self.log = Log(self.columns, scenario.n_steps,
                        int_columns=set(INT_COLUMNS) | {"hmi_mode", "joystick_active", "order", "alert_active"})
         self.arbiter = arbiter

@@ -112,7 +112,8 @@ def run_demo(setup: DemoSetup, out_dir, progress: bool = True, frames: bool = Tr
         if hasattr(operator, "close"):
             operator.close()
     plan_after = np.array(voyage.waypoints, dtype=float).tolist()
-    events = _merge_events(list(getattr(alert, "events", [])) + supervisor.events, arbiter.events)
+    contact_events = [] if loop.contacts is None else loop.contacts.events
+    events = _merge_events(list(getattr(alert, "events", [])) + supervisor.events + contact_events, arbiter.events)
     d = supervisor.perception.decision if supervisor.perception is not None else None
     if out is not None:
         atomic_write_text(out / "log.csv", loop.csv_text())
@@ -127,6 +128,7 @@ def run_demo(setup: DemoSetup, out_dir, progress: bool = True, frames: bool = Tr
         _write_json(out / "events.json", ev_doc)
     summary = summarize(loop.log, setup.scenario, params, wall_time_s=getattr(loop, "wall_time_s", 0.0),
                         complete=complete, error=error, n_thrusters=params.thrusters.n)
+    summary.update(loop.contact_summary())   # a contact is reported beside `complete`, never hidden by it
     summary.update(_demo_figures(loop, setup, events, d, plan_before, plan_after))
     written = {}
     try:

@@ -438,7 +438,10 @@ def annotate_frame(render, row: dict, corridor=None, beam: float | None = None, 
         ``t``, ``mode`` (code), ``alpha``, ``human_weight``, ``autonomy_weight``,
         ``joystick_active``, ``order`` (code), ``speed_m_s``, ``choice_id``, optional
         ``motion_mode`` (the motion controller's code: 1 = station keeping),
-        ``fallback_speed_m_s`` (speed on the fallback path [m/s]; 1 kn if missing).
+        ``fallback_speed_m_s`` (speed on the fallback path [m/s]; 1 kn if missing), optional
+        ``clearance_m`` (the hull's signed clearance to the nearest scene object [m]),
+        ``clearance_object`` (its scene key) and ``clearance_margin_m``: the clearance readout,
+        amber below the margin, red with a red frame around the camera image in contact (< 0).
     corridor : ndarray (n, 2), optional
         Chosen world polyline [N, E] to draw as a corridor.
     beam : float, optional
@@ -516,8 +519,40 @@ def annotate_frame(render, row: dict, corridor=None, beam: float | None = None, 
     _text(canvas, f"alpha {float(row['alpha']):.2f}", (int(20 * s), y1), 0.55 * s, (255, 255, 255), 1)
     if row.get("decision_text"):
         _text(canvas, row["decision_text"], (int(20 * s), bh + H + int(50 * s)), 0.55 * s, (210, 230, 255), 1)
+    _clearance_readout(canvas, row, bh, H, W, s)
     img = canvas
     return img
+
+
+#: Colours of the clearance readout: clear, below the margin, contact (RGB).
+CLEARANCE_COLOURS = {"clear": (200, 235, 200), "below": (255, 190, 60), "contact": (255, 40, 40)}
+
+
+def _clearance_readout(canvas, row, bh, H, W, s) -> None:
+    """The hull's clearance in the banner's right column; a contact in red, the camera image framed red."""
+    c = row.get("clearance_m")
+    if c is None or not math.isfinite(float(c)):
+        return
+    c = float(c)
+    obj = row.get("clearance_object") or ""
+    margin = float(row.get("clearance_margin_m", 1.0))
+    if c < 0.0:
+        col, text = CLEARANCE_COLOURS["contact"], f"CONTACT {obj}  depth {-c:.2f} m"
+        cv2.rectangle(canvas, (0, bh), (W - 1, bh + H - 1), col, max(4, int(6 * s)))
+    else:
+        col = CLEARANCE_COLOURS["below" if c < margin else "clear"]
+        text = f"clearance {c:.1f} m  {obj}"
+    _text(canvas, text, (int(W - 520 * s), bh + H + int(50 * s)), 0.6 * s, col, max(1, int(2 * s)), box=True)
+
+
+def clearance_at(loop, k: int) -> dict:
+    """``clearance_m``, ``clearance_object`` and ``clearance_margin_m`` of log row ``k`` ({} when not measured)."""
+    watch = getattr(loop, "contacts", None)
+    if watch is None or "clearance_m" not in loop.log.columns:
+        return {}
+    obj = watch.objects[k] if k < len(watch.objects) else ""
+    return {"clearance_m": float(loop.log["clearance_m"][k]), "clearance_object": obj,
+            "clearance_margin_m": watch.margin_m}
 
 
 def write_roc_frames(out, loop, setup, supervisor, events) -> dict:
@@ -555,6 +590,7 @@ def write_roc_frames(out, loop, setup, supervisor, events) -> dict:
         row["choice_id"] = choice
         row["motion_mode"] = int(log["mode"][k])
         row["fallback_speed_m_s"] = float(supervisor.fallback_speed_m_s)
+        row.update(clearance_at(loop, k))
         if t >= first.get("decision", math.inf) - 1e-9:
             d = p.decision
             txt = f"decision: {'keep station (0)' if choice == 0 else f'path {choice}'} by {d.selector}, " \

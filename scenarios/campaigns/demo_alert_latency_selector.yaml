@@ -13,4 +13,5 @@ vary:
   selector.name: [oracle, keep-station, keep-starboard, clearance]
 metrics: [choice_id, hazard_distance_at_alert_m, hazard_distance_at_override_m,
           hazard_distance_min_before_override_m, min_hazard_distance_m, fallback_path_followed_s,
-          event_order_ok, voyage_plan_unchanged, thrust_limit_violations]
+          event_order_ok, voyage_plan_unchanged, thrust_limit_violations, min_clearance_m, min_clearance_object,
+          contacts, groundings, time_in_contact_s]

@@ -21,4 +21,6 @@ metrics: [relief_possible_60, relief_bound_60,
           relief_10_straight, relief_30_straight, relief_60_straight, min_distance_straight, choice_straight,
           relief_10_dynamics, relief_30_dynamics, relief_60_dynamics, min_distance_dynamics, choice_dynamics,
           prediction_rms_m_dynamics,
-          relief_10_replan, relief_30_replan, relief_60_replan, min_distance_replan, choice_replan, replaced_replan]
+          relief_10_replan, relief_30_replan, relief_60_replan, min_distance_replan, choice_replan, replaced_replan,
+          min_clearance_straight, contacts_straight, groundings_straight, min_clearance_dynamics, contacts_dynamics,
+          groundings_dynamics, min_clearance_replan, contacts_replan, groundings_replan]

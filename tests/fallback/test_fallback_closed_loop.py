@@ -104,7 +104,9 @@ def test_evaluate_closed_loop_writes_rows_and_skips_scenes_without_hazard(tmp_pa
     rows = list(csv.DictReader(open(out / "risk_relief_closed_loop.csv")))
     assert [r["scene"] for r in rows] == ["fire_a"] * 6
     assert list(rows[0]) == ["scene", "category", "method", "horizon_s", "delta_d_kinematic_m",
-                             "delta_d_closed_loop_m", "min_distance_m"]
+                             "delta_d_closed_loop_m", "min_distance_m", "min_clearance_m", "min_clearance_object",
+                             "contacts", "groundings", "time_in_contact_s"]
+    assert rows[0]["contacts"] == ""       # a scene without its synthetic geometry: not measured
     ks = [r for r in rows if r["method"] == "keep-station"]
     assert all(float(r["delta_d_kinematic_m"]) == 0.0 for r in ks)
     assert all(float(r["delta_d_closed_loop_m"]) != 0.0 for r in ks)   # braking from 1.5 kn moves the vessel
@@ -122,3 +124,23 @@ def test_evaluate_closed_loop_bad_speed_exits_2(tmp_path, capsys):
                "--initial-speed-kn", "0", "--out", str(tmp_path / "o")])
     assert rc == 2
     assert "--initial-speed-kn" in capsys.readouterr().err
+
+
+def test_evaluate_closed_loop_measures_contacts_on_the_synthetic_scene(tmp_path):
+    """A make-dataset scene names its shipped scene and pose: the run's hull is checked against its objects."""
+    from evaluation_fixtures import write_scene
+
+    from hil.cli import main
+    ds = tmp_path / "ds"
+    write_scene(ds, "fire_a", hazard=(24.0, 10.0), synthetic=True,
+                extra_meta={"scene": "fire_boat_ahead", "pose": [0.0, 0.0, 5.0]})
+    out = tmp_path / "out"
+    rc = main(["evaluate", str(ds), "--methods", "keep-station", "--closed-loop", "--no-plots",
+               "--initial-speed-kn", "1.0", "--out", str(out)])
+    assert rc == 0
+    import csv
+    rows = list(csv.DictReader(open(out / "risk_relief_closed_loop.csv")))
+    r = rows[0]
+    assert int(r["contacts"]) == 0 and int(r["groundings"]) == 0     # keeping station in open water
+    assert float(r["min_clearance_m"]) > 1.0 and r["min_clearance_object"]
+    assert "| keep-station | 1 | 0 | 0 |" in (out / "report.md").read_text()
