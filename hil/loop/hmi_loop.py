@@ -42,7 +42,7 @@ HMI_COLUMNS = ("alpha", "hmi_mode", "tau_h_x", "tau_h_y", "tau_h_n", "joystick_a
 CSV_RENAME = {"mode": "motion_mode", "hmi_mode": "mode"}
 REQUIRED_EVENTS = ("alert", "decision", "fallback_started", "override_started", "full_override", "released",
                    "autonomy_resumed")
-DEMO_KEYS = ("scene", "alert", "selector", "supervisor", "blend", "operator", "roc", "candidates")
+DEMO_KEYS = ("scene", "alert", "selector", "supervisor", "blend", "operator", "roc", "candidates", "perception")
 
 
 class HmiClosedLoop(ClosedLoop):

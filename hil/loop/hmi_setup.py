@@ -12,6 +12,12 @@ top-level sections, loaded here and removed before the rest goes to
     blend: {transition_time_s: 3.0, threshold: 0.05, joystick_timeout_s: 0.5}
     operator: {model: dock, start_s: 92.0, dock: [N, E], ...}
     roc: {width: 1280, gif_width: 640, frame_s: 1.2}
+    perception: {mode: bev, sensors: {lidar: {...}, radar: {...}}}   # or mode: camera (the paper);
+                                           # hil.supervisor.bev_mode lists the keys
+
+``supervisor`` also takes ``shield: false`` (the runtime safety shield off, for
+paper-faithful comparisons; on by default) and ``shield_period_s`` /
+``shield_margin_m``.
 
 :func:`load_demo` parses such a file into a :class:`DemoSetup`; :func:`make_alert`,
 :func:`make_operator` and :func:`make_selector` build the run-time objects of its
@@ -35,6 +41,7 @@ from hil.hmi import (
 )
 from hil.loop.scenario import Scenario
 from hil.supervisor import SupervisorConfig
+from hil.supervisor.bev_mode import PerceptionConfig, perception_config
 from lookout.anomaly import (
     NOMINAL_CAPTIONS,
     AnomalyMonitor,
@@ -61,7 +68,7 @@ from vessel_model.limits import MAX_DEADLINE_S, MAX_VOTES
 __all__ = ["DEMO_KEYS", "AlertConfig", "MonitorAlert", "SelectorConfig", "RocConfig", "DemoSetup", "load_demo",
            "make_alert", "make_operator", "make_selector", "check_decision_in_run"]
 
-DEMO_KEYS = ("scene", "alert", "selector", "supervisor", "blend", "operator", "roc", "candidates")
+DEMO_KEYS = ("scene", "alert", "selector", "supervisor", "blend", "operator", "roc", "candidates", "perception")
 
 
 # --------------------------------------------------------------------------- configuration
@@ -194,6 +201,7 @@ class DemoSetup:
     roc: RocConfig = field(default_factory=RocConfig)
     candidates: dict = field(default_factory=dict)
     source: str = "<memory>"
+    perception: PerceptionConfig = field(default_factory=PerceptionConfig)
 
 
 _OPERATOR_MODELS = ("dock", "scripted", "udp", "joystick", "none")
@@ -303,6 +311,7 @@ def load_demo(path, data=None) -> DemoSetup:
     data = load_yaml(path) if data is None else copy.deepcopy(dict(data))
     mine = {k: data.pop(k) for k in DEMO_KEYS if k in data}
     scenario = Scenario.from_dict(data, source=path)
+    perception = perception_config(mine.get("perception"), src)
     if scenario.path is None:
         raise ConfigError(src, "control.mode", "the demo needs a voyage plan: expected mode 'path'")
     scene_ref = mine.get("scene")
@@ -324,7 +333,7 @@ def load_demo(path, data=None) -> DemoSetup:
     _check_candidates(cand, sup, src)
     return DemoSetup(scenario=scenario, scene=scene, scene_path=str(sp), alert=alert,
                      selector=sel, supervisor=sup, blend=blend, operator=op, roc=roc, candidates=dict(cand),
-                     source=src)
+                     source=src, perception=perception)
 
 
 def _check_candidates(cand: dict, sup: SupervisorConfig, src) -> None:

@@ -99,7 +99,8 @@ def run_demo(setup: DemoSetup, out_dir, progress: bool = True, frames: bool = Tr
     voyage = setup.scenario.path
     plan_before = np.array(voyage.waypoints, dtype=float).tolist()
     supervisor = Supervisor(setup.scene, voyage, selector=selector, selector_name=setup.selector.name,
-                            config=setup.supervisor, params=params, candidate_params=setup.candidates)
+                            config=setup.supervisor, params=params, candidate_params=setup.candidates,
+                            perception=setup.perception, seed=setup.scenario.seed)
     alert = make_alert(setup)
     loop = HmiClosedLoop(setup.scenario, arbiter, operator=operator, supervisor=supervisor, alert=alert,
                          params=params)

@@ -81,12 +81,11 @@ No file or network code here; a VLM selector is injected as an object.
 """
 from __future__ import annotations
 
-import enum
 import logging
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable, Optional
 
 import numpy as np
 
@@ -94,11 +93,17 @@ from guidance import Path
 from guidance.path import DEFAULT_ACCEPTANCE_RADIUS_M
 from hil.hmi.blend import BlendPhase
 from hil.hmi.modes import Mode
+from hil.supervisor.bev_mode import PerceptionConfig
+from hil.supervisor.guard import BevShieldMixin
+from hil.supervisor.orders import FLAT_OUTPUTS, ORDER_CODE, Order, flat_outputs
 from hil.supervisor.predict import TrackPredictor
 from hil.supervisor.selectors import SafetyFirstOracle
+from hil.supervisor.shield import SafetyShield, ShieldConfig
+from lookout.bev import BevPerception
 from lookout.camera import body_to_world, world_to_body
 from lookout.candidate_set import CandidateSet
 from lookout.candidates import generate_candidates
+from lookout.geometry import DEFAULT_MARGIN_M, hull_shape, obstacles_from_scene
 from lookout.overlay import draw_overlay
 from lookout.scenes import render_scene
 from lookout.segmentation import ClassicalSegmenter
@@ -113,16 +118,6 @@ _log = logging.getLogger("hil.supervisor")
 
 __all__ = ["Order", "SupervisorConfig", "Perception", "Supervisor", "fallback_path", "flat_outputs", "FLAT_OUTPUTS",
            "ORDER_CODE", "replaces"]
-
-
-class Order(enum.Enum):
-    """What the autonomy is told to do."""
-
-    VOYAGE = "voyage"                      # the voyage plan
-    HOLD_AT_ALERT = "hold_at_alert"        # station keeping while the decision is in flight
-    FALLBACK_PATH = "fallback_path"        # the chosen frozen polyline, by LOS
-    FALLBACK_STATION = "fallback_station"  # decision 0: station keeping at the alert pose
-    HOLD_AT_RELEASE = "hold_at_release"    # station keeping where the operator let go
 
 
 @dataclass(frozen=True)
@@ -150,15 +145,23 @@ class SupervisorConfig:
     replan_margin : float
         Hysteresis margin in [0, 1]: a re-decision replaces the current order
         only if ``s_new - s_cur > replan_margin`` (normalised scores, module docstring).
+    shield : bool
+        The runtime safety shield (:mod:`hil.supervisor.shield`); on unless a
+        scenario turns it off for a paper-faithful comparison.
+    shield_period_s, shield_margin_m : float
+        Its check period (at most 0.2 s) and clearance margin [m].
     """
 
-    latency_s: Optional[float] = 8.0
+    latency_s: float | None = 8.0
     segmentation: str = "classical"
-    fallback_speed_kn: Optional[float] = None
+    fallback_speed_kn: float | None = None
     acceptance_radius_m: float = DEFAULT_ACCEPTANCE_RADIUS_M
     oracle_horizon_s: float = 30.0
-    replan_period_s: Optional[float] = None
+    replan_period_s: float | None = None
     replan_margin: float = 0.1
+    shield: bool = True
+    shield_period_s: float = 0.2
+    shield_margin_m: float = DEFAULT_MARGIN_M
 
     def __post_init__(self):
         if self.latency_s is not None and not (self.latency_s >= 0.0 and math.isfinite(self.latency_s)):
@@ -179,9 +182,14 @@ class SupervisorConfig:
             raise ValueError(f"replan_period_s: expected a period > 0 [s] or null (off), got {self.replan_period_s!r}")
         if not (0.0 <= self.replan_margin <= 1.0):
             raise ValueError(f"replan_margin: expected a margin in [0, 1], got {self.replan_margin!r}")
+        ShieldConfig(enabled=self.shield, period_s=self.shield_period_s, margin_m=self.shield_margin_m)
+
+    def shield_config(self) -> ShieldConfig:
+        """The :class:`hil.supervisor.shield.ShieldConfig` of these settings."""
+        return ShieldConfig(enabled=self.shield, period_s=self.shield_period_s, margin_m=self.shield_margin_m)
 
     @classmethod
-    def from_dict(cls, data, source=None, prefix: str = "supervisor.") -> "SupervisorConfig":
+    def from_dict(cls, data, source=None, prefix: str = "supervisor.") -> SupervisorConfig:
         data = dict(data or {})
         if data.get("latency_s") == "measured":
             data["latency_s"] = None
@@ -201,10 +209,12 @@ class Perception:
     plan: object              # lookout.selector.FallbackPlan
     decision: object          # lookout.selector.Decision
     wall_time_s: float        # perception + selection wall time [s]
+    bev_image: object = None  # bev mode: the numbered BEV map (RGB) of the frame
+    bev_candidates: object = None  # bev mode: the lookout.bev.MetricCandidateSet (tracks in {n}, reach)
 
 
 def fallback_path(plan, choice_id: int, speed_m_s: float,
-                  acceptance_radius_m: float = DEFAULT_ACCEPTANCE_RADIUS_M, candidates=None) -> Optional[Path]:
+                  acceptance_radius_m: float = DEFAULT_ACCEPTANCE_RADIUS_M, candidates=None) -> Path | None:
     """Guidance path of a frozen candidate: anchor -> endpoint in {n}; None for id 0 (and turn primitives).
 
     The straight candidates are lines sampled at N_l points, so the path keeps
@@ -249,7 +259,7 @@ _NDARRAY = np.ndarray
 _F64 = np.dtype(np.float64)
 
 
-class Supervisor:
+class Supervisor(BevShieldMixin):
     """Alert handling core (see the module docstring).
 
     Parameters
@@ -270,11 +280,21 @@ class Supervisor:
         Keyword arguments of :func:`lookout.generate_candidates`.
     clock : callable, optional
         Wall clock for the measured latency (default ``time.perf_counter``).
+    perception : hil.supervisor.bev_mode.PerceptionConfig, optional
+        ``perception.mode`` (camera | bev), the BEV's grid and range sensors, the candidates around
+        the vessel (default: camera mode, the LiDAR and radar defaults). The BEV (:attr:`bev`) is
+        fused every ``background_period_s`` before an alert and at the sensors' rates while the
+        autonomy handles one (not while the operator has full authority); the shield and the bev
+        mode read it. It exists when the shield is on or the mode is bev, and the scene is known
+        (without a scene there is nothing to sense).
+    seed : int
+        Seed of the simulated range sensors.
     """
 
     def __init__(self, scene, voyage_plan: Path, selector=None, selector_name: str = "oracle",
                  config: SupervisorConfig | None = None, params: VesselParams | None = None,
-                 candidate_params: dict | None = None, clock: Callable[[], float] = time.perf_counter):
+                 candidate_params: dict | None = None, clock: Callable[[], float] = time.perf_counter,
+                 perception: PerceptionConfig | None = None, seed: int = 0):
         if not isinstance(voyage_plan, Path):
             raise TypeError(f"voyage_plan: expected a guidance.Path, got {type(voyage_plan).__name__}")
         self.scene = scene
@@ -288,26 +308,39 @@ class Supervisor:
         kn = self.config.fallback_speed_kn
         self.fallback_speed_m_s = self.params.speeds.anomaly_m_s if kn is None else kn * KNOT
         self.order = Order.VOYAGE
-        self.path: Optional[Path] = voyage_plan
-        self.station: Optional[np.ndarray] = None
-        self.perception: Optional[Perception] = None
-        self.fallback: Optional[Path] = None
-        self.t_alert: Optional[float] = None
-        self.t_decision: Optional[float] = None
-        self._latency: Optional[float] = None  # decision latency [s], set with t_decision
+        self.path: Path | None = voyage_plan
+        self.station: np.ndarray | None = None
+        self.perception: Perception | None = None
+        self.fallback: Path | None = None
+        self.t_alert: float | None = None
+        self.t_decision: float | None = None
+        self._latency: float | None = None  # decision latency [s], set with t_decision
         self.decided = False
         self.overridden = False
         self.events: list[dict] = []
         self.frames: list[Perception] = []     # every frame of this alert (the memory of earlier candidates)
-        self.active: Optional[tuple] = None     # (Perception, choice_id, score) of the order being executed
+        self.active: tuple | None = None     # (Perception, choice_id, score) of the order being executed
         self._hazard_memory: dict = {}          # world-frozen hazards reported in earlier frames
-        self._replan_pending: Optional[tuple] = None  # (t_arrive, Perception, s_cur) of a re-decision in flight
-        self._next_frame_t: Optional[float] = None
+        self._replan_pending: tuple | None = None  # (t_arrive, Perception, s_cur) of a re-decision in flight
+        self._next_frame_t: float | None = None
         self._alert_prev = False
         self._alert_active = False
         self._js_prev = False
         self._hold_pending = False
         self._segmenter = None
+        self.perception_config = perception if perception is not None else PerceptionConfig()
+        self.bev_config = self.perception_config.bev
+        self.seed = int(seed)
+        self._obstacles = None if scene is None else obstacles_from_scene(scene)
+        self.hull = hull_shape(self.params)
+        self.bev: BevPerception | None = None     # built at the first alert, centred on the vessel
+        self.shield: SafetyShield | None = None
+        self._next_shield_t = -math.inf
+        self._alarmed_order = None
+        self._bev_t0 = math.inf
+        self._bev_last = -math.inf
+        self._next_background_t = -math.inf
+        self._bev_rate = False
 
     # ------------------------------------------------------------------ perception
     def _segment(self, render) -> np.ndarray:
@@ -364,7 +397,7 @@ class Supervisor:
         pred.turn_lookahead_delay_s = lat + float(self.config.replan_period_s or 0.0)
         return pred
 
-    def _phase_a(self, pose_est) -> Optional[dict]:
+    def _phase_a(self, pose_est) -> dict | None:
         """The order in force, in {b} of ``pose_est``, for the predictor's phase A (None: hold at the frame pose)."""
         if self.order is Order.FALLBACK_PATH and self.path is not None:
             wp = world_to_body(self.path.waypoints[-2:], pose_est)
@@ -391,8 +424,12 @@ class Supervisor:
                 kw["predictor"] = self._predictor(nu, phase_a)
                 if self._turning(phase_a):
                     cparams["turn_primitives_deg"] = ()  # let a turn to look finish before offering another
-            cands = generate_candidates(mask, render.camera, **cparams, **kw)
-            overlay = draw_overlay(render.image, cands)
+            bev_img = mset = None
+            if self.bev_mode:
+                cands, overlay, bev_img, mset = self._bev_candidates(t, pose_true, render, mask)
+            else:
+                cands = generate_candidates(mask, render.camera, **cparams, **kw)
+                overlay = draw_overlay(render.image, cands)
             decision = selector.select(cands, overlay)
         except Exception as exc:  # noqa: BLE001 - the loop never stops on a perception fault
             # a fault between the frame and the decision is a decision for station keeping,
@@ -400,6 +437,7 @@ class Supervisor:
             _log.warning("t=%.2f s: perception failed (%s: %s); keeping station", t, type(exc).__name__, exc)
             self._event(t, "perception_failed", error=f"{type(exc).__name__}: {exc}")
             mask = np.zeros(render.image.shape[:2], dtype=bool)
+            bev_img = mset = None
             cands = CandidateSet(candidates=(), image_size=tuple(render.camera.image_size))
             overlay = render.image
             decision = Decision(choice_id=0, selector=getattr(selector, "name", self.selector_name), votes=(0,),
@@ -407,7 +445,7 @@ class Supervisor:
         plan = freeze(cands, pose_est, t_alert=t)
         wall = self.clock() - t0
         p = Perception(float(t), np.array(pose_est, dtype=float), render, mask, cands, overlay, plan,
-                       decision, float(wall))
+                       decision, float(wall), bev_img, mset)
         self._selector_used = selector
         return p
 
@@ -625,44 +663,10 @@ class Supervisor:
             self._event(t, "voyage_resumed")
             changed = True
         self._js_prev = js
+        # the BEV and the runtime shield on the autonomy's order (never the operator's input)
+        self._bev_step(t, dt, pose_true, inputs.get("mode"))
+        changed |= self._shield_step(t, pose, nu, inputs.get("mode"))
         return {"order": self.order, "order_changed": changed, "path": self.path, "station": self.station,
                 "alert_active": self._alert_active,
                 "decision": self.perception.decision if self.decided else None,
                 "t_decision": self.t_decision}
-
-
-#: Flat real-valued outputs of :func:`flat_outputs` (for FMU / co-simulation adapters).
-FLAT_OUTPUTS = ("order", "order_changed", "alert_active", "decided", "choice_id", "t_decision",
-                "path_start_north", "path_start_east", "path_end_north", "path_end_east", "path_speed_m_s",
-                "station_north", "station_east", "station_psi")
-
-#: Codes of :class:`Order` in :func:`flat_outputs`.
-ORDER_CODE = {Order.VOYAGE: 0, Order.HOLD_AT_ALERT: 1, Order.FALLBACK_PATH: 2, Order.FALLBACK_STATION: 3,
-              Order.HOLD_AT_RELEASE: 4}
-
-
-def flat_outputs(out: dict) -> dict:
-    """The outputs of :meth:`Supervisor.step` as named floats (:data:`FLAT_OUTPUTS`), NaN where absent.
-
-    A path is given by its first and last waypoint (fallback paths have two;
-    for the voyage plan an adapter keeps the plan itself, order code 0).
-    """
-    nan = math.nan
-    path, st, d = out["path"], out["station"], out["decision"]
-    wp = None if path is None else path.waypoints
-    return {
-        "order": float(ORDER_CODE[out["order"]]),
-        "order_changed": 1.0 if out["order_changed"] else 0.0,
-        "alert_active": 1.0 if out["alert_active"] else 0.0,
-        "decided": 0.0 if d is None else 1.0,
-        "choice_id": nan if d is None else float(d.choice_id),
-        "t_decision": nan if out["t_decision"] is None else float(out["t_decision"]),
-        "path_start_north": nan if wp is None else float(wp[0, 0]),
-        "path_start_east": nan if wp is None else float(wp[0, 1]),
-        "path_end_north": nan if wp is None else float(wp[-1, 0]),
-        "path_end_east": nan if wp is None else float(wp[-1, 1]),
-        "path_speed_m_s": nan if path is None else float(path.speeds_m_s[-1]),
-        "station_north": nan if st is None else float(st[0]),
-        "station_east": nan if st is None else float(st[1]),
-        "station_psi": nan if st is None else float(st[2]),
-    }
