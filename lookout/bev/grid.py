@@ -16,14 +16,16 @@ gating (:mod:`lookout.bev.gating`).
 Updates (all evidence weights are keys of :class:`GridConfig`):
 
 - **range scans** (:meth:`OccupancyGrid.update_scan`): the free space of a
-  scan is the star-shaped polygon around the sensor whose ray ``k`` reaches
+  scan is the star-shaped polygon around the sensor whose vertex on ray ``k`` is at
   ``min(f_{k-1}, f_k, f_{k+1})``, each ``f`` being the ray's range less one
   cell (and less half a range bin for the radar), the full ``max_range_m``
   (LiDAR: ``lidar_free_range_m``) for a ray without a return, and 0 for an
   invalid ray; taking the neighbours' minimum keeps an obstacle's corner that
   falls between two rays out of the free polygon. It is filled with
   ``cv2.fillPoly`` (one call per scan), less the sensor's blind disk of
-  ``min_range_m``. Every return (LiDAR) or echo (radar, clutter included)
+  ``min_range_m``, and eroded by one cell (a free polygon marks only cells
+  it holds together with their eight neighbours, so no cell whose centre
+  lies outside it). Every return (LiDAR) or echo (radar, clutter included)
   adds occupied evidence to its cell (once per scan).
 - **camera water mask** (:meth:`OccupancyGrid.update_camera`): in every
   ``camera_column_step_px``-th column the run of water pixels from the
@@ -59,6 +61,7 @@ FREE, UNKNOWN, OCCUPIED = 0, 1, 2
 #: Log-odds per int8 unit of the stored grid.
 LOGODDS_STEP = 0.05
 _SHIFT = 3                       # fillPoly sub-cell bits
+_ERODE = np.ones((3, 3), np.uint8)
 
 
 @dataclass(frozen=True)
@@ -245,6 +248,10 @@ class OccupancyGrid:
             hc = self.to_cell(hole_centre) - 0.5
             cv2.circle(m, (int(round((hc[1] - j0) * (1 << _SHIFT))), int(round((hc[0] - i0) * (1 << _SHIFT)))),
                        int(math.ceil(hole_radius / self.res * (1 << _SHIFT))), 0, -1, cv2.LINE_8, _SHIFT)
+        if value < 0:
+            # free evidence only for cells the polygon holds with their neighbours: fillPoly's scanlines take
+            # in cells whose centres lie up to about half a cell outside an edge, the 3 x 3 erosion drops them
+            m[...] = cv2.erode(m, _ERODE, borderType=cv2.BORDER_CONSTANT, borderValue=0)
         roi = self.cells[i0:hi[0], j0:hi[1]]
         cv2.add(roi, int(value), dst=roi, mask=m)                   # saturating int8
         if value < 0:
@@ -258,7 +265,9 @@ class OccupancyGrid:
             return
         q = np.floor(self.to_cell(points_n)).astype(np.intp)
         ok = (q[:, 0] >= 0) & (q[:, 0] < self.n) & (q[:, 1] >= 0) & (q[:, 1] < self.n)
-        flat = np.unique(q[ok, 0] * self.n + q[ok, 1])
+        # a cell hit twice is read twice from the same old value and written twice with the same new one:
+        # the evidence counts once per update without a sort (np.unique)
+        flat = q[ok, 0] * self.n + q[ok, 1]
         L = self.cells.reshape(-1)
         L[flat] = np.clip(L[flat].astype(np.int16) + value, self._lmin, self._lmax).astype(np.int8)
 
@@ -273,16 +282,14 @@ class OccupancyGrid:
         clear = (cfg.lidar_free_range_m or scan.max_range_m) if lidar else scan.max_range_m
         f = np.where(np.isnan(r), 0.0, np.where(np.isinf(r), clear, np.maximum(r - pad, 0.0)))
         if scan.full_circle:
-            f = np.minimum(f, np.minimum(np.roll(f, 1), np.roll(f, -1)))
+            g = np.concatenate([f[-1:], f, f[:1]])
         else:
             g = np.concatenate([[0.0], f, [0.0]])
-            f = np.minimum(g[1:-1], np.minimum(g[:-2], g[2:]))
+        f = np.minimum(g[1:-1], np.minimum(g[:-2], g[2:]))
         if np.any(f > scan.min_range_m):
+            # one vertex per ray: the chord between rays k and k + 1 stays within min(f_k, f_k+1) of the sensor
             a = scan.angles_rad
-            half = 0.5 * scan.dtheta_rad
-            ang = np.stack([a - half, a + half], axis=1).reshape(-1)
-            rr = np.repeat(f, 2)
-            poly = np.column_stack([scan.origin_n[0] + rr * np.cos(ang), scan.origin_n[1] + rr * np.sin(ang)])
+            poly = np.column_stack([scan.origin_n[0] + f * np.cos(a), scan.origin_n[1] + f * np.sin(a)])
             if not scan.full_circle:
                 poly = np.vstack([scan.origin_n[None], poly])
             self._add_polygon(poly, l_free, scan.origin_n, scan.min_range_m)
@@ -341,25 +348,41 @@ class OccupancyGrid:
             self.updates["camera"] += 1
             return 0
         cam_xy = camera.r_cb[:2]
-        rng_far = np.hypot(far_b[:, 0] - cam_xy[0], far_b[:, 1] - cam_xy[1])
+        d_far = far_b - cam_xy
+        rng_far = np.hypot(d_far[:, 0], d_far[:, 1])
         lim = cfg.camera_max_range_m
-        scale = np.where(rng_far > lim, lim / np.maximum(rng_far, 1e-9), 1.0)
-        far_c = cam_xy + (far_b - cam_xy) * scale[:, None]
         # the obstacle foot: the run stopped at a non-water pixel below the horizon, within the trusted range
         foot = ok & (run < H) & (v_far > horizon + 1.0) & (rng_far <= lim)
         near_c = near_b
         keep = ok & (np.hypot(near_c[:, 0] - cam_xy[0], near_c[:, 1] - cam_xy[1]) < lim)
-        if keep.sum() >= 2:
-            poly_b = np.vstack([far_c[keep], near_c[keep][::-1]])
-            self._add_polygon(body_to_world(poly_b, pose), cfg.q("l_free_camera"))
+        # free water along each column's ray: to the far end less one cell, and no farther than either
+        # neighbour column's (an object's corner between two columns stays out of the polygon, as for the
+        # range scans); one polygon per run of neighbouring columns (a column without water splits the fan)
+        reach = np.minimum(rng_far, lim) - self.res
+        unit = d_far / np.maximum(rng_far, 1e-9)[:, None]
+        k = np.flatnonzero(keep)
+        used = 0
+        if len(k) >= 2:
+            breaks = np.flatnonzero(np.diff(cols[k]) != cfg.camera_column_step_px) + 1
+            for run_k in np.split(k, breaks):
+                if len(run_k) < 2:
+                    continue
+                r = reach[run_k]
+                g = np.concatenate([[r[0]], r, [r[-1]]])
+                r = np.minimum(r, np.minimum(g[:-2], g[2:]))
+                near_r = np.hypot(near_c[run_k, 0] - cam_xy[0], near_c[run_k, 1] - cam_xy[1])
+                if np.all(r <= near_r):
+                    continue
+                far_pts = cam_xy + unit[run_k] * np.maximum(r, near_r)[:, None]
+                poly_b = np.vstack([far_pts, near_c[run_k][::-1]])
+                self._add_polygon(body_to_world(poly_b, pose), cfg.q("l_free_camera"))
+                used += len(run_k)
         if foot.any():
             # half a cell beyond the last water pixel: the foot itself, not the water before it
-            d = far_b[foot] - cam_xy
-            d /= np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-9)[:, None]
-            self._add_points(body_to_world(far_b[foot] + 0.5 * self.res * d, pose), cfg.q("l_occ_camera"))
+            self._add_points(body_to_world(far_b[foot] + 0.5 * self.res * unit[foot], pose), cfg.q("l_occ_camera"))
         self.version += 1
         self.updates["camera"] += 1
-        return int(keep.sum())
+        return used
 
     # ------------------------------------------------------------ queries
     def classes(self) -> np.ndarray:
@@ -383,20 +406,24 @@ class OccupancyGrid:
         cell, and a lower bound otherwise (the grid's border is not free either: outside it nothing is
         known). The last window of each grid version is cached.
         """
-        lo = np.clip(np.asarray(lo, int), 0, self.n)
-        hi = np.clip(np.asarray(hi, int), 0, self.n)
-        key = (self.version, int(lo[0]), int(lo[1]), int(hi[0]), int(hi[1]))
+        n = self.n
+        i0, j0 = min(max(int(lo[0]), 0), n), min(max(int(lo[1]), 0), n)
+        i1, j1 = min(max(int(hi[0]), 0), n), min(max(int(hi[1]), 0), n)
+        key = (self.version, i0, j0, i1, j1)
         if self._field is not None and self._field[0] == key:
-            return self._field[1], lo
-        if np.any(hi <= lo):
-            field = np.zeros((max(0, hi[0] - lo[0]), max(0, hi[1] - lo[1])), np.float32)
+            return self._field[1], self._field[2]
+        lo, hi = (i0, j0), (i1, j1)
+        if i1 <= i0 or j1 <= j0:
+            field = np.zeros((max(0, i1 - i0), max(0, j1 - j0)), np.float32)
         else:
-            free = np.zeros((hi[0] - lo[0] + 2, hi[1] - lo[1] + 2), np.uint8)
-            inner = self.cells[lo[0]:hi[0], lo[1]:hi[1]] < self._free_q
-            free[1:-1, 1:-1] = inner            # the zero frame: cells outside the window are not free
-            field = cv2.distanceTransform(free, cv2.DIST_L2, cv2.DIST_MASK_PRECISE)[1:-1, 1:-1] * np.float32(self.res)
-        self._field = (key, field)
-        return field, lo
+            free = np.zeros((i1 - i0 + 2, j1 - j0 + 2), np.uint8)
+            # the zero frame: cells outside the window are not free
+            np.less(self.cells[i0:i1, j0:j1], self._free_q, out=free[1:-1, 1:-1].view(bool))
+            field = cv2.distanceTransform(free, cv2.DIST_L2, cv2.DIST_MASK_PRECISE)[1:-1, 1:-1]
+            field *= np.float32(self.res)
+        lo_a = np.array(lo)
+        self._field = (key, field, lo_a)
+        return field, lo_a
 
     def clearance_field(self) -> np.ndarray:
         """The distance field of :meth:`clearance_window` over the whole grid, (n, n) float32 [m]."""
