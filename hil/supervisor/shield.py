@@ -197,15 +197,19 @@ class SafetyShield:
             tracks.append(("path", path_track(pose, waypoints, max(d_stop, self.config.min_lookahead_m))))
         elif kind == "turn" and heading_rad is not None:
             tracks.append(("turn", turn_track_on_spot(pose, float(heading_rad))))
-        for name, poses in tracks:
-            verdict = self.gate.check(poses)
-            if not verdict.clear:
-                q = verdict.poses
-                k = verdict.first_blocked
+        # one gate call for every track (one distance-field window): densify each, gate them together
+        dense = [self.gate.densify(poses) for _, poses in tracks]
+        cl, _ = self.gate.clearance(np.concatenate(dense), dense=True)
+        req = self.gate.required_m
+        start = 0
+        for (name, _), q in zip(tracks, dense):
+            c = cl[start:start + len(q)]
+            start += len(q)
+            bad = np.flatnonzero(c < req)
+            if len(bad):
+                k = int(bad[0])
                 along = float(np.sum(np.hypot(*np.diff(q[:k + 1, :2], axis=0).T))) if k > 0 else 0.0
-                obstacle = "unknown or occupied space"
-                return ShieldVerdict(False, f"predicted contact: the {name} track meets {obstacle} "
-                                            f"{along:.1f} m ahead (free clearance {verdict.min_clearance_m:.2f} m "
-                                            f"< {self.gate.required_m:.2f} m)",
-                                     name, along, float(verdict.min_clearance_m), d_stop)
+                return ShieldVerdict(False, f"predicted contact: the {name} track meets unknown or occupied space "
+                                            f"{along:.1f} m ahead (free clearance {float(c.min()):.2f} m "
+                                            f"< {req:.2f} m)", name, along, float(c.min()), d_stop)
         return ShieldVerdict(True, stopping_distance_m=d_stop)
