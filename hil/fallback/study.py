@@ -69,7 +69,7 @@ from lookout.scenes import scene_from_dict
 from vessel_model import KNOT
 from vessel_model.config import ConfigError, as_float, load_yaml, reject_unknown
 
-__all__ = ["run_case", "check_case", "METHODS", "study_scene", "relief_possible", "CASE_KEYS"]
+__all__ = ["run_case", "check_case", "METHODS", "study_scene", "basin_dict", "relief_possible", "CASE_KEYS"]
 
 METHODS = ("straight", "dynamics", "replan")
 CASE_KEYS = ("name", "description", "hazard_bearing_deg", "hazard_distance_m", "initial_speed_kn", "latency_s",
@@ -124,6 +124,11 @@ def _basin_dict() -> dict:
     d["quays"] = d["quays"][:3]  # the west, east and north quay faces (E = -100, E = 100, N = 300)
     d["piers"], d["boats"], d["buoys"] = [], [], []
     return d
+
+
+def basin_dict() -> dict:
+    """The study basin as a scene mapping (a fresh copy: the caller may add objects)."""
+    return copy.deepcopy(_basin_dict())
 
 
 def study_scene(hazard_n):

@@ -379,6 +379,11 @@ class Supervisor(BevShieldMixin):
         return get_selector(self.selector_name)
 
     @property
+    def obstacles(self):
+        """The scene's objects (:class:`lookout.geometry.ObstacleMap`) the range sensors see; None without a scene."""
+        return self._obstacles
+
+    @property
     def candidate_model(self) -> str:
         return str(self.candidate_params.get("model", "straight"))
 
