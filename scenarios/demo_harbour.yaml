@@ -72,3 +72,5 @@ roc:
   width: 1280
   gif_width: 640
   frame_s: 1.2
+perception:             # camera-only gating with the pixel margin: this scenario reproduces the paper
+  mode: camera          # (bev: candidates all around the vessel gated on the LiDAR/radar/camera BEV; docs/safety.md)

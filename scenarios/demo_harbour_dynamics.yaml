@@ -58,3 +58,7 @@ roc:
   width: 1280
   gif_width: 640
   frame_s: 1.2
+perception:             # candidates all around the vessel, gated metrically on the BEV fused from the
+  mode: bev             # LiDAR, the radar and the camera (camera: the paper's pixel-margin gating; docs/safety.md)
+  sensors:              # range sensors (lookout.sensors.config: keys and ranges)
+    lidar: {resolution_deg: 1.0, rate_hz: 5.0}

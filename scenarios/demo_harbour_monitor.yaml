@@ -32,3 +32,7 @@ supervisor: {latency_s: 8.0, segmentation: classical}
 blend: {transition_time_s: 3.0, threshold: 0.05, joystick_timeout_s: 0.5}
 operator: {model: dock, start_s: 92.0, dock: [172.0, -92.0], approach_speed_m_s: 1.1, release_radius_m: 4.0,
            release_s: 225.0}
+perception:             # candidates all around the vessel, gated metrically on the BEV fused from the
+  mode: bev             # LiDAR, the radar and the camera (camera: the paper's pixel-margin gating; docs/safety.md)
+  sensors:              # range sensors (lookout.sensors.config: keys and ranges)
+    lidar: {resolution_deg: 1.0, rate_hz: 5.0}

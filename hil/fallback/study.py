@@ -15,7 +15,13 @@ supervisor rendering and segmenting the synthetic camera, the ground-truth
     single shot on the dynamics-aware candidates (``candidates.model: dynamics``);
 ``replan``
     dynamics-aware, turn-to-look primitives (-60, -30, +30, +60 deg) and the
-    receding-horizon re-decision (``replan_period_s``, ``replan_margin``).
+    receding-horizon re-decision (``replan_period_s``, ``replan_margin``);
+``replan_bev``
+    the receding-horizon re-decision in ``perception.mode: bev``: candidates
+    all around the vessel gated on the BEV (:mod:`hil.supervisor.bev_mode`),
+    no turn primitives (nothing to turn to look at).
+
+Every method runs with the runtime shield on (:mod:`hil.supervisor.shield`).
 
 The scene is an open basin (the demo harbour with its piers, moored boats
 and buoys removed; quays 100 m to each side) with a burning boat at the
@@ -62,6 +68,7 @@ from hil.hmi import Arbiter
 from hil.loop import HmiClosedLoop
 from hil.loop.scenario import Scenario
 from hil.supervisor import Supervisor, SupervisorConfig
+from hil.supervisor.bev_mode import PerceptionConfig
 from hil.supervisor.predict import TrackPredictor
 from lookout.camera import world_to_body
 from lookout.risk import maneuver_positions
@@ -71,7 +78,7 @@ from vessel_model.config import ConfigError, as_float, load_yaml, reject_unknown
 
 __all__ = ["run_case", "check_case", "METHODS", "study_scene", "basin_dict", "relief_possible", "CASE_KEYS"]
 
-METHODS = ("straight", "dynamics", "replan")
+METHODS = ("straight", "dynamics", "replan", "replan_bev")
 CASE_KEYS = ("name", "description", "hazard_bearing_deg", "hazard_distance_m", "initial_speed_kn", "latency_s",
              "methods", "replan_period_s", "replan_margin", "segmentation", "horizon_s", "turn_primitives_deg",
              "replan_horizon_s", "dynamics_selector")
@@ -183,16 +190,19 @@ def _run_method(method: str, p: dict, scene, hazard_n) -> dict:
         "initial": {"north_m": start, "east_m": e0, "heading_deg": math.degrees(psi0), "u_m_s": u0},
         "control": {"mode": "path", "waypoints": [[start, e0], [start + 400.0, e0]], "speed_kn": p["speed_kn"]}},
         source="fire study")
-    cand = {} if method == "straight" else {"model": "dynamics"}
+    replan = method in ("replan", "replan_bev")
+    cand = {} if method in ("straight", "replan_bev") else {"model": "dynamics"}
     if method == "replan":
         cand["turn_primitives_deg"] = p["turn_primitives_deg"]
     cfg = SupervisorConfig(latency_s=p["latency_s"], segmentation=p["segmentation"],
-                           replan_period_s=p["replan_period_s"] if method == "replan" else None,
+                           replan_period_s=p["replan_period_s"] if replan else None,
                            replan_margin=p["replan_margin"],
-                           oracle_horizon_s=p["replan_horizon_s"] if method == "replan" else 30.0)
+                           oracle_horizon_s=p["replan_horizon_s"] if replan else 30.0)
     params = scen.params()
     sel = p["dynamics_selector"] if method == "dynamics" else "oracle"
-    sup = Supervisor(scene, scen.path, selector_name=sel, config=cfg, params=params, candidate_params=cand)
+    perception = PerceptionConfig(mode="bev" if method == "replan_bev" else "camera")
+    sup = Supervisor(scene, scen.path, selector_name=sel, config=cfg, params=params, candidate_params=cand,
+                     perception=perception)
     loop = HmiClosedLoop(scen, Arbiter(None, params), supervisor=sup,
                          alert=lambda t, x=None: t >= RUN_IN_S - 1e-9, params=params)
     loop.run(progress=False)

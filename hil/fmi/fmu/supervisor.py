@@ -141,7 +141,7 @@ class SupervisorSlave(TableSlave):
             return Supervisor(None, self.scenario.path, params=params)
         return Supervisor(s.scene, self.scenario.path, selector=make_selector(s.selector),
                           selector_name=s.selector.name, config=s.supervisor, params=params,
-                          candidate_params=s.candidates)
+                          candidate_params=s.candidates, perception=s.perception, seed=self.scenario.seed)
 
     def _scripted_alert(self, t: float) -> bool:
         t0, t1 = float(self.values["alert_time"]), float(self.values["alert_clear_time"])
