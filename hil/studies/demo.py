@@ -31,6 +31,7 @@ from hil.loop.log import summarize
 from hil.supervisor import Order, Supervisor
 from hil.views import roc_view
 from lookout.evaluation.risk_relief import relief_curve
+from lookout.evaluation.dataset import write_png
 from vessel_model.config import ConfigError
 from vessel_model.files import atomic_write_text
 
@@ -130,6 +131,7 @@ def run_demo(setup: DemoSetup, out_dir, progress: bool = True, frames: bool = Tr
     summary = summarize(loop.log, setup.scenario, params, wall_time_s=getattr(loop, "wall_time_s", 0.0),
                         complete=complete, error=error, n_thrusters=params.thrusters.n)
     summary.update(loop.contact_summary())   # a contact is reported beside `complete`, never hidden by it
+    summary.update(_safety_figures(supervisor))
     summary.update(_demo_figures(loop, setup, events, d, plan_before, plan_after))
     written = {}
     try:
@@ -137,6 +139,9 @@ def run_demo(setup: DemoSetup, out_dir, progress: bool = True, frames: bool = Tr
             written = roc_view.write_demo_plots(out, loop, setup, supervisor, events)
         if out is not None and frames and supervisor.perception is not None:
             written.update(roc_view.write_roc_frames(out, loop, setup, supervisor, events))
+        if out is not None and supervisor.perception is not None and supervisor.perception.bev_image is not None:
+            write_png(out / "bev_alert.png", supervisor.perception.bev_image)   # the numbered BEV of the alert frame
+            written["bev_alert"] = out / "bev_alert.png"
     except Exception as exc:  # plots must never hide the run's results
         summary["plot_error"] = f"{type(exc).__name__}: {exc}"
     summary["outputs"] = {k: str(v) for k, v in written.items()}
@@ -150,6 +155,17 @@ def run_demo(setup: DemoSetup, out_dir, progress: bool = True, frames: bool = Tr
     if isinstance(cause, ConfigError):
         raise cause  # bad input met during the run (e.g. a scene the selector cannot use): exit 2
     return summary
+
+
+def _safety_figures(supervisor) -> dict:
+    """The perception mode, the shield's setting and what it did (stops, alarms, checks, cost per check)."""
+    ev = supervisor.events
+    sh = supervisor.shield
+    return {"perception_mode": supervisor.perception_config.mode, "shield": bool(supervisor.config.shield),
+            "shield_stops": sum(1 for e in ev if e["event"] == "shield_stop"),
+            "shield_alarms": sum(1 for e in ev if e["event"] == "shield_alarm"),
+            "shield_checks": 0 if sh is None else sh.checks,
+            "shield_ms_per_check": None if sh is None or not sh.checks else 1e3 * sh.check_wall_s / sh.checks}
 
 
 def _demo_figures(loop, setup, events, decision, plan_before, plan_after) -> dict:
