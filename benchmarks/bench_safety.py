@@ -87,7 +87,7 @@ def _plot(rows, path: Path) -> None:
     ax.set_xticks(range(len(configs)))
     ax.set_xticklabels([f"{m}\nshield {'on' if s else 'off'}" for m, s in configs])
     ax.set_ylabel("smallest hull clearance over the run [m]")
-    ax.set_ylim(-3.0, 12.0)
+    ax.set_ylim(-3.0, min(30.0, float(np.nanmax([_f(r["min_clearance_m"]) for r in rows])) + 1.0))
     ax.set_title("Obstacle campaign: every case (red: contact or grounding; dashed: the 1 m margin)")
     ax.grid(True, alpha=0.3)
     fig.tight_layout()

@@ -336,6 +336,7 @@ class Supervisor(BevShieldMixin):
         self.bev: BevPerception | None = None     # built at the first alert, centred on the vessel
         self.shield: SafetyShield | None = None
         self._next_shield_t = -math.inf
+        self._shield_station = None              # the station the shield's last stop set (a hold, not a turn)
         self._alarmed_order = None
         self._bev_t0 = math.inf
         self._bev_last = -math.inf

@@ -91,7 +91,9 @@ class BevShieldMixin:
                 or t < self._next_shield_t - 1e-9):
             return False
         self._next_shield_t = float(t) + sh.config.period_s
-        turning = (self.order is Order.FALLBACK_STATION and self.station is not None
+        # a station the shield set is a hold (its heading is the one of the stop, not a turn to look)
+        own = self._shield_station is not None and self.station is self._shield_station
+        turning = (self.order is Order.FALLBACK_STATION and self.station is not None and not own
                    and abs(float(wrap_angle(self.station[2] - pose[2]))) > math.radians(5.0))
         if self.order is Order.FALLBACK_PATH and self.path is not None:
             kind = "path"
@@ -118,6 +120,7 @@ class BevShieldMixin:
             return False
         stopped = self.order.value
         self._set(Order.FALLBACK_STATION, None, np.array(pose, dtype=float))
+        self._shield_station = self.station
         self._alarmed_order = self.order
         redecide = self.config.replan_period_s is not None and self._replan_pending is None
         if redecide:
