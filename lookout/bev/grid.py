@@ -18,7 +18,8 @@ Updates (all evidence weights are keys of :class:`GridConfig`):
 - **range scans** (:meth:`OccupancyGrid.update_scan`): the free space of a
   scan is the star-shaped polygon around the sensor whose vertex on ray ``k`` is at
   ``min(f_{k-1}, f_k, f_{k+1})``, each ``f`` being the ray's range less one
-  cell (and less half a range bin for the radar), the full ``max_range_m``
+  cell and three sigma of its range noise (and less half a range bin for
+  the radar), the full ``max_range_m``
   (LiDAR: ``lidar_free_range_m``) for a ray without a return, and 0 for an
   invalid ray; taking the neighbours' minimum keeps an obstacle's corner that
   falls between two rays out of the free polygon. It is filled with
@@ -35,7 +36,10 @@ Updates (all evidence weights are keys of :class:`GridConfig`):
   to ``camera_max_range_m`` from the camera, and a far end that stops at a
   non-water pixel below the horizon is weak occupied evidence (the foot of
   what stands there). The segmenter's errors are why the camera's weights
-  are the smallest: a LiDAR or radar return outweighs it.
+  are the smallest: a LiDAR or radar return outweighs it, and a column's
+  free water ends before the first cell a range sensor found occupied along
+  its ray (the camera does not see through what the LiDAR hit, so a
+  segmenter that takes a quay wall for water cannot open the land behind).
 
 The grid is world-frozen memory: it keeps its cells across updates (the
 whole fallback), and :meth:`OccupancyGrid.recentre` shifts it by whole cells
@@ -62,6 +66,12 @@ FREE, UNKNOWN, OCCUPIED = 0, 1, 2
 LOGODDS_STEP = 0.05
 _SHIFT = 3                       # fillPoly sub-cell bits
 _ERODE = np.ones((3, 3), np.uint8)
+
+
+def _rot(psi: float) -> np.ndarray:
+    """Rotation {b} -> {n} of the heading ``psi`` [rad] (2 x 2)."""
+    c, s = math.cos(psi), math.sin(psi)
+    return np.array([[c, -s], [s, c]])
 
 
 @dataclass(frozen=True)
@@ -278,7 +288,7 @@ class OccupancyGrid:
         l_free = cfg.q("l_free_lidar" if lidar else "l_free_radar")
         l_occ = cfg.q("l_occ_lidar" if lidar else "l_occ_radar")
         r = scan.ranges_m
-        pad = self.res + (0.0 if lidar else 0.5 * scan.range_bin_m)
+        pad = self.res + 3.0 * scan.range_noise_m + (0.0 if lidar else 0.5 * scan.range_bin_m)
         clear = (cfg.lidar_free_range_m or scan.max_range_m) if lidar else scan.max_range_m
         f = np.where(np.isnan(r), 0.0, np.where(np.isinf(r), clear, np.maximum(r - pad, 0.0)))
         if scan.full_circle:
@@ -360,6 +370,11 @@ class OccupancyGrid:
         # range scans); one polygon per run of neighbouring columns (a column without water splits the fan)
         reach = np.minimum(rng_far, lim) - self.res
         unit = d_far / np.maximum(rng_far, 1e-9)[:, None]
+        # the camera does not see through what a range sensor found: each column's free water ends before
+        # the first occupied cell along its ray (a segmenter that takes a quay wall for water cannot open
+        # the land behind the wall's returns)
+        reach = np.minimum(reach, self._occupied_along(body_to_world(cam_xy[None], pose)[0],
+                                                       unit @ _rot(pose[2]).T, np.minimum(rng_far, lim)) - self.res)
         k = np.flatnonzero(keep)
         used = 0
         if len(k) >= 2:
@@ -383,6 +398,30 @@ class OccupancyGrid:
         self.version += 1
         self.updates["camera"] += 1
         return used
+
+    def _occupied_along(self, origin_n, dirs_n, length_m) -> np.ndarray:
+        """Distance [m] along each ray ``origin_n + s dirs_n[k]`` to its first occupied cell (``length_m`` if none).
+
+        The rays are sampled every half cell up to their ``length_m`` (k,); outside the grid counts as not occupied.
+        """
+        length_m = np.asarray(length_m, float)
+        step = 0.5 * self.res
+        n = int(np.ceil(float(np.max(length_m, initial=0.0)) / step)) + 1
+        s = (np.arange(n) * step).astype(np.float32)
+        o = ((np.asarray(origin_n, float) - self.origin) / self.res).astype(np.float32)
+        d = (np.asarray(dirs_n, float) / self.res).astype(np.float32)
+        qi = np.floor(o[0] + d[:, :1] * s[None, :]).astype(np.intp)              # (k, n) rows
+        qj = np.floor(o[1] + d[:, 1:] * s[None, :]).astype(np.intp)              # (k, n) cols
+        N = self.n
+        out = (qi < 0) | (qi >= N) | (qj < 0) | (qj >= N)
+        np.clip(qi, 0, N - 1, out=qi)
+        np.clip(qj, 0, N - 1, out=qj)
+        occ = self.cells.reshape(-1)[qi * N + qj] > self._occ_q
+        occ &= ~out
+        occ &= s[None, :] <= length_m[:, None]
+        hit = occ.any(axis=1)
+        first = np.argmax(occ, axis=1)
+        return np.where(hit, s[first].astype(float), length_m)
 
     # ------------------------------------------------------------ queries
     def classes(self) -> np.ndarray:

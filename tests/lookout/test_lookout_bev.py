@@ -12,7 +12,7 @@ from lookout.bev import (FREE, OCCUPIED, UNKNOWN, AroundParams, BevPerception, O
 from lookout.candidates import PredictedTracks
 from lookout.geometry import ContactModel, Obstacle, ObstacleKind, ObstacleMap, hull_shape, obstacles_from_scene
 from lookout.geometry.shapes import points_in_polygon
-from lookout.overlay import candidate_colour
+from lookout.overlay import candidate_colour, draw_overlay
 from lookout.scenes import load_scene, render_scene
 from lookout.selector.offline import Clearance
 from lookout.sensors import LidarConfig, RadarConfig, SensorSuiteConfig, SimulatedLidar
@@ -71,6 +71,27 @@ def test_no_free_cell_inside_an_object_of_the_demo_scene():
     # the camera adds free water ahead that the range sensors leave unknown (their returns stop at the pier)
     counts = g.counts()
     assert counts["free"] > 100_000 and counts["occupied"] > 300
+
+
+def test_a_segmenter_that_takes_the_quay_for_water_opens_no_land():
+    """The worst segmenter (everything below the horizon is water) over 5 s beside a quay: the LiDAR's returns
+    on the wall end the camera's free water, no cell on land becomes free, no candidate enters the quay."""
+    scene = load_scene(ROOT / "scenarios/scenes/sign_port_quay.yaml")
+    om = obstacles_from_scene(scene)
+    frame = render_scene(scene)
+    pose = np.asarray(frame.pose, float)
+    W, H = frame.camera.image_size
+    all_water = np.arange(H)[:, None] > frame.camera.horizon_row(np.arange(W) + 0.5)[None, :] + 1
+    assert (all_water & ~frame.water_mask).mean() > 0.05                 # 5.8 % of the frame is false water
+    bev, _ = fused(om, pose, 5.0, image=frame.image, water_mask=all_water, camera=frame.camera)
+    g = bev.grid
+    centres = g.cell_centres(*np.nonzero(g.free_mask()))
+    for o in om.obstacles:
+        if o.land:
+            a = o.polygon
+            assert not points_in_polygon(centres, a, np.roll(a, -1, axis=0) - a).any(), o.name
+    audit = audit_against_truth(generate_around(g, HULL, pose), ContactModel(om, HULL))
+    assert audit.unsafe_accepts == 0 and audit.min_true_clearance_m >= 1.0
 
 
 def test_camera_water_mask_frees_the_water_ahead_only():
@@ -142,6 +163,13 @@ def test_candidate_set_for_the_selectors_and_the_bev_image():
     visible = [c for c in cs if len(c.polyline_px)]
     assert visible and len(visible) < cs.K                       # some are out of the camera's view
     type(cs).from_dict(cs.to_dict())                             # a valid candidates.json
+    # the camera overlay numbers the candidates in view with the same colours
+    frame = render_scene(scene, pose)
+    over = draw_overlay(frame.image, cs)
+    for c in visible:
+        u, v = np.rint(c.endpoint_px).astype(int)
+        patch = over[max(v - 4, 0):v + 5, max(u - 4, 0):u + 5].reshape(-1, 3).astype(int)
+        assert (np.abs(patch - candidate_colour(c.id)).sum(axis=1) < 10).any(), c.id
     img = render_bev(bev.grid, pose, HULL, res, truth=om)
     assert img.shape == (640, 640, 3) and img.dtype == np.uint8
     # each numbered disc is drawn in the candidate's overlay colour at its endpoint
@@ -162,7 +190,8 @@ def test_turn_to_look_and_predicted_tracks_are_gated():
     # {b}: straight ahead (east, along the quay at 2.2 m) and to port (north, into it); id 0 stays
     tracks = PredictedTracks(t_s=t, tracks_body_m=np.stack([np.column_stack([0.5 * t, np.zeros(21)]),
                                                             np.column_stack([np.zeros(21), -0.5 * t])]),
-                             headings_rad=None, station_body_m=np.zeros((21, 2)), anchor_body_m=np.zeros(2), t_anchor_s=0.0)
+                             headings_rad=None, station_body_m=np.zeros((21, 2)), anchor_body_m=np.zeros(2),
+                             t_anchor_s=0.0)
     v = gate_predicted(gate, pose, tracks)
     assert v.clear.tolist() == [True, False]
     assert v.min_clearance_m[0] < 2.2 - 1.4 + 1.0 and v.min_clearance_m[1] < 0
@@ -186,6 +215,9 @@ def test_degraded_sensors_leave_station_keeping_only():
     assert bev.grid.counts()["free"] == 0                      # nothing was fused
     res = generate_around(bev.grid, HULL, pose)
     assert res.K == 0 and not res.station_clear
+    plain = render_bev(bev.grid, pose, HULL, res)
+    noted = render_bev(bev.grid, pose, HULL, res, trust=trust)       # a second caption line names the sensors
+    assert (noted[28:60, :300] != plain[28:60, :300]).any()
     # the LiDAR alone (radar off) keeps the BEV usable
     ok = bev_config({}, {"radar": None})
     bev2, out2 = fused(om, pose, 0.5, config=ok)
@@ -224,3 +256,74 @@ def test_suite_without_sensors_is_not_trusted():
     out = bev.step(0.0, 0.1, {"pose": [0.0, 0.0, 0.0]})
     assert out["trust"].station_keeping_only and not out["updated"]
     assert RadarConfig().n_bearings == 360
+
+
+def test_grid_keeps_its_cells_in_the_world_when_it_recentres():
+    g = OccupancyGrid(grid_config({"size_m": 40.0}), [0.0, 0.0])
+    g.update_own_hull(HULL.outline_world([0.0, 0.0, 0.0]))
+    g.update_own_hull(HULL.outline_world([0.0, 0.0, 0.0]))
+    assert g.state_at([[0.0, 0.0]])[0] == FREE
+    assert not g.ensure_inside([5.0, 0.0], margin_m=10.0)           # far from the border: no shift
+    assert g.ensure_inside([15.0, 3.0], margin_m=10.0)
+    assert g.state_at([[0.0, 0.0], [15.0, 3.0]]).tolist() == [FREE, UNKNOWN]   # the same world cell, still free
+    g.recentre([200.0, 0.0])                                        # everything falls off
+    assert g.counts()["free"] == 0
+
+
+class DriftThenLeg:
+    """A kinematic track predictor (the interface of lookout.candidates): the vessel drifts ahead at u0 until the
+    decision arrives (latency), then runs a straight leg to each endpoint at 0.5 m/s and holds there."""
+
+    def __init__(self, u0=0.3, latency_s=6.0, speed=0.5, horizon_s=90.0, dt=0.5):
+        self.t = np.arange(0.0, horizon_s + dt / 2, dt)
+        self.latency_s, self.speed = latency_s, speed
+        self.drift = np.column_stack([np.minimum(self.t, latency_s) * u0, np.zeros_like(self.t)])
+        self.anchor_body_m = self.drift[-1].copy()
+
+    def predict(self, ends):
+        after = np.maximum(self.t - self.latency_s, 0.0)
+        d = ends - self.anchor_body_m
+        L = np.hypot(d[:, 0], d[:, 1])
+        frac = np.minimum(after[None, :] * self.speed / np.maximum(L, 1e-9)[:, None], 1.0)
+        tracks = self.anchor_body_m + frac[..., None] * d[:, None, :]
+        return PredictedTracks(t_s=self.t, tracks_body_m=tracks, headings_rad=None, station_body_m=self.drift,
+                               anchor_body_m=self.anchor_body_m, t_anchor_s=self.latency_s)
+
+
+def test_dynamics_aware_candidates_gate_the_whole_predicted_track():
+    scene = load_scene(DEMO)
+    om = obstacles_from_scene(scene)
+    pose = np.array([148.0, 32.0, 0.0])
+    bev, _ = fused(om, pose)
+    pred = DriftThenLeg()
+    res = generate_around(bev.grid, HULL, pose, predictor=pred)
+    assert res.K == 15 and res.station_clear and res.t_anchor_s == 6.0
+    np.testing.assert_allclose(res.anchor_body_m, [1.8, 0.0])
+    truth = ContactModel(om, HULL)
+    for c in res.candidates:
+        assert len(c.poses) == len(pred.t)                          # the predicted track itself, hold included
+        assert truth.clearance_many(c.poses).min() >= 1.0
+        assert TrackGate(bev.grid, HULL).track_clear(c.poses)
+    cs = res.to_candidate_set(scene.camera)
+    assert cs.params["t_anchor_s"] == 6.0 and cs.station_track_body_m.shape == (len(pred.t), 2)
+    np.testing.assert_allclose(cs.get(1).anchor, [1.8, 0.0])
+    # drifting 8 m ahead during the latency ends with the hull 0.1 m from the pier's head (E = 40): every
+    # track shares that hold, so nothing survives, station keeping included
+    pose = np.array([150.0, 38.5, 0.0])
+    bev, _ = fused(om, pose)
+    res = generate_around(bev.grid, HULL, pose, predictor=DriftThenLeg(u0=1.0, latency_s=8.0))
+    assert res.K == 0 and not res.station_clear
+    assert generate_around(bev.grid, HULL, pose, predictor=DriftThenLeg(u0=0.0)).K > 0   # no drift: legs exist
+
+
+def test_replayed_scans_are_fused_once_and_go_stale(tmp_path):
+    from lookout.sensors import ReplaySensor, write_scans
+
+    om = ObstacleMap.build([Obstacle("quays[0]", ObstacleKind.QUAY, box(10.0, 14.0, -60.0, 60.0))])
+    lidar = SimulatedLidar(LidarConfig(), om, seed=1)
+    write_scans(tmp_path / "lidar.jsonl", [lidar.scan(0.1 * k, [0.0, 0.0, 0.0]) for k in range(5)], lidar.config)
+    bev = BevPerception(bev_config({}, {}), HULL, [0.0, 0.0], sensors=[ReplaySensor(tmp_path / "lidar.jsonl")])
+    trust = [bev.step(0.05 * k, 0.05, {"pose": [0.0, 0.0, 0.0]})["trust"] for k in range(100)]
+    assert bev.scans_fused["lidar"] == 5                        # five recorded scans, each once
+    assert trust[20].trusted == ("lidar",)
+    assert trust[-1].station_keeping_only and trust[-1].stale == ("lidar", "camera")   # the log ended 4.6 s ago
