@@ -374,13 +374,20 @@ def make_operator(op: dict, full_scale):
     return NullInput()
 
 
-def make_selector(cfg: SelectorConfig):
-    """An injected selector object for the supervisor, or None (the supervisor builds the named one)."""
+def make_selector(cfg: SelectorConfig, perception: PerceptionConfig | None = None):
+    """An injected selector object for the supervisor, or None (the supervisor builds the named one).
+
+    A VLM in ``perception.mode: bev`` (with ``bev_in_prompt``) gets the ``bev`` prompt: the camera
+    overlay and the numbered BEV map, two images (:mod:`lookout.selector.prompts`).
+    """
     if cfg.vlm_url:
         if not cfg.model:
             raise ConfigError("selector", "model", "a VLM selector needs a model name (--model)")
+        kw = {}
+        if perception is not None and perception.mode == "bev" and perception.bev_in_prompt:
+            kw["prompt"] = "bev"
         return get_selector("vlm", base_url=cfg.vlm_url, model=cfg.model, votes=cfg.votes, timeout_s=cfg.timeout_s,
-                            request_options=cfg.request_options)
+                            request_options=cfg.request_options, **kw)
     if cfg.name in ("oracle", "oracle-safe"):
         return None  # needs the scene's ground truth at the alert pose: built by the supervisor
     try:

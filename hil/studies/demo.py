@@ -96,7 +96,7 @@ def run_demo(setup: DemoSetup, out_dir, progress: bool = True, frames: bool = Tr
     params = setup.scenario.params()
     arbiter = Arbiter(setup.blend, params)
     operator = make_operator(setup.operator, arbiter.full_scale)
-    selector = make_selector(setup.selector)
+    selector = make_selector(setup.selector, setup.perception)
     voyage = setup.scenario.path
     plan_before = np.array(voyage.waypoints, dtype=float).tolist()
     supervisor = Supervisor(setup.scene, voyage, selector=selector, selector_name=setup.selector.name,

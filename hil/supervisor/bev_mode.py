@@ -30,10 +30,13 @@ maximises the metric clearance), numbered in the camera overlay where they
 are visible and always in the BEV image (:func:`lookout.bev.render_bev`)
 with the same numbers.
 
-Prompt variant ``bev`` (``bev_in_prompt``): the image handed to the selector
-is the numbered camera overlay with the numbered BEV map to its right
-(:func:`side_by_side`), one picture, so any selector that takes an overlay
-(the VLM) sees both; the prompt text is the camera variant's.
+Prompt variant ``bev`` (``bev_in_prompt``, default on): the selector is
+handed the numbered camera overlay and, as ``bev=``, the numbered BEV map; a
+VLM built for a bev-mode scenario asks with the ``bev`` prompt of
+:mod:`lookout.selector.prompts` (two images, the same numbers in both, paths
+beside or behind the ferry only on the map). The offline selectors ignore the
+map. :func:`side_by_side` puts the two images together for the ROC view and
+the outputs.
 """
 from __future__ import annotations
 

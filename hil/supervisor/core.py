@@ -81,6 +81,7 @@ No file or network code here; a VLM selector is injected as an object.
 """
 from __future__ import annotations
 
+import inspect
 import logging
 import math
 import time
@@ -257,6 +258,14 @@ def replaces(score_new: float, score_current: float, margin: float) -> bool:
 
 _NDARRAY = np.ndarray
 _F64 = np.dtype(np.float64)
+
+
+def _takes_bev(selector) -> bool:
+    """The selector's ``select`` accepts the BEV map (``bev=``, the two-image prompt of lookout.selector)."""
+    try:
+        return "bev" in inspect.signature(selector.select).parameters
+    except (TypeError, ValueError):
+        return False
 
 
 class Supervisor(BevShieldMixin):
@@ -436,7 +445,10 @@ class Supervisor(BevShieldMixin):
             else:
                 cands = generate_candidates(mask, render.camera, **cparams, **kw)
                 overlay = draw_overlay(render.image, cands)
-            decision = selector.select(cands, overlay)
+            if bev_img is not None and self.perception_config.bev_in_prompt and _takes_bev(selector):
+                decision = selector.select(cands, overlay, bev=bev_img)   # the two-image prompt (bev variant)
+            else:
+                decision = selector.select(cands, overlay)
         except Exception as exc:  # noqa: BLE001 - the loop never stops on a perception fault
             # a fault between the frame and the decision is a decision for station keeping,
             # said as such: no candidates, the selector named, the error in the event log

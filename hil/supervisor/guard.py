@@ -16,7 +16,7 @@ import time
 import numpy as np
 
 from hil.hmi.modes import Mode
-from hil.supervisor.bev_mode import metric_candidate_set, side_by_side
+from hil.supervisor.bev_mode import metric_candidate_set
 from hil.supervisor.orders import Order
 from hil.supervisor.shield import SafetyShield
 from lookout.bev import BevPerception, generate_around, render_bev
@@ -42,8 +42,6 @@ class BevShieldMixin:
         cands, visible = metric_candidate_set(mset, render.camera)
         overlay = draw_overlay(render.image, visible)
         bev_img = render_bev(self.bev.grid, pose_true, self.hull, mset.candidates, size_px=render.image.shape[0])
-        if pc.bev_in_prompt:
-            overlay = side_by_side(overlay, bev_img)
         return cands, overlay, bev_img, mset
 
     # ------------------------------------------------------------------ BEV and shield

@@ -31,6 +31,7 @@ from hil.loop import MODE_CODES
 from hil.loop.log import MODE_CODES as MOTION_CODES
 from hil.supervisor import ORDER_CODE as ORDER_CODES
 from hil.supervisor import Order
+from hil.supervisor.bev_mode import side_by_side
 from hil.views.plots import plot_thrusters, pyplot, save_figure, vessel_outline
 from lookout.camera import world_to_body
 from lookout.overlay import draw_choice
@@ -612,7 +613,8 @@ def write_roc_frames(out, loop, setup, supervisor, events) -> dict:
                                     f" replaces the earlier choice ({n_done} of {n_frames_redecided} re-decisions so far)")
         if label.startswith("alert"):
             render = p.render
-            render = _with_image(render, p.overlay)
+            shown = p.overlay if p.bev_image is None else side_by_side(p.overlay, p.bev_image)
+            render = _with_image(render, shown)
             img = annotate_frame(render, row, None, beam, label)
         elif label == "decision":
             render = _with_image(p.render, draw_choice(p.render.image, p.candidates, choice))

@@ -139,7 +139,7 @@ class SupervisorSlave(TableSlave):
         params = self.scenario.params()
         if s is None:
             return Supervisor(None, self.scenario.path, params=params)
-        return Supervisor(s.scene, self.scenario.path, selector=make_selector(s.selector),
+        return Supervisor(s.scene, self.scenario.path, selector=make_selector(s.selector, s.perception),
                           selector_name=s.selector.name, config=s.supervisor, params=params,
                           candidate_params=s.candidates, perception=s.perception, seed=self.scenario.seed)
 
