@@ -257,3 +257,22 @@ def test_a_perception_fault_is_a_named_station_keeping_decision(monkeypatch, tmp
     assert decision["fallback_reason"] == "no_candidates"
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert summary["complete"] is True
+
+
+def test_bev_demo_asks_the_vlm_with_both_images(tmp_path, chat_server):
+    """perception.mode bev: the VLM gets the bev prompt, the camera overlay and the numbered BEV map."""
+    srv = chat_server([selection_json(choice_id=2, see="fire at the pier head, open water astern",
+                                      implications="keep away from the heat", action="back away slowly")])
+    scen = _short_demo(tmp_path, perception={"mode": "bev", "sensors": {"lidar": {"resolution_deg": 1.0}}})
+    out = tmp_path / "vlm_bev"
+    rc = main(["demo", "--out", str(out), "--scenario", str(scen), "--vlm-url", srv.url, "--model", "test-vlm",
+               "--latency", "5", "--no-frames"])
+    assert rc == 0
+    assert len(srv.requests) == 1
+    assert len(srv.requests[0].image_urls) == 2 and all(u.startswith("data:image/") for u in srv.requests[0].image_urls)
+    doc = json.loads((out / "events.json").read_text())
+    dec = [e for e in doc["events"] if e["event"] == "decision"][0]
+    assert dec["choice_id"] == 2 and dec["prompt_id"].startswith("bev.")
+    s = json.loads((out / "summary.json").read_text())
+    assert s["perception_mode"] == "bev" and s["shield"] is True and s["contacts"] == 0 and s["groundings"] == 0
+    assert (out / "bev_alert.png").is_file()
