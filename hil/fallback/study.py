@@ -53,6 +53,8 @@ Campaign runner (``runner: hil.fallback.study:run_case``); a case file
     replan_horizon_s: 60.0       # the oracle's horizon in 'replan' (single shot: 30 s, the paper's)
     segmentation: classical      # or ground_truth
     horizon_s: 60.0
+    selector: oracle             # the offline selector of straight / replan / replan_bev (any of
+                                 # lookout.selector.offline; the selector-safety run of docs/safety.md)
 """
 from __future__ import annotations
 
@@ -73,6 +75,7 @@ from hil.supervisor.predict import TrackPredictor
 from lookout.camera import world_to_body
 from lookout.risk import maneuver_positions
 from lookout.scenes import scene_from_dict
+from lookout.selector.offline import OFFLINE_SELECTORS
 from vessel_model import KNOT
 from vessel_model.config import ConfigError, as_float, load_yaml, reject_unknown
 
@@ -81,7 +84,7 @@ __all__ = ["run_case", "check_case", "METHODS", "study_scene", "basin_dict", "re
 METHODS = ("straight", "dynamics", "replan", "replan_bev")
 CASE_KEYS = ("name", "description", "hazard_bearing_deg", "hazard_distance_m", "initial_speed_kn", "latency_s",
              "methods", "replan_period_s", "replan_margin", "segmentation", "horizon_s", "turn_primitives_deg",
-             "replan_horizon_s", "dynamics_selector")
+             "replan_horizon_s", "dynamics_selector", "selector")
 #: Pose of the vessel at the alert in the study basin [N, E, psi].
 ALERT_POSE = (100.0, 0.0, 0.0)
 RUN_IN_S = 10.0
@@ -111,6 +114,9 @@ def _parse(sc: dict, source: str = "<case>") -> dict:
     if not isinstance(methods, (list, tuple)) or not methods or any(m not in METHODS for m in methods):
         raise ConfigError(source, "methods", f"expected a non-empty list of {list(METHODS)}, got {methods!r}")
     out["methods"] = tuple(methods)
+    out["selector"] = sc.get("selector", "oracle")
+    if out["selector"] not in OFFLINE_SELECTORS:
+        raise ConfigError(source, "selector", f"expected one of {list(OFFLINE_SELECTORS)}, got {out['selector']!r}")
     if out["dynamics_selector"] not in ("oracle", "oracle-safe"):
         raise ConfigError(source, "dynamics_selector", f"expected 'oracle' or 'oracle-safe', got {out['dynamics_selector']!r}")
     if out["segmentation"] not in ("classical", "ground_truth"):
@@ -199,7 +205,7 @@ def _run_method(method: str, p: dict, scene, hazard_n) -> dict:
                            replan_margin=p["replan_margin"],
                            oracle_horizon_s=p["replan_horizon_s"] if replan else 30.0)
     params = scen.params()
-    sel = p["dynamics_selector"] if method == "dynamics" else "oracle"
+    sel = p["dynamics_selector"] if method == "dynamics" else p["selector"]
     perception = PerceptionConfig(mode="bev" if method == "replan_bev" else "camera")
     sup = Supervisor(scene, scen.path, selector_name=sel, config=cfg, params=params, candidate_params=cand,
                      perception=perception)
@@ -250,7 +256,7 @@ def run_case(scenario: dict, case_dir=None, keep_logs: bool = False, **options) 
     possible, best = relief_possible(b, p["distance_m"], p["speed_kn"] * KNOT, p["latency_s"],
                                      horizon_s=p["horizon_s"], replan_period_s=p["replan_period_s"],
                                      turn_primitives_deg=p["turn_primitives_deg"])
-    out = {"hazard_bearing_deg": p["bearing_deg"], "hazard_distance_m": p["distance_m"],
+    out = {"selector": p["selector"], "hazard_bearing_deg": p["bearing_deg"], "hazard_distance_m": p["distance_m"],
            "initial_speed_kn": p["speed_kn"], "latency_s": p["latency_s"],
            "relief_possible_60": bool(possible), "relief_bound_60": best}
     for m in p["methods"]:

@@ -12,6 +12,7 @@ from vessel_model.config import ConfigError
 @pytest.mark.parametrize("case,key", [({"hazard_distance_m": 0.0}, "hazard_distance_m"),
                                       ({"methods": ["zigzag"]}, "methods"),
                                       ({"replan_margin": 1.5}, "replan_margin"),
+                                      ({"selector": "vlm"}, "selector"),
                                       ({"colour": "red"}, "colour")])
 def test_bad_case_names_the_key(case, key):
     with pytest.raises(ConfigError, match=key):
