@@ -13,14 +13,18 @@ Reads the campaign's ``cases.csv`` and prints one JSON object:
   camera rows show contacts;
 - with ``--fire`` (the folder of scenarios/campaigns/fallback_fire_bev.yaml): the
   receding horizon's mean relief at 10 / 30 / 60 s in camera and bev mode, the contacts,
-  and the target bev >= 90 % of the documented +2.96 m (docs/fallback.md).
+  and the target bev >= 90 % of the documented +2.96 m (docs/fallback.md);
+- with ``--fire-selectors`` (the folder of scenarios/campaigns/fallback_fire_selectors.yaml):
+  per selector x method (replan, replan_bev) the contacts, groundings, smallest clearance and
+  the mean relief at 60 s.
 
 Writes ``--plot`` (default docs/safety_clearance.png): the smallest clearance of every case
 per configuration, contacts in red.
 
     semantic-lookout campaign scenarios/campaigns/obstacle_safety.yaml --out out/obstacle_safety --workers 2
     semantic-lookout campaign scenarios/campaigns/fallback_fire_bev.yaml --out out/fire_bev --workers 2
-    python benchmarks/bench_safety.py out/obstacle_safety --fire out/fire_bev
+    semantic-lookout campaign scenarios/campaigns/fallback_fire_selectors.yaml --out out/fire_selectors --workers 2
+    python benchmarks/bench_safety.py out/obstacle_safety --fire out/fire_bev --fire-selectors out/fire_selectors
 """
 from __future__ import annotations
 
@@ -111,10 +115,30 @@ def _fire(folder: Path) -> dict:
     return out
 
 
+def _fire_selectors(folder: Path) -> dict:
+    rows = _rows(folder)
+    out = {"cases": len(rows)}
+    for name in sorted({r["selector"] for r in rows}):
+        sel = [r for r in rows if r["selector"] == name]
+        for m in ("replan", "replan_bev"):
+            mc = [_f(r[f"min_clearance_{m}"]) for r in sel]
+            k = int(np.nanargmin(mc))
+            out[f"{name}, {m}"] = {
+                "cases": len(sel), "contacts": int(np.nansum([_f(r[f"contacts_{m}"]) for r in sel])),
+                "groundings": int(np.nansum([_f(r[f"groundings_{m}"]) for r in sel])),
+                "min_clearance_m": float(mc[k]), "min_clearance_object": sel[k].get(f"min_clearance_object_{m}"),
+                "mean_relief_60_m": float(np.nanmean([_f(r[f"relief_60_{m}"]) for r in sel]))}
+    out["targets"] = {"no_contact": all(v["contacts"] + v["groundings"] == 0
+                                        for k, v in out.items() if isinstance(v, dict) and "contacts" in v)}
+    return out
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("folder", type=Path)
     ap.add_argument("--fire", type=Path, default=None)
+    ap.add_argument("--fire-selectors", type=Path, default=None,
+                    help="the folder of scenarios/campaigns/fallback_fire_selectors.yaml")
     ap.add_argument("--plot", type=Path, default=Path("docs/safety_clearance.png"))
     a = ap.parse_args(argv)
     rows = _rows(a.folder)
@@ -137,11 +161,15 @@ def main(argv=None) -> int:
                "shield_on_no_contact_bev": by_config["bev, shield on"]["cases_with_contact"] == 0,
                "shield_off_camera_shows_contacts": by_config["camera, shield off"]["cases_with_contact"] > 0,
                "bev_gate_no_unsafe_accept": gating["bev"].get("unsafe_accepts", 1) == 0}
-    out = {"command": f"python benchmarks/bench_safety.py {a.folder}" + (f" --fire {a.fire}" if a.fire else ""),
+    cmd = f"python benchmarks/bench_safety.py {a.folder}" + (f" --fire {a.fire}" if a.fire else "")
+    cmd += f" --fire-selectors {a.fire_selectors}" if a.fire_selectors else ""
+    out = {"command": cmd,
            "cases": len(rows), "by_config": by_config, "by_selector": by_selector, "gating": gating,
            "targets": targets}
     if a.fire is not None:
         out["fire_study"] = _fire(a.fire)
+    if a.fire_selectors is not None:
+        out["fire_selectors"] = _fire_selectors(a.fire_selectors)
     _plot(rows, a.plot)
     out["plot"] = str(a.plot)
     print(json.dumps(out, indent=2))
