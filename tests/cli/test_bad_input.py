@@ -8,6 +8,7 @@ seconds.
 """
 from __future__ import annotations
 
+import copy
 import json
 import os
 import subprocess
@@ -94,6 +95,23 @@ def inputs(tmp_path_factory):
     _write_yaml(d / "demo_k.yaml", dict(demo, candidates=dict(demo.get("candidates") or {}, k=100000)))
     _write_yaml(d / "demo_fast.yaml", dict(demo, supervisor=dict(demo["supervisor"], fallback_speed_kn=40.0)))
     _write_yaml(d / "demo_T.yaml", dict(demo, blend=dict(demo.get("blend") or {}, transition_time_s=1.0e6)))
+    # perception and sensors of a demo scenario (issue 22): out-of-range sensor configs, an unknown mode
+    _write_yaml(d / "demo_mode.yaml", dict(demo, perception={"mode": "radar-only"}))
+    for name, sensors in {"demo_lidar_range": {"lidar": {"max_range_m": -5.0}},
+                          "demo_lidar_res": {"lidar": {"resolution_deg": 0.0}},
+                          "demo_lidar_fov": {"lidar": {"fov_deg": 400.0}},
+                          "demo_radar_range": {"radar": {"max_range_m": -1.0}}}.items():
+        _write_yaml(d / f"{name}.yaml", dict(demo, perception={"mode": "bev", "sensors": sensors}))
+    # scene polygons: a self-intersecting quay (a bow tie) and a non-finite vertex, through the demo and render-scene
+    scene = yaml.safe_load((REPO / "scenarios" / "scenes" / "harbour_demo_fire.yaml").read_text())
+    bowtie = copy.deepcopy(scene)
+    bowtie["quays"][0]["polygon"] = [[-200, -100], [300, -420], [300, -100], [-200, -300]]
+    _write_yaml(d / "scene_bowtie.yaml", bowtie)
+    nanpoly = copy.deepcopy(scene)
+    nanpoly["quays"][1]["polygon"][2] = [float("nan"), 420.0]
+    _write_yaml(d / "scene_nan.yaml", nanpoly)
+    _write_yaml(d / "demo_bowtie.yaml", dict(demo, scene=str(d / "scene_bowtie.yaml")))
+    _write_yaml(d / "demo_nanpoly.yaml", dict(demo, scene=str(d / "scene_nan.yaml")))
     # archives: a zip cut in the middle
     import zipfile
     with zipfile.ZipFile(d / "whole.fmu", "w", zipfile.ZIP_DEFLATED) as zf:
@@ -182,6 +200,25 @@ CASES = [
                                "http://127.0.0.1:99999/v1", "--out", "out"), err=("99999",)),
     Case("anomaly-score-bad-port", ("anomaly", "score", "{random.bin}", "--image", "{random.bin}", "--vlm-url",
                                     "http://127.0.0.1:99999/v1", "--model", "m"), out=None, err=("99999",)),
+    # --- perception, range sensors and scene geometry (issue 22) ---------------------------
+    Case("demo-unknown-perception-mode", ("demo", "--scenario", "{demo_mode.yaml}", "--out", "out"),
+         err=("demo_mode.yaml", "perception.mode", "camera")),
+    Case("demo-lidar-negative-range", ("demo", "--scenario", "{demo_lidar_range.yaml}", "--out", "out"),
+         err=("demo_lidar_range.yaml", "perception.sensors.lidar.max_range_m")),
+    Case("demo-lidar-zero-resolution", ("demo", "--scenario", "{demo_lidar_res.yaml}", "--out", "out"),
+         err=("demo_lidar_res.yaml", "perception.sensors.lidar.resolution_deg")),
+    Case("demo-lidar-fov-over-360", ("demo", "--scenario", "{demo_lidar_fov.yaml}", "--out", "out"),
+         err=("demo_lidar_fov.yaml", "perception.sensors.lidar.fov_deg", "360")),
+    Case("demo-radar-negative-range", ("demo", "--scenario", "{demo_radar_range.yaml}", "--out", "out"),
+         err=("demo_radar_range.yaml", "perception.sensors.radar.max_range_m")),
+    Case("demo-self-intersecting-quay", ("demo", "--scenario", "{demo_bowtie.yaml}", "--out", "out"),
+         err=("scene_bowtie.yaml", "quays[0].polygon", "self-intersecting")),
+    Case("demo-non-finite-quay", ("demo", "--scenario", "{demo_nanpoly.yaml}", "--out", "out"),
+         err=("scene_nan.yaml", "quays[1].polygon", "finite")),
+    Case("render-scene-self-intersecting-quay", ("render-scene", "{scene_bowtie.yaml}", "--out", "out"),
+         err=("scene_bowtie.yaml", "quays[0].polygon", "self-intersecting")),
+    Case("render-scene-non-finite-quay", ("render-scene", "{scene_nan.yaml}", "--out", "out"),
+         err=("scene_nan.yaml", "quays[1].polygon", "finite")),
     # --- the other subcommands ------------------------------------------------------------
     Case("capability-current-50", ("capability", "--current-m-s", "50", "--out", "out"), err=("--current-m-s",)),
     Case("capability-directions-1e6", ("capability", "--directions", "1000000", "--out", "out"),
