@@ -75,14 +75,17 @@ def _fusion_ms(sensors, frames: int = 100) -> dict:
     hull = hull_shape(milliampere())
     pose = np.array([148.1, 32.0, 0.03])
     bev = BevPerception(bev_config(None, sensors, "bench"), hull, pose[:2], obstacles_from_scene(scene), seed=1)
-    ts = []
+    ts, cs = [], []
     for k in range(frames):
         p = pose + np.array([0.05 * k, 0.0, 0.0])
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.thread_time()
         bev.step(0.1 * k, 0.1, {"pose": p})
         ts.append(time.perf_counter() - t0)
-    ts = np.array(ts[1:]) * 1e3
-    return {"mean_ms": float(ts.mean()), "p95_ms": float(np.percentile(ts, 95)), "max_ms": float(ts.max())}
+        cs.append(time.thread_time() - c0)
+    ts, cs = np.array(ts[1:]) * 1e3, np.array(cs[1:]) * 1e3
+    # wall clock on a shared machine includes the queue; the CPU time of this thread is the work itself
+    return {"mean_ms": float(ts.mean()), "median_ms": float(np.median(ts)), "p95_ms": float(np.percentile(ts, 95)),
+            "max_ms": float(ts.max()), "cpu_mean_ms": float(cs.mean()), "cpu_median_ms": float(np.median(cs))}
 
 
 def main(argv=None) -> int:
