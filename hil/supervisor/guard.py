@@ -102,10 +102,11 @@ class BevShieldMixin:
         c, s_ = math.cos(pose[2]), math.sin(pose[2])
         nu_xy = np.zeros(2) if self._nu is None else self._nu[:2]
         v_n = np.array([c * nu_xy[0] - s_ * nu_xy[1], s_ * nu_xy[0] + c * nu_xy[1]])
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.thread_time()
         verdict = sh.check(t, pose, v_n, kind, waypoints=None if self.path is None else self.path.waypoints,
                            heading_rad=None if self.station is None else float(self.station[2]))
         sh.check_wall_s += time.perf_counter() - t0
+        sh.check_cpu_s += time.thread_time() - c0
         if verdict.clear:
             return False
         info = dict(reason=verdict.reason, track=verdict.track, blocked_at_m=verdict.blocked_at_m,

@@ -175,7 +175,8 @@ class SafetyShield:
         self.config = config or ShieldConfig()
         self.gate = TrackGate(bev.grid, hull, margin_m=self.config.margin_m)
         self.checks = 0
-        self.check_wall_s = 0.0
+        self.check_wall_s = 0.0             # wall clock of the checks [s] (the supervisor's counter)
+        self.check_cpu_s = 0.0              # their CPU time (this thread) [s]: the work without the queue
 
     def stopping_distance_m(self, speed_m_s: float) -> float:
         """d_stop [m] at ``speed_m_s`` (module docstring)."""
