@@ -80,7 +80,7 @@ def test_the_shield_stops_a_scripted_order_into_a_quay_with_no_contact(shielded)
     # the stop is a hold at the pose of the stop; the voyage plan is never edited
     assert sup.order.value == "fallback_station"
     assert np.allclose(sup.voyage_plan.waypoints, [[0.0, 60.0], [0.0, 80.0]])
-    assert sup.shield.checks > 0 and sup.shield.check_wall_s / sup.shield.checks < 0.01
+    assert sup.shield.checks > 0 and sup.shield.check_cpu_s / sup.shield.checks < 0.01   # CPU: the wall clock holds the queue
 
 
 def test_without_the_shield_the_same_order_grounds_on_the_quay():
