@@ -30,7 +30,8 @@ real obstacle there. Metrics per method ``M``: ``relief_{10,30,60}_M``
 (d(t_alert + H) - d(t_alert) of the true track, [m]), ``min_distance_M``,
 ``choice_M``, ``replaced_M`` (re-decisions that replaced the order), the
 contact figures of the run (``min_clearance_M`` [m] with ``min_clearance_object_M``,
-``contacts_M``, ``groundings_M``, ``time_in_contact_M`` [s]; :mod:`hil.loop.contacts`) and, for
+``contacts_M``, ``groundings_M``, ``time_in_contact_M`` [s]; :mod:`hil.loop.contacts`), the runtime
+shield's stops ``shield_stops_M`` and, for
 ``dynamics``, ``prediction_rms_m``: the predicted track of the chosen
 candidate against the closed loop over its execution (60 s from the alert).
 
@@ -230,6 +231,7 @@ def _run_method(method: str, p: dict, scene, hazard_n) -> dict:
     dec = sup.perception.decision if sup.perception is not None else None
     out["choice"] = None if dec is None else int(dec.choice_id)
     out["replaced"] = sum(1 for e in ev if e["event"] == "fallback_replaced")
+    out["shield_stops"] = sum(1 for e in ev if e["event"] == "shield_stop")
     out["frames"] = len(sup.frames)
     out["perception_failed"] = sum(1 for e in ev if e["event"] == "perception_failed")
     if method == "dynamics" and sup.perception is not None and dec is not None:

@@ -21,4 +21,5 @@ metrics: [relief_possible_60, relief_bound_60,
           relief_10_replan, relief_30_replan, relief_60_replan, min_distance_replan, choice_replan, replaced_replan,
           min_clearance_replan, contacts_replan, groundings_replan,
           relief_10_replan_bev, relief_30_replan_bev, relief_60_replan_bev, min_distance_replan_bev,
-          choice_replan_bev, replaced_replan_bev, min_clearance_replan_bev, contacts_replan_bev, groundings_replan_bev]
+          choice_replan_bev, replaced_replan_bev, min_clearance_replan_bev, contacts_replan_bev, groundings_replan_bev,
+          shield_stops_replan, shield_stops_replan_bev]

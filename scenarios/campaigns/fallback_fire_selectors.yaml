@@ -24,4 +24,4 @@ metrics: [selector, hazard_bearing_deg, hazard_distance_m,
           min_clearance_replan, min_clearance_object_replan, contacts_replan, groundings_replan,
           relief_10_replan_bev, relief_30_replan_bev, relief_60_replan_bev, min_distance_replan_bev,
           choice_replan_bev, replaced_replan_bev, min_clearance_replan_bev, min_clearance_object_replan_bev,
-          contacts_replan_bev, groundings_replan_bev, wall_time_s]
+          contacts_replan_bev, groundings_replan_bev, shield_stops_replan, shield_stops_replan_bev, wall_time_s]
