@@ -28,6 +28,7 @@ import platform
 import sys
 from pathlib import Path
 
+from hil.cli.options import apply_conventions, invalid_choice_message, unknown_option_message
 from vessel_model.config import ConfigError, UsageError
 
 __all__ = ["main", "build_parser", "UsageError", "LookoutParser"]
@@ -36,9 +37,42 @@ PROG = "semantic-lookout"
 
 
 class LookoutParser(argparse.ArgumentParser):
-    """An argument parser whose errors are one line (the usage is one ``--help`` away)."""
+    """The parser of the command and of every subcommand (``add_subparsers`` hands its class down).
+
+    - errors are one line naming the (sub)command's help: ``semantic-lookout demo: error: ...
+      (see 'semantic-lookout demo --help')``;
+    - no prefix matching (``allow_abbrev=False``): ``--no-plot`` is not silently ``--no-plots``;
+    - an unknown option is reported by the subcommand that got it, with the closest of its options
+      (``did you mean '--no-plots'?``), and so is an invalid choice.
+
+    The shared spellings and their deprecated aliases: :mod:`hil.cli.options`.
+    """
+
+    def __init__(self, *args, **kwargs):
+        kwargs["allow_abbrev"] = False
+        super().__init__(*args, **kwargs)
+
+    def parse_known_args(self, args=None, namespace=None):
+        if getattr(self, "is_subcommand", False) and args is not None and not self._subparsers_of():
+            # an unknown option first: "--ou DIR" should say "did you mean '--out'", not "--out is required"
+            tokens = list(args)
+            tokens = tokens[:tokens.index("--")] if "--" in tokens else tokens
+            unknown = [a for a in tokens if a.startswith("--") and a.split("=", 1)[0] not in
+                       self._option_string_actions]
+            if unknown:
+                self.error(unknown_option_message(self, unknown))
+        ns, extras = super().parse_known_args(args, namespace)
+        if extras and getattr(self, "is_subcommand", False):
+            self.error(unknown_option_message(self, extras))
+        return ns, extras
+
+    def _subparsers_of(self) -> bool:
+        return any(isinstance(a, argparse._SubParsersAction) for a in self._actions)
 
     def error(self, message):  # noqa: D401 - argparse API
+        message = invalid_choice_message(message)
+        if message.startswith("unrecognized arguments: ") and not getattr(self, "is_subcommand", False):
+            message = unknown_option_message(self, message[len("unrecognized arguments: "):].split())
         self.exit(2, f"{self.prog}: error: {message} (see '{self.prog} --help')\n")
 
 
@@ -117,6 +151,9 @@ def build_parser() -> argparse.ArgumentParser:
         module = importlib.import_module(f"hil.cli.commands.{info.name}")
         module.register(sub)
     for p in _subparsers(parser):
+        if p is not parser:
+            p.is_subcommand = True
+            apply_conventions(p, p.prog[len(PROG) + 1:])
         if p is not parser and "--verbose" not in p._option_string_actions:
             flags = ["--verbose"] + ([] if "-v" in p._option_string_actions else ["-v"])
             p.add_argument(*flags, action="store_true", default=argparse.SUPPRESS,
@@ -187,7 +224,11 @@ def main(argv=None) -> int:
         status = int(args.func(args) or 0)
     except (ConfigError, UsageError) as exc:
         end_outputs(f"error: {_one_line(exc)}", remove_if_empty=True)
-        print(f"{name}: error: {_one_line(exc)}", file=sys.stderr)
+        # a bad option value (a UsageError, or a range check naming the option): the subcommand's help says
+        # what it takes; a bad file names the file instead
+        option = not isinstance(exc, ConfigError) or _one_line(exc).startswith("--")
+        see = f" (see '{name} --help')" if option else ""
+        print(f"{name}: error: {_one_line(exc)}{see}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         import signal

@@ -48,6 +48,7 @@ from hil.hmi import (
 from hil.loop import HmiClosedLoop
 from hil.loop.scenario import Scenario
 from hil.views import roc_view
+from hil.views.handback import plot_handback
 from hil.views.plots import pyplot, save_figure
 from vessel_model import Vessel
 from vessel_model.files import atomic_write_text
@@ -702,38 +703,3 @@ def handback_requirements(transients: dict) -> dict:
                                                               "in every closed-loop profile",
                                   "pass": not fails and worst is not None, "failing_profiles": fails}
     return req
-
-
-def plot_handback(logs: dict, courses: dict, results: dict, limits: dict, path) -> None:
-    """Heading relative to the path and cross-track error after the last hand-back, per profile."""
-    plt = pyplot()
-    fig, axs = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
-    band = limits["settle_band_m"]
-    for name, (log, _) in logs.items():
-        hb = results[name]["handback"]
-        if hb.get("handback", True) is None:
-            continue
-        t = log["t"]
-        k = t >= hb["t_handback_s"] - 1e-9
-        s = t[k] - hb["t_handback_s"]
-        lbl = (f"{name.replace('_', ' ')}: {hb['heading_excursion_deg']:.1f} deg, "
-               f"{hb['cross_track_overshoot_m']:.2f} m, settled "
-               + ("never" if hb["settling_time_s"] is None else f"{hb['settling_time_s']:.0f} s"))
-        dpsi = np.degrees(np.angle(np.exp(1j * (log["psi"][k] - courses[name][k]))))
-        axs[0].plot(s, dpsi, lw=1.3, label=lbl)
-        axs[1].plot(s, log["cross_track_m"][k], lw=1.3)
-    axs[1].axhspan(-band, band, color="tab:green", alpha=0.12, label=f"|e| < {band:g} m")
-    axs[1].axvline(limits["settling_time_s"], color="tab:red", lw=0.8, ls="--",
-                   label=f"settling bound {limits['settling_time_s']:g} s")
-    axs[0].set_ylabel("heading - path course [deg]")
-    axs[1].set_ylabel("cross-track e [m]")
-    axs[1].set_xlabel("time since the hand-back (start of the phase-out) [s]")
-    for ax in axs:
-        ax.grid(alpha=0.3)
-    axs[0].legend(fontsize=7)
-    axs[1].legend(fontsize=7)
-    axs[0].set_title(f"Hand-back at 1 kn: bounds {limits['heading_excursion_deg']:g} deg excursion, "
-                     f"{limits['cross_track_overshoot_m']:g} m overshoot", fontsize=10)
-    fig.tight_layout()
-    save_figure(fig, path)
-    plt.close(fig)

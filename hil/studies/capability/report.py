@@ -95,15 +95,15 @@ def plot_capability(path, rows, title: str, settings: dict) -> None:
         rings.append(top)
     ax.set_ylim(0, top * 1.02)
     ax.set_yticks(rings)
-    ax.set_rlabel_position(202.5)
-    ax.tick_params(axis="y", labelsize=7)
-    ax.yaxis.set_major_formatter(matplotlib.ticker.FuncFormatter(
-        lambda b, _: f"Bf {beaufort(b)}: {b:g}" if b in BEAUFORT_UPPER_M_S else f"{b:g} m/s"))
+    ax.set_yticklabels([])            # written by _ring_labels, each where no curve crosses its ring
     ax.set_axisbelow(True)
     ax.set_xticks(np.radians(np.arange(0, 360, 30)))
     ax.set_xticklabels(["0\nahead", "30", "60", "90\nstbd", "120", "150", "180\nastern", "210", "240",
                         "270\nport", "300", "330"], fontsize=8)
     styles = {1: "-", 3: "--"} if len(levels) > 1 else {levels[0]: "-"}
+    others = [("tab:orange", (0, (6, 2))), ("tab:green", (0, (2, 1.5))), ("tab:purple", (0, (6, 1.5, 1.5, 1.5))),
+              ("tab:brown", (0, (1, 1))), ("tab:pink", (0, (8, 2, 2, 2, 2, 2))), ("tab:olive", (0, (4, 4)))]
+    drawn = []                        # (theta, v) of every curve, for the ring labels
     for level in levels:
         worst = worst_failure(rows, level)
         conds = []
@@ -116,14 +116,19 @@ def plot_capability(path, rows, title: str, settings: dict) -> None:
             th = np.radians([r["direction_deg"] for r in sel] + [sel[0]["direction_deg"]])
             v = [r["max_wind_m_s"] for r in sel] + [sel[0]["max_wind_m_s"]]
             label = f"L{level} {cond.replace('_', ' ')}"
+            ls = styles.get(level, "-")
             if cond == "intact":
-                kw = dict(color="tab:blue", lw=2.4)
+                kw = dict(color="tab:blue", lw=2.4, ls=ls)
             elif cond == worst:
-                kw = dict(color="tab:red", lw=2.4)
+                kw = dict(color="tab:red", lw=2.4, ls=ls)
                 label += " (worst single failure)"
             else:
-                kw = dict(color="0.55", lw=1.0)
-            ax.plot(th, v, styles.get(level, "-"), label=label, zorder=3, **kw)
+                # every other failure its own colour and dash pattern (Level 3 thinner)
+                colour, dash = others[conds.index(cond) % len(others)]
+                kw = dict(color=colour, lw=1.5 if level == levels[0] else 1.1, ls=dash)
+            ax.plot(th, v, label=label, zorder=3, **kw)
+            drawn.append((np.asarray(th), np.asarray(v, dtype=float)))
+    _ring_labels(ax, rings, drawn, top)
     util = settings.get("utilisation")
     sub = [f"current {settings.get('current_m_s', 0):g} m/s co-linear"]
     if util is not None:
@@ -136,6 +141,54 @@ def plot_capability(path, rows, title: str, settings: dict) -> None:
     with atomic_path(path, suffix=".png") as tmp:
         fig.savefig(tmp, dpi=110)
     plt.close(fig)
+
+
+def _ring_labels(ax, rings, curves, top) -> None:
+    """Label each ring ("Bf n: v m/s") where its box is furthest from every curve and every other label.
+
+    Candidates every 7.5 deg along the ring; each label's box (its text's size, in plot radii) is
+    scored by the distance from the curves (sampled densely, in the plot's x-y plane) and must not
+    touch a label already written.
+    """
+    fig = ax.figure
+    pos = ax.get_position()
+    radius_px = 0.5 * min(pos.width * fig.get_figwidth(), pos.height * fig.get_figheight()) * fig.dpi
+    per_px = top * 1.02 / radius_px                     # plot radii per pixel
+    size = 6.5 * fig.dpi / 72.0                          # font size in pixels
+    pts = []
+    for th, v in curves:
+        th_d = np.concatenate([np.linspace(th[k], th[k + 1], 12, endpoint=False) for k in range(len(th) - 1)])
+        v_d = np.concatenate([np.linspace(v[k], v[k + 1], 12, endpoint=False) for k in range(len(v) - 1)])
+        pts.append(np.column_stack([v_d * np.sin(th_d), v_d * np.cos(th_d)]))
+    pts = np.vstack(pts) if pts else np.zeros((0, 2))
+    cand = np.radians(np.arange(0.0, 360.0, 7.5))
+    boxes = []                                            # (x0, y0, x1, y1) of the labels written
+    for b in rings:
+        if b < 0.1 * top:
+            continue                  # the innermost rings: no room for a label
+        text = f"Bf {beaufort(b)}: {b:g} m/s" if b in BEAUFORT_UPPER_M_S else f"{b:g} m/s"
+        hw, hh = (0.56 * size * len(text) / 2 + 4) * per_px, (0.75 * size + 3) * per_px
+        best, best_score = None, -np.inf
+        for a in cand:
+            x, y = b * np.sin(a), b * np.cos(a)
+            box = (x - hw, y - hh, x + hw, y + hh)
+            if any(not (box[2] < o[0] or box[0] > o[2] or box[3] < o[1] or box[1] > o[3]) for o in boxes):
+                continue
+            if len(pts):
+                dx = np.maximum(np.maximum(box[0] - pts[:, 0], pts[:, 0] - box[2]), 0.0)
+                dy = np.maximum(np.maximum(box[1] - pts[:, 1], pts[:, 1] - box[3]), 0.0)
+                clear = float(np.min(np.hypot(dx, dy)))
+            else:
+                clear = top
+            score = min(clear, 0.06 * top) + 0.001 * top * (math.cos(a) < 0)
+            if score > best_score:
+                best, best_score = (a, box), score
+        if best is None:
+            continue                  # no free place on this ring: the ring stays unlabelled
+        a, box = best
+        boxes.append(box)
+        ax.text(a, b, text, fontsize=6.5, ha="center", va="center", zorder=6, color="0.25",
+                bbox=dict(boxstyle="round,pad=0.15", fc="white", ec="none", alpha=0.85))
 
 
 def write_outputs(out_dir, rows, meta: dict, plot: bool = True, title: str = "DP capability") -> None:
