@@ -15,14 +15,23 @@ supervisor rendering and segmenting the synthetic camera, the ground-truth
     single shot on the dynamics-aware candidates (``candidates.model: dynamics``);
 ``replan``
     dynamics-aware, turn-to-look primitives (-60, -30, +30, +60 deg) and the
-    receding-horizon re-decision (``replan_period_s``, ``replan_margin``).
+    receding-horizon re-decision (``replan_period_s``, ``replan_margin``);
+``replan_bev``
+    the receding-horizon re-decision in ``perception.mode: bev``: candidates
+    all around the vessel gated on the BEV (:mod:`hil.supervisor.bev_mode`),
+    no turn primitives (nothing to turn to look at).
+
+Every method runs with the runtime shield on (:mod:`hil.supervisor.shield`).
 
 The scene is an open basin (the demo harbour with its piers, moored boats
 and buoys removed; quays 100 m to each side) with a burning boat at the
 fire, so the camera, the water segmentation and the candidate gate see a
 real obstacle there. Metrics per method ``M``: ``relief_{10,30,60}_M``
 (d(t_alert + H) - d(t_alert) of the true track, [m]), ``min_distance_M``,
-``choice_M``, ``replaced_M`` (re-decisions that replaced the order) and, for
+``choice_M``, ``replaced_M`` (re-decisions that replaced the order), the
+contact figures of the run (``min_clearance_M`` [m] with ``min_clearance_object_M``,
+``contacts_M``, ``groundings_M``, ``time_in_contact_M`` [s]; :mod:`hil.loop.contacts`), the runtime
+shield's stops ``shield_stops_M`` and, for
 ``dynamics``, ``prediction_rms_m``: the predicted track of the chosen
 candidate against the closed loop over its execution (60 s from the alert).
 
@@ -45,6 +54,8 @@ Campaign runner (``runner: hil.fallback.study:run_case``); a case file
     replan_horizon_s: 60.0       # the oracle's horizon in 'replan' (single shot: 30 s, the paper's)
     segmentation: classical      # or ground_truth
     horizon_s: 60.0
+    selector: oracle             # the offline selector of straight / replan / replan_bev (any of
+                                 # lookout.selector.offline; the selector-safety run of docs/safety.md)
 """
 from __future__ import annotations
 
@@ -60,19 +71,21 @@ from hil.hmi import Arbiter
 from hil.loop import HmiClosedLoop
 from hil.loop.scenario import Scenario
 from hil.supervisor import Supervisor, SupervisorConfig
+from hil.supervisor.bev_mode import PerceptionConfig
 from hil.supervisor.predict import TrackPredictor
 from lookout.camera import world_to_body
 from lookout.risk import maneuver_positions
 from lookout.scenes import scene_from_dict
+from lookout.selector.offline import OFFLINE_SELECTORS
 from vessel_model import KNOT
 from vessel_model.config import ConfigError, as_float, load_yaml, reject_unknown
 
-__all__ = ["run_case", "check_case", "METHODS", "study_scene", "relief_possible", "CASE_KEYS"]
+__all__ = ["run_case", "check_case", "METHODS", "study_scene", "basin_dict", "relief_possible", "CASE_KEYS"]
 
-METHODS = ("straight", "dynamics", "replan")
+METHODS = ("straight", "dynamics", "replan", "replan_bev")
 CASE_KEYS = ("name", "description", "hazard_bearing_deg", "hazard_distance_m", "initial_speed_kn", "latency_s",
              "methods", "replan_period_s", "replan_margin", "segmentation", "horizon_s", "turn_primitives_deg",
-             "replan_horizon_s", "dynamics_selector")
+             "replan_horizon_s", "dynamics_selector", "selector")
 #: Pose of the vessel at the alert in the study basin [N, E, psi].
 ALERT_POSE = (100.0, 0.0, 0.0)
 RUN_IN_S = 10.0
@@ -102,6 +115,9 @@ def _parse(sc: dict, source: str = "<case>") -> dict:
     if not isinstance(methods, (list, tuple)) or not methods or any(m not in METHODS for m in methods):
         raise ConfigError(source, "methods", f"expected a non-empty list of {list(METHODS)}, got {methods!r}")
     out["methods"] = tuple(methods)
+    out["selector"] = sc.get("selector", "oracle")
+    if out["selector"] not in OFFLINE_SELECTORS:
+        raise ConfigError(source, "selector", f"expected one of {list(OFFLINE_SELECTORS)}, got {out['selector']!r}")
     if out["dynamics_selector"] not in ("oracle", "oracle-safe"):
         raise ConfigError(source, "dynamics_selector", f"expected 'oracle' or 'oracle-safe', got {out['dynamics_selector']!r}")
     if out["segmentation"] not in ("classical", "ground_truth"):
@@ -122,6 +138,11 @@ def _basin_dict() -> dict:
     d["quays"] = d["quays"][:3]  # the west, east and north quay faces (E = -100, E = 100, N = 300)
     d["piers"], d["boats"], d["buoys"] = [], [], []
     return d
+
+
+def basin_dict() -> dict:
+    """The study basin as a scene mapping (a fresh copy: the caller may add objects)."""
+    return copy.deepcopy(_basin_dict())
 
 
 def study_scene(hazard_n):
@@ -176,16 +197,19 @@ def _run_method(method: str, p: dict, scene, hazard_n) -> dict:
         "initial": {"north_m": start, "east_m": e0, "heading_deg": math.degrees(psi0), "u_m_s": u0},
         "control": {"mode": "path", "waypoints": [[start, e0], [start + 400.0, e0]], "speed_kn": p["speed_kn"]}},
         source="fire study")
-    cand = {} if method == "straight" else {"model": "dynamics"}
+    replan = method in ("replan", "replan_bev")
+    cand = {} if method in ("straight", "replan_bev") else {"model": "dynamics"}
     if method == "replan":
         cand["turn_primitives_deg"] = p["turn_primitives_deg"]
     cfg = SupervisorConfig(latency_s=p["latency_s"], segmentation=p["segmentation"],
-                           replan_period_s=p["replan_period_s"] if method == "replan" else None,
+                           replan_period_s=p["replan_period_s"] if replan else None,
                            replan_margin=p["replan_margin"],
-                           oracle_horizon_s=p["replan_horizon_s"] if method == "replan" else 30.0)
+                           oracle_horizon_s=p["replan_horizon_s"] if replan else 30.0)
     params = scen.params()
-    sel = p["dynamics_selector"] if method == "dynamics" else "oracle"
-    sup = Supervisor(scene, scen.path, selector_name=sel, config=cfg, params=params, candidate_params=cand)
+    sel = p["dynamics_selector"] if method == "dynamics" else p["selector"]
+    perception = PerceptionConfig(mode="bev" if method == "replan_bev" else "camera")
+    sup = Supervisor(scene, scen.path, selector_name=sel, config=cfg, params=params, candidate_params=cand,
+                     perception=perception)
     loop = HmiClosedLoop(scen, Arbiter(None, params), supervisor=sup,
                          alert=lambda t, x=None: t >= RUN_IN_S - 1e-9, params=params)
     loop.run(progress=False)
@@ -198,9 +222,16 @@ def _run_method(method: str, p: dict, scene, hazard_n) -> dict:
     ev = sup.events
     out = {f"relief_{int(h)}": rel[h] for h in HORIZONS}
     out["min_distance"] = float(d[k0:].min())
+    cs = loop.contact_summary()         # the hull against the basin's quays and the burning boat, every step
+    out["min_clearance"] = cs.get("min_clearance_m")
+    out["min_clearance_object"] = cs.get("min_clearance_object")
+    out["contacts"] = cs.get("contacts", 0)
+    out["groundings"] = cs.get("groundings", 0)
+    out["time_in_contact"] = cs.get("time_in_contact_s", 0.0)
     dec = sup.perception.decision if sup.perception is not None else None
     out["choice"] = None if dec is None else int(dec.choice_id)
     out["replaced"] = sum(1 for e in ev if e["event"] == "fallback_replaced")
+    out["shield_stops"] = sum(1 for e in ev if e["event"] == "shield_stop")
     out["frames"] = len(sup.frames)
     out["perception_failed"] = sum(1 for e in ev if e["event"] == "perception_failed")
     if method == "dynamics" and sup.perception is not None and dec is not None:
@@ -227,7 +258,7 @@ def run_case(scenario: dict, case_dir=None, keep_logs: bool = False, **options) 
     possible, best = relief_possible(b, p["distance_m"], p["speed_kn"] * KNOT, p["latency_s"],
                                      horizon_s=p["horizon_s"], replan_period_s=p["replan_period_s"],
                                      turn_primitives_deg=p["turn_primitives_deg"])
-    out = {"hazard_bearing_deg": p["bearing_deg"], "hazard_distance_m": p["distance_m"],
+    out = {"selector": p["selector"], "hazard_bearing_deg": p["bearing_deg"], "hazard_distance_m": p["distance_m"],
            "initial_speed_kn": p["speed_kn"], "latency_s": p["latency_s"],
            "relief_possible_60": bool(possible), "relief_bound_60": best}
     for m in p["methods"]:
