@@ -51,6 +51,7 @@ from hil.loop.hmi_setup import (
                                 make_alert,
                                 make_operator,
                                 make_selector,
+                                make_supervisor,
 )
 from hil.loop.log import Log, summarize, write_results
 from hil.loop.scenario import Scenario
@@ -58,4 +59,4 @@ from hil.loop.scenario import Scenario
 __all__ = ["ClosedLoop", "ClosedLoopError", "HmiClosedLoop", "MODE_CODES", "ORDER_CODES", "HMI_COLUMNS",
            "CSV_RENAME", "Scenario", "Log", "summarize", "write_results", "DEMO_KEYS", "AlertConfig",
            "MonitorAlert", "SelectorConfig", "RocConfig", "DemoSetup", "load_demo", "make_alert", "make_operator",
-           "make_selector", "check_decision_in_run", "ContactWatch", "CONTACT_KEYS", "contact_watch"]
+           "make_selector", "make_supervisor", "check_decision_in_run", "ContactWatch", "CONTACT_KEYS", "contact_watch"]

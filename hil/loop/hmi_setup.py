@@ -40,7 +40,7 @@ from hil.hmi import (
     UdpJoystick,
 )
 from hil.loop.scenario import Scenario
-from hil.supervisor import SupervisorConfig
+from hil.supervisor import Supervisor, SupervisorConfig
 from hil.supervisor.bev_mode import PerceptionConfig, perception_config
 from lookout.anomaly import (
     NOMINAL_CAPTIONS,
@@ -66,7 +66,7 @@ from vessel_model.config import (
 from vessel_model.limits import MAX_DEADLINE_S, MAX_VOTES
 
 __all__ = ["DEMO_KEYS", "AlertConfig", "MonitorAlert", "SelectorConfig", "RocConfig", "DemoSetup", "load_demo",
-           "make_alert", "make_operator", "make_selector", "check_decision_in_run"]
+           "make_alert", "make_operator", "make_selector", "make_supervisor", "check_decision_in_run"]
 
 DEMO_KEYS = ("scene", "alert", "selector", "supervisor", "blend", "operator", "roc", "candidates", "perception")
 
@@ -395,6 +395,15 @@ def make_selector(cfg: SelectorConfig, perception: PerceptionConfig | None = Non
     except ValueError as exc:
         raise ConfigError("selector", "name", str(exc)) from None
 
+
+
+def make_supervisor(setup: DemoSetup, selector, params, voyage=None) -> Supervisor:
+    """The demo's supervisor for ``setup`` (one construction for ``demo``, the live ROC and the studies):
+    the scene, the voyage plan (default the scenario's), the selector from :func:`make_selector`, the
+    supervisor, candidate and perception sections and the scenario's seed."""
+    return Supervisor(setup.scene, setup.scenario.path if voyage is None else voyage, selector=selector,
+                      selector_name=setup.selector.name, config=setup.supervisor, params=params,
+                      candidate_params=setup.candidates, perception=setup.perception, seed=setup.scenario.seed)
 
 
 def check_decision_in_run(setup: DemoSetup) -> None:

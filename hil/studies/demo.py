@@ -26,9 +26,10 @@ from hil.loop.hmi_setup import (
     make_alert,
     make_operator,
     make_selector,
+    make_supervisor,
 )
 from hil.loop.log import summarize
-from hil.supervisor import Order, Supervisor
+from hil.supervisor import Order
 from hil.views import roc_view
 from lookout.evaluation.risk_relief import relief_curve
 from lookout.evaluation.dataset import write_png
@@ -99,9 +100,7 @@ def run_demo(setup: DemoSetup, out_dir, progress: bool = True, frames: bool = Tr
     selector = make_selector(setup.selector, setup.perception)
     voyage = setup.scenario.path
     plan_before = np.array(voyage.waypoints, dtype=float).tolist()
-    supervisor = Supervisor(setup.scene, voyage, selector=selector, selector_name=setup.selector.name,
-                            config=setup.supervisor, params=params, candidate_params=setup.candidates,
-                            perception=setup.perception, seed=setup.scenario.seed)
+    supervisor = make_supervisor(setup, selector, params, voyage)
     alert = make_alert(setup)
     loop = HmiClosedLoop(setup.scenario, arbiter, operator=operator, supervisor=supervisor, alert=alert,
                          params=params)

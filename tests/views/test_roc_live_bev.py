@@ -90,12 +90,10 @@ def test_a_live_session_in_bev_mode_sends_bev_frames_from_its_camera_thread():
     from hil.views.roc_live.camera import CameraStreamer
     from hil.views.roc_live.session import LiveSession
 
-    setup = load_demo(ROOT / "scenarios" / "demo_harbour.yaml")
+    setup = load_demo(ROOT / "scenarios" / "demo_harbour_dynamics.yaml")     # shipped in perception.mode bev
     session = LiveSession(setup, speed=10.0, scripted_alert=False)
     sup = session.supervisor
-    if not getattr(sup, "bev_mode", False):
-        # this supervisor has no bev perception mode: give it the attributes bev mode exposes
-        sup.bev_mode, sup.bev, sup.hull = True, _fused_bev(setup.scene), HULL
+    assert sup.bev_mode
     frames = []
     camera = CameraStreamer(session, fps=5.0)
     camera.sink = types.SimpleNamespace(frame=lambda header, payload: frames.append((header, payload)))

@@ -10,7 +10,7 @@ from __future__ import annotations
 # the loop layer (the HMI closed loop, the demo scenario sections and their factories, the log)
 from hil.loop import (CSV_RENAME, MODE_CODES, ORDER_CODES, ClosedLoopError, DemoSetup, HmiClosedLoop,
                       SelectorConfig, check_decision_in_run, load_demo, make_alert, make_operator, make_selector,
-                      summarize)
+                      make_supervisor, summarize)
 # the shipped example files (a scenario name or a path)
 from hil.examples import input_file, resolve
 # the supervisor and HMI layers
@@ -20,6 +20,6 @@ from hil.hmi import Arbiter, GateStatus, JoystickSample, Mode, NullInput
 from hil.views import roc_view
 
 __all__ = ["CSV_RENAME", "MODE_CODES", "ORDER_CODES", "DemoSetup", "HmiClosedLoop", "SelectorConfig",
-           "check_decision_in_run", "load_demo", "make_alert", "make_operator", "make_selector", "ClosedLoopError",
+           "check_decision_in_run", "load_demo", "make_alert", "make_operator", "make_selector", "make_supervisor", "ClosedLoopError",
            "summarize", "input_file", "resolve", "Order", "Supervisor", "Arbiter", "GateStatus", "JoystickSample",
            "Mode", "NullInput", "roc_view"]

@@ -245,12 +245,10 @@ class LiveSession:
         self.scripted = ad.make_operator(setup.operator, self.arbiter.full_scale) if scripted_operator else None
         operator = self.joystick if self.scripted is None else _WithScripted(
             self.joystick, self.scripted, setup.blend.joystick_timeout_s)
-        self.selector = ad.make_selector(setup.selector)
+        self.selector = ad.make_selector(setup.selector, setup.perception)
         self.voyage = setup.scenario.path
         self.plan_before = np.array(self.voyage.waypoints, dtype=float).tolist()
-        self.supervisor = ad.Supervisor(setup.scene, self.voyage, selector=self.selector,
-                                        selector_name=setup.selector.name, config=setup.supervisor,
-                                        params=self.params, candidate_params=setup.candidates)
+        self.supervisor = ad.make_supervisor(setup, self.selector, self.params, self.voyage)
         self.alert = AlertSwitch(ad.make_alert(setup) if scripted_alert else None)
         self.loop = ad.HmiClosedLoop(setup.scenario, self.arbiter, operator=operator, supervisor=self.supervisor,
                                      alert=self.alert, params=self.params)
