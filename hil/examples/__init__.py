@@ -44,6 +44,7 @@ KINDS = {
     "scene": ("scenes", "render-scene NAME, make-dataset (all of them)"),
     "campaign": ("campaigns", "campaign NAME"),
     "camera": ("cameras", "candidates IMAGE --camera NAME"),
+    "study": ("tuning", "tune study NAME"),
 }
 
 #: Suffixes of example files.

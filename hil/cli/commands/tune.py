@@ -1,8 +1,16 @@
-"""``semantic-lookout tune dp``: linear analysis of the DP loop (margins, bandwidth, steps).
+"""``semantic-lookout tune dp | study``: DP loop analysis, and tuning studies on closed-loop condition sets.
 
 ::
 
     semantic-lookout tune dp [--bandwidth RAD_S] [--damping ZETA] --out DIR
+    semantic-lookout tune study STUDY.yaml --out DIR [--trials N] [--workers N | --scheduler ADDRESS]
+                                [--resume | --fresh]
+
+``tune study`` (docs/tuning.md): Optuna (TPE / CMA-ES / NSGA-II) over the
+parameters of STUDY.yaml, every trial's condition set run as campaign cases
+on a Dask cluster; writes trials.csv, best.yaml, report.md and the plots.
+
+``tune dp``:
 
 The hull is linearised about rest with CasADi, each body axis is closed with
 the DP controller's PID gains (derived from M and D_L for the requested
@@ -15,7 +23,12 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import os
 import sys
+from pathlib import Path
+
+from hil.cli import UsageError
+from hil.examples import input_file
 
 
 def register(subparsers) -> None:
@@ -33,6 +46,29 @@ def register(subparsers) -> None:
                    help="relative damping of every axis, 0.5..1.5 (default: the shipped design, 1.0)")
     d.add_argument("--out", required=True, metavar="DIR", help="output directory")
     d.set_defaults(func=run_dp)
+    st = sub.add_parser(
+        "study", help="optimise scenario settings (DP gains, LOS lookahead, allocation weights) over a condition "
+                      "set with Optuna on Dask",
+        description=("Tune the parameters named in STUDY.yaml (dotted scenario keys with bounds) against "
+                     "objectives and constraints aggregated over a condition set (base scenarios x sampled "
+                     "wind, current, seeds, lost thruster). Writes DIR/trials.csv, DIR/best.yaml, "
+                     "DIR/report.md (best vs shipped on held-out conditions), DIR/convergence.png, "
+                     "DIR/pareto.png (several objectives), DIR/importances.{json,png}. See docs/tuning.md."))
+    st.add_argument("study", metavar="STUDY", type=input_file("study"),
+                    help="study file, or the name of a shipped one (dp_gusts, allocation_weights)")
+    st.add_argument("--out", required=True, type=Path, metavar="DIR", help="output folder (holds the study)")
+    st.add_argument("--trials", type=int, default=None, metavar="N",
+                    help="total finished trials the study should hold (default: the file's trials)")
+    st.add_argument("--workers", type=int, default=None, metavar="N",
+                    help="worker processes of the local Dask cluster (default: the CPU count); 1 runs the cases "
+                         "in this process")
+    st.add_argument("--scheduler", default=None, metavar="ADDRESS", help="a running Dask scheduler")
+    g = st.add_mutually_exclusive_group()
+    g.add_argument("--resume", action="store_true", help="continue the study stored in DIR")
+    g.add_argument("--fresh", action="store_true", help="remove the study in DIR and start over")
+    st.add_argument("--no-held-out", action="store_true", help="skip the held-out comparison")
+    st.add_argument("--quiet", action="store_true", help="no progress bar")
+    st.set_defaults(func=run_study)
     p.set_defaults(func=lambda args: (p.print_help(), 2)[1])
 
 
@@ -128,3 +164,40 @@ def _plots(out, loops, np):
     ax.legend(fontsize=8)
     fig.tight_layout()
     save(fig, "dp_step.png")
+
+
+def run_study(args) -> int:
+    from hil.studies.tuning import StudyError, load_study
+    from hil.studies.tuning import run_study as run
+    from vessel_model.files import check_output_dir
+
+    if args.trials is not None and args.trials < 1:
+        raise UsageError(f"--trials: expected an integer >= 1, got {args.trials}")
+    if args.workers is not None and args.workers < 1:
+        raise UsageError(f"--workers: expected an integer >= 1, got {args.workers}")
+    if args.scheduler is not None and args.workers is not None:
+        raise UsageError("--workers: only for the local cluster; with --scheduler the cluster has its own workers")
+    check_output_dir(args.out)
+    spec = load_study(args.study)
+    workers = args.workers or (os.cpu_count() or 1)
+    try:
+        res = run(spec, args.out, trials=args.trials, workers=workers, scheduler=args.scheduler, resume=args.resume,
+                  fresh=args.fresh, progress=not args.quiet, held_out=not args.no_held_out)
+    except StudyError as exc:
+        raise UsageError(str(exc)) from None
+    c = res.counts
+    line = (f"study {spec.name}: {c['complete'] + c['failed']} trials ({c['complete']} complete, {c['failed']} "
+            f"failed, {c['feasible']} feasible; {res.ran} run now)")
+    if res.best is None:
+        closest = res.closest
+        why = "no trial completed" if closest is None else (
+            f"closest: trial {closest.number} (" + ", ".join(
+                f"{con.label}: {v:.4g}" for con, v in zip(spec.constraints, closest.user_attrs.get("constraints", [])))
+            + ")")
+        print(f"semantic-lookout tune study: {spec.source}: no trial meets the constraints; {why}; see "
+              f"{args.out / 'report.md'}", file=sys.stderr)
+        return 2
+    vals = ", ".join(f"{o.label} {v:.4g}" for o, v in zip(spec.objectives, res.best.values))
+    print(f"{line}; best trial {res.best.number}: {vals} -> {args.out / 'best.yaml'}, {args.out / 'report.md'}",
+          file=sys.stderr)
+    return 0

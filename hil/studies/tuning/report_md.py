@@ -1,0 +1,115 @@
+"""``report.md`` of a study: settings, the best trial, best vs shipped on the held-out set, importances."""
+from __future__ import annotations
+
+import math
+
+from hil.studies.tuning.evaluation import Evaluation
+
+__all__ = ["report_md"]
+
+
+def _f(v, digits: int = 4) -> str:
+    if v is None:
+        return "-"
+    if isinstance(v, bool):
+        return "yes" if v else "no"
+    if isinstance(v, float):
+        if not math.isfinite(v):
+            return "-"
+        return f"{v:.{digits}g}"
+    return str(v)
+
+
+def _change(new, old) -> str:
+    if new is None or old is None or not old:
+        return "-"
+    return f"{100.0 * (new - old) / abs(old):+.1f} %"
+
+
+def _table(spec, best, shipped) -> list:
+    lines = ["| figure | shipped | tuned | change |", "|---|---|---|---|"]
+    for i, o in enumerate(spec.objectives):
+        a = shipped.objectives[i] if shipped.objectives else None
+        b = best.objectives[i] if best.objectives else None
+        lines.append(f"| objective: {o.label} ({o.direction}) | {_f(a)} | {_f(b)} | {_change(b, a)} |")
+    for i, c in enumerate(spec.constraints):
+        a = shipped.constraints[i] if shipped.constraints else None
+        b = best.constraints[i] if best.constraints else None
+        ok = "" if not best.violations else (" (met)" if best.violations[i] <= 0 else " (**violated**)")
+        lines.append(f"| constraint: {c.label}{ok} | {_f(a)} | {_f(b)} | {_change(b, a)} |")
+    return lines
+
+
+def report_md(spec, res, imps: dict) -> str:
+    """The Markdown report of :class:`hil.studies.tuning.report.StudyResult` ``res``."""
+    info = res.info
+    L = [f"# Tuning study `{spec.name}`", ""]
+    if spec.description:
+        L += [spec.description.strip(), ""]
+    c = res.counts
+    L += [f"- study file: `{spec.source}`; runner `{spec.runner}` {spec.options or ''}",
+          f"- sampler: {spec.sampler_name} (seed {spec.seed}); trials: {c['complete'] + c['failed']} "
+          f"({c['complete']} complete, {c['failed']} failed, {c['feasible']} feasible); this run: {res.ran}",
+          f"- condition set: {len(res.shipped.cases) if res.shipped else '?'} cases "
+          f"({len(spec.bases)} base scenario(s) x {spec.conditions.get('sampling', 'grid')} sample of "
+          f"{', '.join(spec.conditions.get('vary') or {})}, seed {spec.conditions.get('seed', 0)}); held-out set: "
+          f"seed {spec.held_out.get('seed')}",
+          f"- executor: {info.get('scheduler')} ({info.get('workers')} worker(s))", "",
+          "## Parameters", "", "| key | range | shipped | best |", "|---|---|---|---|"]
+    defaults = spec.defaults()
+    for p in spec.parameters:
+        b = res.best.params.get(p.key) if res.best is not None else None
+        L.append(f"| `{p.key}` | {p.describe()} | {_f(defaults.get(p.key))} | {_f(b)} |")
+    L.append("")
+    if res.best is None:
+        L += ["## No trial meets the constraints", ""]
+        if res.closest is not None:
+            t = res.closest
+            viol = t.user_attrs.get("violations", [])
+            vals = t.user_attrs.get("constraints", [])
+            L.append(f"Closest: trial {t.number} ({', '.join(f'{k}={_f(v)}' for k, v in t.params.items())}):")
+            L.append("")
+            for con, v, x in zip(spec.constraints, vals, viol):
+                L.append(f"- {con.label}: {_f(v)} ({'met' if x <= 0 else f'misses by {_f(x)}'})")
+        else:
+            L.append("No trial completed.")
+        L.append("")
+    else:
+        t = res.best
+        L += ["## Best trial", "",
+              f"Trial {t.number}: " + ", ".join(f"{o.label} = {_f(v)}" for o, v in zip(spec.objectives, t.values)),
+              "", "`best.yaml` holds its parameters as an override file:", "",
+              "```", "semantic-lookout simulate SCENARIO --override best.yaml --out DIR", "```", ""]
+        if res.shipped is not None and res.shipped.objectives:
+            bt = Evaluation(values=dict(t.params), objectives=list(t.values),
+                            constraints=t.user_attrs.get("constraints"), violations=t.user_attrs.get("violations"))
+            L += ["On the condition set the optimiser saw:", "", *_table(spec, bt, res.shipped), ""]
+        ho = res.held_out
+        if ho:
+            b, s = ho["best"], ho["shipped"]
+            L += ["## Held-out conditions (never seen by the optimiser)", ""]
+            if b.ok and s.ok:
+                L += [f"{len(b.cases)} cases (seed {spec.held_out.get('seed')}):", "", *_table(spec, b, s), "",
+                      "Per case:", "", "| case | conditions | " + " | ".join(
+                          f"{m} shipped / tuned" for m in dict.fromkeys([o.metric for o in spec.objectives])) + " |",
+                      "|---|---|" + "---|" * len(dict.fromkeys([o.metric for o in spec.objectives]))]
+                for cb, cs in zip(b.cases, s.cases):
+                    cond = ", ".join(f"{k}={_f(v, 3)}" for k, v in cb["conditions"].items())
+                    L.append(f"| {cb['label']} | {cond} | " + " | ".join(
+                        f"{_f(cs['metrics'][m])} / {_f(cb['metrics'][m])}"
+                        for m in dict.fromkeys([o.metric for o in spec.objectives])) + " |")
+                L.append("")
+            else:
+                L += [f"Held-out evaluation failed: best: {b.error or 'ok'}; shipped: {s.error or 'ok'}", ""]
+    if imps:
+        L += ["## Parameter importances (PED-ANOVA)", ""]
+        for label, imp in imps.items():
+            if "error" in imp:
+                L.append(f"- {label}: not available ({imp['error']})")
+                continue
+            L.append(f"- {label}: " + ", ".join(f"`{k}` {v:.2f}" for k, v in imp.items()))
+        L.append("")
+    L += ["## Files", "", "`trials.csv` (every trial, per-case metrics), `best.yaml`, `best/<base>.yaml`, "
+          "`convergence.png`" + (", `pareto.png`" if len(spec.objectives) > 1 else "")
+          + ", `importances.json`/`.png`, `held_out.json`, `shipped.json`, `study.journal` (Optuna; `--resume`)."]
+    return "\n".join(L) + "\n"

@@ -1,0 +1,58 @@
+"""The tuning runner: one condition of a study as a campaign case (``runner: tuning``).
+
+The case's scenario is an ordinary closed-loop scenario plus the optional
+``tuning`` section of :mod:`hil.studies.simulate` (a lost thruster, allocator
+weights); the runner returns the summary of ``simulate`` plus
+:func:`hil.studies.simulate.extra_metrics` (p95 errors, power, azimuth
+travel). Option ``engine``: ``python`` (default) or ``native`` (the compiled
+loop of :mod:`hil.fmi.native_loop`).
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+from hil.loop.log import SUMMARY_KEYS
+from hil.loop.scenario import Scenario
+from hil.studies.simulate import ENGINES, EXTRA_METRICS, check_setup, simulate, split_setup
+from vessel_model.config import ConfigError
+
+__all__ = ["run_case", "check_run_case", "METRICS", "RUNNER"]
+
+RUNNER = "tuning"
+#: Every metric the runner returns (numbers; DP-only ones are None on path scenarios and the reverse).
+METRICS = tuple(dict.fromkeys(
+    [k for k in SUMMARY_KEYS if k not in ("scenario", "complete", "real_time_factor")]
+    + ["dp_position_error_max_m", "path_deviation_rms_m", "path_deviation_max_m", "cross_track_max_m",
+       "path_finished_at_s", "allocation_infeasible_steps", "allocation_infeasible_transit_steps",
+       "allocation_infeasible_dp_steps", "allocation_infeasible_at_limit_steps", "allocation_shortfall_max",
+       "allocation_failures", *EXTRA_METRICS]))
+
+
+def _load(scenario: dict, source: str, engine: str):
+    if engine not in ENGINES:
+        raise ConfigError(source, "options.engine", f"expected one of {list(ENGINES)}, got {engine!r}")
+    data, setup = split_setup(scenario, source)
+    sc = Scenario.from_dict(data, source=source)
+    check_setup(setup, sc, source)
+    if engine == "native":
+        # deferred: the native loop's checks import its C build helpers
+        from hil.fmi.native_loop import check_native
+
+        check_native(sc, setup, source)
+    return sc, setup
+
+
+def check_run_case(scenario: dict, source: str, engine: str = "python") -> None:
+    """Validator: the scenario loader, the ``tuning`` section, and the engine's own limits."""
+    _load(scenario, source, engine)
+
+
+def run_case(scenario: dict, case_dir: Path | None, keep_logs: bool, engine: str = "python") -> dict:
+    """``simulate`` of one condition with the extra metrics (``log.csv`` with ``keep_logs``)."""
+    sc, setup = _load(scenario, "scenario.yaml", engine)
+    return simulate(sc, case_dir if keep_logs else None, plots=False, progress=False, engine=engine,
+                    setup=setup, extra=True)
+
+
+run_case.campaign_options = ("engine",)
+run_case.campaign_metrics = METRICS
