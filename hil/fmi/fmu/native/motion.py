@@ -57,7 +57,7 @@ from hil.loop.closed_loop import ClosedLoop
 from vessel_model.compiled import CompileError, daqp_files
 from vessel_model.dynamics import hull_derivatives, thruster_wrench
 
-__all__ = ["build_native_control", "CONTROL_SOURCE"]
+__all__ = ["build_native_control", "CONTROL_SOURCE", "params_header", "generate_control_code"]
 
 CONTROL_SOURCE = Path(__file__).with_name("motion_fmu2.c")
 
@@ -101,6 +101,11 @@ def _generate_casadi(loop, folder: Path) -> None:
     cg.add(steady)
     cg.add(wrench)
     cg.generate(str(folder) + os.sep)
+
+
+#: ``mc_alloc.c``/``.h`` of a loop (the allocator's compiled step, the steady surge force, the wrench), for
+#: builds that compile ``motion_fmu2.c`` into something other than the FMU (:mod:`hil.fmi.native_loop`).
+generate_control_code = _generate_casadi
 
 
 def _vr_name(base: str) -> str:

@@ -1,0 +1,396 @@
+"""The compiled closed loop: the native Vessel and MotionControl C code in one library, one call per run.
+
+``simulate --engine native`` (and the campaign's and tuning runner's
+``engine: native``) run a scenario here instead of in
+:class:`hil.loop.closed_loop.ClosedLoop`. Nothing is written twice: the
+library is compiled from
+
+- ``vessel_fmu2.c`` + ``vessel_casadi.c`` (the sources of the native
+  ``Vessel.fmu`` that :func:`hil.fmi.fmu.native.build_native_vessel`
+  builds, its generated plant step included), with the FMI functions
+  prefixed ``nlv_``;
+- ``motion_fmu2.c`` + ``mc_alloc.c`` + DAQP (the native ``MotionControl.fmu``:
+  sensors, filter, LOS, DP, allocation) with the scenario's ``mc_params.h``
+  from :func:`hil.fmi.fmu.native.motion.params_header`, prefixed ``nlmc_``;
+  the sensor-noise seed is a run-time value;
+- ``nl_loop.c`` (this package): the loop of ClosedLoop's step order over
+  both, without an FMI host, the log rows written straight into the
+  :class:`hil.loop.log.Log`.
+
+The run is driven through cffi (ABI mode). The objects are cached on disk
+(:func:`vessel_model.compiled.cache_dir` ``/native-loop``) by what they are
+compiled from: the vessel per vessel parameters and plant sub-steps, the
+allocation step per allocator configuration, MotionControl per
+``mc_params.h`` (gains, sensors, start order), so a tuning trial compiles
+one small object and links; the summary comes from the same
+:func:`hil.loop.log.summarize` as the Python loop.
+
+Limits (:func:`check_native`, a ConfigError naming the key): no ``wind``
+section (the native MotionControl has no wind inputs yet), no lost
+thruster, the native MotionControl's own build limits (waypoint count, the
+filter's start).
+"""
+from __future__ import annotations
+
+import hashlib
+import os
+import pickle
+import re
+import shutil
+import subprocess
+import tempfile
+import time
+import zipfile
+from pathlib import Path
+
+import numpy as np
+
+from hil.fmi.cosim.scenario import LOG_MAP
+from hil.fmi.fmu.control import MAX_STEP_S, VALIDITY, control_table
+from hil.fmi.fmu.native import (
+    COMMON_SOURCE,
+    BuildError,
+    build_native_vessel,
+    find_compiler,
+    fmi2_header_dir,
+)
+from hil.fmi.fmu.native.motion import CONTROL_SOURCE, generate_control_code, params_header
+from hil.fmi.fmu.native.rng import C_SOURCE, c_tables, pcg64_state, ziggurat_tables
+from hil.fmi.fmu.variables import plant_table
+from hil.loop.closed_loop import ClosedLoop
+from hil.loop.log import Log, base_columns, summarize
+from vessel_model.compiled import CompileError, cache_dir, daqp_files
+from vessel_model.config import ConfigError
+
+__all__ = ["run_native", "check_native", "NativeLoop", "LOOP_SOURCE"]
+
+LOOP_SOURCE = Path(__file__).with_name("nl_loop.c")
+GUID = "semantic-lookout-native-loop"
+CDEF = """
+int nl_run(int n_steps, double dt, const unsigned long long *seed,
+           const char *v_guid, int nvs, const unsigned *vs_vr, const double *vs_val,
+           int nvo, const unsigned *vo_vr,
+           int nvi, const unsigned *vi_vr, const int *vi_src,
+           const char *c_guid, int nci, const unsigned *ci_vr, const int *ci_src,
+           int nco, const unsigned *co_vr,
+           int ncol, const int *p_src, const int *p_idx, const int *p_flag,
+           double *log, char *err, int nerr);
+"""
+_PCG = re.compile(r"^#define (PCG_STATE_HI|PCG_STATE_LO|PCG_INC_HI|PCG_INC_LO) .*$", re.M)
+_PCG_INDEX = {"PCG_STATE_HI": 0, "PCG_STATE_LO": 1, "PCG_INC_HI": 2, "PCG_INC_LO": 3}
+_LOADED: dict = {}          # library path -> (ffi, lib), per process
+_MAX_LOADED = 16
+
+
+def _root() -> Path:
+    return cache_dir().parent / "native-loop"
+
+
+def _digest(*parts) -> str:
+    h = hashlib.sha1()
+    for p in parts:
+        h.update(p if isinstance(p, bytes) else str(p).encode())
+        h.update(b"\0")
+    return h.hexdigest()[:16]
+
+
+def _sources_digest() -> str:
+    return _digest(*(f.read_bytes() for f in (LOOP_SOURCE, CONTROL_SOURCE, COMMON_SOURCE)))
+
+
+def _run(cmd) -> None:
+    proc = subprocess.run([str(c) for c in cmd], capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise BuildError(f"native loop: compiling failed:\n{' '.join(map(str, cmd))}\n{proc.stderr[-2000:]}")
+
+
+def _publish(tmp: Path, final: Path) -> Path:
+    """Move a finished build folder into place (another process may have won the race: keep theirs)."""
+    final.parent.mkdir(parents=True, exist_ok=True)
+    try:
+        os.rename(tmp, final)
+    except OSError:
+        shutil.rmtree(tmp, ignore_errors=True)
+        if not final.is_dir():
+            raise
+    return final
+
+
+def _build_dir(kind: str, key: str, build) -> Path:
+    final = _root() / kind / key
+    if (final / "done").is_file():
+        return final
+    (_root() / kind).mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{key}-", dir=_root() / kind))
+    try:
+        build(tmp)
+        (tmp / "done").write_text("ok\n")
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    return _publish(tmp, final)
+
+
+def _prefixed_unit(source_name: str, prefix: str) -> str:
+    """A translation unit that compiles ``source_name`` with every FMI function renamed ``<prefix>fmi2...``.
+
+    (fmpy's ``fmi2Functions.h`` ignores ``FMI2_FUNCTION_PREFIX``: the header is read first, then each of its
+    name macros is pointed at the prefixed name, so one library can hold both blocks.)
+    """
+    header = (fmi2_header_dir() / "fmi2Functions.h").read_text(errors="replace")
+    names = re.findall(r"^#define\s+(fmi2\w+)\s+fmi2FullName\(", header, re.M)
+    lines = ['#include "fmi2Functions.h"']
+    for n in names:
+        lines += [f"#undef {n}", f"#define {n} {prefix}{n}"]
+    lines.append(f'#include "{source_name}"')
+    return "\n".join(lines) + "\n"
+
+
+def _cflags():
+    return ["-O2", "-fPIC", "-fvisibility=hidden", f"-I{fmi2_header_dir()}"]
+
+
+# --------------------------------------------------------------------------- the parts
+
+def _vessel(params, n_sub: int, cc: str) -> tuple:
+    """``(folder with vessel.o, guid)``: the native Vessel.fmu's sources, compiled with the nlv_ prefix."""
+    key = _digest("vessel", pickle.dumps((params.hull, params.thrusters, params.wind)), n_sub, _sources_digest())
+
+    def build(tmp: Path):
+        fmu = build_native_vessel(tmp / "fmu", params, n_sub=n_sub, cc=cc)
+        src = tmp / "src"
+        with zipfile.ZipFile(fmu) as zf:
+            for name in zf.namelist():
+                if name.startswith("sources/"):
+                    (src / Path(name).name).parent.mkdir(parents=True, exist_ok=True)
+                    (src / Path(name).name).write_bytes(zf.read(name))
+            xml = zf.read("modelDescription.xml").decode()
+        guid = re.search(r'guid="([^"]+)"', xml).group(1)
+        (tmp / "guid").write_text(guid)
+        (src / "nl_vessel.c").write_text(_prefixed_unit("vessel_fmu2.c", "nlv_"))
+        _run([cc, *_cflags(), "-std=c99", "-D_POSIX_C_SOURCE=200112L", f"-I{src}", "-c", src / "nl_vessel.c",
+              "-o", tmp / "nl_vessel.o"])
+        _run([cc, *_cflags(), "-std=c99", f"-I{src}", "-c", src / "vessel_casadi.c", "-o", tmp / "vessel_casadi.o"])
+        shutil.rmtree(tmp / "fmu", ignore_errors=True)
+
+    d = _build_dir("vessel", key, build)
+    return d, (d / "guid").read_text()
+
+
+def _alloc(loop, cc: str) -> Path:
+    """Folder with ``mc_alloc.o`` / ``mc_alloc.h``: the allocator's compiled step (per allocator configuration)."""
+    a = loop.allocator
+    key = _digest("alloc", pickle.dumps((loop.params, a.options, loop.dt)), _sources_digest())
+
+    def build(tmp: Path):
+        daqp, inc = daqp_files()
+        generate_control_code(loop, tmp)
+        _run([cc, *_cflags(), "-std=gnu99", "-DCASADI_SYMBOL_EXPORT=", f"-I{inc}", "-c", tmp / "mc_alloc.c",
+              "-o", tmp / "mc_alloc.o"])
+
+    return _build_dir("alloc", key, build)
+
+
+def _control_header(loop, table) -> str:
+    """``mc_params.h`` with the PCG64 seed made a run-time value (``nl_pcg_state``)."""
+    text = params_header(loop, table, GUID, MAX_STEP_S)
+    text = _PCG.sub(lambda m: f"#define {m.group(1)} nl_pcg_state[{_PCG_INDEX[m.group(1)]}]", text)
+    return text.replace("#define MC_PARAMS_H", "#define MC_PARAMS_H\nextern unsigned long long nl_pcg_state[4];", 1)
+
+
+def _control(loop, table, alloc_dir: Path, cc: str) -> Path:
+    header = _control_header(loop, table)
+    key = _digest("control", header, (alloc_dir / "mc_alloc.h").read_bytes(), _sources_digest())
+
+    def build(tmp: Path):
+        (tmp / "mc_params.h").write_text(header)
+        (tmp / "mc_rng.h").write_text("/* numpy default_rng normal: PCG64 + ziggurat (hil.fmi.fmu.native.rng) */\n"
+                                      + c_tables(ziggurat_tables()) + C_SOURCE)
+        shutil.copy2(alloc_dir / "mc_alloc.h", tmp / "mc_alloc.h")
+        shutil.copy2(CONTROL_SOURCE, tmp / CONTROL_SOURCE.name)
+        shutil.copy2(COMMON_SOURCE, tmp / COMMON_SOURCE.name)
+        (tmp / "nl_control.c").write_text(_prefixed_unit("motion_fmu2.c", "nlmc_"))
+        _, inc = daqp_files()
+        _run([cc, *_cflags(), "-std=gnu99", "-DCASADI_SYMBOL_EXPORT=", f"-I{tmp}", f"-I{inc}", "-c",
+              tmp / "nl_control.c", "-o", tmp / "nl_control.o"])
+
+    return _build_dir("control", key, build)
+
+
+def _library(vessel_dir: Path, alloc_dir: Path, control_dir: Path, cc: str) -> Path:
+    key = _digest("lib", vessel_dir.name, alloc_dir.name, control_dir.name)
+    final = _root() / "lib" / f"{key}.so"
+    if final.is_file():
+        return final
+    final.parent.mkdir(parents=True, exist_ok=True)
+    daqp, _ = daqp_files()
+    with tempfile.TemporaryDirectory(prefix="nl-link-", dir=final.parent) as tmp:
+        obj = Path(tmp) / "nl_loop.o"
+        _run([cc, *_cflags(), "-std=gnu99", "-c", LOOP_SOURCE, "-o", obj])
+        part = Path(tmp) / "lib.so"
+        _run([cc, "-shared", "-fPIC", "-O2", obj, vessel_dir / "nl_vessel.o", vessel_dir / "vessel_casadi.o",
+              control_dir / "nl_control.o", alloc_dir / "mc_alloc.o", daqp, "-o", part, "-lm", "-lpthread"])
+        os.replace(part, final)
+    return final
+
+
+def _load(path: Path):
+    hit = _LOADED.get(str(path))
+    if hit is not None:
+        return hit
+    import cffi  # deferred: cffi is needed only by the native engine
+
+    ffi = cffi.FFI()
+    ffi.cdef(CDEF)
+    lib = ffi.dlopen(str(path))
+    if len(_LOADED) >= _MAX_LOADED:
+        old = next(iter(_LOADED))
+        f, lb = _LOADED.pop(old)
+        f.dlclose(lb)
+    _LOADED[str(path)] = (ffi, lib)
+    return ffi, lib
+
+
+# --------------------------------------------------------------------------- checks
+
+def _why_not(scenario, setup) -> tuple | None:
+    if scenario.wind is not None:
+        return ("wind", "the native engine has no wind yet (the native MotionControl has no wind inputs); "
+                        "use --engine python (or engine: python) for wind scenarios")
+    if setup is not None and setup.thruster_lost is not None:
+        return ("tuning.thruster_lost", "the native engine allocates on every thruster; use the python engine "
+                                        "for a lost thruster")
+    return None
+
+
+def check_native(scenario, setup=None, source: str | None = None) -> None:
+    """Raise ConfigError when the native engine cannot run ``scenario`` (named key, what to do instead)."""
+    src = source or scenario.source
+    why = _why_not(scenario, setup)
+    if why is not None:
+        raise ConfigError(src, *why)
+    try:
+        find_compiler()
+        daqp_files()
+        loop = _python_loop(scenario, setup)
+        params_header(loop, control_table(scenario, loop.n_thr), GUID, MAX_STEP_S)
+    except (BuildError, CompileError) as exc:
+        raise ConfigError(src, "engine", f"native: {exc}") from None
+
+
+def _python_loop(scenario, setup):
+    if setup is not None and setup.allocation:
+        # deferred: the allocator is only built here with the setup's weights
+        from allocation import AzimuthAllocator
+
+        p = scenario.params()
+        ini = scenario.initial
+        alpha0 = (np.radians(ini.azimuth_deg) if ini.azimuth_deg is not None
+                  else np.asarray(p.thrusters.transit_angles_rad, dtype=float))
+        alloc = AzimuthAllocator(p, scenario.dt_s, **setup.allocation)
+        alloc.reset(alpha=alpha0)
+        return ClosedLoop(scenario, params=p, allocator=alloc)
+    return ClosedLoop(scenario)
+
+
+# --------------------------------------------------------------------------- the run
+
+class NativeLoop:
+    """The compiled loop of one scenario (and allocator setup): built (or found in the cache) on creation.
+
+    ``run()`` returns ``(log, wall_time_s, error)``; ``wall_time_s`` is the C call alone.
+    """
+
+    def __init__(self, scenario, setup=None, cc: str | None = None):
+        check_native(scenario, setup)
+        self.scenario = scenario
+        cc = find_compiler(cc)
+        loop = _python_loop(scenario, setup)
+        self.params = p = loop.params
+        n = loop.n_thr
+        ctable = control_table(scenario, n)
+        vdir, self.v_guid = _vessel(p, scenario.plant_substeps, cc)
+        adir = _alloc(loop, cc)
+        cdir = _control(loop, ctable, adir, cc)
+        self.ffi, self.lib = _load(_library(vdir, adir, cdir, cc))
+        vtable = plant_table(p, scenario.plant_substeps)
+        ff = self.ffi
+        # vessel start values: initial state, azimuths, current (the start values of scenario_system)
+        x0 = scenario.initial.x
+        a0 = loop.plant.outputs()["alpha"]
+        vc = scenario.current.velocity_n
+        start = {f"eta0[{i + 1}]": x0[i] for i in range(3)}
+        start.update({f"nu0[{i + 1}]": x0[3 + i] for i in range(3)})
+        start.update({f"azimuth0[{i + 1}]": a0[i] for i in range(n)})
+        start.update({f"azimuth[{i + 1}]": a0[i] for i in range(n)})
+        start.update({"current[1]": vc[0], "current[2]": vc[1]})
+        self._vs = (ff.new("unsigned[]", [vtable[k].vr for k in start]),
+                    ff.new("double[]", [float(v) for v in start.values()]), len(start))
+        cols = base_columns(n)
+        vo = [var for _, comp, var in LOG_MAP(n) if comp == "vessel"]
+        co = list(dict.fromkeys([var for _, comp, var in LOG_MAP(n) if comp == "control"]
+                                + sorted(set(VALIDITY.values()))))
+        src, idx, flag = [], [], []
+        lmap = {c: (comp, var) for c, comp, var in LOG_MAP(n)}
+        for c in cols:
+            if c == "t":
+                src.append(0), idx.append(0), flag.append(-1)
+                continue
+            comp, var = lmap[c]
+            if comp == "vessel":
+                src.append(1), idx.append(vo.index(var)), flag.append(-1)
+            else:
+                src.append(2), idx.append(co.index(var))
+                flag.append(co.index(VALIDITY[var]) if var in VALIDITY else -1)
+        self.columns = cols
+        ci = [f"eta[{i}]" for i in (1, 2, 3)] + [f"nu[{i}]" for i in (1, 2, 3)]
+        vi = [f"thrust[{i}]" for i in range(1, n + 1)] + [f"azimuth[{i}]" for i in range(1, n + 1)]
+        vi_src = [co.index(f"thrust_cmd[{i}]") for i in range(1, n + 1)] + \
+                 [co.index(f"azimuth_cmd[{i}]") for i in range(1, n + 1)]
+        keep = self._keep = []
+
+        def arr(kind, values):
+            a = ff.new(f"{kind}[]", list(values))
+            keep.append(a)
+            return a
+
+        self._args = (arr("unsigned", [vtable[v].vr for v in vo]), len(vo),
+                      arr("unsigned", [vtable[v].vr for v in vi]), arr("int", vi_src), len(vi),
+                      arr("unsigned", [ctable[v].vr for v in ci]), arr("int", [vo.index(v) for v in ci]), len(ci),
+                      arr("unsigned", [ctable[v].vr for v in co]), len(co),
+                      arr("int", src), arr("int", idx), arr("int", flag))
+        st, inc = pcg64_state(scenario.seed)
+        m = (1 << 64) - 1
+        self._seed = arr("unsigned long long", [st >> 64, st & m, inc >> 64, inc & m])
+        self._vguid = ff.new("char[]", self.v_guid.encode())
+        self._cguid = ff.new("char[]", GUID.encode())
+
+    def run(self) -> tuple:
+        sc = self.scenario
+        log = Log(self.columns, sc.n_steps)
+        log.n = sc.n_steps
+        buf = log.table                      # the preallocated rows, written in place by the C loop
+        ff = self.ffi
+        (vo, nvo, vi, vi_src, nvi, ci, ci_src, nci, co, nco, p_src, p_idx, p_flag) = self._args
+        vs_vr, vs_val, nvs = self._vs
+        err = ff.new("char[]", 600)
+        t0 = time.perf_counter()
+        rows = self.lib.nl_run(sc.n_steps, sc.dt_s, self._seed, self._vguid, nvs, vs_vr, vs_val, nvo, vo,
+                               nvi, vi, vi_src, self._cguid, nci, ci, ci_src, nco, co, len(self.columns),
+                               p_src, p_idx, p_flag, ff.from_buffer("double[]", buf), err, 600)
+        wall = time.perf_counter() - t0
+        message = ff.string(err).decode(errors="replace")
+        log.n = max(0, rows)
+        if rows < sc.n_steps:
+            t = rows * sc.dt_s
+            return log, wall, f"step {rows} (t = {t:.3f} s): native loop: {message or 'stopped'}"
+        return log, wall, None
+
+
+def run_native(scenario, setup=None) -> tuple:
+    """``(log, summary, params)`` of ``scenario`` on the compiled loop (the summary of :func:`summarize`)."""
+    nl = NativeLoop(scenario, setup)
+    log, wall, error = nl.run()
+    summary = summarize(log, scenario, nl.params, wall_time_s=wall, complete=error is None, error=error,
+                        n_thrusters=nl.params.thrusters.n)
+    return log, summary, nl.params
