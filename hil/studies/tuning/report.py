@@ -22,6 +22,7 @@ import csv
 import io
 import json
 import math
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -253,10 +254,13 @@ def importances(spec: StudySpec, study) -> dict:
         return {}
     out = {}
     for i, o in enumerate(spec.objectives):
+        sign = 1.0 if o.direction == "minimize" else -1.0   # PED-ANOVA ranks what makes the target low
         try:
-            imp = optuna.importance.get_param_importances(
-                study, target=(lambda t, i=i: t.values[i]),
-                evaluator=optuna.importance.PedAnovaImportanceEvaluator())
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", UserWarning)
+                imp = optuna.importance.get_param_importances(
+                    study, target=(lambda t, i=i, s=sign: s * t.values[i]),
+                    evaluator=optuna.importance.PedAnovaImportanceEvaluator())
         except (RuntimeError, ValueError) as exc:
             out[o.label] = {"error": str(exc)}
             continue
