@@ -1,0 +1,100 @@
+"""The compiled loop (hil.fmi.native_loop): the same log and summary as the Python loop, one C call per run."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from hil.cli import main
+from hil.fmi.native_loop import NativeLoop, check_native
+from hil.loop.closed_loop import ClosedLoop
+from hil.loop.scenario import Scenario
+from hil.studies.simulate import Setup, simulate
+from vessel_model.config import ConfigError, load_yaml
+
+ROOT = Path(__file__).resolve().parents[2]
+#: What "the same results" means: positions to 1e-9 m with the same noise (the runs agree to ~1e-11 m; the
+#: thrust split to ~1e-8 N, round-off of the filter's and QP's matrix products in another order).
+POS_TOL_M = 1e-9
+
+
+def _scenario(name, duration=None, **over):
+    data = load_yaml(ROOT / "scenarios" / f"{name}.yaml")
+    if duration is not None:
+        data["duration_s"] = duration
+    data.update(over)
+    return Scenario.from_dict(data, source=str(ROOT / "scenarios" / f"{name}.yaml"))
+
+
+@pytest.mark.parametrize("name, duration", [("dp_hold", 60.0), ("los_transit", 60.0)])
+def test_compiled_loop_equals_the_python_loop(name, duration):
+    sc = _scenario(name, duration)
+    log, wall, err = NativeLoop(sc).run()
+    assert err is None and len(log) == sc.n_steps
+    ref = ClosedLoop(sc)
+    ref.run(progress=False)
+    a, b = log.table, ref.log.table
+    assert log.columns == ref.log.columns
+    assert np.array_equal(np.isnan(a), np.isnan(b))
+    pos = np.hypot(a[:, 1] - b[:, 1], a[:, 2] - b[:, 2])
+    assert pos.max() <= POS_TOL_M
+    assert np.nanmax(np.abs(a[:, 3] - b[:, 3])) <= 1e-9            # heading [rad]
+    est = np.hypot(a[:, 7] - b[:, 7], a[:, 8] - b[:, 8])
+    assert np.nanmax(est) <= POS_TOL_M                               # the filter saw the same noise
+    i = log.columns.index("gnss_north")
+    assert np.nanmax(np.abs(a[:, i] - b[:, i])) <= POS_TOL_M
+    for c in ("feasible", "alloc_ok", "mode", "alloc_mode", "wp_index", "waypoints_reached"):
+        assert np.array_equal(log[c], ref.log[c]), c
+
+
+def test_native_summary_is_the_python_summary():
+    sc = _scenario("dp_hold", 90.0)
+    py = simulate(sc, None, plots=False, progress=False, extra=True)
+    nat = simulate(sc, None, plots=False, progress=False, engine="native", extra=True)
+    assert set(py) == set(nat)
+    volatile = {"wall_time_s", "real_time_factor"}
+    for k, v in py.items():
+        if k in volatile:
+            continue
+        if isinstance(v, float):
+            assert nat[k] == pytest.approx(v, rel=1e-7, abs=1e-9), k
+        else:
+            assert nat[k] == v, k
+
+
+def test_tuned_gains_and_allocator_weights_reach_the_compiled_loop():
+    sc = _scenario("dp_hold", 30.0, control={**load_yaml(ROOT / "scenarios" / "dp_hold.yaml")["control"],
+                                              "dp_design": {"surge": {"bandwidth_rad_s": 0.25}}})
+    setup = Setup(allocation={"azimuth_weight": 3.0})
+    nat = simulate(sc, None, plots=False, progress=False, engine="native", setup=setup)
+    py = simulate(sc, None, plots=False, progress=False, setup=setup)
+    shipped = simulate(_scenario("dp_hold", 30.0), None, plots=False, progress=False, engine="native")
+    assert nat["dp_position_error_rms_m"] == pytest.approx(py["dp_position_error_rms_m"], abs=1e-9)
+    assert abs(nat["dp_position_error_rms_m"] - shipped["dp_position_error_rms_m"]) > 1e-4
+
+
+def test_wind_and_lost_thruster_are_refused_by_name():
+    with pytest.raises(ConfigError, match="no wind yet") as e:
+        check_native(_scenario("dp_hold_wind", 30.0))
+    assert e.value.key == "wind"
+    with pytest.raises(ConfigError) as e:
+        check_native(_scenario("dp_hold", 30.0), Setup(thruster_lost=1))
+    assert e.value.key == "tuning.thruster_lost"
+
+
+def test_simulate_engine_native_cli(tmp_path, capsys):
+    f = tmp_path / "dp.yaml"
+    data = load_yaml(ROOT / "scenarios" / "dp_hold.yaml")
+    data["duration_s"] = 20.0
+    import yaml
+    f.write_text(yaml.safe_dump(data))
+    assert main(["simulate", str(f), "--engine", "native", "--out", str(tmp_path / "o"), "--no-plots",
+                 "--quiet"]) == 0
+    s = json.loads((tmp_path / "o" / "summary.json").read_text())
+    assert s["complete"] and s["duration_s"] == 20.0 and (tmp_path / "o" / "log.csv").is_file()
+    assert main(["simulate", str(ROOT / "scenarios" / "dp_hold_wind.yaml"), "--engine", "native",
+                 "--out", str(tmp_path / "w"), "--quiet"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "wind" in err[0] and not (tmp_path / "w").exists()
