@@ -28,8 +28,9 @@ from pathlib import Path
 import numpy as np
 
 from hil.loop.closed_loop import ClosedLoop, ClosedLoopError
-from hil.loop.log import write_results
+from hil.loop.log import DP_WINDOW_S, write_results
 from hil.views.plots import write_plots
+from vessel_model.angles import wrap_angle
 from vessel_model.config import ConfigError, reject_unknown
 
 __all__ = ["simulate", "Setup", "split_setup", "ENGINES", "ALLOCATION_WEIGHTS", "extra_metrics",
@@ -108,30 +109,6 @@ def deep_merge(base: dict, override: dict) -> dict:
     return out
 
 
-def build_loop(scenario, setup: Setup | None = None) -> ClosedLoop:
-    """The Python closed loop of ``scenario`` with the setup's allocator (weights, lost thruster)."""
-    setup = setup or Setup()
-    if setup.default:
-        return ClosedLoop(scenario)
-    # deferred: the allocator classes are only needed for a non-default setup
-    from allocation import AzimuthAllocator
-    from hil.studies.capability.level3 import LostThrusterAllocator
-
-    params = scenario.params()
-    ini = scenario.initial
-    alpha0 = (np.radians(ini.azimuth_deg) if ini.azimuth_deg is not None
-              else np.asarray(params.thrusters.transit_angles_rad, dtype=float))
-    if setup.thruster_lost is not None:
-        alloc = LostThrusterAllocator(params, scenario.dt_s, setup.thruster_lost, alpha0)
-        if setup.allocation:   # the same reconfigured allocator with the setup's weights
-            alloc.inner = AzimuthAllocator(alloc.inner.params, scenario.dt_s, **setup.allocation)
-            alloc.reset(alpha0)
-    else:
-        alloc = AzimuthAllocator(params, scenario.dt_s, **setup.allocation)
-        alloc.reset(alpha=alpha0)
-    return ClosedLoop(scenario, params=params, allocator=alloc)
-
-
 def extra_metrics(log, scenario, params) -> dict:
     """Figures a DP engineer tunes against, beyond :func:`hil.loop.log.summarize`.
 
@@ -144,9 +121,6 @@ def extra_metrics(log, scenario, params) -> dict:
     - ``thrust_mean_n``: mean of sum |f_i| over the run;
     - ``azimuth_travel_deg``: total azimuth angle turned by all thrusters (actual), a wear figure.
     """
-    from hil.loop.log import DP_WINDOW_S
-    from vessel_model.angles import wrap_angle
-
     n = params.thrusters.n
     rows = len(log)
     out = {k: None for k in EXTRA_METRICS}
@@ -174,7 +148,7 @@ def extra_metrics(log, scenario, params) -> dict:
 
 
 def simulate(scenario, out=None, *, plots: bool = True, progress: bool = True, engine: str = "python",
-             setup: Setup | None = None, extra: bool = False) -> dict:
+             setup: Setup | None = None, extra: bool = False, loop: ClosedLoop | None = None) -> dict:
     """Run ``scenario`` in the closed loop; the core of this command (and of campaign cases).
 
     Parameters
@@ -190,9 +164,12 @@ def simulate(scenario, out=None, *, plots: bool = True, progress: bool = True, e
         ``python`` or ``native`` (see the module docstring; ConfigError when the native engine cannot run
         the scenario).
     setup : Setup, optional
-        A lost thruster and allocator weights (the ``tuning`` section).
+        Allocator weights (the ``tuning`` section) for the native engine; the python engine takes them (and a
+        lost thruster) in ``loop`` (:func:`hil.studies.tuning.runner.build_loop`).
     extra : bool
         Add :func:`extra_metrics` to the summary.
+    loop : ClosedLoop, optional
+        The Python loop to run (default: ``ClosedLoop(scenario)``).
 
     Returns
     -------
@@ -208,7 +185,10 @@ def simulate(scenario, out=None, *, plots: bool = True, progress: bool = True, e
 
         log, summary, params = run_native(scenario, setup)
     else:
-        loop = build_loop(scenario, setup)
+        if loop is None:
+            if not setup.default:
+                raise ValueError("simulate: a non-default setup needs its loop (hil.studies.tuning.runner.build_loop)")
+            loop = ClosedLoop(scenario)
         params = loop.params
         try:
             loop.run(progress=progress)

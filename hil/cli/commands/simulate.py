@@ -56,7 +56,8 @@ def register(subparsers) -> None:
 
 def run(args) -> int:
     from hil.loop.scenario import Scenario
-    from hil.studies.simulate import check_setup, deep_merge, simulate, split_setup
+    from hil.studies.simulate import check_setup, deep_merge, split_setup
+    from hil.studies.tuning.runner import run_scenario
     from vessel_model.config import ConfigError, load_yaml
     from vessel_model.files import begin_output_dir, check_output_dir, mark_incomplete
 
@@ -80,8 +81,8 @@ def run(args) -> int:
         from hil.fmi.native_loop import check_native
         check_native(scenario, setup, src)
     begin_output_dir(out, command="simulate")
-    summary = simulate(scenario, out, plots=not args.no_plots, progress=not args.quiet, engine=args.engine,
-                       setup=setup, extra=args.tuning_metrics)
+    summary = run_scenario(scenario, setup, out, engine=args.engine, plots=not args.no_plots,
+                           progress=not args.quiet, extra=args.tuning_metrics)
     if not summary["complete"]:
         mark_incomplete(f"run stopped early: {summary.get('error')}")
         print(f"semantic-lookout simulate: run stopped early: {summary.get('error')}; partial log in "

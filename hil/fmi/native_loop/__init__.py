@@ -43,8 +43,10 @@ import time
 import zipfile
 from pathlib import Path
 
+import cffi
 import numpy as np
 
+from allocation import AzimuthAllocator
 from hil.fmi.cosim.scenario import LOG_MAP
 from hil.fmi.fmu.control import MAX_STEP_S, VALIDITY, control_table
 from hil.fmi.fmu.native import (
@@ -238,8 +240,6 @@ def _load(path: Path):
     hit = _LOADED.get(str(path))
     if hit is not None:
         return hit
-    import cffi  # deferred: cffi is needed only by the native engine
-
     ffi = cffi.FFI()
     ffi.cdef(CDEF)
     lib = ffi.dlopen(str(path))
@@ -280,9 +280,6 @@ def check_native(scenario, setup=None, source: str | None = None) -> None:
 
 def _python_loop(scenario, setup):
     if setup is not None and setup.allocation:
-        # deferred: the allocator is only built here with the setup's weights
-        from allocation import AzimuthAllocator
-
         p = scenario.params()
         ini = scenario.initial
         alpha0 = (np.radians(ini.azimuth_deg) if ini.azimuth_deg is not None

@@ -34,6 +34,7 @@ from hil.studies.simulate import deep_merge
 from hil.studies.tuning.evaluation import Evaluation, evaluate_many
 from hil.studies.tuning.report_md import report_md
 from hil.studies.tuning.spec import StudySpec, nested
+from hil.views.plots import pyplot, save_figure
 from vessel_model.files import atomic_write_text
 
 __all__ = ["StudyResult", "write_outputs", "pick_best", "closest_trial", "trial_rows"]
@@ -193,8 +194,6 @@ def write_best(spec: StudySpec, best, out: Path) -> None:
 
 
 def _plots(spec: StudySpec, study, shipped: Evaluation, out: Path, lost) -> None:
-    from hil.views.plots import pyplot, save_figure
-
     plt = pyplot()
     trials = _trials(study, lost)
     done = [t for t in trials if t.state == COMPLETE]
@@ -269,8 +268,6 @@ def importances(spec: StudySpec, study) -> dict:
 
 
 def _importance_plot(imps: dict, out: Path) -> None:
-    from hil.views.plots import pyplot, save_figure
-
     good = {k: v for k, v in imps.items() if "error" not in v}
     if not good:
         return

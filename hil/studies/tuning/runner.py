@@ -11,12 +11,17 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
+
+from allocation import AzimuthAllocator
+from hil.loop.closed_loop import ClosedLoop
 from hil.loop.log import SUMMARY_KEYS
 from hil.loop.scenario import Scenario
-from hil.studies.simulate import ENGINES, EXTRA_METRICS, check_setup, simulate, split_setup
+from hil.studies.capability.level3 import LostThrusterAllocator
+from hil.studies.simulate import ENGINES, EXTRA_METRICS, Setup, check_setup, simulate, split_setup
 from vessel_model.config import ConfigError
 
-__all__ = ["run_case", "check_run_case", "METRICS", "RUNNER"]
+__all__ = ["run_case", "check_run_case", "build_loop", "run_scenario", "METRICS", "RUNNER"]
 
 RUNNER = "tuning"
 #: Every metric the runner returns (numbers; DP-only ones are None on path scenarios and the reverse).
@@ -42,6 +47,33 @@ def _load(scenario: dict, source: str, engine: str):
     return sc, setup
 
 
+def build_loop(scenario, setup: Setup | None = None) -> ClosedLoop:
+    """The Python closed loop of ``scenario`` with the setup's allocator (weights, lost thruster)."""
+    setup = setup or Setup()
+    if setup.default:
+        return ClosedLoop(scenario)
+    params = scenario.params()
+    ini = scenario.initial
+    alpha0 = (np.radians(ini.azimuth_deg) if ini.azimuth_deg is not None
+              else np.asarray(params.thrusters.transit_angles_rad, dtype=float))
+    if setup.thruster_lost is not None:
+        alloc = LostThrusterAllocator(params, scenario.dt_s, setup.thruster_lost, alpha0)
+        if setup.allocation:   # the same reconfigured allocator with the setup's weights
+            alloc.inner = AzimuthAllocator(alloc.inner.params, scenario.dt_s, **setup.allocation)
+            alloc.reset(alpha0)
+    else:
+        alloc = AzimuthAllocator(params, scenario.dt_s, **setup.allocation)
+        alloc.reset(alpha=alpha0)
+    return ClosedLoop(scenario, params=params, allocator=alloc)
+
+
+def run_scenario(sc, setup: Setup, out=None, *, engine: str = "python", plots: bool = False,
+                 progress: bool = False, extra: bool = True) -> dict:
+    """``simulate`` of ``sc`` with the setup (lost thruster, weights) on ``engine``."""
+    loop = None if engine == "native" else build_loop(sc, setup)
+    return simulate(sc, out, plots=plots, progress=progress, engine=engine, setup=setup, extra=extra, loop=loop)
+
+
 def check_run_case(scenario: dict, source: str, engine: str = "python") -> None:
     """Validator: the scenario loader, the ``tuning`` section, and the engine's own limits."""
     _load(scenario, source, engine)
@@ -50,8 +82,7 @@ def check_run_case(scenario: dict, source: str, engine: str = "python") -> None:
 def run_case(scenario: dict, case_dir: Path | None, keep_logs: bool, engine: str = "python") -> dict:
     """``simulate`` of one condition with the extra metrics (``log.csv`` with ``keep_logs``)."""
     sc, setup = _load(scenario, "scenario.yaml", engine)
-    return simulate(sc, case_dir if keep_logs else None, plots=False, progress=False, engine=engine,
-                    setup=setup, extra=True)
+    return run_scenario(sc, setup, case_dir if keep_logs else None, engine=engine)
 
 
 run_case.campaign_options = ("engine",)

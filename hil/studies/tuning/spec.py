@@ -56,8 +56,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Mapping
 
+import numpy as np
 import optuna
 
+from allocation.qp import AllocatorOptions
+from guidance.controllers import DPDesign
+from guidance.path import DEFAULT_LOOKAHEAD_M
 from hil.studies.campaign import CampaignSpec, Case, get_runner, prepare_cases
 from hil.studies.campaign.spec import get_path
 from vessel_model.config import ConfigError, load_yaml, reject_unknown
@@ -79,8 +83,6 @@ _PCT = re.compile(r"^p(\d{1,2}(\.\d+)?)$")
 
 def aggregate(values, how: str) -> float:
     """``how`` (mean | max | min | median | pNN) of ``values`` (finite numbers)."""
-    import numpy as np
-
     v = np.asarray(values, dtype=float)
     if how == "mean":
         return float(v.mean())
@@ -343,11 +345,6 @@ class StudySpec:
 
     def defaults(self) -> dict:
         """The shipped value of each parameter: the first base's, else the loader's default (None if unknown)."""
-        # deferred: the design defaults are only looked up for the report
-        from allocation.qp import AllocatorOptions
-        from guidance.controllers import DPDesign
-        from guidance.path import DEFAULT_LOOKAHEAD_M
-
         base = self.campaign(self.bases[0], {}).base
         out = {}
         for p in self.parameters:
