@@ -12,6 +12,7 @@ from hil.fmi.native_loop import NativeLoop, check_native
 from hil.loop.closed_loop import ClosedLoop
 from hil.loop.scenario import Scenario
 from hil.studies.simulate import Setup, simulate
+from hil.studies.tuning.runner import run_scenario
 from vessel_model.config import ConfigError, load_yaml
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -68,8 +69,8 @@ def test_tuned_gains_and_allocator_weights_reach_the_compiled_loop():
     sc = _scenario("dp_hold", 30.0, control={**load_yaml(ROOT / "scenarios" / "dp_hold.yaml")["control"],
                                               "dp_design": {"surge": {"bandwidth_rad_s": 0.25}}})
     setup = Setup(allocation={"azimuth_weight": 3.0})
-    nat = simulate(sc, None, plots=False, progress=False, engine="native", setup=setup)
-    py = simulate(sc, None, plots=False, progress=False, setup=setup)
+    nat = run_scenario(sc, setup, engine="native")
+    py = run_scenario(sc, setup)
     shipped = simulate(_scenario("dp_hold", 30.0), None, plots=False, progress=False, engine="native")
     assert nat["dp_position_error_rms_m"] == pytest.approx(py["dp_position_error_rms_m"], abs=1e-9)
     assert abs(nat["dp_position_error_rms_m"] - shipped["dp_position_error_rms_m"]) > 1e-4
