@@ -69,7 +69,7 @@ __all__ = ["run_native", "check_native", "NativeLoop", "LOOP_SOURCE"]
 LOOP_SOURCE = Path(__file__).with_name("nl_loop.c")
 GUID = "semantic-lookout-native-loop"
 CDEF = """
-int nl_run(int n_steps, double dt, const unsigned long long *seed,
+int nl_run(int n_steps, double dt, const unsigned long long *seed, const double *dp_gains,
            const char *v_guid, int nvs, const unsigned *vs_vr, const double *vs_val,
            int nvo, const unsigned *vo_vr,
            int nvi, const unsigned *vi_vr, const int *vi_src,
@@ -78,6 +78,15 @@ int nl_run(int n_steps, double dt, const unsigned long long *seed,
            int ncol, const int *p_src, const int *p_idx, const int *p_flag,
            double *log, char *err, int nerr);
 """
+#: The DP gains are run-time values of the native loop (MC_DP_GAINS in motion_fmu2.c): set per run.
+CONTROL_BEFORE = ("#define MC_DP_GAINS static",)
+CONTROL_AFTER = (
+    "void nl_set_dp_gains(const double *g) {",
+    "    memcpy(DP_KP, g, sizeof DP_KP); memcpy(DP_KD, g + 9, sizeof DP_KD); memcpy(DP_KI, g + 18, sizeof DP_KI);",
+    "    memcpy(DP_Z_MAX, g + 27, sizeof DP_Z_MAX);",
+    "}")
+_GAINS = re.compile(r"^#define (DP_KP_MATRIX|DP_KD_MATRIX|DP_KI_MATRIX|DP_Z_MAX_VALUES) .*$", re.M)
+_ZERO = {"DP_Z_MAX_VALUES": "{ 0.0, 0.0, 0.0 }"}
 _PCG = re.compile(r"^#define (PCG_STATE_HI|PCG_STATE_LO|PCG_INC_HI|PCG_INC_LO) .*$", re.M)
 _PCG_INDEX = {"PCG_STATE_HI": 0, "PCG_STATE_LO": 1, "PCG_INC_HI": 2, "PCG_INC_LO": 3}
 _LOADED: dict = {}          # library path -> (ffi, lib), per process
@@ -133,7 +142,7 @@ def _build_dir(kind: str, key: str, build) -> Path:
     return _publish(tmp, final)
 
 
-def _prefixed_unit(source_name: str, prefix: str) -> str:
+def _prefixed_unit(source_name: str, prefix: str, before=(), after=()) -> str:
     """A translation unit that compiles ``source_name`` with every FMI function renamed ``<prefix>fmi2...``.
 
     (fmpy's ``fmi2Functions.h`` ignores ``FMI2_FUNCTION_PREFIX``: the header is read first, then each of its
@@ -141,10 +150,11 @@ def _prefixed_unit(source_name: str, prefix: str) -> str:
     """
     header = (fmi2_header_dir() / "fmi2Functions.h").read_text(errors="replace")
     names = re.findall(r"^#define\s+(fmi2\w+)\s+fmi2FullName\(", header, re.M)
-    lines = ['#include "fmi2Functions.h"']
+    lines = [*before, '#include "fmi2Functions.h"']
     for n in names:
         lines += [f"#undef {n}", f"#define {n} {prefix}{n}"]
     lines.append(f'#include "{source_name}"')
+    lines += list(after)
     return "\n".join(lines) + "\n"
 
 
@@ -194,9 +204,10 @@ def _alloc(loop, cc: str) -> Path:
 
 
 def _control_header(loop, table) -> str:
-    """``mc_params.h`` with the PCG64 seed made a run-time value (``nl_pcg_state``)."""
+    """``mc_params.h`` with the PCG64 seed and the DP gains made run-time values (zeros in the header)."""
     text = params_header(loop, table, GUID, MAX_STEP_S)
     text = _PCG.sub(lambda m: f"#define {m.group(1)} nl_pcg_state[{_PCG_INDEX[m.group(1)]}]", text)
+    text = _GAINS.sub(lambda m: f"#define {m.group(1)} {_ZERO.get(m.group(1), '{ { 0.0 } }')}", text)
     return text.replace("#define MC_PARAMS_H", "#define MC_PARAMS_H\nextern unsigned long long nl_pcg_state[4];", 1)
 
 
@@ -211,7 +222,8 @@ def _control(loop, table, alloc_dir: Path, cc: str) -> Path:
         shutil.copy2(alloc_dir / "mc_alloc.h", tmp / "mc_alloc.h")
         shutil.copy2(CONTROL_SOURCE, tmp / CONTROL_SOURCE.name)
         shutil.copy2(COMMON_SOURCE, tmp / COMMON_SOURCE.name)
-        (tmp / "nl_control.c").write_text(_prefixed_unit("motion_fmu2.c", "nlmc_"))
+        (tmp / "nl_control.c").write_text(_prefixed_unit("motion_fmu2.c", "nlmc_", before=CONTROL_BEFORE,
+                                                          after=CONTROL_AFTER))
         _, inc = daqp_files()
         _run([cc, *_cflags(), "-std=gnu99", "-DCASADI_SYMBOL_EXPORT=", f"-I{tmp}", f"-I{inc}", "-c",
               tmp / "nl_control.c", "-o", tmp / "nl_control.o"])
@@ -356,6 +368,10 @@ class NativeLoop:
                       arr("unsigned", [ctable[v].vr for v in ci]), arr("int", [vo.index(v) for v in ci]), len(ci),
                       arr("unsigned", [ctable[v].vr for v in co]), len(co),
                       arr("int", src), arr("int", idx), arr("int", flag))
+        dp = loop.motion.dp
+        self._gains = arr("double", np.concatenate([np.asarray(dp.Kp, float).ravel(), np.asarray(dp.Kd, float).ravel(),
+                                                     np.asarray(dp.Ki, float).ravel(),
+                                                     np.asarray(dp.z_max, float).ravel()]).tolist())
         st, inc = pcg64_state(scenario.seed)
         m = (1 << 64) - 1
         self._seed = arr("unsigned long long", [st >> 64, st & m, inc >> 64, inc & m])
@@ -372,7 +388,7 @@ class NativeLoop:
         vs_vr, vs_val, nvs = self._vs
         err = ff.new("char[]", 600)
         t0 = time.perf_counter()
-        rows = self.lib.nl_run(sc.n_steps, sc.dt_s, self._seed, self._vguid, nvs, vs_vr, vs_val, nvo, vo,
+        rows = self.lib.nl_run(sc.n_steps, sc.dt_s, self._seed, self._gains, self._vguid, nvs, vs_vr, vs_val, nvo, vo,
                                nvi, vi, vi_src, self._cguid, nci, ci, ci_src, nco, co, len(self.columns),
                                p_src, p_idx, p_flag, ff.from_buffer("double[]", buf), err, 600)
         wall = time.perf_counter() - t0

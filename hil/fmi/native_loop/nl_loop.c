@@ -11,7 +11,10 @@
  *   4. the plant's thrust / azimuth commands <- MotionControl's; nlv_fmi2DoStep.
  * Value references come from Python (hil.fmi.native_loop), so this file
  * knows no variable table. The sensor-noise seed is a run-time value
- * (nl_pcg_state, read by MotionControl's reset at instantiation).
+ * (nl_pcg_state, read by MotionControl's reset at instantiation), and so are
+ * the DP gains (MotionControl's DP_KP, DP_KD, DP_KI, DP_Z_MAX, made static
+ * variables by MC_DP_GAINS and set by nl_set_dp_gains): a tuning trial that
+ * changes DP gains does not compile anything.
  */
 #include <math.h>
 #include <stdarg.h>
@@ -30,6 +33,9 @@ fmi2ExitInitializationModeTYPE nlmc_fmi2ExitInitializationMode, nlv_fmi2ExitInit
 fmi2GetRealTYPE nlmc_fmi2GetReal, nlv_fmi2GetReal;
 fmi2SetRealTYPE nlmc_fmi2SetReal, nlv_fmi2SetReal;
 fmi2DoStepTYPE nlmc_fmi2DoStep, nlv_fmi2DoStep;
+
+/* the DP gains of this run: Kp, Kd, Ki (3x3, row-major), z_max (3) (nl_control.c) */
+void nl_set_dp_gains(const double *g);
 
 /* the PCG64 state of the sensor noise: state hi, lo, increment hi, lo (see mc_params.h) */
 unsigned long long nl_pcg_state[4];
@@ -54,7 +60,7 @@ static void nl_logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status 
 }
 
 /* Run n_steps steps; returns the number of rows written (n_steps when complete), err holds why not. */
-NL_EXPORT int nl_run(int n_steps, double dt, const unsigned long long *seed,
+NL_EXPORT int nl_run(int n_steps, double dt, const unsigned long long *seed, const double *dp_gains,
                      const char *v_guid, int nvs, const unsigned *vs_vr, const double *vs_val,
                      int nvo, const unsigned *vo_vr,
                      int nvi, const unsigned *vi_vr, const int *vi_src,
@@ -70,6 +76,7 @@ NL_EXPORT int nl_run(int n_steps, double dt, const unsigned long long *seed,
     err[0] = 0;
     if (nvo > 64 || nco > 128 || nvi > 32 || nci > 16) { snprintf(err, nerr, "too many variables"); return -1; }
     for (i = 0; i < 4; i++) nl_pcg_state[i] = seed[i];
+    nl_set_dp_gains(dp_gains);
     v = nlv_fmi2Instantiate("vessel", fmi2CoSimulation, v_guid, "", &cb, fmi2False, fmi2False);
     c = nlmc_fmi2Instantiate("control", fmi2CoSimulation, c_guid, "", &cb, fmi2False, fmi2False);
     if (!v || !c) { snprintf(err, nerr, "instantiation failed: %s", nl_msg); goto done; }
