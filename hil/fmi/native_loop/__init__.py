@@ -311,7 +311,9 @@ class NativeLoop:
     """
 
     def __init__(self, scenario, setup=None, cc: str | None = None):
-        check_native(scenario, setup)
+        why = _why_not(scenario, setup)
+        if why is not None:
+            raise ConfigError(scenario.source, *why)
         self.scenario = scenario
         cc = find_compiler(cc)
         loop = _python_loop(scenario, setup)
