@@ -23,7 +23,9 @@ def _spec(tmp_path, **over):
 
 
 def test_toy_study_finds_the_known_optimum(tmp_path):
-    res = run_study(_spec(tmp_path), tmp_path / "out", trials=40, progress=False, log=lambda m: None)
+    cons = [{"metric": "cost", "aggregate": "mean", "max": 10.0, "relative": True}]
+    res = run_study(_spec(tmp_path, constraints=cons), tmp_path / "out", trials=40, progress=False,
+                    log=lambda m: None)
     best = res.best.params
     assert abs(best["x"] - tf.OPTIMUM["x"]) < 0.1
     assert abs(math.log10(best["y"]) - math.log10(tf.OPTIMUM["y"])) < 0.15
@@ -37,6 +39,8 @@ def test_toy_study_finds_the_known_optimum(tmp_path):
     assert over == {"x": best["x"], "y": best["y"]}
     # held-out: other conditions (other c values), best better than the shipped x = 0, y = 1
     ho = res.held_out
+    assert ho["best"].ok and ho["shipped"].ok and ho["shipped"].violations == [pytest.approx(-9.0 * ho[
+        "shipped"].constraints[0])]
     assert ho["best"].objectives[0] < ho["shipped"].objectives[0]
     assert {c["conditions"]["c"] for c in ho["best"].cases}.isdisjoint(
         {c["conditions"]["c"] for c in res.shipped.cases})

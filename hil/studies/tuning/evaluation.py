@@ -158,8 +158,12 @@ def _metrics_of(spec: StudySpec) -> list:
 
 
 def evaluate_many(spec: StudySpec, executor: Executor, value_sets: list, held_out: bool = False,
-                  shipped: dict | None = None) -> list:
-    """:class:`Evaluation` of each parameter set (all their cases submitted together)."""
+                  shipped: dict | None = None, reference: bool = False) -> list:
+    """:class:`Evaluation` of each parameter set (all their cases submitted together).
+
+    ``shipped``: constraint label -> the shipped settings' value (the reference of relative constraints);
+    ``reference``: these are the shipped settings themselves (relative constraints measured on themselves).
+    """
     t0 = time.perf_counter()
     plans, jobs = [], []
     for values in value_sets:
@@ -181,17 +185,17 @@ def evaluate_many(spec: StudySpec, executor: Executor, value_sets: list, held_ou
             continue
         a, n = span
         ev.labels = [jobs[a + i][0] for i in range(n)]
-        _fill(spec, ev, jobs[a:a + n], results[a:a + n], shipped)
+        _fill(spec, ev, jobs[a:a + n], results[a:a + n], shipped, reference)
         out.append(ev)
     return out
 
 
 def evaluate(spec: StudySpec, executor: Executor, values: dict, held_out: bool = False,
-             shipped: dict | None = None) -> Evaluation:
-    return evaluate_many(spec, executor, [values], held_out, shipped)[0]
+             shipped: dict | None = None, reference: bool = False) -> Evaluation:
+    return evaluate_many(spec, executor, [values], held_out, shipped, reference)[0]
 
 
-def _fill(spec, ev: Evaluation, jobs, results, shipped):
+def _fill(spec, ev: Evaluation, jobs, results, shipped, reference=False):
     names = _metrics_of(spec)
     errors = []
     for (label, case), res in zip(jobs, results):
@@ -220,7 +224,7 @@ def _fill(spec, ev: Evaluation, jobs, results, shipped):
     for c, v in zip(spec.constraints, ev.constraints):
         ref = None
         if c.relative:
-            ref = (shipped or {}).get(c.label)
+            ref = v if reference else (shipped or {}).get(c.label)
             if ref is None:
                 ev.error = f"relative constraint {c.label}: the shipped defaults have no value"
                 return

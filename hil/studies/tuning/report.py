@@ -290,16 +290,14 @@ def _held_out(spec, executor, best, out, say) -> dict:
     key = {"fingerprint": spec.fingerprint(), "best_trial": best.number, "params": jsonable(best.params)}
     try:
         d = json.loads(p.read_text(encoding="utf-8"))
-        if all(d.get(k) == v for k, v in key.items()):
+        if all(d.get(k) == v for k, v in key.items()) and not (d["best"]["error"] or d["shipped"]["error"]):
             return {k: Evaluation.from_dict(d[k]) for k in ("best", "shipped")}
     except (OSError, ValueError, KeyError):
         pass
     say(f"study {spec.name}: best (trial {best.number}) and shipped defaults on the held-out condition set")
-    shipped = evaluate_many(spec, executor, [{}], held_out=True)[0]
+    shipped = evaluate_many(spec, executor, [{}], held_out=True, reference=True)[0]
     ref = {c.label: v for c, v in zip(spec.constraints, shipped.constraints or [])}
     tuned = evaluate_many(spec, executor, [dict(best.params)], held_out=True, shipped=ref)[0]
-    if shipped.ok:
-        shipped.violations = [c.violation(v, v) for c, v in zip(spec.constraints, shipped.constraints)]
     _write_json(p, {**key, "best": tuned.as_dict(), "shipped": shipped.as_dict()})
     return {"best": tuned, "shipped": shipped}
 

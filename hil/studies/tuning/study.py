@@ -280,17 +280,14 @@ def _shipped(spec: StudySpec, executor: Executor, out: Path, say) -> Evaluation:
     p = out / "shipped.json"
     try:
         d = json.loads(p.read_text(encoding="utf-8"))
-        if d.get("fingerprint") == spec.fingerprint():
+        if d.get("fingerprint") == spec.fingerprint() and not d["evaluation"].get("error"):
             return Evaluation.from_dict(d["evaluation"])
     except (OSError, ValueError, KeyError):
         pass
     say(f"study {spec.name}: the shipped defaults on the condition set")
-    ev = evaluate(spec, executor, {})
-    if ev.objectives is None and ev.error:
+    ev = evaluate(spec, executor, {}, reference=True)
+    if ev.error:
         say(f"study {spec.name}: the shipped defaults fail the condition set: {ev.error}")
-    # relative constraints of the shipped values themselves are measured against themselves
-    if ev.ok:
-        ev.violations = [c.violation(v, v) for c, v in zip(spec.constraints, ev.constraints)]
     _write_json(p, {"fingerprint": spec.fingerprint(), "evaluation": ev.as_dict()})
     return ev
 
