@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import math
+import statistics
 
 from hil.studies.tuning.evaluation import Evaluation
 
@@ -38,6 +39,17 @@ def _table(spec, best, shipped) -> list:
         ok = "" if not best.violations else (" (met)" if best.violations[i] <= 0 else " (**violated**)")
         lines.append(f"| constraint: {c.label}{ok} | {_f(a)} | {_f(b)} | {_change(b, a)} |")
     return lines
+
+
+def _per_case_summary(spec, metric, best, shipped) -> str:
+    """``- metric: tuned better in k of n cases; median change per case x %`` (robust to one outlier case)."""
+    o = next(o for o in spec.objectives if o.metric == metric)
+    sign = 1 if o.direction == "minimize" else -1
+    pairs = [(cs["metrics"][metric], cb["metrics"][metric]) for cb, cs in zip(best.cases, shipped.cases)]
+    better = sum(sign * (t - sh) < 0 for sh, t in pairs)
+    changes = [(t - sh) / abs(sh) for sh, t in pairs if sh]
+    med = f"{100.0 * statistics.median(changes):+.1f} %" if changes else "-"
+    return f"- {metric}: tuned better in {better} of {len(pairs)} cases; median change per case {med}"
 
 
 def report_md(spec, res, imps: dict) -> str:
@@ -89,15 +101,15 @@ def report_md(spec, res, imps: dict) -> str:
             b, s = ho["best"], ho["shipped"]
             L += ["## Held-out conditions (never seen by the optimiser)", ""]
             if b.ok and s.ok:
-                L += [f"{len(b.cases)} cases (seed {spec.held_out.get('seed')}):", "", *_table(spec, b, s), "",
-                      "Per case:", "", "| case | conditions | " + " | ".join(
-                          f"{m} shipped / tuned" for m in dict.fromkeys([o.metric for o in spec.objectives])) + " |",
-                      "|---|---|" + "---|" * len(dict.fromkeys([o.metric for o in spec.objectives]))]
+                objs = list(dict.fromkeys([o.metric for o in spec.objectives]))
+                L += [f"{len(b.cases)} cases (seed {spec.held_out.get('seed')}):", "", *_table(spec, b, s), ""]
+                L += [_per_case_summary(spec, m, b, s) for m in objs] + [""]
+                L += ["Per case:", "", "| case | conditions | " + " | ".join(f"{m} shipped / tuned" for m in objs)
+                      + " |", "|---|---|" + "---|" * len(objs)]
                 for cb, cs in zip(b.cases, s.cases):
                     cond = ", ".join(f"{k}={_f(v, 3)}" for k, v in cb["conditions"].items())
                     L.append(f"| {cb['label']} | {cond} | " + " | ".join(
-                        f"{_f(cs['metrics'][m])} / {_f(cb['metrics'][m])}"
-                        for m in dict.fromkeys([o.metric for o in spec.objectives])) + " |")
+                        f"{_f(cs['metrics'][m])} / {_f(cb['metrics'][m])}" for m in objs) + " |")
                 L.append("")
             else:
                 L += [f"Held-out evaluation failed: best: {b.error or 'ok'}; shipped: {s.error or 'ok'}", ""]
