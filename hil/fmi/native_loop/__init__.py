@@ -32,6 +32,7 @@ filter's start).
 """
 from __future__ import annotations
 
+import fcntl
 import hashlib
 import os
 import pickle
@@ -128,18 +129,24 @@ def _publish(tmp: Path, final: Path) -> Path:
 
 
 def _build_dir(kind: str, key: str, build) -> Path:
+    """The cache folder ``kind/key``, built by ``build(tmp)`` once: a process that finds another one building
+    the same key waits for it (a lock file) instead of compiling the same thing beside it."""
     final = _root() / kind / key
     if (final / "done").is_file():
         return final
     (_root() / kind).mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{key}-", dir=_root() / kind))
-    try:
-        build(tmp)
-        (tmp / "done").write_text("ok\n")
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
-    return _publish(tmp, final)
+    with open(_root() / kind / f".{key}.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if (final / "done").is_file():
+            return final
+        tmp = Path(tempfile.mkdtemp(prefix=f".{key}-", dir=_root() / kind))
+        try:
+            build(tmp)
+            (tmp / "done").write_text("ok\n")
+        except BaseException:
+            shutil.rmtree(tmp, ignore_errors=True)
+            raise
+        return _publish(tmp, final)
 
 
 def _prefixed_unit(source_name: str, prefix: str, before=(), after=()) -> str:
