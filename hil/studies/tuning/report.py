@@ -218,6 +218,9 @@ def _plots(spec: StudySpec, study, shipped: Evaluation, out: Path, lost) -> None
             ax.step(xs, ys, where="post", color="C3", label="best feasible so far")
     if shipped is not None and shipped.objectives:
         ax.axhline(shipped.objectives[0], color="k", ls="--", lw=0.9, label="shipped defaults")
+    vals = [t.values[0] for t in done]
+    if vals and min(vals) > 0 and max(vals) / min(vals) > 20:
+        ax.set_yscale("log")             # a few wild early trials would flatten the rest
     ax.set_xlabel("trial")
     ax.set_ylabel(o0.label)
     ax.set_title(f"{spec.name}: convergence ({spec.sampler_name})")
