@@ -16,7 +16,8 @@ studies vary that the scenario format does not hold)::
 Two engines run a scenario: ``python`` (:class:`hil.loop.closed_loop.ClosedLoop`)
 and ``native`` (:mod:`hil.fmi.native_loop`: the native MotionControl and
 Vessel C code in one compiled library, one call per run, for scenarios
-without wind and without a lost thruster).
+without a lost thruster; wind with the DP feed-forward needs a native
+MotionControl with wind inputs).
 """
 from __future__ import annotations
 

@@ -29,9 +29,20 @@ def _scenario(name, duration=None, **over):
     return Scenario.from_dict(data, source=str(ROOT / "scenarios" / f"{name}.yaml"))
 
 
-@pytest.mark.parametrize("name, duration", [("dp_hold", 60.0), ("los_transit", 60.0)])
-def test_compiled_loop_equals_the_python_loop(name, duration):
-    sc = _scenario(name, duration)
+def _wind_case(duration, feedforward=False):
+    """dp_hold_wind (10 m/s NORSOK gusts from 060, current), the feed-forward as asked."""
+    data = load_yaml(ROOT / "scenarios" / "dp_hold_wind.yaml")
+    data["duration_s"] = duration
+    data["control"] = {**data["control"], "wind_feedforward": feedforward}
+    return Scenario.from_dict(data, source=str(ROOT / "scenarios" / "dp_hold_wind.yaml"))
+
+
+def _native_has_wind_inputs(sc) -> bool:
+    from hil.fmi.fmu.control import control_table
+    return any(v.name == "wind_speed" for v in control_table(sc, sc.params().thrusters.n).variables)
+
+
+def _assert_same_log(sc):
     log, wall, err = NativeLoop(sc).run()
     assert err is None and len(log) == sc.n_steps
     ref = ClosedLoop(sc)
@@ -48,6 +59,32 @@ def test_compiled_loop_equals_the_python_loop(name, duration):
     assert np.nanmax(np.abs(a[:, i] - b[:, i])) <= POS_TOL_M
     for c in ("feasible", "alloc_ok", "mode", "alloc_mode", "wp_index", "waypoints_reached"):
         assert np.array_equal(log[c], ref.log[c]), c
+    return log, ref.log
+
+
+@pytest.mark.parametrize("name, duration", [("dp_hold", 60.0), ("los_transit", 60.0)])
+def test_compiled_loop_equals_the_python_loop(name, duration):
+    _assert_same_log(_scenario(name, duration))
+
+
+def test_compiled_loop_equals_the_python_loop_in_gusting_wind():
+    sc = _wind_case(60.0)
+    log, ref = _assert_same_log(sc)
+    # the wind reached the plant: the same gusting speed logged, and it pushes the vessel (no feed-forward)
+    assert np.nanmax(np.abs(log["wind_speed"] - ref["wind_speed"])) <= 1e-9
+    assert np.ptp(log["wind_speed"]) > 1.0
+    calm = NativeLoop(_scenario("dp_hold", 60.0)).run()[0]
+    assert np.max(np.abs(log["north"] - calm["north"])) > 0.05
+
+
+def test_wind_feedforward_runs_natively_or_is_refused_by_name():
+    sc = _wind_case(30.0, feedforward=True)
+    if _native_has_wind_inputs(sc):           # a native MotionControl with wind inputs: the same log
+        _assert_same_log(sc)
+        return
+    with pytest.raises(ConfigError, match="no wind inputs") as e:
+        check_native(sc)
+    assert e.value.key == "control.wind_feedforward"
 
 
 def test_native_summary_is_the_python_summary():
@@ -76,10 +113,7 @@ def test_tuned_gains_and_allocator_weights_reach_the_compiled_loop():
     assert abs(nat["dp_position_error_rms_m"] - shipped["dp_position_error_rms_m"]) > 1e-4
 
 
-def test_wind_and_lost_thruster_are_refused_by_name():
-    with pytest.raises(ConfigError, match="no wind yet") as e:
-        check_native(_scenario("dp_hold_wind", 30.0))
-    assert e.value.key == "wind"
+def test_lost_thruster_is_refused_by_name():
     with pytest.raises(ConfigError) as e:
         check_native(_scenario("dp_hold", 30.0), Setup(thruster_lost=1))
     assert e.value.key == "tuning.thruster_lost"
@@ -95,7 +129,8 @@ def test_simulate_engine_native_cli(tmp_path, capsys):
                  "--quiet"]) == 0
     s = json.loads((tmp_path / "o" / "summary.json").read_text())
     assert s["complete"] and s["duration_s"] == 20.0 and (tmp_path / "o" / "log.csv").is_file()
-    assert main(["simulate", str(ROOT / "scenarios" / "dp_hold_wind.yaml"), "--engine", "native",
-                 "--out", str(tmp_path / "w"), "--quiet"]) == 2
+    data["tuning"] = {"thruster_lost": 2}
+    f.write_text(yaml.safe_dump(data))
+    assert main(["simulate", str(f), "--engine", "native", "--out", str(tmp_path / "w"), "--quiet"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and "wind" in err[0] and not (tmp_path / "w").exists()
+    assert len(err) == 1 and "tuning.thruster_lost" in err[0] and not (tmp_path / "w").exists()

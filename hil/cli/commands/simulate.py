@@ -18,8 +18,8 @@ last.
 ``--override FILE`` merges a nested YAML mapping into the scenario before it
 is checked (a tuning study's ``best.yaml``; several are applied in order).
 ``--engine native`` runs the whole loop in compiled code
-(:mod:`hil.fmi.native_loop`; DP and path scenarios without wind or a lost
-thruster; same log and summary as the Python loop). ``--tuning-metrics``
+(:mod:`hil.fmi.native_loop`; DP and path scenarios, wind included, without a
+lost thruster; same log and summary as the Python loop). ``--tuning-metrics``
 adds the tuning runner's metrics (p95 errors, power, azimuth travel).
 """
 from __future__ import annotations
@@ -45,7 +45,7 @@ def register(subparsers) -> None:
     p.add_argument("--quiet", action="store_true", help="no progress bar and no summary on stdout")
     p.add_argument("--engine", choices=("python", "native"), default="python",
                    help="python: the Python loop (default); native: plant, sensors, filter, control and "
-                        "allocation in compiled C, one call per run (no wind, no lost thruster)")
+                        "allocation in compiled C, one call per run (no lost thruster)")
     p.add_argument("--override", action="append", default=[], metavar="FILE",
                    help="YAML mapping merged into the scenario before it is checked (e.g. a tuning study's "
                         "best.yaml); repeatable")

@@ -25,8 +25,14 @@ allocation step per allocator configuration, MotionControl per
 one small object and links; the summary comes from the same
 :func:`hil.loop.log.summarize` as the Python loop.
 
-Limits (:func:`check_native`, a ConfigError naming the key): no ``wind``
-section (the native MotionControl has no wind inputs yet), no lost
+Wind: the scenario's wind field is sampled at every step in Python
+(:func:`wind_series`, the numbers of ``WindField.at``) and fed to the
+plant's wind inputs and, when the native MotionControl has wind inputs
+(``wind_speed``/``wind_from`` in its variable table), to its DP wind
+feed-forward; the log gets the wind columns of the Python loop.
+
+Limits (:func:`check_native`, a ConfigError naming the key): the DP wind
+feed-forward while the native MotionControl has no wind inputs, a lost
 thruster, the native MotionControl's own build limits (waypoint count, the
 filter's start).
 """
@@ -77,6 +83,7 @@ int nl_run(int n_steps, double dt, const unsigned long long *seed, const double 
            const char *c_guid, int nci, const unsigned *ci_vr, const int *ci_src,
            int nco, const unsigned *co_vr,
            int ncol, const int *p_src, const int *p_idx, const int *p_flag,
+           const double *wind, int nvw, const unsigned *vw_vr, int ncw, const unsigned *cw_vr,
            double *log, char *err, int nerr);
 """
 #: The DP gains are run-time values of the native loop (MC_DP_GAINS in motion_fmu2.c): set per run.
@@ -273,13 +280,30 @@ def _load(path: Path):
 # --------------------------------------------------------------------------- checks
 
 def _why_not(scenario, setup) -> tuple | None:
-    if scenario.wind is not None:
-        return ("wind", "the native engine has no wind yet (the native MotionControl has no wind inputs); "
-                        "use --engine python (or engine: python) for wind scenarios")
+    if scenario.wind is not None and scenario.control.wind_feedforward and \
+            "wind_speed" not in _names(control_table(scenario, scenario.params().thrusters.n)):
+        return ("control.wind_feedforward", "the native MotionControl has no wind inputs for the DP wind "
+                                            "feed-forward yet; set it false, or use --engine python "
+                                            "(engine: python)")
     if setup is not None and setup.thruster_lost is not None:
         return ("tuning.thruster_lost", "the native engine allocates on every thruster; use the python engine "
                                         "for a lost thruster")
     return None
+
+
+def _names(table) -> set:
+    return {v.name for v in table.variables}
+
+
+def wind_series(field, n_steps: int, dt: float) -> np.ndarray:
+    """``(n_steps, 2)``: :meth:`vessel_model.gust.WindField.at` at t_k = k dt (speed, from), vectorised."""
+    t = np.arange(n_steps) * dt
+    s = np.full(n_steps, float(field.mean_speed))
+    if field.gust is not None:
+        s = s + field.gust(t)
+    if field.ramp_s > 0.0:
+        s = np.where(t >= field.ramp_s, 1.0, np.maximum(t, 0.0) / field.ramp_s) * s
+    return np.ascontiguousarray(np.column_stack([np.maximum(s, 0.0), np.full(n_steps, float(field.from_rad))]))
 
 
 def check_native(scenario, setup=None, source: str | None = None) -> None:
@@ -344,7 +368,7 @@ class NativeLoop:
         start.update({"current[1]": vc[0], "current[2]": vc[1]})
         self._vs = (ff.new("unsigned[]", [vtable[k].vr for k in start]),
                     ff.new("double[]", [float(v) for v in start.values()]), len(start))
-        cols = base_columns(n)
+        cols = base_columns(n) + list(loop.wind_columns)
         vo = [var for _, comp, var in LOG_MAP(n) if comp == "vessel"]
         co = list(dict.fromkeys([var for _, comp, var in LOG_MAP(n) if comp == "control"]
                                 + sorted(set(VALIDITY.values()))))
@@ -353,6 +377,9 @@ class NativeLoop:
         for c in cols:
             if c == "t":
                 src.append(0), idx.append(0), flag.append(-1)
+                continue
+            if c in loop.wind_columns:         # the wind series of the run (speed, from)
+                src.append(3), idx.append(loop.wind_columns.index(c)), flag.append(-1)
                 continue
             comp, var = lmap[c]
             if comp == "vessel":
@@ -384,6 +411,15 @@ class NativeLoop:
         st, inc = pcg64_state(scenario.seed)
         m = (1 << 64) - 1
         self._seed = arr("unsigned long long", [st >> 64, st & m, inc >> 64, inc & m])
+        # the wind: a series per step (the plant's wind input, the controller's measured wind)
+        self._wind = None
+        vw = cw = []
+        if loop.wind_field is not None:
+            self._wind = wind_series(loop.wind_field, scenario.n_steps, scenario.dt_s)
+            vw = [vtable[k].vr for k in ("wind_speed", "wind_from")]
+            if "wind_speed" in _names(ctable):
+                cw = [ctable[k].vr for k in ("wind_speed", "wind_from")]
+        self._vw, self._cw = (arr("unsigned", vw), len(vw)), (arr("unsigned", cw), len(cw))
         self._vguid = ff.new("char[]", self.v_guid.encode())
         self._cguid = ff.new("char[]", GUID.encode())
 
@@ -399,7 +435,10 @@ class NativeLoop:
         t0 = time.perf_counter()
         rows = self.lib.nl_run(sc.n_steps, sc.dt_s, self._seed, self._gains, self._vguid, nvs, vs_vr, vs_val, nvo, vo,
                                nvi, vi, vi_src, self._cguid, nci, ci, ci_src, nco, co, len(self.columns),
-                               p_src, p_idx, p_flag, ff.from_buffer("double[]", buf), err, 600)
+                               p_src, p_idx, p_flag,
+                               ff.NULL if self._wind is None else ff.from_buffer("double[]", self._wind),
+                               self._vw[1], self._vw[0], self._cw[1], self._cw[0],
+                               ff.from_buffer("double[]", buf), err, 600)
         wall = time.perf_counter() - t0
         message = ff.string(err).decode(errors="replace")
         log.n = max(0, rows)

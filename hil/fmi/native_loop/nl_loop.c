@@ -9,6 +9,9 @@
  *   3. row k of the log from both (a plan of columns made in Python from the
  *      co-simulation's log map, validity flags turning values into NaN);
  *   4. the plant's thrust / azimuth commands <- MotionControl's; nlv_fmi2DoStep.
+ * With a wind series (speed, from per step, computed in Python from the scenario's wind field), the
+ * wind at t_k is the plant's wind input for step k and, when MotionControl has wind inputs (its DP
+ * wind feed-forward), the measured wind of its step k; the log's wind columns (plan source 3).
  * Value references come from Python (hil.fmi.native_loop), so this file
  * knows no variable table. The sensor-noise seed is a run-time value
  * (nl_pcg_state, read by MotionControl's reset at instantiation), and so are
@@ -67,6 +70,7 @@ NL_EXPORT int nl_run(int n_steps, double dt, const unsigned long long *seed, con
                      const char *c_guid, int nci, const unsigned *ci_vr, const int *ci_src,
                      int nco, const unsigned *co_vr,
                      int ncol, const int *p_src, const int *p_idx, const int *p_flag,
+                     const double *wind, int nvw, const unsigned *vw_vr, int ncw, const unsigned *cw_vr,
                      double *log, char *err, int nerr) {
     fmi2CallbackFunctions cb = {nl_logger, NULL, NULL, NULL, NULL};
     fmi2Component v = NULL, c = NULL;
@@ -90,7 +94,11 @@ NL_EXPORT int nl_run(int n_steps, double dt, const unsigned long long *seed, con
     for (k = 0; k < n_steps; k++) {
         double t = k * dt, *row = log + (size_t)k * (size_t)ncol;
         if (nlv_fmi2GetReal(v, vo_vr, nvo, vo) != fmi2OK) { snprintf(err, nerr, "vessel outputs: %s", nl_msg); break; }
+        const double *w = wind ? wind + 2 * (size_t)k : NULL;      /* the wind at t_k: speed, from */
         for (i = 0; i < nci; i++) ci[i] = vo[ci_src[i]];
+        if (w && ncw == 2 && nlmc_fmi2SetReal(c, cw_vr, 2, w) != fmi2OK) {
+            snprintf(err, nerr, "MotionControl wind: %s", nl_msg); break;
+        }
         if (nlmc_fmi2SetReal(c, ci_vr, nci, ci) != fmi2OK || nlmc_fmi2DoStep(c, t, dt, fmi2True) != fmi2OK ||
             nlmc_fmi2GetReal(c, co_vr, nco, co) != fmi2OK) {
             snprintf(err, nerr, "MotionControl: %s", nl_msg); break;
@@ -100,12 +108,14 @@ NL_EXPORT int nl_run(int n_steps, double dt, const unsigned long long *seed, con
             switch (p_src[i]) {
             case 0: x = t; break;
             case 1: x = vo[p_idx[i]]; break;
+            case 3: x = w ? w[p_idx[i]] : NAN; break;
             default: x = (p_flag[i] >= 0 && co[p_flag[i]] == 0.0) ? NAN : co[p_idx[i]]; break;
             }
             row[i] = x;
         }
         for (i = 0; i < nvi; i++) vi[i] = co[vi_src[i]];
-        if (nlv_fmi2SetReal(v, vi_vr, nvi, vi) != fmi2OK || nlv_fmi2DoStep(v, t, dt, fmi2True) != fmi2OK) {
+        if ((w && nvw == 2 && nlv_fmi2SetReal(v, vw_vr, 2, w) != fmi2OK) ||
+            nlv_fmi2SetReal(v, vi_vr, nvi, vi) != fmi2OK || nlv_fmi2DoStep(v, t, dt, fmi2True) != fmi2OK) {
             snprintf(err, nerr, "Vessel: %s", nl_msg);
             k++;                      /* row k is logged (as the Python loop logs before it advances) */
             break;
