@@ -6,12 +6,15 @@ Run: ``nice .venv/bin/python benchmarks/bench_tuning.py [--trials 200] [--reduce
 1. ``loop``: dp_hold (180 s) on the Python loop (:class:`hil.loop.closed_loop.ClosedLoop`, the loop of
    ``simulate``) and on the compiled loop (:mod:`hil.fmi.native_loop`, ``simulate --engine native``),
    best of ``--repeats`` runs each, interleaved: ``real_time_factor`` of the loop alone (what
-   summary.json reports) and ``per_run_s`` of a whole run (set-up from a cached build, the loop, the
+   summary.json reports; ``_cpu``: in CPU time, which a loaded machine distorts less) and ``per_run_s`` of a whole run (set-up from a cached build, the loop, the
    summary); the largest position difference between the two logs (the same noise).
 2. ``study``: a DP study over 8 conditions of 300 s (dp_hold in 0-0.3 m/s current from any direction,
    8 sensor-noise seeds; the 9 DP loop specs; TPE; engine native) on a local cluster of ``--workers``;
    ``--reduced N`` runs N trials instead of ``--trials`` and extrapolates the time per trial after the
-   first (cluster start and the shipped-defaults evaluation are reported apart).
+   first (cluster start and the shipped-defaults evaluation are reported apart); ``cpu_s`` is the CPU time
+   of every process of the study (the driver and the reaped worker processes), and
+   ``estimated_wall_s_for_target_a_core_per_worker`` that CPU per trial x the target trials / workers (the
+   study's wall time on a machine with a free core per worker; the machine's load hides it).
 3. ``held_out`` (with ``--dp-gusts DIR``, a finished ``tune study dp_gusts`` folder): best against
    shipped on the held-out conditions: the change of the mean p95 position error and of the mean power.
 """
@@ -51,14 +54,16 @@ def bench_loop(repeats: int) -> dict:
 
     sc = Scenario.from_yaml(ROOT / "scenarios" / "dp_hold.yaml")
     t0 = time.perf_counter()
-    NativeLoop(sc)                                       # build or load from the cache
+    nl = NativeLoop(sc)                                  # build or load from the cache
     build = time.perf_counter() - t0
-    py_loop, py_run, nat_loop, nat_run = [], [], [], []
+    py_loop, py_run, nat_loop, nat_run, py_cpu, nat_cpu = [], [], [], [], [], []
     ref = log = None
     for _ in range(repeats):
         t0 = time.perf_counter()
         cl = ClosedLoop(sc)
+        c0 = time.process_time()
         cl.run(progress=False)
+        py_cpu.append(time.process_time() - c0)
         cl.summary()
         py_run.append(time.perf_counter() - t0)
         py_loop.append(cl.wall_time_s)
@@ -67,15 +72,23 @@ def bench_loop(repeats: int) -> dict:
         log, summary, _ = run_native(sc)
         nat_run.append(time.perf_counter() - t0)
         nat_loop.append(summary["wall_time_s"])
+        c0 = time.process_time()
+        for _ in range(5):                              # the C call alone, in CPU time (5 runs: the clock's tick)
+            nl.run()
+        nat_cpu.append((time.process_time() - c0) / 5)
     a, b = log.table, ref.table
     dpos = float(np.max(np.hypot(a[:, 1] - b[:, 1], a[:, 2] - b[:, 2])))
     return {"scenario": "dp_hold", "duration_s": sc.duration_s, "steps": sc.n_steps, "repeats": repeats,
-            "python": {"real_time_factor": sc.duration_s / min(py_loop), "per_run_s": min(py_run)},
+            "python": {"real_time_factor": sc.duration_s / min(py_loop), "per_run_s": min(py_run),
+                       "real_time_factor_cpu": sc.duration_s / min(py_cpu)},
             "native": {"real_time_factor": sc.duration_s / min(nat_loop), "per_run_s": min(nat_run),
+                       "real_time_factor_cpu": sc.duration_s / min(nat_cpu),
                        "first_build_or_cache_load_s": build},
             "speedup_loop": min(py_loop) / min(nat_loop), "speedup_run": min(py_run) / min(nat_run),
+            "speedup_loop_cpu": min(py_cpu) / min(nat_cpu),
             "max_position_difference_m": dpos, "target_real_time_factor": 20000.0,
-            "target_met": sc.duration_s / min(nat_loop) >= 20000.0}
+            "target_met": sc.duration_s / min(nat_loop) >= 20000.0,
+            "target_met_cpu": sc.duration_s / min(nat_cpu) >= 20000.0}
 
 
 def bench_study(trials: int, reduced: int | None, workers: int) -> dict:
@@ -84,11 +97,13 @@ def bench_study(trials: int, reduced: int | None, workers: int) -> dict:
     n = reduced or trials
     spec = load_study(data=STUDY, base_dir=ROOT)
     with tempfile.TemporaryDirectory(prefix="bench-tuning-") as tmp:
+        c0 = os.times()
         t0 = time.perf_counter()
         marks = []
         res = run_study(spec, Path(tmp) / "out", trials=n, workers=workers, progress=False, held_out=False,
                         log=lambda m: marks.append((time.perf_counter() - t0, m)))
         total = time.perf_counter() - t0
+        c1 = os.times()         # the cluster is closed: its worker processes are reaped, their CPU counted
         trials_t = [t for t in res.study.get_trials()]
     starts = sorted(t.datetime_start.timestamp() for t in trials_t)
     ends = sorted(t.datetime_complete.timestamp() for t in trials_t if t.datetime_complete)
@@ -96,11 +111,19 @@ def bench_study(trials: int, reduced: int | None, workers: int) -> dict:
     per_trial = span / len(trials_t) if trials_t else float("nan")
     setup = total - span
     est = setup + per_trial * trials
+    cpu = (c1.user - c0.user) + (c1.system - c0.system) + (c1.children_user - c0.children_user) + \
+        (c1.children_system - c0.children_system)
+    # CPU of every process of the study (driver, workers), per trial, spread over the workers: the wall
+    # time a machine with a core per worker would need (what the load of a shared machine hides)
+    est_cpu = cpu / n * trials / workers
     return {"trials_run": n, "trials_target": trials, "conditions": 8, "case_duration_s": 300.0,
             "workers": workers, "engine": "native", "wall_s": total, "trials_wall_s": span,
             "setup_s": setup, "per_trial_s": per_trial, "runs_per_s": 8 / per_trial,
             "estimated_wall_s_for_target": est, "extrapolated": reduced is not None and reduced < trials,
-            "target_s": 600.0, "target_met": est <= 600.0, "counts": res.counts,
+            "cpu_s": cpu, "cpu_per_trial_s": cpu / n,
+            "estimated_wall_s_for_target_a_core_per_worker": est_cpu,
+            "target_s": 600.0, "target_met": est <= 600.0, "target_met_a_core_per_worker": est_cpu <= 600.0,
+            "counts": res.counts,
             "best_objective": None if res.best is None else res.best.values[0],
             "shipped_objective": res.shipped.objectives[0] if res.shipped and res.shipped.objectives else None}
 
