@@ -33,13 +33,13 @@ METRICS = tuple(dict.fromkeys(
        "allocation_failures", *EXTRA_METRICS]))
 
 
-def _load(scenario: dict, source: str, engine: str):
+def _load(scenario: dict, source: str, engine: str, check_engine: bool = True):
     if engine not in ENGINES:
         raise ConfigError(source, "options.engine", f"expected one of {list(ENGINES)}, got {engine!r}")
     data, setup = split_setup(scenario, source)
     sc = Scenario.from_dict(data, source=source)
     check_setup(setup, sc, source)
-    if engine == "native":
+    if engine == "native" and check_engine:
         # deferred: the native loop's checks import its C build helpers
         from hil.fmi.native_loop import check_native
 
@@ -81,7 +81,9 @@ def check_run_case(scenario: dict, source: str, engine: str = "python") -> None:
 
 def run_case(scenario: dict, case_dir: Path | None, keep_logs: bool, engine: str = "python") -> dict:
     """``simulate`` of one condition with the extra metrics (``log.csv`` with ``keep_logs``)."""
-    sc, setup = _load(scenario, "scenario.yaml", engine)
+    # the campaign validated the case with check_run_case before it was queued; the native engine's own
+    # refusals (NativeLoop) still hold, without building the loop's parts twice
+    sc, setup = _load(scenario, "scenario.yaml", engine, check_engine=False)
     return run_scenario(sc, setup, case_dir if keep_logs else None, engine=engine)
 
 
