@@ -63,6 +63,7 @@ from hil.fmi.fmu.native import (
     find_compiler,
     fmi2_header_dir,
 )
+from hil.fmi.fmu.native import motion as _motion_module
 from hil.fmi.fmu.native.motion import CONTROL_SOURCE, generate_control_code, params_header
 from hil.fmi.fmu.native.rng import C_SOURCE, c_tables, pcg64_state, ziggurat_tables
 from hil.fmi.fmu.variables import plant_table
@@ -206,7 +207,10 @@ def _vessel(params, n_sub: int, cc: str) -> tuple:
 def _alloc(loop, cc: str) -> Path:
     """Folder with ``mc_alloc.o`` / ``mc_alloc.h``: the allocator's compiled step (per allocator configuration)."""
     a = loop.allocator
-    key = _digest("alloc", pickle.dumps((loop.params, a.options, loop.dt)), _sources_digest())
+    # what the generated code depends on: the allocator, the step, the DP wind feed-forward's parameters (its
+    # load function joins the generated file when on) and the generator itself
+    key = _digest("alloc", pickle.dumps((loop.params, a.options, loop.dt, getattr(loop.motion.dp, "_w", None))),
+                  Path(_motion_module.__file__).read_bytes(), _sources_digest())
 
     def build(tmp: Path):
         daqp, inc = daqp_files()

@@ -36,7 +36,7 @@ from hil.loop import load_demo
 from hil.loop.scenario import Scenario
 from hil.studies import timing
 from hil.studies.demo import run_demo
-from hil.studies.simulate import simulate
+from hil.studies.simulate import ENGINES, simulate
 from vessel_model import milliampere
 from vessel_model.config import ConfigError, UsageError, as_float, reject_unknown
 
@@ -122,14 +122,20 @@ def warm_timing() -> None:
     import hil.studies.timing  # noqa: F401
 
 
-def check_simulate(scenario: dict, source: str) -> None:
-    Scenario.from_dict(scenario, source=source)
+def check_simulate(scenario: dict, source: str, engine: str = "python") -> None:
+    sc = Scenario.from_dict(scenario, source=source)
+    if engine not in ENGINES:
+        raise ConfigError(source, "options.engine", f"expected one of {list(ENGINES)}, got {engine!r}")
+    if engine == "native":
+        from hil.fmi.native_loop import check_native   # deferred: the compiled loop's build helpers
+
+        check_native(sc, None, source)
 
 
-def run_simulate(scenario: dict, case_dir: Path | None, keep_logs: bool) -> dict:
-    """``semantic-lookout simulate`` of one case (no plots; ``log.csv`` with ``keep_logs``)."""
+def run_simulate(scenario: dict, case_dir: Path | None, keep_logs: bool, engine: str = "python") -> dict:
+    """``semantic-lookout simulate [--engine native]`` of one case (no plots; ``log.csv`` with ``keep_logs``)."""
     sc = Scenario.from_dict(scenario, source="scenario.yaml")
-    return simulate(sc, case_dir if keep_logs else None, plots=False, progress=False)
+    return simulate(sc, case_dir if keep_logs else None, plots=False, progress=False, engine=engine)
 
 
 # --------------------------------------------------------------------------- demo
@@ -284,6 +290,7 @@ def timing_case(scenario: dict, source, out_dir: Path | None = None) -> dict:
 
 BUILTIN_RUNNERS = {
     "simulate": Runner("simulate", "hil.studies.campaign.runners:run_simulate", "hil.studies.campaign.runners:check_simulate",
+                       options=("engine",),
                        description="closed-loop scenario (hil.cli.commands.simulate.simulate)",
                        warm="hil.studies.campaign.runners:warm_closed_loop"),
     "demo": Runner("demo", "hil.studies.campaign.runners:run_demo_case", "hil.studies.campaign.runners:check_demo",
