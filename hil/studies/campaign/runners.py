@@ -36,7 +36,7 @@ from hil.loop import load_demo
 from hil.loop.scenario import Scenario
 from hil.studies import timing
 from hil.studies.demo import run_demo
-from hil.studies.simulate import ENGINES, simulate
+from hil.studies.simulate import simulate
 from vessel_model import milliampere
 from vessel_model.config import ConfigError, UsageError, as_float, reject_unknown
 
@@ -123,6 +123,8 @@ def warm_timing() -> None:
 
 
 def check_simulate(scenario: dict, source: str, engine: str = "python") -> None:
+    from hil.studies.simulate import ENGINES
+
     sc = Scenario.from_dict(scenario, source=source)
     if engine not in ENGINES:
         raise ConfigError(source, "options.engine", f"expected one of {list(ENGINES)}, got {engine!r}")
