@@ -87,8 +87,11 @@ int nl_run(int n_steps, double dt, const unsigned long long *seed, const double 
            const double *wind, int nvw, const unsigned *vw_vr, int ncw, const unsigned *cw_vr,
            double *log, char *err, int nerr);
 """
-#: The DP gains are run-time values of the native loop (MC_DP_GAINS in motion_fmu2.c): set per run.
-CONTROL_BEFORE = ("#define MC_DP_GAINS static",)
+#: The DP gains are run-time values of the native loop: the build's copy of motion_fmu2.c declares them
+#: without ``const`` (these declarations, exactly as the FMU source has them) and nl_set_dp_gains sets them.
+GAIN_DECLARATIONS = ("static const double DP_KP[3][3] = DP_KP_MATRIX, DP_KD[3][3] = DP_KD_MATRIX, "
+                     "DP_KI[3][3] = DP_KI_MATRIX;",
+                     "static const double DP_TAU_MAX[3] = DP_TAU_MAX_VALUES, DP_Z_MAX[3] = DP_Z_MAX_VALUES;")
 CONTROL_AFTER = (
     "void nl_set_dp_gains(const double *g) {",
     "    memcpy(DP_KP, g, sizeof DP_KP); memcpy(DP_KD, g + 9, sizeof DP_KD); memcpy(DP_KI, g + 18, sizeof DP_KI);",
@@ -115,7 +118,8 @@ def _digest(*parts) -> str:
 
 
 def _sources_digest() -> str:
-    return _digest(*(f.read_bytes() for f in (LOOP_SOURCE, CONTROL_SOURCE, COMMON_SOURCE)))
+    # the C sources and this module (how they are rewritten and compiled)
+    return _digest(*(f.read_bytes() for f in (LOOP_SOURCE, CONTROL_SOURCE, COMMON_SOURCE, Path(__file__))))
 
 
 def _run(cmd) -> None:
@@ -229,6 +233,17 @@ def _control_header(loop, table) -> str:
     return text.replace("#define MC_PARAMS_H", "#define MC_PARAMS_H\nextern unsigned long long nl_pcg_state[4];", 1)
 
 
+def _runtime_gains_source() -> str:
+    """motion_fmu2.c with the DP gain arrays writable (``static`` instead of ``static const``)."""
+    text = CONTROL_SOURCE.read_text()
+    for decl in GAIN_DECLARATIONS:
+        if text.count(decl) != 1:
+            raise BuildError(f"native loop: {CONTROL_SOURCE.name} no longer declares the DP gains as "
+                             f"{decl!r}; update hil.fmi.native_loop.GAIN_DECLARATIONS")
+        text = text.replace(decl, decl.replace("static const double", "static double", 1))
+    return text
+
+
 def _control(loop, table, alloc_dir: Path, cc: str) -> Path:
     header = _control_header(loop, table)
     key = _digest("control", header, (alloc_dir / "mc_alloc.h").read_bytes(), _sources_digest())
@@ -238,10 +253,9 @@ def _control(loop, table, alloc_dir: Path, cc: str) -> Path:
         (tmp / "mc_rng.h").write_text("/* numpy default_rng normal: PCG64 + ziggurat (hil.fmi.fmu.native.rng) */\n"
                                       + c_tables(ziggurat_tables()) + C_SOURCE)
         shutil.copy2(alloc_dir / "mc_alloc.h", tmp / "mc_alloc.h")
-        shutil.copy2(CONTROL_SOURCE, tmp / CONTROL_SOURCE.name)
+        (tmp / CONTROL_SOURCE.name).write_text(_runtime_gains_source())
         shutil.copy2(COMMON_SOURCE, tmp / COMMON_SOURCE.name)
-        (tmp / "nl_control.c").write_text(_prefixed_unit("motion_fmu2.c", "nlmc_", before=CONTROL_BEFORE,
-                                                          after=CONTROL_AFTER))
+        (tmp / "nl_control.c").write_text(_prefixed_unit("motion_fmu2.c", "nlmc_", after=CONTROL_AFTER))
         _, inc = daqp_files()
         _run([cc, *_cflags(), "-std=gnu99", "-DCASADI_SYMBOL_EXPORT=", f"-I{tmp}", f"-I{inc}", "-c",
               tmp / "nl_control.c", "-o", tmp / "nl_control.o"])

@@ -16,7 +16,7 @@
  * knows no variable table. The sensor-noise seed is a run-time value
  * (nl_pcg_state, read by MotionControl's reset at instantiation), and so are
  * the DP gains (MotionControl's DP_KP, DP_KD, DP_KI, DP_Z_MAX, made static
- * variables by MC_DP_GAINS and set by nl_set_dp_gains): a tuning trial that
+ * variables in the build's copy of motion_fmu2.c and set by nl_set_dp_gains): a tuning trial that
  * changes DP gains does not compile anything.
  */
 #include <math.h>

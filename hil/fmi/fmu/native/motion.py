@@ -57,7 +57,7 @@ from hil.loop.closed_loop import ClosedLoop
 from vessel_model.compiled import CompileError, daqp_files
 from vessel_model.dynamics import hull_derivatives, thruster_wrench
 
-__all__ = ["build_native_control", "CONTROL_SOURCE", "params_header", "generate_control_code"]
+__all__ = ["build_native_control", "CONTROL_SOURCE"]
 
 CONTROL_SOURCE = Path(__file__).with_name("motion_fmu2.c")
 

@@ -353,11 +353,8 @@ static const double HEADING_REF[4] = HEADING_REF_DESIGN;
 static const double DP_REF[4] = DP_REF_DESIGN;
 static const double DP_HEADING_REF[4] = DP_HEADING_REF_DESIGN;
 static const double DP_M[3][3] = DP_M_MATRIX, DP_DL[3][3] = DP_DL_MATRIX;
-#ifndef MC_DP_GAINS
-#define MC_DP_GAINS static const   /* hil.fmi.native_loop makes the DP gains run-time values (static) */
-#endif
-MC_DP_GAINS double DP_KP[3][3] = DP_KP_MATRIX, DP_KD[3][3] = DP_KD_MATRIX, DP_KI[3][3] = DP_KI_MATRIX;
-MC_DP_GAINS double DP_TAU_MAX[3] = DP_TAU_MAX_VALUES, DP_Z_MAX[3] = DP_Z_MAX_VALUES;
+static const double DP_KP[3][3] = DP_KP_MATRIX, DP_KD[3][3] = DP_KD_MATRIX, DP_KI[3][3] = DP_KI_MATRIX;
+static const double DP_TAU_MAX[3] = DP_TAU_MAX_VALUES, DP_Z_MAX[3] = DP_Z_MAX_VALUES;
 
 static void heading_reset(Mc *c, double psi, double r) { ref_reset(&c->href, psi, r, 0.0); c->hz = 0.0; }
 
