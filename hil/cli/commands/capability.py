@@ -24,6 +24,10 @@ import time
 from pathlib import Path
 
 
+#: The co-linear current of the command (and of the figures in README.md and docs/capability.md) [m/s].
+DEFAULT_CURRENT_M_S = 0.2
+
+
 def register(subparsers) -> None:
     p = subparsers.add_parser(
         "capability", help="DP capability plot: the strongest wind held per direction, intact and per lost thruster",
@@ -40,8 +44,9 @@ def register(subparsers) -> None:
     p.add_argument("--level", type=int, choices=(1, 3), default=1, help="1: static balance (default); 3: time domain")
     p.add_argument("--directions", type=int, default=36, metavar="N",
                    help="number of equally spaced wind directions, >= 4 (default 36: every 10 deg)")
-    p.add_argument("--current-m-s", type=float, default=0.0, metavar="C",
-                   help="current speed co-linear with the wind [m/s], >= 0 (default 0)")
+    p.add_argument("--current-m-s", type=float, default=DEFAULT_CURRENT_M_S, metavar="C",
+                   help=f"current speed co-linear with the wind [m/s], >= 0 (default {DEFAULT_CURRENT_M_S:g}: the "
+                        "current of the documented figures; 0 for wind alone)")
     p.add_argument("--failure", choices=("none", "each"), default="none",
                    help="none: intact only (default); each: also every single thruster lost (thrust 0)")
     p.add_argument("--utilisation", type=float, default=None, metavar="U",
@@ -62,7 +67,7 @@ def register(subparsers) -> None:
                         "in this process)")
     p.add_argument("--scheduler", default=None, metavar="ADDRESS",
                    help="Level 3: run the cases on a running Dask scheduler (tcp://HOST:PORT) instead")
-    p.add_argument("--no-plot", action="store_true", help="skip capability.png")
+    p.add_argument("--no-plots", action="store_true", help="skip capability.png (--no-plot: deprecated spelling)")
     p.add_argument("--out", required=True, metavar="DIR", help="output directory (created if missing)")
     p.set_defaults(func=run)
 
@@ -78,6 +83,10 @@ def _params(args):
     return params
 
 
+#: Level 3's hold test duration [s]: long enough for the DP loop to settle after the wind ramp, at most 2 h.
+DURATION_RANGE_S = (5.0, 7200.0)
+
+
 def _check(args):
     from hil.cli import UsageError
 
@@ -91,10 +100,26 @@ def _check(args):
         v = getattr(args, name)
         if v is not None and not (math.isfinite(v) and v > 0):
             raise UsageError(f"--{name.replace('_', '-')}: expected a positive number, got {v}")
+    if args.duration_s is not None and not DURATION_RANGE_S[0] <= args.duration_s <= DURATION_RANGE_S[1]:
+        raise UsageError(f"--duration-s: expected a hold test of {DURATION_RANGE_S[0]:g}..{DURATION_RANGE_S[1]:g} s "
+                         f"(each Level 3 run holds station this long), got {args.duration_s:g}")
     if args.gust_seed is not None and args.gust_seed < 0:
         raise UsageError(f"--gust-seed: expected an integer >= 0, got {args.gust_seed}")
     if args.workers is not None and args.workers < 1:
         raise UsageError(f"--workers: expected an integer >= 1, got {args.workers}")
+    if args.level == 3:
+        from hil.studies.campaign_limits import CampaignError, check_scheduler_address, max_workers, probe_dask_port
+
+        if args.workers is not None and args.workers > max_workers():
+            raise UsageError(f"--workers {args.workers}: at most {max_workers()} worker processes on this machine "
+                             "(4 per CPU, at most 64); for more, start a Dask cluster and use --scheduler")
+        if args.scheduler is not None:
+            try:
+                scheme, host, port = check_scheduler_address(args.scheduler)
+                if scheme == "tcp":      # refused before the plan line and Level 1, not after them
+                    probe_dask_port(args.scheduler, host, port, 10.0)
+            except CampaignError as exc:
+                raise UsageError(str(exc)) from None
     if args.level == 1:
         for name in ("radius_m", "heading_band_deg", "duration_s", "gust_spectrum", "gust_seed", "workers",
                      "scheduler"):
@@ -125,6 +150,12 @@ def run(args) -> int:
     util = DEFAULT_UTILISATION if args.utilisation is None else args.utilisation
     begin_output_dir(args.out, command="capability")   # INCOMPLETE.json until the outputs are written
     dirs = directions_deg(args.directions)
+    if args.level == 3:
+        n_cond = 1 + (params.thrusters.n if args.failure == "each" else 0)
+        print(f"semantic-lookout capability: level 3, {len(dirs)} directions x {n_cond} condition(s) = "
+              f"{len(dirs) * n_cond} cases, each a bisection over closed-loop DP runs (about 5 to 15 s of CPU "
+              "a case); level 1 first, then the cluster starts and a progress bar counts the cases",
+              file=sys.stderr, flush=True)
     t0 = time.perf_counter()
     rows = level1_rows(params, dirs, args.current_m_s, args.failure, util)
     t_l1 = time.perf_counter() - t0
@@ -146,10 +177,15 @@ def run(args) -> int:
             s3 = Level3Settings.from_args(args)
         except ValueError as exc:
             raise UsageError(f"--duration-s: {exc}") from None
+        from hil.studies.campaign import CampaignError
+
         t1 = time.perf_counter()
-        rows3 = level3_rows(params, dirs, args.failure, s3, vessel_file=args.vessel, workers=args.workers,
-                            scheduler=args.scheduler, level1_rows=rows, progress=True,
-                            out_dir=Path(args.out) / "level3")
+        try:
+            rows3 = level3_rows(params, dirs, args.failure, s3, vessel_file=args.vessel, workers=args.workers,
+                                scheduler=args.scheduler, level1_rows=rows, progress=True,
+                                out_dir=Path(args.out) / "level3")
+        except CampaignError as exc:     # an unreachable scheduler, too many workers: exit 2 as in campaign
+            raise UsageError(str(exc)) from None
         settings.update(s3.as_dict())
         meta["level3"] = {"settings": s3.as_dict(), "wall_s": round(time.perf_counter() - t1, 2),
                           "engine": rows3.engine, "closed_loop_runs": rows3.runs,
@@ -158,7 +194,7 @@ def run(args) -> int:
                                     "to tol_m_s; a run holds when the true position stays within radius_m and "
                                     "the heading within heading_band_deg for the whole run"}
         rows = rows + list(rows3)
-    write_outputs(args.out, rows, meta, plot=not args.no_plot, title=f"{params.name}: DP capability")
+    write_outputs(args.out, rows, meta, plot=not args.no_plots, title=f"{params.name}: DP capability")
     worst = [r for r in rows if r["level"] == args.level]
     lo = min(worst, key=lambda r: r["max_wind_m_s"])
     print(f"semantic-lookout capability: level {args.level}, {len(dirs)} directions, "

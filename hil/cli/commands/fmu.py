@@ -24,7 +24,8 @@ def register(subparsers) -> None:
     b.add_argument("--only", default=",".join(("native", "python", "control", "control-python", "supervisor")),
                    help="comma-separated subset of native (Vessel), python (VesselPython), control "
                         "(MotionControl, native), control-python (MotionControlPython), supervisor (default: all)")
-    b.add_argument("--params", type=Path, default=None, help="vessel parameter YAML (default milliAmpere1)")
+    b.add_argument("--vessel", dest="params", type=Path, default=None, metavar="YAML",
+                   help="vessel parameter file (default milliAmpere1; --params: deprecated spelling)")
     b.add_argument("--n-sub", type=int, default=1, help="plant RK4 sub-steps per communication step")
     b.add_argument("--scenario", type=input_file("scenario"), default=None, metavar="SCENARIO",
                    help="scenario bundled into MotionControl/Supervisor (sensors, seed, tuning, start path): a file "
@@ -45,8 +46,11 @@ def _build(args) -> int:
     bad = [k for k in kinds if k not in KINDS]
     if bad or not kinds:
         raise UsageError(f"--only: expected a comma-separated subset of {','.join(KINDS)}, got {args.only!r}")
-    if not 1 <= args.n_sub <= 1000:
-        raise UsageError(f"--n-sub: expected an integer 1..1000, got {args.n_sub}")
+    from hil.fmi.fmu.variables import N_SUB_MAX
+
+    if not 1 <= args.n_sub <= N_SUB_MAX:
+        raise UsageError(f"--n-sub: expected an integer 1..{N_SUB_MAX} (the range VesselPython declares), "
+                         f"got {args.n_sub}")
     if args.scenario is not None and not args.scenario.is_file():
         raise UsageError(f"--scenario: file not found: {args.scenario}")
     if args.scenario is not None:
@@ -55,16 +59,27 @@ def _build(args) -> int:
         load_cosim_scenario(args.scenario)    # errors name the user's file, not the copy bundled in the FMU
     from vessel_model.files import begin_output_dir, check_output_dir
 
+    if args.params is not None:
+        from vessel_model.params import load_params
+
+        load_params(args.params)                 # a bad file: one error line before any build starts
     check_output_dir(args.out)
     begin_output_dir(args.out, command="fmu build")
-    try:
-        out = build_fmus(args.out, kinds, params_file=args.params, n_sub=args.n_sub,
-                         scenario_file=args.scenario)
-    except BuildError as exc:
-        print(f"semantic-lookout fmu build: error: {exc}", file=sys.stderr)
-        return 1
-    for kind, path in out.items():
-        print(f"{kind}: {path}")
+    import time
+
+    print(f"semantic-lookout fmu build: {len(kinds)} FMU(s) into {args.out} (a native one runs gcc: a few "
+          "seconds each)", file=sys.stderr, flush=True)
+    for i, kind in enumerate(kinds, start=1):      # one at a time, each reported when it is written
+        t0 = time.perf_counter()
+        try:
+            out = build_fmus(args.out, [kind], params_file=args.params, n_sub=args.n_sub,
+                             scenario_file=args.scenario)
+        except BuildError as exc:
+            print(f"semantic-lookout fmu build: error: {exc}", file=sys.stderr)
+            return 1
+        for k, path in out.items():
+            print(f"{k}: {path}", flush=True)
+        print(f"  [{i}/{len(kinds)}] {kind} in {time.perf_counter() - t0:.1f} s", file=sys.stderr, flush=True)
     return 0
 
 
