@@ -15,22 +15,33 @@ A subcommand's module imports its stack inside the handler, so that
 import os
 import sys
 
+from hil.cli.startup import interrupted_at_start_up, watch_start_up
+
 __all__ = ["main", "build_parser", "UsageError", "LookoutParser"]
+
+
+def _interrupted(argv) -> int:
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    print("semantic-lookout: interrupted", file=sys.stderr)
+    if argv is None:
+        sys.stderr.flush()
+        os._exit(130)
+    return 130
 
 
 def main(argv=None) -> int:
     """The ``semantic-lookout`` console entry: :func:`hil.cli.app.main`, imported here so that a Ctrl-C
     during the start-up imports (numpy, CasADi, ...) ends in one line and status 130, not a traceback."""
+    if argv is None:
+        watch_start_up()
     try:
         from hil.cli import app  # deferred: the import itself is what a Ctrl-C at start-up interrupts
     except KeyboardInterrupt:
-        import signal
-        signal.signal(signal.SIGINT, signal.SIG_IGN)
-        print("semantic-lookout: interrupted", file=sys.stderr)
-        if argv is None:
-            sys.stderr.flush()
-            os._exit(130)
-        return 130
+        return _interrupted(argv)
+    if interrupted_at_start_up():
+        return _interrupted(argv)
     return app.main(argv)
 
 
