@@ -103,6 +103,11 @@ def _generate_casadi(loop, folder: Path) -> None:
     cg.generate(str(folder) + os.sep)
 
 
+#: ``mc_alloc.c``/``.h`` of a loop (the allocator's compiled step, the steady surge force, the wrench), for
+#: builds that compile ``motion_fmu2.c`` into something other than the FMU (:mod:`hil.fmi.native_loop`).
+generate_control_code = _generate_casadi
+
+
 def _vr_name(base: str) -> str:
     return "VR_" + base.upper()
 
