@@ -20,6 +20,21 @@ free the block (its weak count stays at 1), so the second release finds
 live memory with a use count of 0 and does nothing. The cost is one
 128-byte block (pythonfmu 0.7.0's ``PyState`` with its worker thread)
 never freed, once per FMU binary per process.
+
+Where the loader started the interpreter itself (a C host: the process's
+executable is not the Python interpreter), the guard also takes two extra
+*strong* references, so neither release finalises the interpreter at
+process exit. By the time either runs, the exit handlers of the extension
+libraries loaded later (CasADi's C++ statics, numpy's) have already run,
+and ``Py_FinalizeEx`` then frees objects whose libraries are gone: heap
+corruption found in ``malloc_consolidate`` during ``finalize_modules``, in
+4 of 40 exits of the C-host test under ``PYTHONMALLOC=malloc`` with the
+weak reference alone, 0 of 80 with the strong ones. The operating system
+reclaims the interpreter with the process; the FMU's files are closed by
+``fmi2FreeInstance`` before that. In a Python host (fmpy, libcosimpy,
+ecospy) the interpreter is the host's and the loader never finalises it,
+so only the weak reference is taken there.
+
 ``SEMANTIC_LOOKOUT_NO_EXIT_GUARD=1`` turns the guard off (to measure
 the crash it prevents).
 """
@@ -31,7 +46,7 @@ import struct
 import sys
 from pathlib import Path
 
-__all__ = ["pin_interpreter_state"]
+__all__ = ["pin_interpreter_state", "started_by_loader"]
 
 _STATE = "_ZN12_GLOBAL__N_17pyStateE"
 _VTABLE = "_ZTVSt23_Sp_counted_ptr_inplaceIN9pythonfmu7PyStateESaIS1_ELN9__gnu_cxx12_Lock_policyE2EE"
@@ -71,10 +86,19 @@ def _load_base(path: Path):
     return None
 
 
+def started_by_loader() -> bool:
+    """True when this interpreter runs inside a host program that is not the Python interpreter (a C host:
+    pythonfmu's loader started it): the process's executable is not ``sys.executable`` (Linux)."""
+    try:
+        return os.path.realpath("/proc/self/exe") != os.path.realpath(sys.executable or "")
+    except OSError:
+        return False
+
+
 def pin_interpreter_state(resources) -> str:
     """Pin pythonfmu's interpreter-state control block of the FMU whose resources are ``resources``.
 
-    Returns what was done (``"pinned"``, ``"already pinned"``) or why
+    Returns what was done (``"pinned"``, ``"pinned (the loader's interpreter: ...)"``, ``"already pinned"``) or why
     nothing was done (another platform, another loader layout, a Python
     host that loaded the classes without the FMU binary); never raises.
     """
@@ -103,6 +127,10 @@ def pin_interpreter_state(resources) -> str:
             if use.value < 1 or weak.value < 1:
                 return f"{so.name}: unexpected reference counts {use.value}/{weak.value}"
             weak.value += 1       # under the GIL, from the thread that instantiates: no concurrent release
+            if started_by_loader():
+                use.value += 2    # the interpreter is left to the process's end (module docstring)
+                _PINNED.add(block)
+                return "pinned (the loader's interpreter: kept to the end of the process)"
             _PINNED.add(block)
             return "pinned"
         return "FMU binary not loaded in this process"
