@@ -37,14 +37,31 @@ Mode logic
   (the phase-out starts) is the hand-back, :meth:`MotionController.hand_back`:
   references re-seeded from the estimate, integrals as held, and a slow leg
   recovered with the DP hand-over (docs/hil.md, "Hand-back without a bump").
-  Without the input the controller behaves exactly as before.
+  On a faster leg (transit speed) the path is recovered the same way, with
+  ``"dp"`` allocation and the sway loop, until the vessel is back on the
+  path (cross-track, its rate, the heading off the leg and the turn rate
+  inside their bands for ``recovery_hold_s``); then transit allocation
+  resumes (the *transit recovery*, docs/guidance.md). Without the input the
+  controller behaves exactly as before.
 
 Heading in path following: LOS gives a desired course chi_d; with
 ``crab_compensation`` the heading command is ``psi_d = chi_d - g beta_hat``,
 with the estimated sideslip ``beta_hat = atan2(v_hat, u_hat)`` (limited to
 ``crab_max_rad``, used only above ``crab_min_speed_m_s``) and the gain
-g = ``crab_gain`` (0.7), so a current across the leg or the outward slide
-after a turn does not leave a standing cross-track error.
+g = ``crab_gain`` (0.7) up to the anomaly speed U_a, ``0.7 U_a / U_d`` on a
+faster leg (``crab_gain_schedule``), so a current across the leg or the
+outward slide after a turn does not leave a standing cross-track error.
+
+Sway in transit, on legs faster than the DP hand-over threshold
+(``transit_sway``): a PD force on the cross-track error along the path
+normal, within what the virtual rudder gives beside the yaw moment,
+``|F| <= transit_sway_share tan(h) (X - |N| / k)`` (h the sector
+half-width, k :func:`transit_steer_ratio`). Why both: at 2 kn the hull is
+directionally unstable (sway-yaw pole +0.14 1/s) and its sway damping is
+small (time constant about 50 s), so the heading alone turns the course
+slowly and the unscheduled crab feedback made the course loop unstable
+(a +-20 deg, +-1.1 m limit cycle on a straight leg); with the schedule and
+the sway loop its slowest mode is -0.066 +- 0.044j 1/s (docs/guidance.md).
 
 Surge in path following: the speed controller's force, but never less than
 ``steer_margin * |N| / k`` (:func:`transit_steer_ratio`): the virtual rudder
@@ -159,6 +176,33 @@ class MotionDesign:
         hand-over: the blend has kept the azimuths free during the override,
         and the sway loop closes the cross-track error the operator left
         without turning the bow across the path.
+    crab_gain_schedule : bool
+        On a leg faster than the anomaly speed U_a use the crab gain
+        ``crab_gain * U_a / U_d`` (U_d the leg speed): the sideslip of the
+        hull's outward slide grows with speed, and the full gain made the
+        course loop at 2 kn unstable.
+    transit_sway : LoopDesign or None
+        Cross-track PD force in transit on legs faster than the DP hand-over
+        threshold (gains by pole placement on m22 and -Yv, as the hand-over;
+        the integral share is not used); None: off.
+    transit_sway_share : float
+        Share of the virtual rudder's lateral force beside the yaw moment,
+        ``tan(h) (X - |N| / k)``, the transit sway force may take.
+    transit_recovery : bool
+        After a hand-back on a leg faster than the DP hand-over threshold,
+        recover the path with ``"dp"`` allocation (LOS heading, speed
+        autopilot, the hand-over's sway loop) until the vessel is back on the
+        path, then resume transit allocation.
+    recovery_band_m, recovery_rate_band_m_s : float
+        The transit recovery ends when |e| [m] and |e_dot| [m/s] ...
+    recovery_heading_band_rad, recovery_yaw_rate_band_rad_s : float
+        ... the heading off the leg course [rad] and the turn rate [rad/s] ...
+    recovery_hold_s : float
+        ... have stayed inside these bands for this long [s] (each through a first-order low-pass
+        of ``recovery_filter_s`` [s], against the estimate's noise).
+    recovery_timeout_s : float
+        The transit recovery ends after this long [s] in any case (transit
+        allocation is the configuration at speed).
     """
 
     lookahead_m: float = DEFAULT_LOOKAHEAD_M
@@ -181,6 +225,18 @@ class MotionDesign:
     dp_handover_speed_ratio: float = 1.2
     dp_handover_sway: LoopDesign = LoopDesign(0.2)
     handback_recovery: bool = True
+    crab_gain_schedule: bool = True
+    transit_sway: LoopDesign | None = LoopDesign(0.1)
+    transit_sway_share: float = 0.8
+    transit_sway_integral_share: float = 0.3
+    transit_recovery: bool = True
+    recovery_band_m: float = 0.05
+    recovery_rate_band_m_s: float = 0.02
+    recovery_heading_band_rad: float = math.radians(1.0)
+    recovery_yaw_rate_band_rad_s: float = math.radians(0.5)
+    recovery_hold_s: float = 5.0
+    recovery_filter_s: float = 2.0
+    recovery_timeout_s: float = 120.0
 
 
 def transit_steer_ratio(params: VesselParams) -> float:
@@ -241,7 +297,19 @@ class MotionController:
         self.handover_speed_max = d.dp_handover_speed_ratio * params.speeds.anomaly_m_s
         self.handover_kp, _, self.handover_kd = pid_gains(h.m22, -h.Yv, d.dp_handover_sway)
         self.handover_force_max = float(d.dp.wrench_share * wrench_capacity(params)[1])
+        self.transit_sway_kp = self.transit_sway_ki = self.transit_sway_kd = 0.0
+        self.transit_lateral_ratio = math.tan(params.thrusters.transit_sector_half_width_rad)
+        self.transit_sway_z_max = 0.0
+        if d.transit_sway is not None:
+            self.transit_sway_kp, self.transit_sway_ki, self.transit_sway_kd = pid_gains(h.m22, -h.Yv, d.transit_sway)
+            if self.transit_sway_ki > 0:
+                # the integral's force stays within integral_share of the lateral force at the surge limit
+                self.transit_sway_z_max = (d.transit_sway_integral_share * d.transit_sway_share
+                                           * self.transit_lateral_ratio * self.speed.limit / self.transit_sway_ki)
+        self._sway_z = 0.0           # integral of the cross-track error in transit [m s]
         self._handover = False
+        self._recovery = None        # transit recovery: [t_start, seconds inside the bands, filtered figures]
+        self.recoveries: list[tuple[float, float]] = []   # (start, end) [s] of every finished transit recovery
         self.mode: MotionMode | None = None
         self.path: Path | None = None
         self.los: LOSGuidance | None = None
@@ -264,8 +332,11 @@ class MotionController:
         self._handover = bool(self.design.dp_handover and (self.mode is MotionMode.STATION_KEEPING
                                                            or self.authority is not Authority.AUTONOMY))
         self._reseed = False
+        self._recovery = None
+        self._sway_z = 0.0
         self.path = path
         self.los = LOSGuidance(path, self.design.lookahead_m, path.acceptance_radius)
+        self._ang = [float(a) for a in path.leg_angles]      # leg courses [rad] as floats for the step
         self.mode = MotionMode.PATH_FOLLOWING
         self._reset_autopilots = True
         self._last_los = None
@@ -289,7 +360,8 @@ class MotionController:
         the operator took over (they were held since), so a bias learnt
         before (current) is not lost and nothing wound up is released. On a
         slow leg (DP hand-over speed) the path is recovered with the DP
-        hand-over (``handback_recovery``). Station keeping: the DP
+        hand-over (``handback_recovery``), on a faster one with the transit
+        recovery (``transit_recovery``). Station keeping: the DP
         reference restarts at the current pose and velocity (integrals
         kept) and glides back to the set-point. Called by :meth:`step` when
         the ``authority`` input leaves ``OVERRIDDEN``.
@@ -297,8 +369,10 @@ class MotionController:
         self.handbacks.append(float(t))
         if self.mode is MotionMode.PATH_FOLLOWING:
             self._reseed = True
-            # on a slow leg the DP hand-over (the first faster leg ends it, in _follow)
+            # on a slow leg the DP hand-over (the first faster leg ends it, in _follow); on a faster leg the
+            # transit recovery (it ends once the vessel is back on the path)
             self._handover = self._handover or bool(self.design.handback_recovery and self.design.dp_handover)
+            self._recovery = [float(t), 0.0, None] if self.design.transit_recovery else None
         elif self.mode is MotionMode.STATION_KEEPING:
             self.dp.reset_reference(eta, nu, keep_integral=True)
 
@@ -349,24 +423,86 @@ class MotionController:
             self._handover = False
         if self._handover:
             return self._follow_dp(dt, g, psi, u, v, r)
+        if self._recovery is not None and not self._recovered(t, dt, g, psi, u, v, r):
+            return self._follow_dp(dt, g, psi, u, v, r)
         beta = 0.0
         if d.crab_compensation and u > d.crab_min_speed_m_s:
             beta = min(max(math.atan2(v, u), -d.crab_max_rad), d.crab_max_rad)
         # Low-pass: compensate the steady crab (current), not the skid of a turn.
         k = 1.0 if d.crab_filter_s <= dt else dt / d.crab_filter_s
         self._beta += k * (beta - self._beta)
-        psi_d = wrap_angle(g["psi_d"] - d.crab_gain * self._beta)
+        U_d = g["U_d"]
+        gain = d.crab_gain
+        if d.crab_gain_schedule and U_d > self.params.speeds.anomaly_m_s:
+            gain *= self.params.speeds.anomaly_m_s / U_d      # the slide's sideslip grows with speed
+        psi_d = wrap_angle(g["psi_d"] - gain * self._beta)
         n_cmd, psi_r, _ = self.heading.step(psi_d, psi, r, dt, self._integrate)
-        x_cmd, _ = self.speed.step(g["U_d"], u, dt, self._integrate)
+        x_cmd, _ = self.speed.step(U_d, u, dt, self._integrate)
         # Virtual rudder: no surge thrust, no steering (see transit_steer_ratio).
         x_cmd = max(x_cmd, d.steer_margin * abs(n_cmd) / self.steer_ratio, d.transit_min_surge_n)
         nan3 = _NAN3.copy()
         y_cmd = -d.sway_damping_n_s_m * v
+        if d.transit_sway is not None and U_d > self.handover_speed_max:
+            # cross-track PD along the path normal, F = -(Kp e + Kd e_dot), within the virtual rudder's
+            # lateral force beside the moment: |F| <= share tan(h) (X - |N| / k)
+            dpsi = psi - self._ang[g["wp_index"] - 1]
+            sd, cd = math.sin(dpsi), math.cos(dpsi)
+            e = g["cross_track_m"]
+            f_pd = -(self.transit_sway_kp * e + self.transit_sway_kd * (u * sd + v * cd))
+            f = f_pd - self.transit_sway_ki * self._sway_z
+            lim = d.transit_sway_share * self.transit_lateral_ratio * max(x_cmd - abs(n_cmd) / self.steer_ratio, 0.0)
+            sat = min(max(f, -lim), lim)
+            if self._integrate and (sat == f or (f > 0) == (e > 0)):    # integrate unless it deepens saturation
+                zl = self.transit_sway_z_max
+                self._sway_z = min(max(self._sway_z + dt * e, -zl), zl)
+            y_cmd += sat * cd
         return {"tau": np.array((x_cmd, y_cmd, n_cmd)), "alloc_mode": _TRANSIT,
                 "mode": _PATH_FOLLOWING, "psi_d": psi_d, "psi_ref": psi_r,
                 "U_d": g["U_d"], "cross_track_m": g["cross_track_m"], "wp_index": g["wp_index"],
                 "waypoints_reached": g["waypoints_reached"], "finished": False,
                 "station": nan3, "eta_ref": nan3}
+
+    def _recovered(self, t, dt, g, psi, u, v, r) -> bool:
+        """Transit recovery: True (and the recovery over) once the vessel is back on the path.
+
+        Back on the path: the cross-track error e, its rate e_dot, the heading off the leg course
+        psi - pi_k and the turn rate r, each through a first-order low-pass of ``recovery_filter_s``
+        (the estimate's noise: GNSS 0.05 m gives e_dot and r a noise of about 0.03 m/s and 0.2 deg/s),
+        inside ``recovery_band_m``, ``recovery_rate_band_m_s``, ``recovery_heading_band_rad`` and
+        ``recovery_yaw_rate_band_rad_s`` for ``recovery_hold_s`` without a break; or
+        ``recovery_timeout_s`` after the hand-back. The heading reference is then re-seeded at the
+        vessel (integral kept) and the transit sway integral takes over the recovery's standing sway
+        force, so transit starts without a step in the command.
+        """
+        d = self.design
+        rec = self._recovery
+        dpsi = wrap_angle(psi - self._ang[g["wp_index"] - 1])
+        e_dot = u * math.sin(dpsi) + v * math.cos(dpsi)
+        x = (g["cross_track_m"], e_dot, dpsi, r)
+        if rec[2] is None:
+            rec[2] = list(x)
+        k = 1.0 if d.recovery_filter_s <= dt else dt / d.recovery_filter_s
+        fx = rec[2]
+        for i in range(4):
+            fx[i] += k * (x[i] - fx[i])
+        inside = (abs(fx[0]) <= d.recovery_band_m and abs(fx[1]) <= d.recovery_rate_band_m_s
+                  and abs(fx[2]) <= d.recovery_heading_band_rad and abs(fx[3]) <= d.recovery_yaw_rate_band_rad_s)
+        rec[1] = rec[1] + dt if inside else 0.0
+        if rec[1] < d.recovery_hold_s - 1e-9 and t - rec[0] < d.recovery_timeout_s:
+            return False
+        self.recoveries.append((rec[0], float(t)))
+        self._recovery = None
+        self.heading.reset(psi, r, keep_integral=True)
+        self._beta = 0.0
+        if self.transit_sway_ki > 0:
+            # bumpless: the transit sway force starts at the recovery's (on the filtered e, e_dot):
+            # -(Kp e + Kd e_dot) - Ki z = -(Kp_rec e + Kd_rec e_dot); the integral keeps a standing part
+            # (a current across the leg)
+            zl = self.transit_sway_z_max
+            z = ((self.handover_kp - self.transit_sway_kp) * fx[0]
+                 + (self.handover_kd - self.transit_sway_kd) * fx[1]) / self.transit_sway_ki
+            self._sway_z = min(max(z, -zl), zl)
+        return True
 
     def _follow_dp(self, dt, g, psi, u, v, r):
         """Path following with DP (free-azimuth) allocation: the DP hand-over.
@@ -379,7 +515,7 @@ class MotionController:
         psi_d = g["psi_d"]
         n_cmd, psi_r, _ = self.heading.step(psi_d, psi, r, dt, self._integrate)
         x_cmd, _ = self.speed.step(g["U_d"], u, dt, self._integrate)
-        dpsi = psi - float(self.path.leg_angles[g["wp_index"] - 1])
+        dpsi = psi - self._ang[g["wp_index"] - 1]
         sd, cd = math.sin(dpsi), math.cos(dpsi)
         e_dot = u * sd + v * cd                     # rate of the cross-track error [m/s]
         f = -(self.handover_kp * g["cross_track_m"] + self.handover_kd * e_dot)

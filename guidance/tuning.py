@@ -32,7 +32,7 @@ from vessel_model import Vessel, VesselParams
 
 from .controllers import DPController, DPDesign
 
-__all__ = ["linearize_hull", "hull_statespace", "dp_axis_loops", "DPLoopReport", "analyse_dp",
+__all__ = ["linearize_hull", "hull_statespace", "dp_axis_loops", "DPLoopReport", "analyse_dp", "transit_course_modes",
            "AXES"]
 
 AXES = ("surge", "sway", "yaw")
@@ -160,3 +160,85 @@ def analyse_dp(params: VesselParams, design: DPDesign | None = None, t_final: fl
             rise_time_s=float(info["RiseTime"]), settling_time_s=float(info["SettlingTime"]),
             overshoot_percent=float(info["Overshoot"]), stable=stable))
     return reports, loops
+
+
+def transit_course_modes(params: VesselParams, speed_m_s: float, design=None, dt: float = 0.05) -> np.ndarray:
+    """Closed-loop modes [1/s] of straight-leg path following in transit at ``speed_m_s``, slowest first.
+
+    The loop of :class:`guidance.MotionController` on a straight leg, linearised about the leg (course
+    0, cross-track e = 0, surge ``speed_m_s`` held by the steady force): the sway-yaw part of the hull
+    linearised with CasADi (:meth:`vessel_model.Vessel.linearize`), the thruster lag, the heading
+    reference model (no saturation), the heading PID, LOS ``chi_d = -e / Delta``, the crab term
+    ``-g v / U`` (g with ``crab_gain_schedule`` at the leg speed ``U``) and, on legs faster than the DP
+    hand-over threshold, the transit sway PID (no saturation). States: e, psi, v, r, the reference
+    (psi_r, r_r, a_r), the heading integral, the moment after the thruster lag and, with the sway
+    loop, the sway force after the lag and the cross-track integral.
+
+    Parameters
+    ----------
+    params : VesselParams
+    speed_m_s : float
+        Leg speed U [m/s] (> 0).
+    design : MotionDesign, optional
+        Default: ``MotionDesign()``.
+    dt : float
+        Control step [s] (only to build the controller).
+
+    Returns
+    -------
+    ndarray, shape (11,) (or (9,) without the sway loop), complex
+        Eigenvalues of the linearised closed loop, sorted by decreasing real part.
+    """
+    from vessel_model.config import as_float
+
+    from .motion import MotionController, MotionDesign
+
+    U = as_float(speed_m_s, "speed_m_s", positive=True)
+    mc = MotionController(params, dt, design if design is not None else MotionDesign())
+    d = mc.design
+    A, B = Vessel(params).linearize(np.array([0.0, 0.0, 0.0, U, 0.0, 0.0]),
+                                    np.array([mc.speed.steady_force(U), 0.0, 0.0]))
+    a, bn, by = A[np.ix_([4, 5], [4, 5])], B[[4, 5], 2], B[[4, 5], 1]
+    h = mc.heading
+    ref = h.ref
+    k3, k2, k1 = ref._k
+    g = d.crab_gain if d.crab_compensation else 0.0
+    if d.crab_gain_schedule and U > params.speeds.anomaly_m_s:
+        g *= params.speeds.anomaly_m_s / U
+    sway = d.transit_sway is not None and U > mc.handover_speed_max
+    kpy, kiy, kdy = ((mc.transit_sway_kp, mc.transit_sway_ki, mc.transit_sway_kd) if sway else (0.0, 0.0, 0.0))
+    T = params.thrusters.thrust_time_constant_s
+    E, PSI, V, R, XR, VR, AR, ZI, NA, YA, ZE = range(11)
+    M = np.zeros((11, 11))
+    M[E, PSI], M[E, V] = U, 1.0                       # e_dot = U psi + v
+    M[PSI, R] = 1.0
+    M[V, [V, R]] = a[0]
+    M[R, [V, R]] = a[1]
+    M[V, NA], M[R, NA] = bn
+    M[V, YA], M[R, YA] = by
+    cmd = np.zeros(11)
+    cmd[E], cmd[V] = -1.0 / d.lookahead_m, -g / U     # psi_d = -e / Delta - g v / U
+    M[XR, VR], M[VR, AR] = 1.0, 1.0
+    M[AR] = k3 * cmd
+    M[AR, XR] -= k3
+    M[AR, VR] -= k2
+    M[AR, AR] -= k1
+    M[ZI, PSI], M[ZI, XR] = 1.0, -1.0                 # heading integral of psi - psi_r
+    n_cmd = np.zeros(11)                              # N = m a_r + d r_r - Kp (psi - psi_r) - Kd (r - r_r) - Ki z
+    n_cmd[AR] += h.m
+    n_cmd[VR] += h.d + h.kd
+    n_cmd[PSI] -= h.kp
+    n_cmd[XR] += h.kp
+    n_cmd[R] -= h.kd
+    n_cmd[ZI] -= h.ki
+    M[NA] = n_cmd / T
+    M[NA, NA] -= 1.0 / T
+    y_cmd = np.zeros(11)                              # Y = -(Kp e + Kd e_dot) - Ki int(e)
+    y_cmd[E], y_cmd[PSI], y_cmd[V], y_cmd[ZE] = -kpy, -kdy * U, -kdy, -kiy
+    M[YA] = y_cmd / T
+    M[YA, YA] -= 1.0 / T
+    M[ZE, E] = 1.0
+    if not sway:                                      # no sway loop: its force and integral are not states
+        M = M[:YA, :YA]
+    ev = np.linalg.eigvals(M)
+    return ev[np.argsort(-ev.real, kind="stable")]

@@ -121,12 +121,47 @@ def test_path_following_holds_integrals_and_reseeds_at_handback(params):
         _step(mc, 16.05, [5.0, 3.0, psi], [u, 0.1, r], "human")
 
 
-def test_fast_leg_handback_stays_in_transit(params):
+def test_fast_leg_handback_recovers_with_dp_allocation_then_transit(params):
+    """At transit speed the hand-back recovers the path with free azimuths, then hands over to transit."""
     mc = MotionController(params, 0.05)
+    d = mc.design
     mc.set_path(Path([[0.0, 0.0], [200.0, 0.0]], speeds_m_s=[1.03]))
     _step(mc, 0.0, [0.0, 0.0, 0.0], [1.0, 0.0, 0.0], Authority.OVERRIDDEN)
     out = _step(mc, 0.05, [0.0, 1.0, 0.1], [1.0, 0.0, 0.0], Authority.HANDBACK)
-    assert out["alloc_mode"] == "transit" and mc.handbacks == [0.05]
+    assert out["alloc_mode"] == "dp" and mc.handbacks == [0.05]
+    assert out["tau"][1] < -100.0                      # the sway loop pushes back towards the path (to port)
+    # back on the path: transit again after recovery_hold_s inside the bands (the filters start at the first step)
+    k, t = 2, 0.1
+    while out["alloc_mode"] == "dp":
+        out = _step(mc, t, [t * 1.03, 0.0, 0.0], [1.03, 0.0, 0.0], Authority.AUTONOMY)
+        k, t = k + 1, (k + 1) * 0.05
+        assert t < 60.0
+    assert len(mc.recoveries) == 1 and mc.recoveries[0][0] == 0.05
+    assert mc.recoveries[0][1] - 0.05 >= d.recovery_hold_s
+    assert out["alloc_mode"] == "transit"
+
+
+def test_transit_recovery_ends_at_its_timeout_and_with_a_new_path(params):
+    from guidance import MotionDesign
+
+    mc = MotionController(params, 0.05, MotionDesign(recovery_timeout_s=2.0))
+    mc.set_path(Path([[0.0, 0.0], [200.0, 0.0]], speeds_m_s=[1.03]))
+    _step(mc, 0.0, [0.0, 0.0, 0.0], [1.0, 0.0, 0.0], Authority.OVERRIDDEN)
+    modes = [_step(mc, k * 0.05, [0.0, 1.0, 0.1], [1.0, 0.0, 0.0], Authority.AUTONOMY if k > 2 else
+                   Authority.HANDBACK)["alloc_mode"] for k in range(1, 61)]
+    # far off the path all the time: dp until the timeout (2 s after the hand-back at 0.05 s), transit after
+    assert modes[:40] == ["dp"] * 40 and set(modes[41:]) == {"transit"}
+    assert mc.recoveries == [(0.05, pytest.approx(2.05))]
+    # a hand-back, then a new path ordered: the new path starts in transit (no recovery carried over)
+    _step(mc, 3.1, [0.0, 1.0, 0.1], [1.0, 0.0, 0.0], Authority.OVERRIDDEN)
+    assert _step(mc, 3.15, [0.0, 1.0, 0.1], [1.0, 0.0, 0.0], Authority.HANDBACK)["alloc_mode"] == "dp"
+    mc.set_path(Path([[0.0, 1.0], [200.0, 1.0]], speeds_m_s=[1.03]))
+    assert _step(mc, 3.2, [0.0, 1.0, 0.0], [1.0, 0.0, 0.0], Authority.AUTONOMY)["alloc_mode"] == "transit"
+    # switched off: a fast-leg hand-back stays in transit (the behaviour before the transit recovery)
+    off = MotionController(params, 0.05, MotionDesign(transit_recovery=False))
+    off.set_path(Path([[0.0, 0.0], [200.0, 0.0]], speeds_m_s=[1.03]))
+    _step(off, 0.0, [0.0, 0.0, 0.0], [1.0, 0.0, 0.0], Authority.OVERRIDDEN)
+    assert _step(off, 0.05, [0.0, 1.0, 0.1], [1.0, 0.0, 0.0], Authority.HANDBACK)["alloc_mode"] == "transit"
 
 
 def test_station_keeping_handback_restarts_the_dp_reference_at_the_vessel(params):
