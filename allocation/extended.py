@@ -33,7 +33,7 @@ import numpy as np
 
 from vessel_model.dynamics import thrust_matrix
 
-from .qp import wrap_sym
+from .problem import wrap_sym
 
 __all__ = ["ExtendedQPProblem"]
 
