@@ -62,20 +62,13 @@ per step from the rate limit and sectors (:meth:`QPProblem.prep`, described in
 import casadi as ca
 import numpy as np
 
+from vessel_model.angles import wrap_sym
 from vessel_model.dynamics import thrust_matrix
 
 from .core import RATE_MARGIN, extended_thrust_matrix
 from .options import N_MEMORY, AllocatorOptions
 
-__all__ = ["QPProblem", "wrap_sym"]
-
-
-def wrap_sym(x):
-    """CasADi twin of :func:`vessel_model.angles.wrap_angle` (same formula, to [-pi, pi)),
-    with the rounding at the ends folded back so the result is never +pi or below -pi."""
-    w = x - 2.0 * np.pi * ca.floor((x + np.pi) / (2.0 * np.pi))
-    w = ca.if_else(w >= np.pi, w - 2.0 * np.pi, w)
-    return ca.if_else(w < -np.pi, w + 2.0 * np.pi, w)
+__all__ = ["QPProblem"]
 
 
 class QPProblem:

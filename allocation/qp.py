@@ -42,7 +42,7 @@ from .options import (
     Formulation,
     pick_conic_plugin,
 )
-from .problem import QPProblem, wrap_sym
+from .problem import QPProblem
 
 __all__ = [
     "BOUND_TOL",
@@ -56,7 +56,6 @@ __all__ = [
     "QPProblem",
     "pick_conic_plugin",
     "release_shared_steps",
-    "wrap_sym",
 ]
 
 log = logging.getLogger(__name__)
@@ -64,7 +63,6 @@ log = logging.getLogger(__name__)
 #: Largest bound violation (scaled thrust, rad) accepted from a solver before
 #: clipping; anything larger is treated as a failed solve.
 BOUND_TOL = 1e-4
-_BOUND_TOL = BOUND_TOL    # the name the native MotionControl build reads (hil.fmu.native.motion)
 
 #: Three float64 as bytes (the slack of a result: a read-only array on them costs a third of a copy
 #: made read-only through its flags).
