@@ -21,8 +21,8 @@ Two parts:
    Pade). For each alpha the loop is ``L = ((1 - a) C_m + (0.5 + 0.5 a) C_h) G``;
    we report closed-loop poles, gain and phase margins and stability.
 
-3. :func:`transient_runs`: the vessel's LOS transit at the anomaly speed on
-   the project's closed loop (:class:`hil.loop.HmiClosedLoop`) while the
+3. :func:`transient_runs`: the vessel's LOS transit at the anomaly speed
+   (1 kn) and the nominal speed (2 kn) on the project's closed loop (:class:`hil.loop.HmiClosedLoop`) while the
    blend switches, one run per closed-loop joystick profile, and the
    transient after the operator hands back (:func:`handback_figures`:
    heading excursion, cross-track overshoot, settling time) against
@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from pathlib import Path as FilePath
 
 import numpy as np
 
@@ -582,38 +583,46 @@ def handback_figures(t, psi, cross_track, course, events, limits: dict | None = 
     return out
 
 
+def speed_key(speed_kn: float) -> str:
+    """Name of a speed in the reports: ``"1kn"``, ``"2kn"``, ``"1.5kn"``."""
+    return f"{float(speed_kn):g}kn"
+
+
 def transient_runs(config: BlendConfig, rate_hz: float, out_dir, params=None, design=None,
                    profiles=TRANSIENT_PROFILES, seed: int = 0, limits: dict | None = None,
-                   nominal_speed: bool = True) -> dict:
-    """LOS transit at the anomaly speed while the blend switches; hand-back figures and plots.
+                   speeds_kn=None) -> dict:
+    """LOS transit while the blend switches, at each speed; hand-back figures and plots.
 
     One run of :class:`hil.loop.HmiClosedLoop` (plant, navigation, LOS,
     allocation, the real arbiter; no scene, no alert) per profile of
-    :func:`transient_profiles`, on a straight path north at the anomaly
-    speed. Per run: the events, the largest cross-track error and heading
-    deviation, the cross-track error when autonomy resumed, the largest
-    step of tau_d outside the joystick's edges, and the hand-back figures of
-    :func:`handback_figures` under ``"handback"``. Writes
-    ``transients_los.png`` (the whole runs) and ``handback.png`` (the
-    transient after the hand-back against its bounds) to ``out_dir``. With
-    ``nominal_speed`` the push-release profile also runs at the nominal speed
-    (2 kn, transit), reported under ``informational`` and not counted in the
-    bounds (they are for the anomaly speed).
+    :func:`transient_profiles` and speed, on a straight path north. Per run:
+    the events, the largest cross-track error and heading deviation, the
+    cross-track error when autonomy resumed, the largest step of tau_d
+    outside the joystick's edges, and the hand-back figures of
+    :func:`handback_figures` under ``"handback"``. The bounds ``limits``
+    hold at every speed: the anomaly speed (1 kn, below the DP hand-over
+    speed) and the nominal transit speed (2 kn, above it), the defaults of
+    ``speeds_kn``. Writes ``transients_los.png`` (the whole runs at the
+    first speed), ``transients_los_<speed>.png`` for the others and
+    ``handback.png`` (the transient after the hand-back against its bounds,
+    one column per speed) to ``out_dir``.
 
     Returns
     -------
     dict
-        ``runs`` (name -> figures), ``handback`` (worst figure over the runs
-        and pass/fail against ``limits``), ``informational``, ``plots``,
-        ``speed_m_s``, ``push_tau_h``.
+        ``runs`` (speed key -> profile -> figures; keys of :func:`speed_key`),
+        ``handback`` (per speed key: worst figure over the profiles and
+        pass/fail against ``limits``), ``speeds_kn``, ``plots``,
+        ``speed_m_s`` (of the first speed), ``push_tau_h``.
     """
-    from pathlib import Path as FilePath
-
     p = params or milliampere()
     lim = dict(HANDBACK_LIMITS if limits is None else limits)
+    speeds = [float(v) for v in ((p.speeds.anomaly_kn, p.speeds.nominal_kn) if speeds_kn is None else speeds_kn)]
+    speeds_key = [speed_key(v) for v in speeds]
+    if not speeds or not all(math.isfinite(v) and v > 0 for v in speeds) or len(set(speeds_key)) != len(speeds):
+        raise ValueError(f"speeds_kn: expected distinct positive speeds in kn, got {speeds_kn!r}")
     dt = 1.0 / rate_hz
     T = config.transition_time_s
-    U = p.speeds.anomaly_m_s
     fs = Arbiter(config, p).full_scale
     t0 = 10.0
     table = transient_profiles(T, fs, config.threshold, seed=seed, t0=t0)
@@ -630,110 +639,115 @@ def transient_runs(config: BlendConfig, rate_hz: float, out_dir, params=None, de
             "control": {"mode": "path", "waypoints": [[0.0, 0.0], [u0 * duration + 50.0, 0.0]],
                         "speed_kn": speed_kn}}, source="override-timing transient")
 
-    scen = scenario(p.speeds.anomaly_kn)
-    results = {}
-    logs = {}
-    courses = {}
-    informational = {}
-    runs = [(name, name, scen) for name in profiles]
-    if nominal_speed and "push_release" in table:
-        runs.append(("push_release_nominal_speed", "push_release", scenario(p.speeds.nominal_kn)))
-    for name, profile, sc in runs:
-        segs, t_rel = table[profile]
-        arb = Arbiter(config, p)
-        loop = HmiClosedLoop(sc, arb, operator=ScriptedProfile.from_list(segs, "override-timing"), params=p,
-                             design=design)
-        loop.run(progress=False)
-        log = loop.log
-        td = np.column_stack([log["tau_d_x"], log["tau_d_y"], log["tau_d_n"]])
-        ev = {e["event"]: e["t"] for e in reversed(arb.events)}
-        t = log["t"]
-        course = np.asarray(loop.motion.path.leg_angles)[np.clip(log["wp_index"].astype(int) - 1, 0, None)]
-        res = {"events": arb.events,
-               "max_cross_track_m": float(np.nanmax(np.abs(log["cross_track_m"]))),
-               "max_heading_deviation_deg": float(np.degrees(np.abs(np.unwrap(log["psi"]))).max()),
-               "t_release_s": t_rel}
-        if "autonomy_resumed" in ev:
-            after = t >= ev["autonomy_resumed"]
-            e_after = np.abs(log["cross_track_m"][after])
-            res["cross_track_at_autonomy_resumed_m"] = float(e_after[0]) if e_after.size else None
-        d = np.abs(np.diff(td, axis=0)).max(axis=1)
-        edge = np.diff(log["joystick_active"]) != 0
-        inner = ~edge & (t[1:] >= 0.5 * t0)  # after the autopilots' start-up transient
-        res["largest_tau_d_step_outside_edges"] = float(d[inner].max()) if inner.any() else 0.0
-        res["handback"] = handback_figures(t, log["psi"], log["cross_track_m"], course, arb.events, lim)
-        if sc is not scen:
-            res["speed_kn"] = float(p.speeds.nominal_kn)
-            res["note"] = ("informational: the bounds are for the anomaly speed; on a leg above the DP hand-over "
-                           "speed the hand-back re-seeds and stays in transit allocation (docs/hil.md)")
-            informational[name] = res
-            continue
-        logs[name] = (log, arb.events)
-        courses[name] = course
-        results[name] = res
     out_dir = FilePath(out_dir)
-    path = out_dir / "transients_los.png"
-    roc_view.plot_transients(logs, config, path)
+    results, logs, courses, summaries = {}, {}, {}, {}
+    plots = []
+    for kn, key in zip(speeds, speeds_key):
+        sc = scenario(kn)
+        results[key], logs[key], courses[key] = {}, {}, {}
+        for name in profiles:
+            segs, t_rel = table[name]
+            arb = Arbiter(config, p)
+            loop = HmiClosedLoop(sc, arb, operator=ScriptedProfile.from_list(segs, "override-timing"), params=p,
+                                 design=design)
+            loop.run(progress=False)
+            log = loop.log
+            td = np.column_stack([log["tau_d_x"], log["tau_d_y"], log["tau_d_n"]])
+            ev = {e["event"]: e["t"] for e in reversed(arb.events)}
+            t = log["t"]
+            course = np.asarray(loop.motion.path.leg_angles)[np.clip(log["wp_index"].astype(int) - 1, 0, None)]
+            res = {"events": arb.events, "speed_kn": kn,
+                   "max_cross_track_m": float(np.nanmax(np.abs(log["cross_track_m"]))),
+                   "max_heading_deviation_deg": float(np.degrees(np.abs(np.unwrap(log["psi"]))).max()),
+                   "t_release_s": t_rel}
+            if "autonomy_resumed" in ev:
+                after = t >= ev["autonomy_resumed"]
+                e_after = np.abs(log["cross_track_m"][after])
+                res["cross_track_at_autonomy_resumed_m"] = float(e_after[0]) if e_after.size else None
+            d = np.abs(np.diff(td, axis=0)).max(axis=1)
+            edge = np.diff(log["joystick_active"]) != 0
+            inner = ~edge & (t[1:] >= 0.5 * t0)  # after the autopilots' start-up transient
+            res["largest_tau_d_step_outside_edges"] = float(d[inner].max()) if inner.any() else 0.0
+            res["handback"] = handback_figures(t, log["psi"], log["cross_track_m"], course, arb.events, lim)
+            logs[key][name] = (log, arb.events)
+            courses[key][name] = course
+            results[key][name] = res
+        path = out_dir / ("transients_los.png" if key == speeds_key[0] else f"transients_los_{key}.png")
+        roc_view.plot_transients(logs[key], config, path, speed_kn=kn)
+        plots.append(path.name)
+        figs = [r["handback"] for r in results[key].values() if r["handback"].get("handback", True) is not None]
+        worst = {}
+        for fig_key in ("heading_excursion_deg", "cross_track_overshoot_m", "settling_time_s"):
+            vals = [f[fig_key] for f in figs]
+            worst[fig_key] = None if any(v is None for v in vals) else (max(vals) if vals else None)
+        summaries[key] = {"speed_kn": kn,
+                          "limits": {k: lim[k] for k in ("heading_excursion_deg", "cross_track_overshoot_m",
+                                                         "settling_time_s")},
+                          "settle_band_m": lim["settle_band_m"], "worst": worst,
+                          "all_pass": bool(figs) and all(f["all_pass"] for f in figs)}
     plot_handback(logs, courses, results, lim, out_dir / "handback.png")
-    figs = [r["handback"] for r in results.values() if r["handback"].get("handback", True) is not None]
-    worst = {}
-    for key in ("heading_excursion_deg", "cross_track_overshoot_m", "settling_time_s"):
-        vals = [f[key] for f in figs]
-        worst[key] = None if any(v is None for v in vals) else (max(vals) if vals else None)
-    summary = {"limits": {k: lim[k] for k in ("heading_excursion_deg", "cross_track_overshoot_m",
-                                              "settling_time_s")},
-               "settle_band_m": lim["settle_band_m"], "worst": worst,
-               "all_pass": bool(figs) and all(f["all_pass"] for f in figs)}
-    return {"runs": results, "handback": summary, "informational": informational,
-            "plots": [path.name, "handback.png"], "speed_m_s": U,
+    plots.append("handback.png")
+    return {"runs": results, "handback": summaries, "speeds_kn": speeds, "plots": plots,
+            "speed_m_s": speeds[0] * p.speeds.anomaly_m_s / p.speeds.anomaly_kn,
             "push_tau_h": table["push_release"][0][0]["tau_h"]}
 
 
 def handback_requirements(transients: dict) -> dict:
-    """The hand-back bounds as ``timing.json`` requirements (worst over the closed-loop profiles)."""
-    s = transients["handback"]
+    """The hand-back bounds as ``timing.json`` requirements, one per figure and speed (worst over the profiles).
+
+    Keys ``handback_<speed>_<figure>``, e.g. ``handback_2kn_heading_excursion_deg``.
+    """
     req = {}
-    for key, unit in (("heading_excursion_deg", "deg"), ("cross_track_overshoot_m", "m"),
-                      ("settling_time_s", "s")):
-        worst = s["worst"][key]
-        fails = [n for n, r in transients["runs"].items()
-                 if r["handback"].get("pass") is not None and not r["handback"]["pass"][key]]
-        req[f"handback_{key}"] = {"value": worst, "expected": f"<= {s['limits'][key]:g} {unit} after the hand-back "
-                                                              "in every closed-loop profile",
-                                  "pass": not fails and worst is not None, "failing_profiles": fails}
+    for key, s in transients["handback"].items():
+        for fig_key, unit in (("heading_excursion_deg", "deg"), ("cross_track_overshoot_m", "m"),
+                              ("settling_time_s", "s")):
+            worst = s["worst"][fig_key]
+            fails = [n for n, r in transients["runs"][key].items()
+                     if r["handback"].get("pass") is not None and not r["handback"]["pass"][fig_key]]
+            req[f"handback_{key}_{fig_key}"] = {
+                "value": worst,
+                "expected": f"<= {s['limits'][fig_key]:g} {unit} after the hand-back at {s['speed_kn']:g} kn "
+                            "in every closed-loop profile",
+                "pass": not fails and worst is not None, "failing_profiles": fails}
     return req
 
 
 def plot_handback(logs: dict, courses: dict, results: dict, limits: dict, path) -> None:
-    """Heading relative to the path and cross-track error after the last hand-back, per profile."""
+    """Heading relative to the path and cross-track error after the last hand-back, per profile, one column per
+    speed (``logs``, ``courses``, ``results``: speed key -> profile -> ...)."""
     plt = pyplot()
-    fig, axs = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+    keys = list(logs)
+    fig, axs = plt.subplots(2, len(keys), figsize=(7 * len(keys), 6), sharex=True, squeeze=False)
     band = limits["settle_band_m"]
-    for name, (log, _) in logs.items():
-        hb = results[name]["handback"]
-        if hb.get("handback", True) is None:
-            continue
-        t = log["t"]
-        k = t >= hb["t_handback_s"] - 1e-9
-        s = t[k] - hb["t_handback_s"]
-        lbl = (f"{name.replace('_', ' ')}: {hb['heading_excursion_deg']:.1f} deg, "
-               f"{hb['cross_track_overshoot_m']:.2f} m, settled "
-               + ("never" if hb["settling_time_s"] is None else f"{hb['settling_time_s']:.0f} s"))
-        dpsi = np.degrees(np.angle(np.exp(1j * (log["psi"][k] - courses[name][k]))))
-        axs[0].plot(s, dpsi, lw=1.3, label=lbl)
-        axs[1].plot(s, log["cross_track_m"][k], lw=1.3)
-    axs[1].axhspan(-band, band, color="tab:green", alpha=0.12, label=f"|e| < {band:g} m")
-    axs[1].axvline(limits["settling_time_s"], color="tab:red", lw=0.8, ls="--",
-                   label=f"settling bound {limits['settling_time_s']:g} s")
-    axs[0].set_ylabel("heading - path course [deg]")
-    axs[1].set_ylabel("cross-track e [m]")
-    axs[1].set_xlabel("time since the hand-back (start of the phase-out) [s]")
-    for ax in axs:
-        ax.grid(alpha=0.3)
-    axs[0].legend(fontsize=7)
-    axs[1].legend(fontsize=7)
-    axs[0].set_title(f"Hand-back at 1 kn: bounds {limits['heading_excursion_deg']:g} deg excursion, "
-                     f"{limits['cross_track_overshoot_m']:g} m overshoot", fontsize=10)
+    for c, key in enumerate(keys):
+        ax_psi, ax_e = axs[0, c], axs[1, c]
+        kn = None
+        for name, (log, _) in logs[key].items():
+            res = results[key][name]
+            kn = res["speed_kn"]
+            hb = res["handback"]
+            if hb.get("handback", True) is None:
+                continue
+            t = log["t"]
+            k = t >= hb["t_handback_s"] - 1e-9
+            s = t[k] - hb["t_handback_s"]
+            lbl = (f"{name.replace('_', ' ')}: {hb['heading_excursion_deg']:.1f} deg, "
+                   f"{hb['cross_track_overshoot_m']:.2f} m, settled "
+                   + ("never" if hb["settling_time_s"] is None else f"{hb['settling_time_s']:.0f} s"))
+            dpsi = np.degrees(np.angle(np.exp(1j * (log["psi"][k] - courses[key][name][k]))))
+            ax_psi.plot(s, dpsi, lw=1.3, label=lbl)
+            ax_e.plot(s, log["cross_track_m"][k], lw=1.3)
+        ax_e.axhspan(-band, band, color="tab:green", alpha=0.12, label=f"|e| < {band:g} m")
+        ax_e.axvline(limits["settling_time_s"], color="tab:red", lw=0.8, ls="--",
+                     label=f"settling bound {limits['settling_time_s']:g} s")
+        ax_psi.set_ylabel("heading - path course [deg]")
+        ax_e.set_ylabel("cross-track e [m]")
+        ax_e.set_xlabel("time since the hand-back (start of the phase-out) [s]")
+        for ax in (ax_psi, ax_e):
+            ax.grid(alpha=0.3)
+            ax.legend(fontsize=7)
+        ax_psi.set_title(f"Hand-back at {kn:g} kn: bounds {limits['heading_excursion_deg']:g} deg excursion, "
+                         f"{limits['cross_track_overshoot_m']:g} m overshoot", fontsize=10)
     fig.tight_layout()
     save_figure(fig, path)
     plt.close(fig)

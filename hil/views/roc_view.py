@@ -317,8 +317,8 @@ def write_demo_plots(out, loop, setup, supervisor, events) -> dict:
     return paths
 
 
-def plot_transients(logs: dict, config, path) -> None:
-    """Cross-track error, heading, alpha and tau_d of each transient run."""
+def plot_transients(logs: dict, config, path, speed_kn: float = 1.0) -> None:
+    """Cross-track error, heading, alpha and tau_d of each transient run (LOS transit at ``speed_kn``)."""
     plt = pyplot()
     fig, axs = plt.subplots(4, 1, figsize=(10, 9), sharex=True)
     styles = ("-", "--", "-.", ":")
@@ -341,7 +341,7 @@ def plot_transients(logs: dict, config, path) -> None:
     for ax in axs:
         ax.grid(alpha=0.3)
     axs[0].legend(fontsize=8)
-    axs[0].set_title(f"LOS transit at 1 kn while the blend switches (T = {config.transition_time_s:g} s)",
+    axs[0].set_title(f"LOS transit at {speed_kn:g} kn while the blend switches (T = {config.transition_time_s:g} s)",
                      fontsize=10)
     fig.tight_layout()
     save_figure(fig, path)

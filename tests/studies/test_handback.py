@@ -22,30 +22,62 @@ def params():
     return milliampere()
 
 
-def test_handback_bounds_hold_for_every_joystick_profile(tmp_path):
-    """override-timing at its defaults (1 kn, T = 3 s, 20 Hz): every closed-loop profile meets the bounds."""
-    out = tmp_path / "timing"
+@pytest.fixture(scope="module")
+def override_timing_report(tmp_path_factory):
+    """``override-timing`` at its defaults, run once for the module: (timing.json, output folder)."""
+    out = tmp_path_factory.mktemp("timing") / "timing"
     assert main(["override-timing", "--out", str(out)]) == 0
-    rep = json.loads((out / "timing.json").read_text())
+    return json.loads((out / "timing.json").read_text()), out
+
+
+@pytest.mark.parametrize("speed", ["1kn", "2kn"])
+def test_handback_bounds_hold_for_every_joystick_profile(speed, override_timing_report):
+    """override-timing at its defaults (T = 3 s, 20 Hz): every closed-loop profile meets the bounds at 1 kn (the
+    anomaly speed, DP hand-over) and at 2 kn (the nominal transit speed)."""
+    rep, out = override_timing_report
     lim = timing.HANDBACK_LIMITS
-    assert set(rep["handback"]) == set(timing.TRANSIENT_PROFILES)
-    for name, hb in rep["handback"].items():
+    assert set(rep["handback"]) == {"1kn", "2kn"}
+    assert set(rep["handback"][speed]) == set(timing.TRANSIENT_PROFILES)
+    for name, hb in rep["handback"][speed].items():
         assert hb["heading_excursion_deg"] <= lim["heading_excursion_deg"], name
         assert hb["cross_track_overshoot_m"] <= lim["cross_track_overshoot_m"], name
         assert hb["settling_time_s"] is not None and hb["settling_time_s"] <= lim["settling_time_s"], name
         assert hb["observed_after_handback_s"] > 60.0          # settled for good, not at the end of the run
         assert hb["all_pass"] is True
+        assert rep["transients"]["runs"][speed][name]["speed_kn"] == float(speed[:-2])
     # the operator really moved the vessel off the path (so the bounds are not met trivially)
-    push = rep["handback"]["push_release"]
+    push = rep["handback"][speed]["push_release"]
     assert abs(push["peak_cross_track_m"]) > 0.5 and abs(push["heading_deviation_at_handback_deg"]) > 5.0
-    assert rep["handback"]["retouch"]["handbacks_s"][0] < rep["handback"]["retouch"]["t_handback_s"]
-    # the nominal-speed run is reported, outside the bounds (they are for the anomaly speed)
-    nominal = rep["handback_informational"]["push_release_nominal_speed"]
-    assert nominal["speed_kn"] == 2.0 and "heading_excursion_deg" in nominal
-    for key in ("handback_heading_excursion_deg", "handback_cross_track_overshoot_m", "handback_settling_time_s"):
-        assert rep["requirements"][key]["pass"] is True
+    assert rep["handback"][speed]["retouch"]["handbacks_s"][0] < rep["handback"][speed]["retouch"]["t_handback_s"]
+    # both speeds are requirements, no longer informational
+    for key in ("heading_excursion_deg", "cross_track_overshoot_m", "settling_time_s"):
+        r = rep["requirements"][f"handback_{speed}_{key}"]
+        assert r["pass"] is True and r["failing_profiles"] == []
+    assert "handback_informational" not in rep
     assert rep["all_pass"] is True
-    assert (out / "handback.png").stat().st_size > 20_000
+    assert (out / "handback.png").stat().st_size > 40_000
+    assert (out / ("transients_los.png" if speed == "1kn" else "transients_los_2kn.png")).stat().st_size > 20_000
+
+
+def test_handback_requirement_fails_with_the_profile_and_speed_named():
+    """A figure over its bound fails its requirement at that speed and names the profile (the other speed passes)."""
+    ok = {"heading_excursion_deg": 1.0, "cross_track_overshoot_m": 0.0, "settling_time_s": 10.0}
+    bad = dict(ok, heading_excursion_deg=7.0)
+    lim = {k: timing.HANDBACK_LIMITS[k] for k in ok}
+
+    def figs(v):
+        return {"handback": {**v, "pass": {k: v[k] <= lim[k] for k in ok}}}
+
+    tr = {"runs": {"1kn": {"push_release": figs(ok)}, "2kn": {"push_release": figs(ok), "retouch": figs(bad)}},
+          "handback": {"1kn": {"speed_kn": 1.0, "limits": lim, "worst": ok},
+                       "2kn": {"speed_kn": 2.0, "limits": lim, "worst": bad}}}
+    req = timing.handback_requirements(tr)
+    assert req["handback_1kn_heading_excursion_deg"]["pass"] is True
+    r = req["handback_2kn_heading_excursion_deg"]
+    assert r["pass"] is False and r["failing_profiles"] == ["retouch"] and r["value"] == 7.0
+    assert "2 kn" in r["expected"]
+    with pytest.raises(ValueError, match="speeds_kn"):
+        timing.transient_runs(BlendConfig(), 20.0, "/nonexistent", speeds_kn=[1.0, 1.0])
 
 
 def test_handback_figures_on_known_signals():

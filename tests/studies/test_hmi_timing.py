@@ -92,8 +92,8 @@ def test_closed_loop_transients_loss_of_signal_equals_release(tmp_path):
     from hil.studies.timing import transient_runs
 
     cfg = BlendConfig(transition_time_s=2.0)
-    res = transient_runs(cfg, 10.0, tmp_path)
-    runs = res["runs"]
+    res = transient_runs(cfg, 10.0, tmp_path, speeds_kn=[1.0])
+    runs = res["runs"]["1kn"]
     a, b = runs["push_release"], runs["loss_of_signal"]
     assert a["max_cross_track_m"] == pytest.approx(b["max_cross_track_m"], rel=1e-12)
     names = [e["event"] for e in b["events"]]

@@ -17,7 +17,8 @@ def register(subparsers) -> None:
             "Drive the override blend with joystick profiles (single touch, hold, release, re-touch during "
             "phase-out, flicker at the threshold, loss of signal), measure its timing against the schedule "
             "(50 % at once, 100 % after T, phase-out T after release, autonomy 2T after release), run the "
-            "vessel under LOS at 1 kn while the blend switches (one closed-loop run per joystick profile) and "
+            "vessel under LOS at 1 kn and at 2 kn while the blend switches (one closed-loop run per joystick "
+            "profile and speed) and "
             "measure the transient after the hand-back (heading excursion <= 5 deg, cross-track overshoot "
             "<= 0.3 m, settling into |e| < 0.1 m within 30 s), and analyse the shared-control heading loop "
             "for alpha in [0, 1] with python-control. Writes timing.json and PNG plots to --out; exit 1 if "
@@ -127,9 +128,8 @@ def run(args) -> int:
         tr = timing.transient_runs(cfg, args.rate, out, seed=args.seed)
         report["transients"] = tr
         report["plots"] += tr.get("plots", [])
-        report["handback"] = {name: r["handback"] for name, r in tr["runs"].items()}
-        report["handback_informational"] = {name: {"speed_kn": r["speed_kn"], "note": r["note"], **r["handback"]}
-                                            for name, r in tr["informational"].items()}
+        report["handback"] = {key: {name: r["handback"] for name, r in runs.items()}
+                              for key, runs in tr["runs"].items()}
         report["requirements"].update(timing.handback_requirements(tr))
         report["all_pass"] = all(bool(r["pass"]) for r in report["requirements"].values())
     timing.write_json_atomic(out / "timing.json", report)
