@@ -13,10 +13,14 @@ several times and the least-cost solution kept: from the trajectories of the
 unwrapped), and from "preview" plans, the default and the plain allocator
 fed the demand ``--preview`` seconds ahead (plans that turn before the
 demand changes, as the optimum does). It is never worse than any of those runs in its own cost.
-A history longer than ``--window`` steps is solved in overlapping windows
-(each committing its first ``window - overlap`` steps, the next starting from
-the committed state, and also from the previous window's own plan); the
-output says which, and which start won each window.
+
+The optimum is one NLP over the **whole history** (every step of it at
+once). Only as a fallback, stated in the output's ``method``, is it solved in
+overlapping windows: when ``--window N`` is given, or when no start of the
+whole-history NLP ends in an IPOPT success (then windows of 1000 steps,
+overlap 200). In windows each window commits its first ``window - overlap``
+steps, the next starts from the committed state and also from the previous
+window's own plan; the output names the start that won each window.
 
 Histories (``dt = 0.05 s``; all from alpha = 0, f = 0 unless said):
 
@@ -43,7 +47,7 @@ median, p99, and the ratio to the baseline formulation ``linearised_v1`` timed i
 the same run, the figure to compare on a shared machine).
 
     .venv/bin/python benchmarks/bench_allocation_quality.py [--histories smooth,fast,...]
-        [--steps 3000] [--window 1000] [--overlap 200] [--starts 2] [--preview 1]
+        [--steps 3000] [--window N] [--overlap 200] [--starts 2] [--preview 1]
         [--no-optimum] [--closed-loop]
 
 ``--closed-loop`` adds the closed-loop effect: ``dp_hold``, ``los_transit``
@@ -332,6 +336,7 @@ class HorizonNLP:
                                 {"ipopt": {"print_level": 0, "sb": "yes", "max_iter": 3000, "tol": 1e-8,
                                            "acceptable_tol": 1e-6, "mu_strategy": "adaptive"},
                                  "print_time": False})
+        self.statuses: list[str] = []
 
     def solve(self, tau, lo, hi, centre, half, a_init, starts, rate_dt):
         """Best IPOPT solution over the given starts [(a (K, n) unwrapped, f (K, n))]:
@@ -356,9 +361,12 @@ class HorizonNLP:
             a = xs[:n * K].reshape(K, n)
             f = np.clip(xs[n * K:2 * n * K].reshape(K, n) * self.fmax, lo, hi)
             J = float(sol["f"])
-            if best is None or J < best[0]:
-                best = (J, a, f, stats["return_status"], i)
-        return best
+            ok = stats["return_status"] in IPOPT_SUCCESS
+            self.statuses.append(stats["return_status"])
+            # a failed solve (not converged, possibly infeasible) counts only when nothing succeeded
+            if best is None or (ok, -J) > (best[5], -best[0]):
+                best = (J, a, f, stats["return_status"], i, ok)
+        return best[:5]
 
 
 def _wrench(a, f, positions):
@@ -377,8 +385,35 @@ def unwrap_start(A, alpha0):
     return np.unwrap(np.vstack([alpha0[None, :], A]), axis=0)[1:]
 
 
-def horizon_optimum(hist, params, starts, window, overlap):
-    """The optimum of ``hist`` (whole, or in overlapping windows); returns f, alpha (K, n), info.
+#: IPOPT statuses taken as a solved NLP.
+IPOPT_SUCCESS = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
+#: Windows of the fallback when the whole-history NLP fails (steps, overlap).
+FALLBACK_WINDOW = (1000, 200)
+
+
+def horizon_optimum(hist, params, starts, window=None, overlap=200):
+    """The optimum of ``hist``: one NLP over the whole history (``window`` None), falling back to
+    overlapping windows of :data:`FALLBACK_WINDOW` when no start of it succeeds; with ``window``
+    given, in windows of that many steps. Returns f, alpha (K, n), info (``info["method"]`` says which
+    and why)."""
+    K = len(hist.tau)
+    if window is not None and window < K:
+        F, A, info = windowed_optimum(hist, params, starts, window, overlap)
+        info["method"] += " (--window given)"
+        return F, A, info
+    F, A, info = windowed_optimum(hist, params, starts, K, 0)
+    if any(s in IPOPT_SUCCESS for s in info["ipopt_status"]):
+        return F, A, info
+    whole = info
+    F, A, info = windowed_optimum(hist, params, starts, *FALLBACK_WINDOW)
+    info["method"] += (f" (fallback: the whole-history NLP ended {', '.join(whole['ipopt_status'])} "
+                       f"after {whole['wall_s']} s)")
+    return F, A, info
+
+
+def windowed_optimum(hist, params, starts, window, overlap):
+    """The optimum of ``hist`` in overlapping windows (one window when ``window >= len(hist)``);
+    returns f, alpha (K, n), info.
 
     ``starts`` is a dict name -> (alpha (K, n), f (K, n)) of whole-history plans; every
     window is solved from each of them (shifted to begin at the committed azimuth) and, after
@@ -398,7 +433,7 @@ def horizon_optimum(hist, params, starts, window, overlap):
     F_opt, A_opt = np.zeros((K, n)), np.zeros((K, n))
     a_init = hist.alpha0.copy()
     k0 = 0
-    statuses, winners = [], []
+    winners = []
     t0 = time.perf_counter()
     windows = 0
     while k0 < K:
@@ -418,7 +453,6 @@ def horizon_optimum(hist, params, starts, window, overlap):
             sts.append((_continued(prev_a, k0 - prev_k0, L), _continued(prev_f, k0 - prev_k0, L)))
         J, a, f, status, won = nlp.solve(hist.tau[k0:k1], lo[k0:k1], hi[k0:k1], centre[k0:k1], half[k0:k1],
                                          a_init, sts, rate_dt)
-        statuses.append(status)
         winners.append(names[won] if won < len(names) else "previous window")
         commit = L if k1 == K else L - overlap
         F_opt[k0:k0 + commit] = f[:commit]
@@ -428,7 +462,8 @@ def horizon_optimum(hist, params, starts, window, overlap):
         k0 += commit
         windows += 1
     info = {"method": "whole history" if windows == 1 else f"{windows} overlapping windows of {W} steps "
-            f"(overlap {overlap})", "ipopt_status": sorted(set(statuses)),
+            f"(overlap {overlap})",
+            "ipopt_status": sorted({st for nlp in nlps.values() for st in nlp.statuses}),
             "wall_s": round(time.perf_counter() - t0, 1), "starts": names, "window_best": winners}
     return F_opt, A_opt, info
 
@@ -505,8 +540,9 @@ def main(argv=None) -> int:
                     help=f"comma-separated subset of {', '.join(ALL_HISTORIES)} (default: all)")
     ap.add_argument("--steps", type=int, default=3000, help="steps of the synthetic histories (default 3000)")
     ap.add_argument("--seed", type=int, default=11)
-    ap.add_argument("--window", type=int, default=1000,
-                    help="longest history solved as one NLP; longer ones in overlapping windows (default 1000)")
+    ap.add_argument("--window", type=int, default=None,
+                    help="solve the optimum in overlapping windows of this many steps (default: none, the whole "
+                         "history as one NLP; windows of 1000 only as the fallback when that fails)")
     ap.add_argument("--overlap", type=int, default=200, help="overlap of the windows in steps (default 200)")
     ap.add_argument("--formulations", default=",".join(FORMULATIONS),
                     help=f"comma-separated subset of {', '.join(FORMULATIONS)}")
@@ -520,7 +556,7 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     if args.steps < 200:
         ap.error("--steps: expected at least 200")
-    if not (0 <= args.overlap < args.window):
+    if args.window is not None and not (0 <= args.overlap < args.window):
         ap.error("--overlap: expected 0 <= overlap < window")
     try:
         previews = [float(v) for v in args.preview.split(",") if v.strip()]

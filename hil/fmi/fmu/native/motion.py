@@ -20,7 +20,10 @@ What goes in (:func:`build_native_control`):
    Python objects themselves, and the variable table of
    :func:`hil.fmi.fmu.control.control_table` (value references, ranges).
 4. ``motion_fmu2.c`` (this package): the sensors, filter, LOS, autopilots,
-   DP, mode logic and the FMI 2.0 wrapper, written once in C.
+   DP (with the wind feed-forward on the ``wind_speed`` / ``wind_from``
+   inputs when the scenario turns it on; the load itself is CasADi's C of
+   :func:`vessel_model.wind.casadi_wind_load`), mode logic and the FMI 2.0
+   wrapper, written once in C.
 
 gcc compiles them into ``binaries/linux64/MotionControl.so`` (libc, libm
 and libpthread only); the model description is written from the same
@@ -56,6 +59,7 @@ from hil.fmi.fmu.variables import model_description_xml
 from hil.loop.closed_loop import ClosedLoop
 from vessel_model.compiled import CompileError, daqp_files
 from vessel_model.dynamics import hull_derivatives, thruster_wrench
+from vessel_model.wind import casadi_wind_load
 
 __all__ = ["build_native_control", "CONTROL_SOURCE"]
 
@@ -100,6 +104,12 @@ def _generate_casadi(loop, folder: Path) -> None:
     cg.add(fn)
     cg.add(steady)
     cg.add(wrench)
+    if getattr(loop.motion.dp, "_w", None) is not None:
+        # the DP wind feed-forward: the wind load of vessel_model.wind (the plant's model),
+        # mc_wind_load(psi, u, v, speed, from, w) -> tau, w the vessel's wind parameters (mc_params.h)
+        wl = casadi_wind_load()
+        sym = [ca.SX.sym(wl.name_in(i), wl.size1_in(i)) for i in range(wl.n_in())]
+        cg.add(ca.Function("mc_wind_load", sym, wl.call(sym), wl.name_in(), wl.name_out()))
     cg.generate(str(folder) + os.sep)
 
 
@@ -173,10 +183,22 @@ def params_header(loop, table, guid: str, max_step_s: float) -> str:
               f"#define CRAB_MIN_SPEED {_r(d.crab_min_speed_m_s)}", f"#define CRAB_MAX_RAD {_r(d.crab_max_rad)}",
               f"#define CRAB_FILTER_S {_r(d.crab_filter_s)}", f"#define CRAB_GAIN {_r(d.crab_gain)}",
               f"#define SWAY_DAMPING {_r(d.sway_damping_n_s_m)}", f"#define STEER_MARGIN {_r(d.steer_margin)}",
-              f"#define STEER_RATIO {_r(m.steer_ratio)}", f"#define TRANSIT_MIN_SURGE_N {_r(d.transit_min_surge_n)}"]
+              f"#define STEER_RATIO {_r(m.steer_ratio)}", f"#define TRANSIT_MIN_SURGE_N {_r(d.transit_min_surge_n)}",
+              f"#define CRAB_GAIN_SCHEDULE {1 if d.crab_gain_schedule else 0}",
+              f"#define ANOMALY_SPEED {_r(loop.params.speeds.anomaly_m_s)}",
+              f"#define TRANSIT_SWAY {0 if d.transit_sway is None else 1}",
+              f"#define TRANSIT_SWAY_KP {_r(m.transit_sway_kp)}", f"#define TRANSIT_SWAY_KI {_r(m.transit_sway_ki)}",
+              f"#define TRANSIT_SWAY_KD {_r(m.transit_sway_kd)}",
+              f"#define TRANSIT_SWAY_SHARE {_r(d.transit_sway_share)}",
+              f"#define TRANSIT_LATERAL_RATIO {_r(m.transit_lateral_ratio)}",
+              f"#define TRANSIT_SWAY_Z_MAX {_r(m.transit_sway_z_max)}"]
     if getattr(dp, "_w", None) is not None:
-        raise BuildError("the scenario turns on the DP wind feed-forward; the native MotionControl has no wind "
-                         "inputs yet (use MotionControlPython.fmu)")
+        if "wind_speed" not in first:
+            raise BuildError("the scenario turns on the DP wind feed-forward but the control table has no "
+                             "wind_speed / wind_from inputs")
+        lines += ["#define WIND_FF 1", f"#define WIND_PARAMS {_arr(dp._w)}"]
+    else:
+        lines.append("#define WIND_FF 0")
     if not (h.ref.angle and dp.ref[2].angle and not dp.ref[0].angle and dp.ref[0].w == dp.ref[1].w):
         raise BuildError("unexpected reference-model layout of the motion controller")
     # allocator

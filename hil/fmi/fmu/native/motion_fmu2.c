@@ -123,6 +123,7 @@ typedef struct {
     int last_wp, last_reached, last_finished;
     int reset_autopilots, handover;
     double beta;
+    double sway_z;                 /* integral of the cross-track error in transit [m s] */
     Ref3 href; double hz;          /* heading */
     double u_r, sz;                /* speed */
     Ref3 dref[3]; double dz[3]; double sp[3]; int has_sp, needs_reset;   /* DP */
@@ -355,6 +356,9 @@ static const double DP_HEADING_REF[4] = DP_HEADING_REF_DESIGN;
 static const double DP_M[3][3] = DP_M_MATRIX, DP_DL[3][3] = DP_DL_MATRIX;
 static const double DP_KP[3][3] = DP_KP_MATRIX, DP_KD[3][3] = DP_KD_MATRIX, DP_KI[3][3] = DP_KI_MATRIX;
 static const double DP_TAU_MAX[3] = DP_TAU_MAX_VALUES, DP_Z_MAX[3] = DP_Z_MAX_VALUES;
+#if WIND_FF
+static const double WIND_W[] = WIND_PARAMS;
+#endif
 
 static void heading_reset(Mc *c, double psi, double r) { ref_reset(&c->href, psi, r, 0.0); c->hz = 0.0; }
 
@@ -411,6 +415,7 @@ static void set_path(Mc *c, const PathC *p) {
     c->handover = DP_HANDOVER && c->mode == 1;
     c->path = *p;
     c->has_path = 1;
+    c->sway_z = 0.0;
     c->los_wp = 1; c->los_finished = 0; c->los_reached = 0;
     c->mode = 0;
     c->reset_autopilots = 1;
@@ -438,6 +443,17 @@ static void dp_step(Mc *c, double dt, const double eta[3], const double nu[3], d
         }
         tau[i] = a + b - kp - kd - ki;
     }
+#if WIND_FF
+    {
+        /* the DP wind feed-forward (guidance.controllers.DPController): minus the wind load at the estimate,
+           from the measured wind (the wind_speed / wind_from inputs), before the saturation */
+        double psi = eta[2], u = nu[0], v = nu[1], V = c->r[VR_WIND_SPEED], from = c->r[VR_WIND_FROM], w[3];
+        c->arg[0] = &psi; c->arg[1] = &u; c->arg[2] = &v; c->arg[3] = &V; c->arg[4] = &from; c->arg[5] = WIND_W;
+        c->res[0] = w;
+        mc_wind_load(c->arg, c->res, c->iw, c->w, 0);
+        for (i = 0; i < 3; i++) tau[i] = tau[i] + -w[i];
+    }
+#endif
     for (i = 0; i < 3; i++) {
         double sat = py_min(py_max(tau[i], -DP_TAU_MAX[i]), DP_TAU_MAX[i]);
         int free_ = (sat == tau[i]) || ((tau[i] > 0) == (e[i] > 0));
@@ -527,15 +543,30 @@ static int follow(Mc *c, double dt, const double eta[3], const double nu[3], Ctl
         return 1;
     }
     {
-        double beta = 0.0, k, pd;
+        double beta = 0.0, k, pd, gain = CRAB_GAIN, y_cmd;
         if (CRAB_COMPENSATION && u > CRAB_MIN_SPEED) beta = py_min(py_max(atan2(v, u), -CRAB_MAX_RAD), CRAB_MAX_RAD);
         k = CRAB_FILTER_S <= dt ? 1.0 : dt / CRAB_FILTER_S;
         c->beta += k * (beta - c->beta);
-        pd = wrap_angle(psi_d - CRAB_GAIN * c->beta);
+        /* the crab gain scheduled with the leg speed (MotionDesign.crab_gain_schedule) */
+        if (CRAB_GAIN_SCHEDULE && U_d > ANOMALY_SPEED) gain *= ANOMALY_SPEED / U_d;
+        pd = wrap_angle(psi_d - gain * c->beta);
         n_cmd = heading_step(c, pd, psi, r, dt, &psi_r);
         x_cmd = speed_step(c, U_d, u, dt);
         x_cmd = py_max(py_max(x_cmd, STEER_MARGIN * fabs(n_cmd) / STEER_RATIO), TRANSIT_MIN_SURGE_N);
-        o->tau[0] = x_cmd; o->tau[1] = -SWAY_DAMPING * v; o->tau[2] = n_cmd;
+        y_cmd = -SWAY_DAMPING * v;
+        if (TRANSIT_SWAY && U_d > HANDOVER_SPEED_MAX) {
+            /* the transit sway loop (MotionDesign.transit_sway): cross-track PID along the path normal within
+               the virtual rudder's lateral force beside the moment, |F| <= share tan(h) (X - |N| / k) */
+            double dpsi = psi - c->path.ang[c->los_wp - 1], sd = sin(dpsi), cd = cos(dpsi), f_pd, f, lim, sat;
+            f_pd = -(TRANSIT_SWAY_KP * e + TRANSIT_SWAY_KD * (u * sd + v * cd));
+            f = f_pd - TRANSIT_SWAY_KI * c->sway_z;
+            lim = TRANSIT_SWAY_SHARE * TRANSIT_LATERAL_RATIO * py_max(x_cmd - fabs(n_cmd) / STEER_RATIO, 0.0);
+            sat = py_min(py_max(f, -lim), lim);
+            if (sat == f || (f > 0) == (e > 0))
+                c->sway_z = py_min(py_max(c->sway_z + dt * e, -TRANSIT_SWAY_Z_MAX), TRANSIT_SWAY_Z_MAX);
+            y_cmd += sat * cd;
+        }
+        o->tau[0] = x_cmd; o->tau[1] = y_cmd; o->tau[2] = n_cmd;
         o->alloc_dp = 0; o->psi_d = pd;
     }
     return 1;
@@ -611,7 +642,7 @@ static void reset_state(Mc *c) {
     c->has_t_fused = 0; c->t_fused = 0.0; c->t_nav = 0.0;
     c->init_pos = c->init_psi = 0;
     c->n_dt_cache = 0;
-    c->mode = -1; c->has_path = 0; c->has_last_los = 0; c->handover = 0; c->beta = 0.0;
+    c->mode = -1; c->has_path = 0; c->has_last_los = 0; c->handover = 0; c->beta = 0.0; c->sway_z = 0.0;
     ref_init(&c->href, HEADING_REF, 1); c->hz = 0.0;
     c->u_r = 0.0; c->sz = 0.0;
     ref_init(&c->dref[0], DP_REF, 0); ref_init(&c->dref[1], DP_REF, 0); ref_init(&c->dref[2], DP_HEADING_REF, 1);
@@ -666,6 +697,10 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type type, fmi2String
     if (a2 > sa) sa = a2; if (r2 > sr) sr = r2; if (i2 > si) si = i2; if (w2 > sw) sw = w2;
     mc_wrench_work(&a2, &r2, &i2, &w2);
     if (a2 > sa) sa = a2; if (r2 > sr) sr = r2; if (i2 > si) si = i2; if (w2 > sw) sw = w2;
+#if WIND_FF
+    mc_wind_load_work(&a2, &r2, &i2, &w2);
+    if (a2 > sa) sa = a2; if (r2 > sr) sr = r2; if (i2 > si) si = i2; if (w2 > sw) sw = w2;
+#endif
     c->arg = (const casadi_real **)calloc(sa + 1, sizeof(casadi_real *));
     c->res = (casadi_real **)calloc(sr + 1, sizeof(casadi_real *));
     c->iw = (casadi_int *)calloc(si + 1, sizeof(casadi_int));
