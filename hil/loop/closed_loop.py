@@ -156,7 +156,12 @@ class ClosedLoop:
         """
         if self.wind_field is None:
             return None
-        self._wind = np.array(self.wind_field.at(t))
+        return self.set_wind(self.wind_field.at(t))
+
+    def set_wind(self, wind) -> np.ndarray:
+        """The wind for the coming step from outside (a host's ``wind_speed`` / ``wind_from`` inputs):
+        ``(speed [m/s], from [rad])``, the plant's wind input and the wind the controller measures."""
+        self._wind = np.array([float(wind[0]), float(wind[1])])
         self._plant_inputs["wind"] = self._wind
         return self._wind
 

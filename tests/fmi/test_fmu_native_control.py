@@ -68,3 +68,20 @@ def test_native_equals_python_cores_through_a_fallback(tmp_path_factory):
     r = lockstep(sc, fmu, n_steps=4200, orders=orders)
     assert r["max_dpos"] <= TOL_M and r["max_dpsi"] <= TOL_RAD, (r["max_dpos"], r["max_dpsi"])
     assert np.hypot(*(r["x_c"][-1, :2] - [62.0, 50.0])) < 4.0  # followed the leg to its end
+
+
+def test_native_equals_python_cores_in_gusting_wind_with_the_feed_forward(tmp_path_factory):
+    """dp_hold_wind (10 m/s NORSOK gusts from 060, the DP wind feed-forward on): the same measured wind into
+    both controllers at every step, the same trajectory to 1e-9 m."""
+    sc, fmu = _native("dp_hold_wind", tmp_path_factory)
+    assert sc.control.wind_feedforward and sc.wind.gust is not None
+    with zipfile.ZipFile(fmu) as zf:
+        xml = zf.read("modelDescription.xml").decode()
+    assert 'name="wind_speed"' in xml and 'name="wind_from"' in xml
+    r = lockstep(sc, fmu)
+    assert r["x_py"].shape[0] == sc.n_steps + 1
+    assert r["max_dpos"] <= 1e-9 and r["max_dpsi"] <= 1e-9, (r["max_dpos"], r["max_dpsi"])
+    assert np.max(np.abs(r["cmd_py"] - r["cmd_c"])) <= 1e-6
+    # the feed-forward is what holds the station: the last 60 s within 0.2 m of the set-point
+    late = r["x_c"][-1200:, :2]
+    assert np.hypot(late[:, 0], late[:, 1]).max() < 0.2

@@ -1,6 +1,8 @@
 """Wind inputs of the plant FMUs: a host drives wind_speed / wind_from, both builds follow the Python Plant."""
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 from fmpy import extract, read_model_description
@@ -8,6 +10,8 @@ from fmpy.fmi2 import FMU2Slave
 
 from cosim_fixtures import fmu_dir  # noqa: F401 - session fixture
 from vessel_model import Plant, wrap_angle
+
+ROOT = Path(__file__).resolve().parents[2]
 
 pytestmark = pytest.mark.integration
 
@@ -92,3 +96,40 @@ def test_cosim_cores_with_a_constant_wind_reproduce_the_plain_loop(tmp_path):
     with pytest.raises(ConfigError) as exc:
         scenario_system(Scenario.from_yaml(src), tmp_path, "native", "gauss-seidel", src)
     assert exc.value.key == "wind.gust"
+
+
+@pytest.mark.integration
+@pytest.mark.parametrize("kind", ["native", "core"])
+def test_cosim_with_the_wind_feed_forward_reproduces_the_plain_loop(tmp_path, kind):
+    """A constant wind with the DP wind feed-forward: MotionControl (native C, or the Python cores) gets the
+    measured wind through its wind_speed / wind_from inputs and the run is the plain loop's."""
+    from hil.fmi.cosim.run import cosim_scenario
+    from hil.loop.closed_loop import ClosedLoop
+    from hil.loop.scenario import Scenario
+
+    src = tmp_path / "w.yaml"
+    src.write_text(WIND_DP.replace("heading_deg: 0.0}}", "heading_deg: 0.0}, wind_feedforward: true}"))
+    sc = Scenario.from_yaml(src)
+    assert sc.control.wind_feedforward
+    ref = ClosedLoop(sc).run(progress=False)
+    summary = cosim_scenario(sc, src, tmp_path / "out", fmu_kind=kind, supervisor=False, progress=False)
+    assert summary["complete"], summary.get("error")
+    log = np.genfromtxt(tmp_path / "out" / "log.csv", delimiter=",", names=True)
+    for col in ("north", "east", "psi", "u", "v", "r"):
+        np.testing.assert_allclose(log[col], ref.data[col], rtol=0, atol=1e-9)
+    # the feed-forward acts: the same run without it is another trajectory
+    src.write_text(WIND_DP)
+    off = ClosedLoop(Scenario.from_yaml(src)).run(progress=False)
+    assert np.hypot(off.data["north"] - log["north"], off.data["east"] - log["east"]).max() > 0.05
+
+
+def test_cosim_refuses_a_gusting_wind_before_writing_anything(tmp_path, capsys):
+    """cosim scenarios/dp_hold_wind.yaml (NORSOK gusts): one error line naming the file and wind.gust, exit 2,
+    and no output folder, no FMU written."""
+    from hil.cli import main
+
+    out = tmp_path / "run"
+    assert main(["cosim", str(ROOT / "scenarios" / "dp_hold_wind.yaml"), "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "dp_hold_wind.yaml" in err and "wind.gust" in err and "Traceback" not in err
+    assert not out.exists()

@@ -107,12 +107,14 @@ def _run_system(args) -> int:
 
 def _run_scenario(args) -> int:
     from hil.fmi.cosim.run import check_options, cosim_scenario
-    from hil.fmi.cosim.scenario import load_cosim_scenario
+    from hil.fmi.cosim.scenario import check_scenario, load_cosim_scenario
     from hil.fmi.fmu import BuildError
     from vessel_model.files import begin_output_dir, mark_incomplete
 
     scenario = load_cosim_scenario(args.scenario)
     algorithm = check_options(args.engine, args.fmu_kind, args.algorithm, args.realtime)
+    # what the chosen FMU kind cannot run is refused before the output folder or an FMU is written
+    check_scenario(scenario, args.fmu_kind)
     out = begin_output_dir(args.out, command="cosim")
     try:
         summary = cosim_scenario(scenario, args.scenario, out, engine=args.engine, fmu_kind=args.fmu_kind,

@@ -5,7 +5,11 @@
 (:class:`hil.fmi.fmu.control.MotionControlSlave`, i.e. the cores of the plain
 closed loop) and once with the native ``MotionControl.fmu`` through fmpy.
 Both get the same orders at the same steps (``orders``: e.g. a hold and a
-fallback path, as the supervisor would give them). It returns both
+fallback path, as the supervisor would give them) and, with a ``wind``
+scenario section, the same wind at every step (mean + gust, from the
+scenario's wind field, as the closed loop's environment stage): both plants'
+wind input and both controllers' ``wind_speed`` / ``wind_from`` inputs, the
+measured wind of the DP wind feed-forward. It returns both
 trajectories and the largest differences, so a test or a report can check
 the native block against the Python one at every step.
 """
@@ -81,6 +85,7 @@ def lockstep(scenario, fmu_path, n_steps: int | None = None, orders: dict | None
     current = scenario.current.velocity_n
     plants = [Plant(params, x0=ini.x, current=current, alpha0=alpha0, n_sub=scenario.plant_substeps)
               for _ in range(2)]
+    wind_field = None if scenario.wind is None else scenario.wind.wind_field()
     with tempfile.TemporaryDirectory(prefix="lockstep_") as tmp:
         bundle_scenario(Path(scenario.source), Path(tmp) / SCENARIO_FILE)
         (Path(tmp) / "build_config.json").write_text(json.dumps({}))
@@ -114,13 +119,21 @@ def lockstep(scenario, fmu_path, n_steps: int | None = None, orders: dict | None
             for name, v in zip(state_names, xs[0]):
                 py.values[name] = float(v)
             nat.set("Real", [ports[s].vr for s in state_names], [float(v) for v in xs[1]])
+            wind = None
+            if wind_field is not None:
+                wind = np.array(wind_field.at(t), dtype=float)
+                py.values["wind_speed"], py.values["wind_from"] = float(wind[0]), float(wind[1])
+                nat.set("Real", [ports["wind_speed"].vr, ports["wind_from"].vr], [float(wind[0]), float(wind[1])])
             if not py.do_step(t, dt):
                 raise RuntimeError(f"Python MotionControl failed at step {k}: {getattr(py, 'last_error', '')}")
             nat.step(t, dt)
             cmd_py[k] = [py.values[c] for c in cmd_names]
             cmd_c[k] = nat.get("Real", cmd_vrs)
             for p, cmd in zip(plants, (cmd_py[k], cmd_c[k])):
-                p.step(t, dt, {"f_cmd": cmd[:nthr], "alpha_cmd": cmd[nthr:], "current": current})
+                inputs = {"f_cmd": cmd[:nthr], "alpha_cmd": cmd[nthr:], "current": current}
+                if wind is not None:
+                    inputs["wind"] = wind
+                p.step(t, dt, inputs)
         x_py[n], x_c[n] = plants[0].outputs()["x"], plants[1].outputs()["x"]
     finally:
         nat.terminate()

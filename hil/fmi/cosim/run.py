@@ -7,7 +7,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from hil.fmi.cosim.osp import libcosim_available, libcosim_unavailable_reason
-from hil.fmi.cosim.scenario import build_scenario_fmus, run_scenario, scenario_system
+from hil.fmi.cosim.scenario import build_scenario_fmus, check_scenario, run_scenario, scenario_system
 from hil.loop.log import summarize, write_results
 from vessel_model.config import UsageError
 
@@ -55,10 +55,14 @@ def cosim_scenario(scenario, scenario_file, out: Path, *, engine: str = "fmpy", 
 
     Raises
     ------
+    vessel_model.config.ConfigError
+        The scenario asks for what this system or FMU kind cannot run (:func:`check_scenario`),
+        raised before any file is written.
     hil.fmi.fmu.BuildError
         An FMU could not be built.
     """
     algorithm = check_options(engine, fmu_kind, algorithm, realtime)
+    check_scenario(scenario, fmu_kind)
     out = Path(out)
     fmu_dir = out / "fmus" if fmu_dir is None else Path(fmu_dir)
     core = fmu_kind == "core"

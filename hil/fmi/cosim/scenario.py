@@ -32,14 +32,15 @@ from hil.fmi.cosim.blocks import CosimError
 from hil.fmi.cosim.master import Master, MemoryObserver
 from hil.fmi.cosim.osp import run_libcosim
 from hil.fmi.cosim.system import Component, Connection, SystemDescription
-from hil.fmi.fmu import build_fmus
+from hil.fmi.fmu import BuildError, build_fmus
 from hil.fmi.fmu.control import CONTROL_FMUS, MAX_WAYPOINTS, VALIDITY
+from hil.fmi.fmu.native.motion import check_native_control
 from hil.loop import load_demo
 from hil.loop.log import Log, base_columns
 from hil.loop.scenario import Scenario
 from vessel_model.config import ConfigError, load_yaml
 
-__all__ = ["scenario_system", "run_scenario", "log_from_observations", "PLANT_FMUS", "LOG_MAP",
+__all__ = ["scenario_system", "run_scenario", "check_scenario", "log_from_observations", "PLANT_FMUS", "LOG_MAP",
            "build_scenario_fmus", "load_cosim_scenario"]
 
 
@@ -94,19 +95,36 @@ def _alpha0(scenario) -> np.ndarray:
 
 
 def _wind_start(scenario) -> dict:
-    """A constant wind as the start values of the plant's ``wind_speed`` / ``wind_from`` inputs
-    (unconnected inputs keep them); what this system cannot drive yet is refused by name."""
+    """A constant wind as the start values of the ``wind_speed`` / ``wind_from`` inputs of the plant and
+    of MotionControl (its measured wind, for the DP wind feed-forward; unconnected inputs keep their start
+    values); what this system cannot drive yet is refused by name."""
     w = scenario.wind
     if w is None:
         return {}
-    why = [(w.gust is not None, "wind.gust", "gusts"), (w.ramp_s > 0, "wind.ramp_s", "a wind ramp"),
-           (scenario.control.wind_feedforward, "control.wind_feedforward", "the wind feed-forward")]
+    why = [(w.gust is not None, "wind.gust", "gusts"), (w.ramp_s > 0, "wind.ramp_s", "a wind ramp")]
     for bad, key, what in why:
         if bad:
             raise ConfigError(scenario.source, key, f"{what}: not in the co-simulation system yet (it has no "
-                              "wind source block; Vessel.fmu takes wind_speed/wind_from inputs from any host); "
-                              "expected a constant wind here, or run it with 'simulate'")
+                              "wind source block; Vessel.fmu and MotionControl take wind_speed/wind_from inputs "
+                              "from any host); expected a constant wind here, or run it with 'simulate'")
     return {"wind_speed": float(w.speed_m_s), "wind_from": math.radians(w.from_deg)}
+
+
+def check_scenario(scenario, fmu_kind: str = "native") -> None:
+    """Refuse, before anything is built or written, what the co-simulation of ``fmu_kind`` cannot run.
+
+    The system's own limits (:func:`scenario_system`: a constant wind only) for every kind (``native``,
+    ``python``, ``core``); for
+    ``native`` also what the native MotionControl build refuses
+    (:func:`hil.fmi.fmu.native.motion.check_native_control`), as a ConfigError naming the scenario file.
+    """
+    _wind_start(scenario)
+    if fmu_kind == "native":
+        try:
+            check_native_control(scenario)
+        except BuildError as exc:
+            raise ConfigError(scenario.source, None, f"the native MotionControl cannot run it: {exc}; "
+                              "expected a scenario within its limits, or --fmu-kind python") from None
 
 
 def scenario_system(scenario, fmu_dir, fmu_kind: str = "native", algorithm: str = "gauss-seidel",
@@ -133,11 +151,12 @@ def scenario_system(scenario, fmu_dir, fmu_kind: str = "native", algorithm: str 
     start.update({f"azimuth[{i + 1}]": float(a0[i]) for i in range(n)})
     start.update({"current[1]": float(vc[0]), "current[2]": float(vc[1]),
                   "n_sub": int(scenario.plant_substeps)})
-    start.update(_wind_start(scenario))
+    wind = _wind_start(scenario)
+    start.update(wind)
     opts = {"scenario": str(Path(scenario_file or scenario.source).resolve())}
     vessel_opts = {"n_sub": int(scenario.plant_substeps)}
 
-    comps = (Component("control", CONTROL_FMUS[fmu_kind], "motion_control", {}, opts),
+    comps = (Component("control", CONTROL_FMUS[fmu_kind], "motion_control", dict(wind), opts),
              Component("vessel", PLANT_FMUS[fmu_kind], "plant", start, vessel_opts))
     conns = []
     if supervisor:

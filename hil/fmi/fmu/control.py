@@ -45,7 +45,7 @@ import numpy as np
 from guidance.path import Path
 from hil.examples import example_path
 from hil.fmi.fmu.slaves import TableSlave
-from hil.fmi.fmu.variables import VariableTable
+from hil.fmi.fmu.variables import ANGLE_MAX_RAD, WIND_MAX_M_S, VariableTable
 from hil.loop import DEMO_KEYS
 from hil.loop.closed_loop import ClosedLoop
 from hil.loop.log import ALLOC_CODES, MODE_CODES
@@ -162,6 +162,13 @@ def control_table(scenario, n_thr: int, model_name: str = "MotionControl") -> Va
     for i, (n, u) in enumerate((("north", "m"), ("east", "m"), ("heading", "rad"))):
         t.add(f"station[{i + 1}]", causality="input", variability="discrete", start=float(station[i]),
               unit=u, description=f"station-keeping set-point, {n}", **(_ANG if i == 2 else _POS))
+    if scenario.wind is not None:
+        # the measured wind of the DP wind feed-forward (an ideal anemometer, as in the closed loop)
+        w = scenario.wind
+        t.add("wind_speed", causality="input", start=float(w.speed_m_s), unit="m/s", min=0.0, max=WIND_MAX_M_S,
+              description="measured true wind speed (mean + gust), for the DP wind feed-forward")
+        t.add("wind_from", causality="input", start=math.radians(w.from_deg), unit="rad", min=-ANGLE_MAX_RAD,
+              max=ANGLE_MAX_RAD, description="measured compass direction the wind comes from (0 = north)")
     t.group("thrust_cmd", n_thr, causality="output", unit="N", description="thrust command {i}")
     t.group("azimuth_cmd", n_thr, causality="output", unit="rad", description="azimuth command {i}")
     for base, unit3, what in (("eta_hat", ("m", "m", "rad"), "estimated pose"),
@@ -234,6 +241,8 @@ class MotionControlSlave(TableSlave):
         loop = self.core
         order = self._new_order()
         loop.plant_out = {"x": np.concatenate([self.group("eta"), self.group("nu")])}
+        if "wind_speed" in self.values:
+            loop.set_wind((self.values["wind_speed"], self.values["wind_from"]))
         nav = loop.sense(t)  # sensors and filter run on t (the step length does not enter)
         if order is not None:  # as the demo loop does: after sensing, before the controller
             self._order_key = order[0]

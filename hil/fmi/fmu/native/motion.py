@@ -61,7 +61,7 @@ from vessel_model.compiled import CompileError, daqp_files
 from vessel_model.dynamics import hull_derivatives, thruster_wrench
 from vessel_model.wind import casadi_wind_load
 
-__all__ = ["build_native_control", "CONTROL_SOURCE"]
+__all__ = ["build_native_control", "check_native_control", "CONTROL_SOURCE"]
 
 CONTROL_SOURCE = Path(__file__).with_name("motion_fmu2.c")
 
@@ -236,6 +236,16 @@ def params_header(loop, table, guid: str, max_step_s: float) -> str:
                   f"#define INIT_STATION {_arr(c.setpoint)}"]
     lines.append("#endif")
     return "\n".join(lines) + "\n"
+
+
+def check_native_control(scenario) -> None:
+    """What the native MotionControl cannot run for ``scenario``, refused (BuildError) before anything is built.
+
+    The same checks as :func:`build_native_control` (the closed loop's controller and allocator laid out
+    into ``mc_params.h``), without a compiler and without writing a file.
+    """
+    loop = ClosedLoop(scenario)
+    params_header(loop, control_table(scenario, loop.n_thr), "", MAX_STEP_S)
 
 
 def build_native_control(out_dir, scenario_file=None, cc: str | None = None,
