@@ -174,6 +174,27 @@ class AllocatorOptions:
     activity_filter_s : float
         Time constant [s] of the first-order filter on the demand rate that
         gives the activity (slower than ``rate_filter_s``: noise averages out).
+    thrust_power : float
+        ``q`` in (1, 2]: the thrust cost is ``w_f sum |f/f_max|^q`` near a
+        fixed point (each thruster's quadratic weight scaled by
+        ``max(|f0|/f_max, thrust_power_floor)^(q - 2)``, ``f0`` its previous
+        thrust); 2 = the plain quadratic ``w_f |f/f_max|^2``. Shaft power grows
+        as thrust^1.5, so ``q = 1.5`` spends thrust where it is cheapest.
+    thrust_power_floor : float
+        Smallest ``|f0|/f_max`` in that scaling (caps a weight at
+        ``floor^(q - 2)`` times ``w_f``).
+    step_threshold : float
+        Demand step: a change of the demand within one call larger than this,
+        as the norm of the scaled change ``|S^-1 (tau - tau_prev)|``, sets the
+        step level ``j`` to 1 (it decays with ``step_hold_s``). 0 = no step strategy.
+    step_hold_s : float
+        Decay time [s] of the step level.
+    step_pull_gain : float
+        ``g_s``: after a demand step the DP pull weight is ``(1 + g_s j)`` times
+        its own (and the idle pull's), so the azimuths turn straight towards the
+        new demand's extended-thrust directions at the rate limit instead of
+        following the slack's local gradient, and the step's shortfall is
+        closed sooner.
     compiled : {"auto", "on", "off"}
         Run the step as machine code (:mod:`vessel_model.compiled`: CasADi's C
         code of it, compiled once per machine; the same numbers at half the
@@ -208,6 +229,11 @@ class AllocatorOptions:
     activity_hold_s: float = 10.0
     activity_max: float = 2.0
     activity_filter_s: float = 3.0
+    thrust_power: float = 2.0
+    thrust_power_floor: float = 0.1
+    step_threshold: float = 0.0
+    step_hold_s: float = 3.0
+    step_pull_gain: float = 0.0
     compiled: str = "auto"
 
     def __post_init__(self):
@@ -226,14 +252,19 @@ class AllocatorOptions:
             if not (np.isfinite(getattr(self, name)) and getattr(self, name) > 0):
                 raise ValueError(f"{name}: expected a positive finite number, got {getattr(self, name)!r}")
         for name in ("rate_filter_s", "idle_thrust", "activity_ref_n_s", "activity_hold_s", "activity_max",
-                     "activity_filter_s"):
+                     "activity_filter_s", "step_hold_s"):
             if not (np.isfinite(getattr(self, name)) and getattr(self, name) > 0):
                 raise ValueError(f"{name}: expected a positive finite number, got {getattr(self, name)!r}")
         if not np.isfinite(self.spread_angle_rad):
             raise ValueError(f"spread_angle_rad: expected a finite angle in rad, got {self.spread_angle_rad!r}")
-        for name in ("azimuth_weight", "pull_weight", "lookahead_s", "idle_pull_weight", "spread_n", "spread_gain"):
+        for name in ("azimuth_weight", "pull_weight", "lookahead_s", "idle_pull_weight", "spread_n", "spread_gain",
+                     "step_threshold", "step_pull_gain"):
             if not (np.isfinite(getattr(self, name)) and getattr(self, name) >= 0):
                 raise ValueError(f"{name}: expected a finite number >= 0, got {getattr(self, name)!r}")
+        if not (np.isfinite(self.thrust_power) and 1.0 < self.thrust_power <= 2.0):
+            raise ValueError(f"thrust_power: expected a number in (1, 2], got {self.thrust_power!r}")
+        if not (np.isfinite(self.thrust_power_floor) and 0.0 < self.thrust_power_floor <= 1.0):
+            raise ValueError(f"thrust_power_floor: expected a number in (0, 1], got {self.thrust_power_floor!r}")
         w = np.asarray(self.slack_dof_weights, dtype=float)
         if w.shape != (3,) or not np.all(np.isfinite(w)) or np.any(w <= 0):
             raise ValueError(f"slack_dof_weights: expected 3 positive numbers, got {self.slack_dof_weights!r}")
@@ -241,9 +272,9 @@ class AllocatorOptions:
 
 
 #: Demand memory of a fresh allocator: no previous demand (activity < 0 marks it).
-MEMORY_START = np.array([0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0])
+MEMORY_START = np.array([0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0])
 #: Length of the demand memory: previous demand (3), filtered rate (3), activity (1),
-#: the rate through the activity filter (3).
+#: the rate through the activity filter (3), the demand-step level (1).
 N_MEMORY = len(MEMORY_START)
 
 #: Keywords that switch the anticipation, idle pull and orientation spread off and

@@ -129,13 +129,14 @@ class QPProblem:
         free flag, thrust sign, pull flag), then the demand memory: previous demand
         tau_prev [N, N, N m], filtered demand rate [N/s, N/s, N m/s], activity (1)
         (negative: no memory yet, :data:`MEMORY_START`), the demand rate through the
-        activity filter ``activity_rate`` [N/s, N/s, N m/s]. ``memory`` spans all four; in
+        activity filter ``activity_rate`` [N/s, N/s, N m/s], the demand-step level ``step_level``
+        (see ``AllocatorOptions.step_threshold``). ``memory`` spans all five; in
         the step's output it is ``out[memory_out]``."""
         n = self.n
         return {"tau": slice(0, 3), "alpha0": slice(3, 3 + n), "f0": slice(3 + n, 3 + 2 * n),
                 "step": 3 + 2 * n, "mode": slice(4 + 2 * n, 4 + 8 * n + 1),
                 "tau_prev": slice(5 + 8 * n, 8 + 8 * n), "rate": slice(8 + 8 * n, 11 + 8 * n),
-                "activity": 11 + 8 * n, "activity_rate": slice(12 + 8 * n, 15 + 8 * n),
+                "activity": 11 + 8 * n, "activity_rate": slice(12 + 8 * n, 15 + 8 * n), "step_level": 15 + 8 * n,
                 "memory": slice(5 + 8 * n, 5 + 8 * n + N_MEMORY),
                 "memory_out": slice(2 * n + 4, 2 * n + 4 + N_MEMORY)}
 
@@ -166,11 +167,21 @@ class QPProblem:
         dt = r[3 + 2 * n] / self.rate_max
         tau_prev, rate0, act0 = r[5 + 8 * n:8 + 8 * n], r[8 + 8 * n:11 + 8 * n], r[11 + 8 * n]
         rate_a0 = r[12 + 8 * n:15 + 8 * n]
+        jump0 = r[15 + 8 * n]
         fresh = act0 < 0.0  # no memory yet: zero rate
+        # a fresh allocator starts from zero thrust: its first demand is a step from zero
+        step_change = ca.norm_2((tau - ca.if_else(fresh, ca.DM.zeros(3), tau_prev)) / ca.DM(self.scale))
         tau_prev = ca.if_else(fresh, tau, tau_prev)
         rate0 = ca.if_else(fresh, ca.DM.zeros(3), rate0)
         rate_a0 = ca.if_else(fresh, ca.DM.zeros(3), rate_a0)
         raw_rate = (tau - tau_prev) / dt
+        # demand step: a scaled change above step_threshold within one call sets the level to 1; it decays
+        # over step_hold_s (a fresh allocator has none)
+        jump = jump0 * ca.exp(-dt / self.opts.step_hold_s)
+        if self.opts.step_threshold > 0:
+            big = step_change > self.opts.step_threshold
+            jump = ca.if_else(big, 1.0, jump)
+        boost = 1.0 + self.opts.step_pull_gain * jump
         rate = rate0 + dt / (self.opts.rate_filter_s + dt) * (raw_rate - rate0)
         tau_ref = tau + self.opts.lookahead_s * rate
         # demand activity: the norm of the demand rate through a slower filter (noise that
@@ -187,8 +198,8 @@ class QPProblem:
         fx, fy = u[0::2], u[1::2]
         mag = ca.sqrt(fx * fx + fy * fy)
         idle = ca.fmax(0.0, 1.0 - ca.fabs(f0) / (self.opts.idle_thrust * f_max))
-        w_pull = pull * (self.opts.pull_weight * ca.fmin(mag / f_max, 1.0) ** 2
-                         + self.opts.idle_pull_weight * idle * ca.fmin(mag / (0.02 * f_max), 1.0))
+        w_pull = pull * boost * (self.opts.pull_weight * ca.fmin(mag / f_max, 1.0) ** 2
+                                 + self.opts.idle_pull_weight * idle * ca.fmin(mag / (0.02 * f_max), 1.0))
         d_ref = wrap_sym(ca.atan2(fy, fx) - alpha0)
         w_f = self.opts.thrust_weight
         if self.opts.dp_thrust_weight is not None:
@@ -196,7 +207,7 @@ class QPProblem:
         p = ca.vertcat(tau / ca.DM(self.scale), alpha0, f0, sign, w_pull, d_ref, w_f)
         lbz = ca.vertcat(f_lo / f_max, lo, ca.DM.zeros(6))
         ubz = ca.vertcat(f_hi / f_max, hi, ca.DM.inf(6))
-        return p, lbz, ubz, ca.vertcat(tau, rate, act, rate_a)
+        return p, lbz, ubz, ca.vertcat(tau, rate, act, rate_a, jump)
 
     def _data(self, p, z_k, lam, first: bool):
         n = self.n
@@ -226,7 +237,14 @@ class QPProblem:
             curv = ca.fmax(0.0, -ca.mtimes(lam.T, ca.mtimes(s_inv, B_k)).T * f_k)
             h_d = h_d + curv
             g_d = g_d - curv * d_k
-        h = ca.vertcat(2.0 * p[3 + 5 * n] * ca.DM.ones(n), h_d, ca.DM(self.h_const[n:]))
+        # thrust (power) weight: w_f (f/f_max)^2, or with thrust_power q < 2 the weight of each thruster scaled by
+        # max(|f0|/f_max, floor)^(q - 2), so that at a fixed point the cost is w_f sum |f/f_max|^q (an iteratively
+        # reweighted quadratic: shaft power grows as thrust^1.5)
+        w_thr = 2.0 * p[3 + 5 * n] * ca.DM.ones(n)
+        if self.opts.thrust_power != 2.0:
+            rel = ca.fmax(ca.fabs(f0) / self.f_max, self.opts.thrust_power_floor)
+            w_thr = w_thr * rel ** (self.opts.thrust_power - 2.0)
+        h = ca.vertcat(w_thr, h_d, ca.DM(self.h_const[n:]))
         g = ca.vertcat(ca.DM.zeros(n), g_d, ca.DM(self.g_slack))
         return h, g, ca.densify(A), b
 

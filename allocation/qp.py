@@ -91,7 +91,7 @@ class AzimuthAllocator:
     rate through the activity filter (3).
     The memory is input to the compiled step (slice ``memory`` of
     :meth:`QPProblem.raw_layout`) and its update is output (slice
-    ``memory_out``, ``out[2n+4:2n+14]``), copied back after every valid step;
+    ``memory_out``, ``out[2n+4:2n+15]``), copied back after every valid step;
     :meth:`reset` sets it to :data:`MEMORY_START` (the next call starts with a
     zero rate). Every call moves the azimuths by at most
     ``azimuth_rate_max_rad_s * dt``. The whole

@@ -552,6 +552,10 @@ def main(argv=None) -> int:
                     help="and from the default and the plain allocator fed the demand this far ahead [s], "
                          "comma-separated (default 1; empty for none)")
     ap.add_argument("--no-optimum", action="store_true", help="skip the horizon optimum (ratios omitted)")
+    ap.add_argument("--plans", type=Path, default=None, metavar="DIR",
+                    help="keep the optimum's plans: DIR/<history>.npz (alpha, f) of an earlier run is one more "
+                         "IPOPT start, and the plan found is written back (the optimum never gets worse from run "
+                         "to run)")
     ap.add_argument("--closed-loop", action="store_true", help="also run dp_hold, los_transit and the demo")
     args = ap.parse_args(argv)
     if args.steps < 200:
@@ -597,7 +601,14 @@ def main(argv=None) -> int:
                 for f in PREVIEW_FROM:
                     starts[f"{f}, preview {lead:g} s"] = preview_run(hist, params, int(round(lead / DT)),
                                                                      FORMULATIONS[f])
+            plan = None if args.plans is None else args.plans / f"{hist.name}_{len(hist.tau)}_{args.seed}.npz"
+            if plan is not None and plan.exists():
+                with np.load(plan) as z:
+                    starts["earlier optimum (--plans)"] = (z["alpha"], z["f"])
             F_o, A_o, info = horizon_optimum(hist, params, starts, args.window, args.overlap)
+            if plan is not None:
+                plan.parent.mkdir(parents=True, exist_ok=True)
+                np.savez(plan, alpha=A_o, f=F_o)
             opt, _ = quality(F_o, A_o, hist, params)
             opt.update(info)
             entry["optimum"] = opt
