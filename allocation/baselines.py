@@ -110,8 +110,9 @@ class SLSQPAllocator(AzimuthAllocator):
 
     def _solve_one(self, h, g, A, b, lb, ub, z0):
         # SLSQP needs help: scale the cost to O(1) (the exact-penalty slack weight
-        # dominates it) and give the slacks a finite (never active) upper bound.
-        c = 1.0 / self.options.slack_l1
+        # dominates it, or the largest curvature, e.g. the pull after a demand step)
+        # and give the slacks a finite (never active) upper bound.
+        c = 1.0 / max(self.options.slack_l1, float(np.max(h)))
         ub = np.minimum(ub, _SLACK_UB)
         res = minimize(lambda z: c * (0.5 * z @ (h * z) + g @ z), np.clip(z0, lb, ub),
                        jac=lambda z: c * (h * z + g), method="SLSQP",

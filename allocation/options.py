@@ -179,14 +179,18 @@ class AllocatorOptions:
         fixed point (each thruster's quadratic weight scaled by
         ``max(|f0|/f_max, thrust_power_floor)^(q - 2)``, ``f0`` its previous
         thrust); 2 = the plain quadratic ``w_f |f/f_max|^2``. Shaft power grows
-        as thrust^1.5, so ``q = 1.5`` spends thrust where it is cheapest.
+        as thrust^1.5, so ``q = 1.5`` spends thrust where it is
+        cheapest. DP only (transit keeps the quadratic).
     thrust_power_floor : float
         Smallest ``|f0|/f_max`` in that scaling (caps a weight at
         ``floor^(q - 2)`` times ``w_f``).
     step_threshold : float
         Demand step: a change of the demand within one call larger than this,
         as the norm of the scaled change ``|S^-1 (tau - tau_prev)|``, sets the
-        step level ``j`` to 1 (it decays with ``step_hold_s``). 0 = no step strategy.
+        step level ``j`` to 1 (it decays with ``step_hold_s``); default 0.5, a
+        change of 150 N in one call (a closed-loop DP demand moves a few N per
+        step; a new order or a jump in the wind does more). A fresh allocator's
+        first demand counts as a step from zero. 0 = no step strategy.
     step_hold_s : float
         Decay time [s] of the step level.
     step_pull_gain : float
@@ -220,7 +224,7 @@ class AllocatorOptions:
     dp_sectors: object = None
     lookahead_s: float = 1.0
     rate_filter_s: float = 0.5
-    idle_pull_weight: float = 1.0
+    idle_pull_weight: float = 10.0
     idle_thrust: float = 0.2
     spread_n: float = 80.0
     spread_gain: float = 0.5
@@ -231,9 +235,9 @@ class AllocatorOptions:
     activity_filter_s: float = 3.0
     thrust_power: float = 2.0
     thrust_power_floor: float = 0.1
-    step_threshold: float = 0.0
-    step_hold_s: float = 3.0
-    step_pull_gain: float = 0.0
+    step_threshold: float = 0.5
+    step_hold_s: float = 6.0
+    step_pull_gain: float = 100.0
     compiled: str = "auto"
 
     def __post_init__(self):
@@ -277,8 +281,9 @@ MEMORY_START = np.array([0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0]
 #: the rate through the activity filter (3), the demand-step level (1).
 N_MEMORY = len(MEMORY_START)
 
-#: Keywords that switch the anticipation, idle pull and orientation spread off and
-#: restore the DP thrust weight and the three linearisations: the linearised formulation as it was before them (kept
+#: Keywords that switch the anticipation, idle pull, orientation spread, power-shaped thrust weight and step
+#: strategy off and restore the DP thrust weight and the three linearisations: the linearised formulation as it was before them (kept
 #: for comparison, e.g. ``AzimuthAllocator(params, dt, **V1_OPTIONS)``).
 V1_OPTIONS = {"lookahead_s": 0.0, "idle_pull_weight": 0.0, "spread_n": 0.0, "spread_gain": 0.0,
-              "dp_thrust_weight": None, "n_iter": 3}
+              "dp_thrust_weight": None, "n_iter": 3, "thrust_power": 2.0, "step_threshold": 0.0,
+              "step_pull_gain": 0.0}

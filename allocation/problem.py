@@ -99,7 +99,7 @@ class QPProblem:
         self.positions = thrusters.positions
         self.n = n = thrusters.n
         self.nz = 2 * n + 6
-        self.n_p = 3 + 5 * n + 1
+        self.n_p = 3 + 5 * n + 2
         self.n_raw = 3 + 2 * n + 1 + 6 * n + 1 + N_MEMORY
         self.n_out = 2 * n + 4 + N_MEMORY
         self.rate_max = float(thrusters.azimuth_rate_max_rad_s)
@@ -204,7 +204,7 @@ class QPProblem:
         w_f = self.opts.thrust_weight
         if self.opts.dp_thrust_weight is not None:
             w_f = ca.if_else(pull, self.opts.dp_thrust_weight, self.opts.thrust_weight)
-        p = ca.vertcat(tau / ca.DM(self.scale), alpha0, f0, sign, w_pull, d_ref, w_f)
+        p = ca.vertcat(tau / ca.DM(self.scale), alpha0, f0, sign, w_pull, d_ref, w_f, pull)
         lbz = ca.vertcat(f_lo / f_max, lo, ca.DM.zeros(6))
         ubz = ca.vertcat(f_hi / f_max, hi, ca.DM.inf(6))
         return p, lbz, ubz, ca.vertcat(tau, rate, act, rate_a, jump)
@@ -242,8 +242,9 @@ class QPProblem:
         # reweighted quadratic: shaft power grows as thrust^1.5)
         w_thr = 2.0 * p[3 + 5 * n] * ca.DM.ones(n)
         if self.opts.thrust_power != 2.0:
+            # DP only (the pull flag): transit keeps the plain quadratic
             rel = ca.fmax(ca.fabs(f0) / self.f_max, self.opts.thrust_power_floor)
-            w_thr = w_thr * rel ** (self.opts.thrust_power - 2.0)
+            w_thr = w_thr * ca.if_else(p[3 + 5 * n + 1], rel ** (self.opts.thrust_power - 2.0), 1.0)
         h = ca.vertcat(w_thr, h_d, ca.DM(self.h_const[n:]))
         g = ca.vertcat(ca.DM.zeros(n), g_d, ca.DM(self.g_slack))
         return h, g, ca.densify(A), b
