@@ -83,6 +83,8 @@ FORMULATIONS = {
     "linearised_v1": V1_OPTIONS,
     "linearised": {},
     "linearised_no_spread": {"spread_n": 0.0, "spread_gain": 0.0},
+    # the default of 2026-12-24: no demand-step strategy, idle pull weight 1
+    "linearised_no_step": {"step_threshold": 0.0, "step_pull_gain": 0.0, "idle_pull_weight": 1.0},
     "extended_v1": dict(V1_OPTIONS, formulation="extended"),
     "extended": {"formulation": "extended"},
 }
