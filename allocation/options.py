@@ -236,7 +236,7 @@ class AllocatorOptions:
     thrust_power: float = 2.0
     thrust_power_floor: float = 0.1
     step_threshold: float = 0.5
-    step_hold_s: float = 6.0
+    step_hold_s: float = 2.0
     step_pull_gain: float = 100.0
     compiled: str = "auto"
 
