@@ -51,7 +51,7 @@ def test_unknown_mode_exits_2_with_one_line(tmp_path, capsys):
     data["perception"] = {"mode": "radar-only"}
     p = tmp_path / "bad_mode.yaml"
     p.write_text(yaml.safe_dump(data))
-    rc = main(["demo", "--scenario", str(p), "--out", str(tmp_path / "o"), "--no-frames"])
+    rc = main(["demo", "--scenario", str(p), "--out", str(tmp_path / "o"), "--no-plots"])
     err = capsys.readouterr().err.strip()
     assert rc == 2 and len(err.splitlines()) == 1
     assert "bad_mode.yaml" in err and "perception.mode" in err

@@ -63,7 +63,13 @@ def test_every_shipped_example_loads():
             assert cam.image_size == DEFAULT_CAMERA.image_size
             assert cam.K == pytest.approx(DEFAULT_CAMERA.K) and cam.R_cb == pytest.approx(DEFAULT_CAMERA.R_cb)
             assert cam.r_cb == pytest.approx(DEFAULT_CAMERA.r_cb)
+        elif e.kind == "study":
+            from hil.studies.tuning import load_study
+
+            study = load_study(e.path)
+            assert study.name == e.name and Path(study.source) == e.path
         else:
+            assert e.kind == "campaign"
             assert any(c.name == e.name and Path(c.source) == e.path for c in campaigns)
 
 

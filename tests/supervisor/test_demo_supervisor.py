@@ -266,7 +266,7 @@ def test_bev_demo_asks_the_vlm_with_both_images(tmp_path, chat_server):
     scen = _short_demo(tmp_path, perception={"mode": "bev", "sensors": {"lidar": {"resolution_deg": 1.0}}})
     out = tmp_path / "vlm_bev"
     rc = main(["demo", "--out", str(out), "--scenario", str(scen), "--vlm-url", srv.url, "--model", "test-vlm",
-               "--latency", "5", "--no-frames"])
+               "--decision-latency", "5", "--no-plots"])
     assert rc == 0
     assert len(srv.requests) == 1
     assert len(srv.requests[0].image_urls) == 2 and all(u.startswith("data:image/") for u in srv.requests[0].image_urls)

@@ -149,7 +149,7 @@ def check_demo(scenario: dict, source: str) -> None:
 
 
 def run_demo_case(scenario: dict, case_dir: Path | None, keep_logs: bool) -> dict:
-    """``semantic-lookout demo --no-frames`` of one case, lean: no plots, no frames, files only with ``keep_logs``.
+    """``semantic-lookout demo --no-plots`` of one case, lean: no plots, no frames, files only with ``keep_logs``.
 
     The selector, latency and operator come from the scenario's own sections (``selector.name``,
     ``supervisor.latency_s``, ``operator.*``): vary those keys.
