@@ -71,6 +71,8 @@ _PACK3 = struct.Struct("3d").pack
 
 #: Compiled allocation steps by (thrusters, options, dt), shared by the allocators of one process.
 _BUILT: dict = {}
+#: Key of the mode block "DP under the operator's joystick" (see ``AzimuthAllocator.allocate``).
+_JOYSTICK = "joystick"
 
 
 def release_shared_steps() -> None:
@@ -116,6 +118,9 @@ class AzimuthAllocator:
     >>> f, alpha, tau = alloc.allocate([200.0, 0.0, 0.0])
     """
 
+    #: ``allocate`` takes ``joystick`` (hil.loop tells it when the operator commands).
+    joystick_aware = True
+
     def __init__(self, params, dt: float, **options):
         known = {f.name for f in fields(AllocatorOptions)}
         for key in options:
@@ -138,6 +143,8 @@ class AzimuthAllocator:
         self.problem = QPProblem(th, self.options) if built is None else built["problem"]
         self._mode_block = {m: QPProblem.mode_block(self._limits[m], m is AllocationMode.DP)
                             for m in AllocationMode}
+        # DP limits under the operator's joystick (pull flag 2: joystick_idle_pull_weight)
+        self._mode_block[_JOYSTICK] = QPProblem.mode_block(self._limits[AllocationMode.DP], 2)
         self._tol2 = self.options.feasibility_tol ** 2
         self._raw_key = None  # (mode, dt) whose step and mode block are in self._raw
         self._raw = np.zeros(self.problem.n_raw)
@@ -273,7 +280,7 @@ class AzimuthAllocator:
         return self._limits[parse_mode(mode)]
 
     # ------------------------------------------------------------------ solve
-    def allocate(self, tau, mode="dp", dt=None) -> AllocationResult:
+    def allocate(self, tau, mode="dp", dt=None, joystick: bool = False) -> AllocationResult:
         """Allocate a desired wrench to thrusts and azimuths, one control step.
 
         Parameters
@@ -284,6 +291,9 @@ class AzimuthAllocator:
             DP (free azimuths) or transit (virtual rudder, fore pair reversed).
         dt : float, optional
             Step [s] for the rate limit; default the ``dt`` given at construction.
+        joystick : bool
+            The operator's joystick commands ``tau`` (DP mode only): the idle pull
+            takes ``joystick_idle_pull_weight`` instead of ``idle_pull_weight``.
 
         Returns
         -------
@@ -297,12 +307,13 @@ class AzimuthAllocator:
         """
         tau = check_tau(tau)
         mode = parse_mode(mode)
+        block = _JOYSTICK if joystick and mode is AllocationMode.DP else mode
         self._v_tau[...] = tau
         self._v_alpha0[...] = self.alpha
         self._v_f0[...] = self.f
         if dt is not None and dt == self.dt:
             dt = None
-        if (mode, dt) == self._raw_key:  # step and mode block already in place
+        if (block, dt) == self._raw_key:  # step and mode block already in place
             return self._solve_and_accept(mode)
         lay, raw = self._lay, self._raw
         if dt is None:
@@ -313,8 +324,8 @@ class AzimuthAllocator:
             raise ValueError(f"dt: expected azimuth_rate_max_rad_s * dt <= pi/4 for the extended "
                              f"formulation, got dt = {dt!r} s")
         raw[lay["step"]] = self.rate_max * dt
-        raw[lay["mode"]] = self._mode_block[mode]
-        self._raw_key = (mode, None if dt == self.dt else dt)  # dt is a validated float here
+        raw[lay["mode"]] = self._mode_block[block]
+        self._raw_key = (block, None if dt == self.dt else dt)  # dt is a validated float here
         return self._solve_and_accept(mode)
 
     def _solve_and_accept(self, mode) -> AllocationResult:

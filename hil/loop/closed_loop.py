@@ -195,10 +195,14 @@ class ClosedLoop:
         """Wrench given to the allocator; identity (no operator) by default."""
         return tau_m
 
-    def actuate(self, t: float, tau_d, alloc_mode: str) -> dict:
+    def actuate(self, t: float, tau_d, alloc_mode: str, joystick: bool = False) -> dict:
         """Allocate ``tau_d``; returns ``{"f_cmd", "alpha_cmd", "tau", "feasible", "ok"}``
-        and sets the plant's commands."""
-        res = self.allocator.allocate(tau_d, alloc_mode)
+        and sets the plant's commands. ``joystick``: the operator commands (an allocator with
+        ``joystick_aware`` True is told so, see ``allocation.AzimuthAllocator.allocate``)."""
+        if joystick and getattr(self.allocator, "joystick_aware", False):
+            res = self.allocator.allocate(tau_d, alloc_mode, joystick=True)
+        else:
+            res = self.allocator.allocate(tau_d, alloc_mode)
         if type(res) is self._trusted_result:
             # an allocation.AllocationResult: f, alpha, tau are read-only float64 arrays already (what
             # np.asarray would return), feasible and ok are set
@@ -241,7 +245,7 @@ class ClosedLoop:
         tau_d = self.arbitrate(t, ctl["tau"], ctx)
         if type(tau_d) is not _NDARRAY or tau_d.dtype is not _F64:
             tau_d = np.asarray(tau_d, dtype=float)
-        alloc = self.actuate(t, tau_d, ctl["alloc_mode"])
+        alloc = self.actuate(t, tau_d, ctl["alloc_mode"], ctx.get("joystick", False))
         ctx["tau_d"] = tau_d
         ctx["alloc"] = alloc
         self._log_row(ctx)

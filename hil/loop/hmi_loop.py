@@ -110,8 +110,10 @@ class HmiClosedLoop(ClosedLoop):
         out = self.arbiter.step(t, self.dt, {"tau_m": tau_m, "gated": self._gated,
                                              "alert_active": self._sup["alert_active"]})
         if out["joystick_active"] or out["alpha"] > 0.0:
-            # the operator has authority: free azimuths so any demanded wrench can be delivered
+            # the operator has authority: free azimuths so any demanded wrench can be delivered, allocated
+            # as a joystick demand (allocation.AllocatorOptions.joystick_idle_pull_weight)
             ctx["control"]["alloc_mode"] = "dp"
+            ctx["joystick"] = True
         ctx["hmi"] = out
         self._hmi = out
         return out["tau_d"]
