@@ -146,10 +146,14 @@ class AllocatorOptions:
         ``w_idle``: extra pull weight on an idle thruster (previous thrust below
         ``idle_thrust * f_max``), scaled by ``1 - |f0| / (idle_thrust f_max)``, so
         an idle thruster keeps turning towards its reference instead of freezing.
-    joystick_idle_pull_weight : float
-        ``w_idle`` while the operator's joystick commands (``allocate(..., joystick=True)``,
-        DP limits): 1, the weight of before the DP tuning of 2026-12-24, so a joystick push
-        and the hand-back after it are allocated as before (docs/allocation.md).
+    follow_idle_pull_weight : float
+        ``w_idle`` of a DP demand that is not autonomous station keeping
+        (``allocate(..., follow=True)``): the operator's joystick, and path following
+        with DP allocation (the DP hand-over and the hand-back recovery of a slow leg).
+        1, the weight of before issue 25: ``idle_pull_weight`` 10 was tuned on
+        station-keeping demand histories; on a joystick push it delivers the push with
+        less thrust-lag shortfall, so the vessel carries more yaw rate into the
+        hand-back (docs/allocation.md, "Idle pull").
     idle_thrust : float
         Thrust below which a thruster counts as (partly) idle, as a fraction of f_max.
     spread_n : float
@@ -229,7 +233,7 @@ class AllocatorOptions:
     lookahead_s: float = 1.0
     rate_filter_s: float = 0.5
     idle_pull_weight: float = 10.0
-    joystick_idle_pull_weight: float = 1.0
+    follow_idle_pull_weight: float = 1.0
     idle_thrust: float = 0.2
     spread_n: float = 80.0
     spread_gain: float = 0.5
@@ -267,7 +271,7 @@ class AllocatorOptions:
         if not np.isfinite(self.spread_angle_rad):
             raise ValueError(f"spread_angle_rad: expected a finite angle in rad, got {self.spread_angle_rad!r}")
         for name in ("azimuth_weight", "pull_weight", "lookahead_s", "idle_pull_weight", "spread_n", "spread_gain",
-                     "step_threshold", "step_pull_gain", "joystick_idle_pull_weight"):
+                     "step_threshold", "step_pull_gain", "follow_idle_pull_weight"):
             if not (np.isfinite(getattr(self, name)) and getattr(self, name) >= 0):
                 raise ValueError(f"{name}: expected a finite number >= 0, got {getattr(self, name)!r}")
         if not (np.isfinite(self.thrust_power) and 1.0 < self.thrust_power <= 2.0):
@@ -291,4 +295,4 @@ N_MEMORY = len(MEMORY_START)
 #: for comparison, e.g. ``AzimuthAllocator(params, dt, **V1_OPTIONS)``).
 V1_OPTIONS = {"lookahead_s": 0.0, "idle_pull_weight": 0.0, "spread_n": 0.0, "spread_gain": 0.0,
               "dp_thrust_weight": None, "n_iter": 3, "thrust_power": 2.0, "step_threshold": 0.0,
-              "step_pull_gain": 0.0, "joystick_idle_pull_weight": 0.0}
+              "step_pull_gain": 0.0, "follow_idle_pull_weight": 0.0}

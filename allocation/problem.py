@@ -49,8 +49,8 @@ mostly a change of thrust magnitudes, which is instantaneous, instead of a
 rate-limited turn. Idle thrusters (previous thrust under ``idle_thrust
 f_max``) get an extra pull weight ``idle_pull_weight``, so they keep turning
 towards that reference instead of freezing where the pull of the old form,
-proportional to ``|u_i|^2``, vanished (under the operator's joystick, pull flag 2,
-with ``joystick_idle_pull_weight`` instead). All of it is inside the compiled step:
+proportional to ``|u_i|^2``, vanished (for the operator's joystick and DP path following, pull flag 2,
+with ``follow_idle_pull_weight`` instead). All of it is inside the compiled step:
 the memory (previous demand, filtered rate, activity, slow rate; :data:`MEMORY_START`
 when there is none yet) enters through ``r`` and its update leaves through
 ``out``; a host copies one into the other after every valid step.
@@ -144,7 +144,7 @@ class QPProblem:
     @staticmethod
     def mode_block(lim, pull) -> np.ndarray:
         """Mode block of ``r`` for :class:`~allocation.core.ModeLimits` ``lim``; ``pull``: False / 0
-        (transit), True / 1 (DP) or 2 (DP under the operator's joystick)."""
+        (transit), True / 1 (DP station keeping) or 2 (other DP demands: joystick, path following)."""
         free = (lim.sector_half_width >= np.pi).astype(float)
         return np.concatenate([lim.f_lo, lim.f_hi, lim.sector_centre, lim.sector_half_width,
                                free, lim.sign, [float(pull)]])
@@ -200,8 +200,9 @@ class QPProblem:
         fx, fy = u[0::2], u[1::2]
         mag = ca.sqrt(fx * fx + fy * fy)
         idle = ca.fmax(0.0, 1.0 - ca.fabs(f0) / (self.opts.idle_thrust * f_max))
-        # pull flag: 0 transit, 1 DP, 2 DP under the operator's joystick (idle pull at its own weight)
-        w_idle = ca.if_else(pull > 1.5, self.opts.joystick_idle_pull_weight, self.opts.idle_pull_weight)
+        # pull flag: 0 transit, 1 DP station keeping, 2 other DP demands (joystick, DP path following):
+        # the idle pull at its own weight
+        w_idle = ca.if_else(pull > 1.5, self.opts.follow_idle_pull_weight, self.opts.idle_pull_weight)
         w_pull = ca.fmin(pull, 1.0) * boost * (self.opts.pull_weight * ca.fmin(mag / f_max, 1.0) ** 2
                                                + w_idle * idle * ca.fmin(mag / (0.02 * f_max), 1.0))
         d_ref = wrap_sym(ca.atan2(fy, fx) - alpha0)

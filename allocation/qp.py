@@ -71,8 +71,8 @@ _PACK3 = struct.Struct("3d").pack
 
 #: Compiled allocation steps by (thrusters, options, dt), shared by the allocators of one process.
 _BUILT: dict = {}
-#: Key of the mode block "DP under the operator's joystick" (see ``AzimuthAllocator.allocate``).
-_JOYSTICK = "joystick"
+#: Key of the mode block of a DP demand that is not station keeping (see ``AzimuthAllocator.allocate``).
+_FOLLOW = "follow"
 
 
 def release_shared_steps() -> None:
@@ -118,8 +118,8 @@ class AzimuthAllocator:
     >>> f, alpha, tau = alloc.allocate([200.0, 0.0, 0.0])
     """
 
-    #: ``allocate`` takes ``joystick`` (hil.loop tells it when the operator commands).
-    joystick_aware = True
+    #: ``allocate`` takes ``follow`` (hil.loop sets it, :func:`hil.loop.closed_loop.dp_follow`).
+    follow_aware = True
 
     def __init__(self, params, dt: float, **options):
         known = {f.name for f in fields(AllocatorOptions)}
@@ -143,8 +143,8 @@ class AzimuthAllocator:
         self.problem = QPProblem(th, self.options) if built is None else built["problem"]
         self._mode_block = {m: QPProblem.mode_block(self._limits[m], m is AllocationMode.DP)
                             for m in AllocationMode}
-        # DP limits under the operator's joystick (pull flag 2: joystick_idle_pull_weight)
-        self._mode_block[_JOYSTICK] = QPProblem.mode_block(self._limits[AllocationMode.DP], 2)
+        # DP limits for the operator's joystick and DP path following (pull flag 2: follow_idle_pull_weight)
+        self._mode_block[_FOLLOW] = QPProblem.mode_block(self._limits[AllocationMode.DP], 2)
         self._tol2 = self.options.feasibility_tol ** 2
         self._raw_key = None  # (mode, dt) whose step and mode block are in self._raw
         self._raw = np.zeros(self.problem.n_raw)
@@ -280,7 +280,13 @@ class AzimuthAllocator:
         return self._limits[parse_mode(mode)]
 
     # ------------------------------------------------------------------ solve
-    def allocate(self, tau, mode="dp", dt=None, joystick: bool = False) -> AllocationResult:
+    def mode_block(self, mode, follow: bool = False) -> np.ndarray:
+        """A copy of the mode block of ``r`` that :meth:`allocate` uses for ``mode`` and ``follow``
+        (a native host generates its constants from it)."""
+        mode = parse_mode(mode)
+        return self._mode_block[_FOLLOW if follow and mode is AllocationMode.DP else mode].copy()
+
+    def allocate(self, tau, mode="dp", dt=None, follow: bool = False) -> AllocationResult:
         """Allocate a desired wrench to thrusts and azimuths, one control step.
 
         Parameters
@@ -291,9 +297,10 @@ class AzimuthAllocator:
             DP (free azimuths) or transit (virtual rudder, fore pair reversed).
         dt : float, optional
             Step [s] for the rate limit; default the ``dt`` given at construction.
-        joystick : bool
-            The operator's joystick commands ``tau`` (DP mode only): the idle pull
-            takes ``joystick_idle_pull_weight`` instead of ``idle_pull_weight``.
+        follow : bool
+            ``tau`` is a DP demand but not autonomous station keeping (the operator's
+            joystick, path following with DP allocation): the idle pull takes
+            ``follow_idle_pull_weight`` instead of ``idle_pull_weight``. Ignored in transit.
 
         Returns
         -------
@@ -307,7 +314,7 @@ class AzimuthAllocator:
         """
         tau = check_tau(tau)
         mode = parse_mode(mode)
-        block = _JOYSTICK if joystick and mode is AllocationMode.DP else mode
+        block = _FOLLOW if follow and mode is AllocationMode.DP else mode
         self._v_tau[...] = tau
         self._v_alpha0[...] = self.alpha
         self._v_f0[...] = self.f

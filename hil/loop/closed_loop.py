@@ -53,7 +53,7 @@ from hil.loop.scenario import Scenario
 from vessel_model import Plant, VesselParams
 from vessel_model.interrupt import check as check_interrupt
 
-__all__ = ["ClosedLoop", "ClosedLoopError"]
+__all__ = ["ClosedLoop", "ClosedLoopError", "dp_follow"]
 
 _MODE_CODE = {MotionMode.PATH_FOLLOWING: 0.0, MotionMode.STATION_KEEPING: 1.0}
 # per-step fast paths: identity tests instead of Enum hashing, exact-type tests before conversions
@@ -61,6 +61,15 @@ _PATH_FOLLOWING = MotionMode.PATH_FOLLOWING
 _STATION_KEEPING = MotionMode.STATION_KEEPING
 _NDARRAY = np.ndarray
 _F64 = np.dtype(np.float64)
+
+
+def dp_follow(ctx: dict) -> bool:
+    """True when the step's DP demand is not autonomous station keeping: the operator
+    commands (``ctx["joystick"]``, set by :class:`hil.loop.HmiClosedLoop`) or the motion
+    controller follows a path (the DP hand-over, the hand-back recovery). The allocator
+    then uses ``follow_idle_pull_weight`` (``allocation.AllocatorOptions``); in transit it
+    changes nothing."""
+    return bool(ctx.get("joystick", False)) or ctx["control"].get("mode") is _PATH_FOLLOWING
 
 
 class ClosedLoopError(RuntimeError):
@@ -195,12 +204,12 @@ class ClosedLoop:
         """Wrench given to the allocator; identity (no operator) by default."""
         return tau_m
 
-    def actuate(self, t: float, tau_d, alloc_mode: str, joystick: bool = False) -> dict:
+    def actuate(self, t: float, tau_d, alloc_mode: str, follow: bool = False) -> dict:
         """Allocate ``tau_d``; returns ``{"f_cmd", "alpha_cmd", "tau", "feasible", "ok"}``
-        and sets the plant's commands. ``joystick``: the operator commands (an allocator with
-        ``joystick_aware`` True is told so, see ``allocation.AzimuthAllocator.allocate``)."""
-        if joystick and getattr(self.allocator, "joystick_aware", False):
-            res = self.allocator.allocate(tau_d, alloc_mode, joystick=True)
+        and sets the plant's commands. ``follow``: :func:`dp_follow` of the step (an allocator
+        with ``follow_aware`` True is told, see ``allocation.AzimuthAllocator.allocate``)."""
+        if follow and getattr(self.allocator, "follow_aware", False):
+            res = self.allocator.allocate(tau_d, alloc_mode, follow=True)
         else:
             res = self.allocator.allocate(tau_d, alloc_mode)
         if type(res) is self._trusted_result:
@@ -245,7 +254,7 @@ class ClosedLoop:
         tau_d = self.arbitrate(t, ctl["tau"], ctx)
         if type(tau_d) is not _NDARRAY or tau_d.dtype is not _F64:
             tau_d = np.asarray(tau_d, dtype=float)
-        alloc = self.actuate(t, tau_d, ctl["alloc_mode"], ctx.get("joystick", False))
+        alloc = self.actuate(t, tau_d, ctl["alloc_mode"], dp_follow(ctx))
         ctx["tau_d"] = tau_d
         ctx["alloc"] = alloc
         self._log_row(ctx)

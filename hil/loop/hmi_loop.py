@@ -111,7 +111,7 @@ class HmiClosedLoop(ClosedLoop):
                                              "alert_active": self._sup["alert_active"]})
         if out["joystick_active"] or out["alpha"] > 0.0:
             # the operator has authority: free azimuths so any demanded wrench can be delivered, allocated
-            # as a joystick demand (allocation.AllocatorOptions.joystick_idle_pull_weight)
+            # as a joystick demand (allocation.AllocatorOptions.follow_idle_pull_weight)
             ctx["control"]["alloc_mode"] = "dp"
             ctx["joystick"] = True
         ctx["hmi"] = out

@@ -47,7 +47,7 @@ from hil.examples import example_path
 from hil.fmi.fmu.slaves import TableSlave
 from hil.fmi.fmu.variables import ANGLE_MAX_RAD, WIND_MAX_M_S, VariableTable
 from hil.loop import DEMO_KEYS
-from hil.loop.closed_loop import ClosedLoop
+from hil.loop.closed_loop import ClosedLoop, dp_follow
 from hil.loop.log import ALLOC_CODES, MODE_CODES
 from hil.loop.scenario import Scenario
 from vessel_model.config import load_yaml
@@ -254,9 +254,10 @@ class MotionControlSlave(TableSlave):
         ctx = {"t": t, "plant": loop.plant_out, "nav": nav, "control": ctl}
         tau_d = np.asarray(loop.arbitrate(t, ctl["tau"], ctx), dtype=float)
         if dt == loop.dt:
-            alloc = loop.actuate(t, tau_d, ctl["alloc_mode"])
+            alloc = loop.actuate(t, tau_d, ctl["alloc_mode"], dp_follow(ctx))
         else:  # the allocator's rate limit over dt
-            res = loop.allocator.allocate(tau_d, ctl["alloc_mode"], dt=dt)
+            kw = {"follow": True} if dp_follow(ctx) and getattr(loop.allocator, "follow_aware", False) else {}
+            res = loop.allocator.allocate(tau_d, ctl["alloc_mode"], dt=dt, **kw)
             alloc = {"f_cmd": np.asarray(res.f, dtype=float), "alpha_cmd": np.asarray(res.alpha, dtype=float),
                      "tau": np.asarray(res.tau, dtype=float), "feasible": bool(res.feasible), "ok": bool(res.ok)}
         self._publish(nav, ctl, tau_d, alloc)

@@ -217,6 +217,7 @@ def params_header(loop, table, guid: str, max_step_s: float) -> str:
               f"#define RAW_MODE {mode.start}", f"#define N_MODE_BLOCK {mode.stop - mode.start}",
               f"#define MODE_BLOCK_DP_VALUES {_arr(a._mode_block[AllocationMode.DP])}",
               f"#define MODE_BLOCK_TRANSIT_VALUES {_arr(a._mode_block[AllocationMode.TRANSIT])}",
+              f"#define MODE_BLOCK_FOLLOW_VALUES {_arr(a.mode_block(AllocationMode.DP, follow=True))}",
               f"#define RATE_MAX {_r(a.rate_max)}", f"#define BOUND_TOL {_r(BOUND_TOL)}",
               f"#define FEAS_TOL2 {_r(a._tol2)}",
               f"#define ALPHA0_VALUES {_arr(loop._plant_inputs['alpha_cmd'])}",

@@ -539,7 +539,7 @@ static int follow(Mc *c, double dt, const double eta[3], const double nu[3], Ctl
         f = -(HANDOVER_KP * e + HANDOVER_KD * e_dot);
         f = py_min(py_max(f, -HANDOVER_FORCE_MAX), HANDOVER_FORCE_MAX);
         o->tau[0] = x_cmd + f * sd; o->tau[1] = f * cd; o->tau[2] = n_cmd;
-        o->alloc_dp = 1; o->psi_d = psi_d;
+        o->alloc_dp = 2; o->psi_d = psi_d;  /* DP path following: the follow mode block */
         return 1;
     }
     {
@@ -585,6 +585,8 @@ static void motion_step(Mc *c, double dt, const double eta[3], const double nu[3
 /* ------------------------------------------------------------- allocation */
 static const double MODE_BLOCK_DP[N_MODE_BLOCK] = MODE_BLOCK_DP_VALUES;
 static const double MODE_BLOCK_TRANSIT[N_MODE_BLOCK] = MODE_BLOCK_TRANSIT_VALUES;
+/* DP demand other than station keeping (path following): follow_idle_pull_weight */
+static const double MODE_BLOCK_FOLLOW[N_MODE_BLOCK] = MODE_BLOCK_FOLLOW_VALUES;
 
 static void wrench(Mc *c, const double f[N_THR], const double a[N_THR], double tau[3]) {
     c->arg[0] = f; c->arg[1] = a; c->res[0] = tau;
@@ -598,7 +600,7 @@ static void allocate(Mc *c, const double tau_d[3], int dp, double dt, double f_o
     for (i = 0; i < 3; i++) raw[RAW_TAU + i] = tau_d[i];
     for (i = 0; i < N_THR; i++) { raw[RAW_ALPHA0 + i] = c->a_alpha[i]; raw[RAW_F0 + i] = c->a_f[i]; }
     raw[RAW_STEP] = RATE_MAX * dt;
-    memcpy(&raw[RAW_MODE], dp ? MODE_BLOCK_DP : MODE_BLOCK_TRANSIT, sizeof MODE_BLOCK_DP);
+    memcpy(&raw[RAW_MODE], dp == 2 ? MODE_BLOCK_FOLLOW : dp ? MODE_BLOCK_DP : MODE_BLOCK_TRANSIT, sizeof MODE_BLOCK_DP);
     memcpy(&raw[RAW_MEM], c->a_mem, sizeof c->a_mem);
     for (i = 0; i < N_OUT; i++) out[i] = NAN;
     pthread_mutex_lock(&alloc_lock);
