@@ -3,7 +3,7 @@
 Axes are read as deflections in [-1, 1] and scaled by the blend's full-scale
 wrench: by default axis 1 (stick forward is negative in SDL) -> surge,
 axis 0 -> sway, axis 3 (or 2) -> yaw. The SDL device is picked with the usual
-SDL environment (``SDL_FOLLOW_DEVICE`` etc.); headless machines and tests
+SDL environment (``SDL_JOYSTICK_DEVICE`` etc.); headless machines and tests
 use ``SDL_VIDEODRIVER=dummy``.
 
 A missing device, a device that disappears (unplugged), or NaN axes give no
