@@ -6,7 +6,11 @@
 # Objective: the mean over the conditions of each run's 95th-percentile
 # position error over its last 60 s; constraints: mean power at most 10 %
 # above the shipped gains', no thrust-limit violation, heading within 5 deg.
-# The held-out set (8 other conditions) only serves report.md.
+# The held-out set (8 other conditions) only serves report.md. Both sets are
+# screened against the Level 1 capability envelope (within_capability): a
+# condition whose mean wind exceeds the static limit for its direction,
+# current and lost thruster is dropped (listed in report.md and
+# screened.json) and replaced by a further sample.
 #   semantic-lookout tune study dp_gusts --out out/dp_gusts --workers 2
 name: dp_gusts
 description: DP PID gains (per-axis bandwidth, damping, integral ratio) for 5-12 m/s gusting wind with current, intact and with thruster 2 lost
@@ -43,6 +47,7 @@ conditions:
 held_out:
   seed: 2
   n: 8
+within_capability: {utilisation: 0.8, refill: true}
 objectives:
   - {metric: dp_position_error_p95_m, aggregate: mean, direction: minimize}
 constraints:

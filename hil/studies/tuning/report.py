@@ -10,6 +10,7 @@
 - ``convergence.png`` (first objective per trial, the best so far, the shipped
   value), ``pareto.png`` (several objectives), ``importances.json`` and
   ``importances.png`` (Optuna's PED-ANOVA importances per objective);
+- ``screened.json`` (with ``within_capability``): the cases dropped as outside the Level 1 envelope.
 - ``held_out.json`` and ``report.md``: best vs shipped on the held-out
   condition set (the optimiser never saw it).
 
@@ -288,6 +289,15 @@ def _importance_plot(imps: dict, out: Path) -> None:
     plt.close(fig)
 
 
+def screen_json(spec) -> dict:
+    """``screened.json``: the capability screen's settings and, per set, the kept labels and the dropped cases."""
+    out = {"within_capability": spec.screen}
+    for held_out, name in ((False, "conditions"), (True, "held_out")):
+        kept, dropped = spec.screened({}, held_out)
+        out[name] = {"kept": [lab for lab, _ in kept], "dropped": [jsonable(v.as_dict()) for v in dropped]}
+    return out
+
+
 def _held_out(spec, executor, best, out, say) -> dict:
     p = out / "held_out.json"
     key = {"fingerprint": spec.fingerprint(), "best_trial": best.number, "params": jsonable(best.params)}
@@ -314,6 +324,8 @@ def write_outputs(spec: StudySpec, study, out: Path, executor, shipped: Evaluati
               "feasible": sum(_feasible(t) for t in trials)}
     columns, rows = trial_rows(spec, study, lost)
     _write_csv(out / "trials.csv", columns, rows)
+    if spec.screen is not None:
+        _write_json(out / "screened.json", screen_json(spec))
     best = pick_best(spec, study, lost)
     res = StudyResult(out_dir=out, study=study, ran=ran, counts=counts, best=best, shipped=shipped, info=info)
     if best is None:

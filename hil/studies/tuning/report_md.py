@@ -52,6 +52,26 @@ def _per_case_summary(spec, metric, best, shipped) -> str:
     return f"- {metric}: tuned better in {better} of {len(pairs)} cases; median change per case {med}"
 
 
+def screen_lines(spec) -> list:
+    """The ``within_capability`` screen: every dropped case with its mean wind and Level 1 limit."""
+    if spec.screen is None:
+        return ["Capability screen: off (`within_capability` not set); conditions beyond the vessel's Level 1 "
+                "limit are not screened.", ""]
+    L = [f"## Capability screen (`within_capability`, utilisation {spec.screen['utilisation']:g})", ""]
+    for held_out, name in ((False, "condition set"), (True, "held-out set")):
+        kept, dropped = spec.screened({}, held_out)
+        if not dropped:
+            L.append(f"- {name}: all {len(kept)} cases inside the Level 1 envelope")
+            continue
+        L.append(f"- {name}: {len(dropped)} case(s) outside the envelope dropped"
+                 + (", refilled by further samples" if spec.screen["refill"] else "") + f"; {len(kept)} kept:")
+        for v in dropped:
+            cond = ", ".join(f"{k}={_f(x, 4)}" for k, x in v.conditions.items())
+            L.append(f"  - {v.label}: wind {v.wind_m_s:.2f} m/s at {v.wind_rel_deg:+.0f} deg off the bow, "
+                     f"{v.condition}: Level 1 limit {v.limit_m_s:.2f} m/s ({cond})")
+    return L + [""]
+
+
 def report_md(spec, res, imps: dict) -> str:
     """The Markdown report of :class:`hil.studies.tuning.report.StudyResult` ``res``."""
     info = res.info
@@ -67,6 +87,7 @@ def report_md(spec, res, imps: dict) -> str:
           f"{', '.join(spec.conditions.get('vary') or {})}, seed {spec.conditions.get('seed', 0)}); held-out set: "
           f"seed {spec.held_out.get('seed')}",
           f"- executor: {info.get('scheduler')} ({info.get('workers')} worker(s))", "",
+          *screen_lines(spec),
           "## Parameters", "", "| key | range | shipped | best |", "|---|---|---|---|"]
     defaults = spec.defaults()
     for p in spec.parameters:

@@ -27,6 +27,9 @@ The format (``STUDY.yaml``; relative files are relative to it)::
     held_out:                      # optional: what differs for the held-out set (default: seed + 1000)
       seed: 2
       n: 8
+    within_capability: true        # optional: drop (and list) cases whose mean wind exceeds the Level 1 limit
+                                   # for their direction, current and failure; a sampled set is refilled to n
+                                   # ({utilisation: 0.8, refill: true}; hil.studies.tuning.screen)
     objectives:
       - {metric: dp_position_error_p95_m, aggregate: p95, direction: minimize}
     constraints:
@@ -64,13 +67,14 @@ from guidance.controllers import DPDesign
 from guidance.path import DEFAULT_LOOKAHEAD_M
 from hil.studies.campaign import CampaignSpec, Case, get_runner, prepare_cases
 from hil.studies.campaign.spec import get_path
+from hil.studies.tuning.screen import MAX_ROUNDS, REFILL_SEED_STEP, CapabilityScreen, parse_screen
 from vessel_model.config import ConfigError, load_yaml, reject_unknown
 
 __all__ = ["Parameter", "Objective", "Constraint", "StudySpec", "load_study", "SAMPLERS", "FIXED_KEYS",
-           "aggregate", "nested"]
+           "aggregate", "nested", "screen_for"]
 
 TOP_KEYS = ("name", "description", "runner", "options", "sampler", "seed", "trials", "parameters", "conditions",
-            "held_out", "objectives", "constraints")
+            "held_out", "objectives", "constraints", "within_capability")
 CONDITION_KEYS = ("base", "bases", "set", "sampling", "n", "seed", "vary")
 SAMPLERS = ("auto", "tpe", "cmaes", "nsga2", "random")
 DIRECTIONS = ("minimize", "maximize")
@@ -299,6 +303,7 @@ class StudySpec:
     description: str = ""
     source: str = "<memory>"
     raw: dict = field(default_factory=dict)
+    screen: dict | None = None      # within_capability: {utilisation, refill} (hil.studies.tuning.screen)
 
     @property
     def keys(self) -> tuple:
@@ -316,12 +321,12 @@ class StudySpec:
         return hashlib.sha1(json.dumps(blob, sort_keys=True, default=str).encode()).hexdigest()[:12]
 
     # --- condition cases -------------------------------------------------------
-    def campaign(self, base: str, values: Mapping, held_out: bool = False) -> CampaignSpec:
+    def campaign(self, base: str, values: Mapping, held_out: bool = False, seed_offset: int = 0) -> CampaignSpec:
         """The campaign of one base scenario with the tuned ``values`` fixed (dotted key -> value)."""
         c = copy.deepcopy(self.held_out if held_out else self.conditions)
         data = {"name": f"{self.name}-{'held-out' if held_out else 'conditions'}", "base": base,
                 "runner": self.runner, "options": dict(self.options), "sampling": c.get("sampling", "grid"),
-                "seed": c.get("seed", 0), "set": {**(c.get("set") or {}), **dict(values)}, "vary": c.get("vary")}
+                "seed": c.get("seed", 0) + seed_offset, "set": {**(c.get("set") or {}), **dict(values)}, "vary": c.get("vary")}
         if c.get("n") is not None:
             data["n"] = c["n"]
         return CampaignSpec.from_dict(data, source=self.source, base_dir=self.base_dir)
@@ -329,19 +334,49 @@ class StudySpec:
     def cases(self, values: Mapping, held_out: bool = False) -> list:
         """``[(label, Case)]``: every base x condition with ``values`` applied, validated by the runner.
 
+        With ``within_capability`` only the cases inside the Level 1 envelope (:meth:`screened` has the rest).
         Raises ConfigError (a parameter value the scenario loader rejects names ``parameters.<key>``).
         """
-        out = []
+        return self.screened(values, held_out)[0]
+
+    def screened(self, values: Mapping, held_out: bool = False) -> tuple:
+        """``(kept, dropped)``: kept ``[(label, Case)]`` and the dropped
+        :class:`~hil.studies.tuning.screen.ScreenedCase` verdicts (empty without ``within_capability``)."""
+        kept, dropped = [], []
+        c = self.held_out if held_out else self.conditions
+        sampled = c.get("sampling", "grid") != "grid"
         for b, base in enumerate(self.bases):
-            spec = self.campaign(base, values, held_out)
-            try:
-                _, cases = prepare_cases(spec)
-            except ConfigError as exc:
-                raise _as_parameter_error(exc, self, values) from None
             stem = Path(base).stem if isinstance(base, str) else f"base{b}"
-            for case in cases:
-                out.append((f"{stem}#{case.index}", case))
-        return out
+            want, n_base = None, 0
+            for r in range(MAX_ROUNDS if (self.screen and self.screen["refill"] and sampled) else 1):
+                spec = self.campaign(base, values, held_out, seed_offset=r * REFILL_SEED_STEP)
+                try:
+                    _, cases = prepare_cases(spec)
+                except ConfigError as exc:
+                    raise _as_parameter_error(exc, self, values) from None
+                want = len(cases) if want is None else want
+                for case in cases:
+                    label = f"{stem}#{case.index}" if r == 0 else f"{stem}#r{r}.{case.index}"
+                    if self.screen is None:
+                        kept.append((label, case))
+                        continue
+                    if r > 0 and n_base >= want:
+                        break
+                    verdict = screen_for(self.screen["utilisation"]).judge(label, case)
+                    if verdict.inside:
+                        kept.append((label, case))
+                        n_base += 1
+                    else:
+                        dropped.append(verdict)
+                if n_base >= want or self.screen is None:
+                    break
+            else:
+                if self.screen and self.screen["refill"] and sampled:
+                    where = "held_out" if held_out else "conditions"
+                    raise ConfigError(self.source, "within_capability",
+                                      f"{where}: fewer than {want} cases of {stem} inside the capability envelope "
+                                      f"after {MAX_ROUNDS} draws")
+        return kept, dropped
 
     def defaults(self) -> dict:
         """The shipped value of each parameter: the first base's, else the loader's default (None if unknown)."""
@@ -371,6 +406,16 @@ class StudySpec:
                 "objectives": [o.label + f" ({o.direction})" for o in self.objectives],
                 "constraints": [c.label for c in self.constraints], "bases": list(self.bases),
                 "fingerprint": self.fingerprint(), "file": self.raw}
+
+
+_SCREENS: dict = {}
+
+
+def screen_for(utilisation: float) -> CapabilityScreen:
+    """One :class:`CapabilityScreen` per utilisation in this process (its solvers and verdicts are cached)."""
+    if utilisation not in _SCREENS:
+        _SCREENS[utilisation] = CapabilityScreen(utilisation)
+    return _SCREENS[utilisation]
 
 
 def _as_parameter_error(exc: ConfigError, spec: StudySpec, values: Mapping) -> ConfigError:
@@ -462,8 +507,9 @@ def load_study(path=None, data: Mapping | None = None, base_dir=None) -> StudySp
     if held_cond.get("sampling", "grid") == "grid" and held_cond.get("vary") == cond.get("vary"):
         raise ConfigError(src, "held_out", "a grid condition set has no other sample; give held_out its own vary "
                                            "or use sampling random, sobol or lhs")
+    screen = parse_screen(data.get("within_capability"), src)
     raw = copy.deepcopy(dict(data))
-    spec = StudySpec(name=name.strip(), runner=runner_name, parameters=parameters, objectives=objectives,
+    spec = StudySpec(screen=screen, name=name.strip(), runner=runner_name, parameters=parameters, objectives=objectives,
                      constraints=constraints, conditions=cond, held_out=held_cond, bases=tuple(bases),
                      base_dir=str(here.resolve()), options=dict(options), sampler=sampler, seed=seed, trials=trials,
                      description=str(data.get("description", "")), source=src, raw=raw)

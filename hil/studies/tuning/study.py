@@ -216,6 +216,11 @@ def run_study(spec: StudySpec, out_dir, *, trials: int | None = None, workers: i
         _write_json(out / "study.json", info)
         if again:
             say(f"study {spec.name}: {len(again)} trial(s) interrupted earlier are asked again first")
+        if spec.screen is not None:
+            for ho, name in ((False, "condition set"), (True, "held-out set")):
+                for v in spec.screened({}, ho)[1]:
+                    say(f"study {spec.name}: {name}: {v.label} dropped (wind {v.wind_m_s:.2f} m/s > Level 1 limit "
+                        f"{v.limit_m_s:.2f} m/s, {v.condition})")
         shipped = _shipped(spec, executor, out, say)
         shipped_ref = {c.label: v for c, v in zip(spec.constraints, shipped.constraints or [])}
         n_cases = max(1, len(shipped.cases))
