@@ -219,10 +219,56 @@ def _alloc(loop, cc: str) -> Path:
     def build(tmp: Path):
         daqp, inc = daqp_files()
         generate_control_code(loop, tmp)
+        f = tmp / "mc_alloc.c"
+        f.write_text(_warm_started(f.read_text()))
         _run([cc, *_cflags(), "-std=gnu99", "-DCASADI_SYMBOL_EXPORT=", f"-I{inc}", "-c", tmp / "mc_alloc.c",
               "-o", tmp / "mc_alloc.o"])
 
     return _build_dir("alloc", key, build)
+
+
+#: The DAQP call of CasADi's generated conic (mc_alloc.c), rewritten by :func:`_warm_started`: (old, new).
+_WARM_EDITS = (
+    ("#include <daqp/api.h>\n",
+     "#include <daqp/api.h>\n"
+     "/* hil.fmi.native_loop: every QP starts from the constraint states the previous QP ended with\n"
+     "   (cleared by nl_alloc_reset at the start of a run; a start DAQP rejects falls back to a cold one) */\n"
+     "#define NL_WARM_MAX 512\n"
+     "static int nl_warm_sense[NL_WARM_MAX];\n"
+     "static int nl_warm_m = 0;\n"
+     "void nl_alloc_reset(void) { nl_warm_m = 0; }\n"
+     "#define NL_WARM(j) (nl_warm_m == p_qp->nx + p_qp->na ? (nl_warm_sense[j] & 3) : 0)\n"),
+    ("d->daqp.sense[i] = d_qp->lbx[i]==d_qp->ubx[i] ? 5 : 0;",
+     "d->daqp.sense[i] = d_qp->lbx[i]==d_qp->ubx[i] ? 5 : NL_WARM(i);"),
+    ("d->daqp.sense[p_qp->nx+i] = d_qp->lba[i]==d_qp->uba[i] ? 5 : 0;",
+     "d->daqp.sense[p_qp->nx+i] = d_qp->lba[i]==d_qp->uba[i] ? 5 : NL_WARM(p_qp->nx+i);"),
+    ("  flag = setup_daqp(&d->daqp,&d->work,&(d->res.setup_time));\n",
+     "  flag = setup_daqp(&d->daqp,&d->work,&(d->res.setup_time));\n"
+     "  if (flag < 0 && nl_warm_m) {   /* setup freed its workspace: the same problem, cold */\n"
+     "    for (i = 0; i < d->daqp.m; ++i) d->daqp.sense[i] &= ~3;\n"
+     "    nl_warm_m = 0;\n"
+     "    d->work.settings = (DAQPSettings*) (&p->settings);\n"
+     "    flag = setup_daqp(&d->daqp,&d->work,&(d->res.setup_time));\n"
+     "  }\n"),
+    ("  d->work.settings = 0;\n  free_daqp_workspace(&d->work);",
+     "  nl_warm_m = 0;\n"
+     "  if (d->res.exitflag == EXIT_OPTIMAL && d->daqp.m <= NL_WARM_MAX) {\n"
+     "    for (i = 0; i < d->daqp.m; ++i) nl_warm_sense[i] = d->work.sense[i];\n"
+     "    nl_warm_m = d->daqp.m;\n"
+     "  }\n"
+     "  d->work.settings = 0;\n  free_daqp_workspace(&d->work);"),
+)
+
+
+def _warm_started(text: str) -> str:
+    """CasADi's generated DAQP conic with warm starts (see :data:`_WARM_EDITS`); BuildError when CasADi's
+    generated code no longer has the lines it rewrites."""
+    for old, new in _WARM_EDITS:
+        if text.count(old) != 1:
+            raise BuildError(f"native loop: CasADi's generated DAQP conic changed (expected {old.strip()!r} once); "
+                             "update hil.fmi.native_loop._WARM_EDITS")
+        text = text.replace(old, new)
+    return text
 
 
 def _control_header(loop, table) -> str:

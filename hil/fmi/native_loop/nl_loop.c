@@ -39,6 +39,8 @@ fmi2DoStepTYPE nlmc_fmi2DoStep, nlv_fmi2DoStep;
 
 /* the DP gains of this run: Kp, Kd, Ki (3x3, row-major), z_max (3) (nl_control.c) */
 void nl_set_dp_gains(const double *g);
+/* forget the previous run's QP warm start (mc_alloc.c, rewritten by hil.fmi.native_loop._warm_started) */
+void nl_alloc_reset(void);
 
 /* the PCG64 state of the sensor noise: state hi, lo, increment hi, lo (see mc_params.h) */
 unsigned long long nl_pcg_state[4];
@@ -81,6 +83,7 @@ NL_EXPORT int nl_run(int n_steps, double dt, const unsigned long long *seed, con
     if (nvo > 64 || nco > 128 || nvi > 32 || nci > 16) { snprintf(err, nerr, "too many variables"); return -1; }
     for (i = 0; i < 4; i++) nl_pcg_state[i] = seed[i];
     nl_set_dp_gains(dp_gains);
+    nl_alloc_reset();
     v = nlv_fmi2Instantiate("vessel", fmi2CoSimulation, v_guid, "", &cb, fmi2False, fmi2False);
     c = nlmc_fmi2Instantiate("control", fmi2CoSimulation, c_guid, "", &cb, fmi2False, fmi2False);
     if (!v || !c) { snprintf(err, nerr, "instantiation failed: %s", nl_msg); goto done; }
