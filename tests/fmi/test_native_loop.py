@@ -67,6 +67,19 @@ def test_compiled_loop_equals_the_python_loop(name, duration):
     _assert_same_log(_scenario(name, duration))
 
 
+def test_warm_started_qp_is_reset_per_run_and_the_generated_conic_is_rewritten():
+    from hil.fmi.native_loop import warm_start_conic
+    from hil.fmi.fmu.native import BuildError
+
+    nl = NativeLoop(_scenario("dp_hold", 30.0))
+    first, _, err1 = nl.run()
+    second, _, err2 = nl.run()                       # starts from the first run's last QP unless reset
+    assert err1 is None and err2 is None
+    assert np.array_equal(first.table, second.table, equal_nan=True)
+    with pytest.raises(BuildError, match="_WARM_EDITS"):
+        warm_start_conic("/* no DAQP call here */")
+
+
 def test_compiled_loop_equals_the_python_loop_in_gusting_wind():
     sc = _wind_case(60.0)
     log, ref = _assert_same_log(sc)

@@ -220,14 +220,14 @@ def _alloc(loop, cc: str) -> Path:
         daqp, inc = daqp_files()
         generate_control_code(loop, tmp)
         f = tmp / "mc_alloc.c"
-        f.write_text(_warm_started(f.read_text()))
+        f.write_text(warm_start_conic(f.read_text()))
         _run([cc, *_cflags(), "-std=gnu99", "-DCASADI_SYMBOL_EXPORT=", f"-I{inc}", "-c", tmp / "mc_alloc.c",
               "-o", tmp / "mc_alloc.o"])
 
     return _build_dir("alloc", key, build)
 
 
-#: The DAQP call of CasADi's generated conic (mc_alloc.c), rewritten by :func:`_warm_started`: (old, new).
+#: The DAQP call of CasADi's generated conic (mc_alloc.c), rewritten by :func:`warm_start_conic`: (old, new).
 _WARM_EDITS = (
     ("#include <daqp/api.h>\n",
      "#include <daqp/api.h>\n"
@@ -260,7 +260,7 @@ _WARM_EDITS = (
 )
 
 
-def _warm_started(text: str) -> str:
+def warm_start_conic(text: str) -> str:
     """CasADi's generated DAQP conic with warm starts (see :data:`_WARM_EDITS`); BuildError when CasADi's
     generated code no longer has the lines it rewrites."""
     for old, new in _WARM_EDITS:

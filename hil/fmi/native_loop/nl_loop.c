@@ -39,7 +39,7 @@ fmi2DoStepTYPE nlmc_fmi2DoStep, nlv_fmi2DoStep;
 
 /* the DP gains of this run: Kp, Kd, Ki (3x3, row-major), z_max (3) (nl_control.c) */
 void nl_set_dp_gains(const double *g);
-/* forget the previous run's QP warm start (mc_alloc.c, rewritten by hil.fmi.native_loop._warm_started) */
+/* forget the previous run's QP warm start (mc_alloc.c, rewritten by hil.fmi.native_loop.warm_start_conic) */
 void nl_alloc_reset(void);
 
 /* the PCG64 state of the sensor noise: state hi, lo, increment hi, lo (see mc_params.h) */
