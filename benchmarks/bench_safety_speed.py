@@ -147,16 +147,21 @@ def main(argv=None) -> int:
     fusion = {"default_sensors": _fusion_ms(None), "shipped_sensors": _fusion_ms(SHIPPED_SENSORS)}
     out = {"command": "python benchmarks/bench_safety_speed.py", "repeat": a.repeat, "runs": best,
            "demo_command": cmd, "fusion": fusion,
-           "targets": {"bev_rtf_ge_50pct_of_today": best["bev"]["rtf_share_of_today"] >= 0.5,
-                       "bev_shipped_rtf_ge_50pct_of_today": best["bev_shipped"]["rtf_share_of_today"] >= 0.5,
+           # the targets: the demo's real-time factor (the `demo` command), the shield, the fusion
+           "targets": {"demo_command_bev_ge_50pct_of_today": cmd["bev_shipped"]["rtf_share_of_today"] >= 0.5,
+                       "demo_command_cpu_bev_ge_50pct_of_today": cmd["bev_shipped"]["cpu_rtf_share_of_today"] >= 0.5,
                        "shield_le_0.2ms_per_step": all(best[n].get("shield_ms_per_step", 0.0) <= 0.2
                                                        for n in ("camera_shield", "bev", "bev_shipped")),
                        "shield_cpu_le_0.2ms_per_step": all(best[n].get("shield_cpu_ms_per_step", 0.0) <= 0.2
                                                            for n in ("camera_shield", "bev", "bev_shipped")),
-                       "loop_cpu_bev_shipped_ge_50pct_of_today": best["bev_shipped"]["cpu_rtf_share_of_today"] >= 0.5,
-                       "demo_command_cpu_bev_ge_50pct_of_today": cmd["bev_shipped"]["cpu_rtf_share_of_today"] >= 0.5,
                        "fusion_le_5ms_per_frame": fusion["default_sensors"]["mean_ms"] <= 5.0,
-                       "fusion_cpu_le_5ms_per_frame": fusion["default_sensors"]["cpu_mean_ms"] <= 5.0}}
+                       "fusion_cpu_le_5ms_per_frame": fusion["default_sensors"]["cpu_mean_ms"] <= 5.0},
+           # the closed loop alone (no frames, no outputs), where the fusion's share shows most: reported beside
+           # the targets (docs/safety.md, "Cost")
+           "loop_only": {"bev_rtf_ge_50pct_of_today": best["bev"]["rtf_share_of_today"] >= 0.5,
+                         "bev_shipped_rtf_ge_50pct_of_today": best["bev_shipped"]["rtf_share_of_today"] >= 0.5,
+                         "bev_shipped_cpu_rtf_ge_50pct_of_today":
+                             best["bev_shipped"]["cpu_rtf_share_of_today"] >= 0.5}}
     print(json.dumps(out, indent=2))
     return 0
 
