@@ -1,6 +1,7 @@
 """``semantic-lookout demo``: the closed alert -> fallback -> override run (what ``make demo`` runs)."""
 from __future__ import annotations
 
+import dataclasses
 import math
 import sys
 from pathlib import Path
@@ -48,8 +49,6 @@ def register(subparsers) -> None:
 
 
 def run(args) -> int:
-    import dataclasses
-
     from hil.loop import SelectorConfig, load_demo
     from hil.studies.demo import run_demo
     from vessel_model.files import begin_output_dir, check_output_dir
@@ -78,27 +77,8 @@ def run(args) -> int:
     elif args.model:
         raise UsageError("--model needs --vlm-url")
     elif args.selector:
-        from lookout.selector import OFFLINE_SELECTORS
-        from vessel_model.config import did_you_mean
-        if args.selector not in OFFLINE_SELECTORS:
-            raise UsageError(f"--selector: unknown offline selector {args.selector!r}"
-                             f"{did_you_mean(args.selector, OFFLINE_SELECTORS)}; expected one of "
-                             f"{sorted(OFFLINE_SELECTORS)} (or --vlm-url/--model for a VLM)")
-        sel = SelectorConfig(name=args.selector, timeout_s=sel.timeout_s)
-    sup = setup.supervisor
-    if args.latency is not None:
-        if args.latency == "measured":
-            sup = dataclasses.replace(sup, latency_s=None)
-        else:
-            try:
-                lat = float(args.latency)
-            except ValueError:
-                raise UsageError(f"--decision-latency: expected seconds or 'measured', got {args.latency!r}") from None
-            if not (math.isfinite(lat) and lat >= 0):
-                raise UsageError(f"--decision-latency: expected a number >= 0, got {args.latency!r}")
-            sup = dataclasses.replace(sup, latency_s=lat)
-    elif args.vlm_url:
-        sup = dataclasses.replace(sup, latency_s=None)
+        sel = offline_selector(args.selector, sel)
+    sup = with_decision_latency(setup.supervisor, args.latency, bool(args.vlm_url))
     setup = dataclasses.replace(setup, selector=sel, supervisor=sup)
     from hil.loop import check_decision_in_run
 
@@ -114,3 +94,34 @@ def run(args) -> int:
     print(f"demo: wrote {args.out}/log.csv, events.json, summary.json"
           + ("" if args.no_plots else ", map.png, hmi_wrenches.png, thrusters.png, roc/*.png, roc.gif"))
     return 0 if ok else 1
+
+
+def offline_selector(name: str, sel):
+    """``--selector NAME``: the scenario's selector section with that offline selector (``demo`` and ``roc``)."""
+    from hil.cli import UsageError
+    from hil.loop import SelectorConfig
+    from lookout.selector import OFFLINE_SELECTORS
+    from vessel_model.config import did_you_mean
+
+    if name not in OFFLINE_SELECTORS:
+        raise UsageError(f"--selector: unknown offline selector {name!r}{did_you_mean(name, OFFLINE_SELECTORS)}; "
+                         f"expected one of {sorted(OFFLINE_SELECTORS)} (or --vlm-url/--model for a VLM)")
+    return SelectorConfig(name=name, timeout_s=sel.timeout_s)
+
+
+def with_decision_latency(sup, latency, vlm: bool):
+    """``--decision-latency S|measured`` applied to the supervisor section (``demo`` and ``roc``); a VLM without
+    the option runs on its measured latency."""
+    from hil.cli import UsageError
+
+    if latency is None:
+        return dataclasses.replace(sup, latency_s=None) if vlm else sup
+    if latency == "measured":
+        return dataclasses.replace(sup, latency_s=None)
+    try:
+        lat = float(latency)
+    except ValueError:
+        raise UsageError(f"--decision-latency: expected seconds or 'measured', got {latency!r}") from None
+    if not (math.isfinite(lat) and lat >= 0):
+        raise UsageError(f"--decision-latency: expected a number >= 0, got {latency!r}")
+    return dataclasses.replace(sup, latency_s=lat)

@@ -18,6 +18,7 @@ import sys
 from pathlib import Path
 
 from hil.cli import UsageError
+from hil.cli.commands.demo import offline_selector, with_decision_latency
 from hil.views.roc_live.protocol import MAX_SPEED
 
 __all__ = ["HELP", "DESCRIPTION", "register", "add_arguments", "run", "check_args", "MAX_FPS"]
@@ -132,25 +133,8 @@ def _setup(args):
         except ValueError as exc:
             raise UsageError(f"--vlm-url: {exc}") from None
     elif args.selector:
-        from lookout.selector import OFFLINE_SELECTORS
-        if args.selector not in OFFLINE_SELECTORS:
-            raise UsageError(f"--selector: unknown offline selector {args.selector!r}; expected one of "
-                                                  f"{sorted(OFFLINE_SELECTORS)} (or --vlm-url/--model for a VLM)")
-        sel = SelectorConfig(name=args.selector, timeout_s=sel.timeout_s)
-    sup = setup.supervisor
-    if args.latency is not None:
-        if args.latency == "measured":
-            sup = dataclasses.replace(sup, latency_s=None)
-        else:
-            try:
-                lat = float(args.latency)
-            except ValueError:
-                raise UsageError(f"--decision-latency: expected seconds or 'measured', got {args.latency!r}") from None
-            if not (math.isfinite(lat) and lat >= 0):
-                raise UsageError(f"--decision-latency: expected a number >= 0, got {args.latency!r}")
-            sup = dataclasses.replace(sup, latency_s=lat)
-    elif args.vlm_url:
-        sup = dataclasses.replace(sup, latency_s=None)
+        sel = offline_selector(args.selector, sel)
+    sup = with_decision_latency(setup.supervisor, args.latency, bool(args.vlm_url))
     scenario = setup.scenario
     if args.duration is not None:
         scenario = dataclasses.replace(scenario, duration_s=float(args.duration))
