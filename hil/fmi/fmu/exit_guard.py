@@ -31,7 +31,10 @@ corruption found in ``malloc_consolidate`` during ``finalize_modules``, in
 4 of 40 exits of the C-host test under ``PYTHONMALLOC=malloc`` with the
 weak reference alone, 0 of 80 with the strong ones. The operating system
 reclaims the interpreter with the process; the FMU's files are closed by
-``fmi2FreeInstance`` before that. In a Python host (fmpy, libcosimpy,
+``fmi2FreeInstance`` before that. A C host that unloads the FMU library
+before it ends leaves the loader's worker thread waiting on its condition
+variable (nothing wakes it) and the interpreter initialised, which a later
+load of the same FMU reuses. In a Python host (fmpy, libcosimpy,
 ecospy) the interpreter is the host's and the loader never finalises it,
 so only the weak reference is taken there.
 
