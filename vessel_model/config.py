@@ -20,6 +20,7 @@ import numpy as np
 
 __all__ = ["UsageError", 
     "ConfigError",
+    "as_int",
     "read_text",
     "parse_yaml",
     "load_yaml",
@@ -268,6 +269,14 @@ def as_float(value, name: str, source=None, *, min_value=None, max_value=None,
     if max_value is not None and out > max_value:
         raise ConfigError(source, name, f"expected a number <= {max_value}, got {value!r}")
     return out
+
+
+def as_int(value, name: str, source=None, *, min_value: int = 0) -> int:
+    """``value`` if it is an integer (not a bool) >= ``min_value``, else a :class:`ConfigError`
+    ``expected an integer >= min_value``."""
+    if isinstance(value, bool) or not isinstance(value, int) or value < min_value:
+        raise ConfigError(source, name, f"expected an integer >= {min_value}, got {value!r}")
+    return value
 
 
 def as_array(value, name: str, shape=None, source=None) -> np.ndarray:

@@ -69,7 +69,7 @@ from lookout.geometry import ContactModel
 from lookout.scenes import load_scene, scene_from_dict
 from lookout.selector.offline import OFFLINE_SELECTORS
 from vessel_model import KNOT
-from vessel_model.config import ConfigError, as_float, reject_unknown
+from vessel_model.config import ConfigError, as_float, as_int, reject_unknown
 
 __all__ = ["run_case", "check_case", "check_run_case", "LAYOUTS", "CASE_KEYS", "case_geometry", "case_scene"]
 
@@ -87,8 +87,7 @@ ALERT_POSE = (100.0, 0.0, 0.0)
 def case_geometry(sc: dict, source: str = "<case>") -> dict:
     """The geometry of a case: the seeded draw of ``geometry`` with any key given overriding it (module docstring)."""
     g = sc.get("geometry", 0)
-    if isinstance(g, bool) or not isinstance(g, int) or g < 0:
-        raise ConfigError(source, "geometry", f"expected an integer >= 0, got {g!r}")
+    as_int(g, "geometry", source)
     rng = np.random.default_rng(1000 + g)
     draw = {"hazard_bearing_deg": rng.uniform(-180.0, 180.0), "hazard_distance_m": rng.uniform(8.0, 40.0),
             "initial_speed_kn": rng.uniform(0.0, 2.0), "current_speed_m_s": rng.uniform(0.0, 0.3),

@@ -77,6 +77,7 @@ from vessel_model.config import (
     ConfigError,
     as_array,
     as_float,
+    as_int,
     load_yaml,
     reject_unknown,
     require,
@@ -248,8 +249,7 @@ def _parse_wind(d, src, params, duration_s: float | None = None) -> WindConfig |
         if spec not in SPECTRA:
             raise ConfigError(src, "wind.gust.spectrum", f"expected one of {sorted(SPECTRA)}, got {spec!r}")
         seed = g.get("seed", 0)
-        if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
-            raise ConfigError(src, "wind.gust.seed", f"expected an integer >= 0, got {seed!r}")
+        as_int(seed, "wind.gust.seed", src)
         gust = GustConfig(spectrum=spec, seed=seed)
     if params.wind is None:
         raise ConfigError(src, "wind", f"the vessel parameters ({params.source}) have no 'wind' section "
@@ -464,11 +464,9 @@ class Scenario:
         if dt > duration:
             raise ConfigError(src, "dt_s", f"expected a step no longer than duration_s ({duration}), got {dt}")
         n_sub = data.get("plant_substeps", 1)
-        if isinstance(n_sub, bool) or not isinstance(n_sub, int) or n_sub < 1:
-            raise ConfigError(src, "plant_substeps", f"expected an integer >= 1, got {n_sub!r}")
+        as_int(n_sub, "plant_substeps", src, min_value=1)
         seed = data.get("seed", 0)
-        if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
-            raise ConfigError(src, "seed", f"expected an integer >= 0, got {seed!r}")
+        as_int(seed, "seed", src)
         vessel_file = data.get("vessel")
         params = milliampere()
         if vessel_file is not None:

@@ -38,7 +38,7 @@ from hil.studies import timing
 from hil.studies.demo import run_demo
 from hil.studies.simulate import simulate
 from vessel_model import limits, milliampere
-from vessel_model.config import ConfigError, UsageError, reject_unknown
+from vessel_model.config import ConfigError, UsageError, as_int, reject_unknown
 
 __all__ = ["Runner", "register_runner", "get_runner", "runner_names", "BUILTIN_RUNNERS", "resolve_ref"]
 
@@ -220,8 +220,7 @@ def _timing_setup(scenario: dict, source: str):
     # the command line's ranges (vessel_model.limits), for a case file as for --rate and the other options
     rate = limits.check_range(scenario.get("rate_hz", 20.0), "rate_hz", *limits.RATE_RANGE_HZ, source, unit="Hz")
     seed = scenario.get("seed", 0)
-    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
-        raise ConfigError(source, "seed", f"expected an integer >= 0, got {seed!r}")
+    as_int(seed, "seed", source)
     blend = scenario.get("blend") or {}
     if not isinstance(blend, dict):
         raise ConfigError(source, "blend", f"expected a mapping, got {blend!r}")

@@ -57,7 +57,7 @@ from typing import Mapping
 import numpy as np
 
 from hil.examples import UnknownExample, resolve
-from vessel_model.config import ConfigError, load_yaml, reject_unknown
+from vessel_model.config import ConfigError, as_int, load_yaml, reject_unknown
 
 __all__ = ["Axis", "CampaignSpec", "Case", "load_campaign", "SAMPLERS", "DISTRIBUTIONS", "get_path", "set_path",
            "PATH_KEYS", "case_hash", "MAX_CASES"]
@@ -402,8 +402,7 @@ class CampaignSpec:
             if n > MAX_CASES:
                 raise ConfigError(src, "n", f"{n} cases; at most {MAX_CASES} per campaign (split the study)")
         seed = data.get("seed", 0)
-        if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
-            raise ConfigError(src, "seed", f"expected an integer >= 0, got {seed!r}")
+        as_int(seed, "seed", src)
         overrides = data.get("set") or {}
         if not isinstance(overrides, Mapping) or not all(isinstance(k, str) and k for k in overrides):
             raise ConfigError(src, "set", f"expected a mapping of dotted keys to values, got {overrides!r}")

@@ -68,7 +68,7 @@ from guidance.path import DEFAULT_LOOKAHEAD_M
 from hil.studies.campaign import CampaignSpec, Case, get_runner, prepare_cases
 from hil.studies.campaign.spec import get_path
 from hil.studies.tuning.screen import MAX_ROUNDS, REFILL_SEED_STEP, CapabilityScreen, parse_screen
-from vessel_model.config import ConfigError, load_yaml, reject_unknown
+from vessel_model.config import ConfigError, as_int, load_yaml, reject_unknown
 
 __all__ = ["Parameter", "Objective", "Constraint", "StudySpec", "load_study", "SAMPLERS", "FIXED_KEYS",
            "aggregate", "nested", "screen_for"]
@@ -465,11 +465,9 @@ def load_study(path=None, data: Mapping | None = None, base_dir=None) -> StudySp
     if sampler not in SAMPLERS:
         raise ConfigError(src, "sampler", f"expected one of {list(SAMPLERS)}, got {sampler!r}")
     seed = data.get("seed", 0)
-    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
-        raise ConfigError(src, "seed", f"expected an integer >= 0, got {seed!r}")
+    as_int(seed, "seed", src)
     trials = data.get("trials", 50)
-    if isinstance(trials, bool) or not isinstance(trials, int) or trials < 1:
-        raise ConfigError(src, "trials", f"expected an integer >= 1, got {trials!r}")
+    as_int(trials, "trials", src, min_value=1)
     params = data.get("parameters")
     if not isinstance(params, Mapping) or not params:
         raise ConfigError(src, "parameters", "expected a non-empty mapping of dotted keys to {low, high} or "
