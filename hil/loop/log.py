@@ -34,7 +34,7 @@ from vessel_model import wrap_angle
 from vessel_model.files import atomic_write_text
 from vessel_model.limits import check_log_size
 
-__all__ = ["Log", "base_columns", "summarize", "write_results", "atomic_write_text", "MODE_CODES",
+__all__ = ["Log", "jsonable", "base_columns", "summarize", "write_results", "atomic_write_text", "MODE_CODES",
            "ALLOC_CODES", "INT_COLUMNS", "SUMMARY_KEYS", "DP_WINDOW_S"]
 
 MODE_CODES = {"path_following": 0, "station_keeping": 1}
@@ -294,3 +294,22 @@ def write_results(out_dir, log: Log, summary: dict) -> dict:
     atomic_write_text(paths["log"], log.to_csv_text())
     atomic_write_text(paths["summary"], json.dumps(summary, indent=2, allow_nan=False) + "\n")
     return paths
+
+
+def jsonable(o):
+    """A JSON-safe copy: numpy types to Python, non-finite floats to None, enums to their value."""
+    if isinstance(o, dict):
+        return {str(k): jsonable(v) for k, v in o.items()}
+    if isinstance(o, (list, tuple)):
+        return [jsonable(v) for v in o]
+    if isinstance(o, np.ndarray):
+        return jsonable(o.tolist())
+    if isinstance(o, np.generic):
+        o = o.item()
+    if isinstance(o, float):
+        return o if math.isfinite(o) else None
+    if isinstance(o, (str, int, bool)) or o is None:
+        return o
+    if hasattr(o, "value"):
+        return jsonable(o.value)
+    return str(o)

@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import ctypes
 import logging
-import math
 import os
 import platform
 import shutil
@@ -30,8 +29,7 @@ import time
 import uuid
 from pathlib import Path
 
-import numpy as np
-
+from hil.loop.log import jsonable
 from hil.studies.campaign.provenance import environment_error, referenced_files, unreadable
 from hil.studies.campaign_limits import SCHEMES, CampaignError, check_scheduler_address, probe_dask_port
 from hil.studies.campaign.runners import resolve_ref
@@ -47,25 +45,6 @@ TIMEOUT_GRACE_S = 2.0
 
 class CaseTimeout(Exception):
     """Raised inside a case's thread when it is over its time limit."""
-
-
-def jsonable(o):
-    """A JSON-safe copy: numpy types to Python, non-finite floats to None, enums to their value."""
-    if isinstance(o, dict):
-        return {str(k): jsonable(v) for k, v in o.items()}
-    if isinstance(o, (list, tuple)):
-        return [jsonable(v) for v in o]
-    if isinstance(o, np.ndarray):
-        return jsonable(o.tolist())
-    if isinstance(o, np.generic):
-        o = o.item()
-    if isinstance(o, float):
-        return o if math.isfinite(o) else None
-    if isinstance(o, (str, int, bool)) or o is None:
-        return o
-    if hasattr(o, "value"):
-        return jsonable(o.value)
-    return str(o)
 
 
 def one_line(msg, limit: int = 300) -> str:

@@ -40,6 +40,7 @@ from typing import Optional
 
 import numpy as np
 
+from hil.loop.log import jsonable
 from vessel_model import KNOT
 
 from . import adapter as ad
@@ -606,25 +607,3 @@ def static_info(setup, speed: float = 1.0, selector: Optional[dict] = None) -> d
         "latency_s": setup.supervisor.latency_s, "selector": selector,
         "mode_codes": {m.value: c for m, c in ad.MODE_CODES.items()},
     })
-
-
-def jsonable(o):
-    """Plain JSON values (numpy arrays and scalars converted, non-finite floats as None)."""
-    if isinstance(o, dict):
-        return {str(k): jsonable(v) for k, v in o.items()}
-    if isinstance(o, (list, tuple)):
-        return [jsonable(v) for v in o]
-    if isinstance(o, np.ndarray):
-        return jsonable(o.tolist())
-    if isinstance(o, (bool, np.bool_)):
-        return bool(o)
-    if isinstance(o, (int, np.integer)):
-        return int(o)
-    if isinstance(o, (float, np.floating)):
-        v = float(o)
-        return v if math.isfinite(v) else None
-    if o is None or isinstance(o, str):
-        return o
-    if hasattr(o, "value"):
-        return jsonable(o.value)
-    return str(o)
