@@ -34,7 +34,7 @@ from vessel_model import wrap_angle
 from vessel_model.files import atomic_write_text
 from vessel_model.limits import check_log_size
 
-__all__ = ["Log", "jsonable", "base_columns", "summarize", "write_results", "atomic_write_text", "MODE_CODES",
+__all__ = ["Log", "jsonable", "dp_window_errors", "base_columns", "summarize", "write_results", "atomic_write_text", "MODE_CODES",
            "ALLOC_CODES", "INT_COLUMNS", "SUMMARY_KEYS", "DP_WINDOW_S"]
 
 MODE_CODES = {"path_following": 0, "station_keeping": 1}
@@ -246,12 +246,9 @@ def summarize(log: Log, scenario, params, *, wall_time_s: float, complete: bool 
     out["waypoints_total"] = None
     out["cross_track_rms_m"] = None
     if scenario.is_dp:
-        t = log["t"]
-        sel = t >= (scenario.duration_s - DP_WINDOW_S) - 1e-9
-        if sel.any():
-            sp = scenario.control.setpoint
-            dist = np.hypot(log["north"][sel] - sp[0], log["east"][sel] - sp[1])
-            dpsi = np.degrees(wrap_angle(log["psi"][sel] - sp[2]))
+        window = dp_window_errors(log, scenario)
+        if window is not None:
+            dist, dpsi = window
             out["dp_position_error_rms_m"] = _rms(dist)
             out["dp_heading_error_rms_deg"] = _rms(dpsi)
             out["dp_position_error_max_m"] = float(np.max(dist))
@@ -313,3 +310,16 @@ def jsonable(o):
     if hasattr(o, "value"):
         return jsonable(o.value)
     return str(o)
+
+
+def dp_window_errors(log, scenario):
+    """Position distance [m] and signed heading error [deg] to the DP set-point over the last
+    :data:`DP_WINDOW_S` of the run, or None when the run has no step in that window (the summary's DP figures
+    and the tuning metrics read the same window)."""
+    t = log["t"]
+    sel = t >= (scenario.duration_s - DP_WINDOW_S) - 1e-9
+    if not sel.any():
+        return None
+    sp = scenario.control.setpoint
+    dist = np.hypot(log["north"][sel] - sp[0], log["east"][sel] - sp[1])
+    return dist, np.degrees(wrap_angle(log["psi"][sel] - sp[2]))

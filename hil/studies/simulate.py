@@ -29,7 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from hil.loop.closed_loop import ClosedLoop, ClosedLoopError
-from hil.loop.log import DP_WINDOW_S, write_results
+from hil.loop.log import dp_window_errors, write_results
 from hil.views.plots import write_plots
 from vessel_model.angles import wrap_angle
 from vessel_model.config import ConfigError, reject_unknown
@@ -135,16 +135,12 @@ def extra_metrics(log, scenario, params) -> dict:
     out["power_max_w"] = float(power.max())
     out["thrust_mean_n"] = float(np.abs(f).sum(axis=1).mean())
     out["azimuth_travel_deg"] = float(np.degrees(np.abs(wrap_angle(np.diff(a, axis=0))).sum())) if rows > 1 else 0.0
-    if scenario.is_dp:
-        t = log["t"]
-        sel = t >= (scenario.duration_s - DP_WINDOW_S) - 1e-9
-        if sel.any():
-            sp = scenario.control.setpoint
-            dist = np.hypot(log["north"][sel] - sp[0], log["east"][sel] - sp[1])
-            dpsi = np.abs(np.degrees(wrap_angle(log["psi"][sel] - sp[2])))
-            out["dp_position_error_p95_m"] = float(np.percentile(dist, 95))
-            out["dp_heading_error_p95_deg"] = float(np.percentile(dpsi, 95))
-            out["dp_heading_error_max_deg"] = float(dpsi.max())
+    window = dp_window_errors(log, scenario) if scenario.is_dp else None
+    if window is not None:
+        dist, dpsi = window[0], np.abs(window[1])
+        out["dp_position_error_p95_m"] = float(np.percentile(dist, 95))
+        out["dp_heading_error_p95_deg"] = float(np.percentile(dpsi, 95))
+        out["dp_heading_error_max_deg"] = float(dpsi.max())
     return out
 
 
