@@ -35,7 +35,7 @@ SOLVER_PREFERENCE = ("daqp", "qpoases", "proxqp", "osqp")
 
 #: Options of each conic plugin (as CasADi's ``conic`` takes them).
 PLUGIN_OPTIONS = {
-    "daqp": {},
+    "daqp": {"daqp": {"primal_tol": 1e-9}},
     "qpoases": {"printLevel": "none", "sparse": False},
     "proxqp": {},
     "osqp": {"osqp": {"verbose": False, "eps_abs": 1e-9, "eps_rel": 1e-9, "max_iter": 20000}},

@@ -9,7 +9,7 @@ import numpy as np
 _PI = math.pi
 _TWO_PI = 2.0 * math.pi
 
-__all__ = ["wrap_angle", "wrap_sym"]
+__all__ = ["wrap_angle", "wrap_sym", "wrap_upper"]
 
 
 def wrap_angle(angle):
@@ -48,3 +48,21 @@ def wrap_sym(x):
     w = x - 2.0 * np.pi * ca.floor((x + np.pi) / (2.0 * np.pi))
     w = ca.if_else(w >= np.pi, w - 2.0 * np.pi, w)
     return ca.if_else(w < -np.pi, w + 2.0 * np.pi, w)
+
+
+def wrap_upper(x, ops=np):
+    """Wrap to (-pi, pi], the range of ``atan2(sin x, cos x)``, by the same kind of formula as
+    :func:`wrap_angle` (``ops``: ``np`` for floats and arrays, ``casadi`` for symbols).
+
+    The plant's azimuths and heading use this range. It is ``x`` itself, bit for bit, for ``x`` already in
+    (-pi, pi] (``atan2(sin x, cos x)`` is within an ulp of it), and costs no transcendental call (code
+    generation has no modulo: ``ceil``)."""
+    if ops is np:
+        a = np.asarray(x, dtype=float)
+        w = a - _TWO_PI * np.ceil((a - _PI) / _TWO_PI)
+        w = np.where(w > _PI, w - _TWO_PI, w)
+        w = np.where(w <= -_PI, w + _TWO_PI, w)
+        return float(w) if np.ndim(w) == 0 else w
+    w = x - _TWO_PI * ops.ceil((x - _PI) / _TWO_PI)
+    w = ops.if_else(w > _PI, w - _TWO_PI, w)
+    return ops.if_else(w <= -_PI, w + _TWO_PI, w)

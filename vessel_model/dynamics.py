@@ -24,6 +24,7 @@ import math
 
 import numpy as np
 
+from .angles import wrap_upper
 from .wind import wind_load
 
 __all__ = ["HULL_PARAM_NAMES", "hull_vector", "hull_derivatives", "hull_wind_derivatives", "thrust_matrix",
@@ -165,17 +166,16 @@ def actuator_step(f, alpha, f_cmd, alpha_cmd, dt, time_constant, rate_max,
     if ops is np:
         fc = np.clip(f_cmd, f_lo, f_hi)
         k = 1.0 - np.exp(-dt / time_constant)
-        err = np.arctan2(np.sin(alpha_cmd - alpha), np.cos(alpha_cmd - alpha))
+        err = wrap_upper(alpha_cmd - alpha)
         step = np.clip(err, -rate_max * dt, rate_max * dt)
         a_next = alpha + step
-        return f + (fc - f) * k, np.arctan2(np.sin(a_next), np.cos(a_next))
+        return f + (fc - f) * k, wrap_upper(a_next)
     fc = ops.fmin(ops.fmax(f_cmd, f_lo), f_hi)
     k = 1.0 - ops.exp(-dt / time_constant)
-    d = alpha_cmd - alpha
-    err = ops.atan2(ops.sin(d), ops.cos(d))
+    err = wrap_upper(alpha_cmd - alpha, ops)
     step = ops.fmin(ops.fmax(err, -rate_max * dt), rate_max * dt)
     a_next = alpha + step
-    return f + (fc - f) * k, ops.atan2(ops.sin(a_next), ops.cos(a_next))
+    return f + (fc - f) * k, wrap_upper(a_next, ops)
 
 
 def rk4_scalar(fun, x, dt, *args):

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .angles import wrap_angle
+from .angles import wrap_angle, wrap_upper
 from .config import as_array
 from .dynamics import (actuator_step, hull_derivatives, hull_vector, hull_wind_derivatives, rk4, rk4_scalar,
                        thruster_wrench)
@@ -323,9 +323,11 @@ def casadi_plant_step(params: VesselParams | None = None, n_sub: int = 1, wind: 
     so generated C called with a null pointer there (zeros) is the model
     without wind.
     Outputs: ``x_next`` (6), ``f_next`` (n), ``alpha_next`` (n).
-    Heading and azimuths are wrapped with atan2 to (-pi, pi] (code generation
-    has no modulo); this equals :func:`~vessel_model.angles.wrap_angle` except
-    at exactly +pi, and :class:`Plant` re-wraps the heading with ``wrap_angle``.
+    Heading and azimuths are wrapped to (-pi, pi] by
+    :func:`~vessel_model.angles.wrap_upper` (the range of ``atan2(sin x, cos x)``,
+    without its three transcendental calls); this equals
+    :func:`~vessel_model.angles.wrap_angle` except at exactly +pi, and
+    :class:`Plant` re-wraps the heading with ``wrap_angle``.
     """
     import casadi as ca
 
@@ -359,7 +361,7 @@ def casadi_plant_step(params: VesselParams | None = None, n_sub: int = 1, wind: 
             return hull_wind_derivatives(xx, tau, vc, p, wind_in, w, ops=ca)
     for _ in range(n_sub):
         xn = rk4(deriv, xn, h)
-    xn = ca.vertcat(xn[0], xn[1], ca.atan2(ca.sin(xn[2]), ca.cos(xn[2])), xn[3], xn[4], xn[5])
+    xn = ca.vertcat(xn[0], xn[1], wrap_upper(xn[2], ca), xn[3], xn[4], xn[5])
     ins = [x, f, alpha, f_cmd, a_cmd, vc, p, dt] + ([wind_in] if wind else [])
     names = ["x", "f", "alpha", "f_cmd", "alpha_cmd", "current", "p", "dt"] + (["wind"] if wind else [])
     return ca.Function("plant_step", ins, [xn, f1, a1], names, ["x_next", "f_next", "alpha_next"])

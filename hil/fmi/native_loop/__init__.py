@@ -53,6 +53,13 @@ from pathlib import Path
 import cffi
 import numpy as np
 
+import allocation.options as _alloc_options
+import allocation.problem as _alloc_problem
+import allocation.qp as _alloc_qp
+import vessel_model.angles as _angles
+import vessel_model.dynamics as _dynamics
+import vessel_model.vessel as _vessel_module
+import vessel_model.wind as _wind
 from allocation import AzimuthAllocator
 from hil.fmi.cosim.scenario import LOG_MAP
 from hil.fmi.fmu.control import MAX_STEP_S, VALIDITY, control_table
@@ -75,6 +82,7 @@ from vessel_model.config import ConfigError
 __all__ = ["run_native", "check_native", "NativeLoop", "LOOP_SOURCE"]
 
 LOOP_SOURCE = Path(__file__).with_name("nl_loop.c")
+QP_SOURCE = Path(__file__).with_name("nl_qp.c")
 GUID = "semantic-lookout-native-loop"
 CDEF = """
 int nl_run(int n_steps, double dt, const unsigned long long *seed, const double *dp_gains,
@@ -86,6 +94,7 @@ int nl_run(int n_steps, double dt, const unsigned long long *seed, const double 
            int ncol, const int *p_src, const int *p_idx, const int *p_flag,
            const double *wind, int nvw, const unsigned *vw_vr, int ncw, const unsigned *cw_vr,
            double *log, char *err, int nerr);
+void nl_qp_counts(long *out);
 """
 #: The DP gains are run-time values of the native loop: the build's copy of motion_fmu2.c declares them
 #: without ``const`` (these declarations, exactly as the FMU source has them) and nl_set_dp_gains sets them.
@@ -117,9 +126,25 @@ def _digest(*parts) -> str:
     return h.hexdigest()[:16]
 
 
+#: The Python that generates the compiled parts: the plant's equations and the allocation problem.
+_GENERATORS = tuple(Path(m.__file__) for m in (_angles, _dynamics, _vessel_module, _wind, _alloc_options,
+                                                _alloc_problem, _alloc_qp))
+
+
+def _host() -> str:
+    """The machine the objects are compiled for (``-march=native``): its CPU model and flags."""
+    try:
+        info = Path("/proc/cpuinfo").read_text(errors="replace")
+        keep = [ln for ln in info.splitlines() if ln.startswith(("model name", "flags"))][:2]
+    except OSError:
+        keep = []
+    return _digest(os.uname().machine, *keep)
+
+
 def _sources_digest() -> str:
-    # the C sources and this module (how they are rewritten and compiled)
-    return _digest(*(f.read_bytes() for f in (LOOP_SOURCE, CONTROL_SOURCE, COMMON_SOURCE, Path(__file__))))
+    # the C sources, this module (how they are rewritten and compiled), the Python that generates code, the host
+    return _digest(*(f.read_bytes() for f in (LOOP_SOURCE, QP_SOURCE, CONTROL_SOURCE, COMMON_SOURCE,
+                                              Path(__file__), *_GENERATORS)), _host())
 
 
 def _run(cmd) -> None:
@@ -178,7 +203,7 @@ def _prefixed_unit(source_name: str, prefix: str, before=(), after=()) -> str:
 
 
 def _cflags():
-    return ["-O2", "-fPIC", "-fvisibility=hidden", f"-I{fmi2_header_dir()}"]
+    return ["-O3", "-march=native", "-fno-math-errno", "-fno-trapping-math", "-fPIC", "-fvisibility=hidden", f"-I{fmi2_header_dir()}"]
 
 
 # --------------------------------------------------------------------------- the parts
@@ -199,6 +224,7 @@ def _vessel(params, n_sub: int, cc: str) -> tuple:
         guid = re.search(r'guid="([^"]+)"', xml).group(1)
         (tmp / "guid").write_text(guid)
         (src / "nl_vessel.c").write_text(_prefixed_unit("vessel_fmu2.c", "nlv_"))
+        (src / "vessel_casadi.c").write_text(inline_minmax((src / "vessel_casadi.c").read_text()))
         _run([cc, *_cflags(), "-std=c99", "-D_POSIX_C_SOURCE=200112L", f"-I{src}", "-c", src / "nl_vessel.c",
               "-o", tmp / "nl_vessel.o"])
         _run([cc, *_cflags(), "-std=c99", f"-I{src}", "-c", src / "vessel_casadi.c", "-o", tmp / "vessel_casadi.o"])
@@ -220,7 +246,7 @@ def _alloc(loop, cc: str) -> Path:
         daqp, inc = daqp_files()
         generate_control_code(loop, tmp)
         f = tmp / "mc_alloc.c"
-        f.write_text(warm_start_conic(f.read_text()))
+        f.write_text(inline_minmax(warm_start_conic(f.read_text())))
         _run([cc, *_cflags(), "-std=gnu99", "-DCASADI_SYMBOL_EXPORT=", f"-I{inc}", "-c", tmp / "mc_alloc.c",
               "-o", tmp / "mc_alloc.o"])
 
@@ -236,7 +262,10 @@ _WARM_EDITS = (
      "#define NL_WARM_MAX 512\n"
      "static int nl_warm_sense[NL_WARM_MAX];\n"
      "static int nl_warm_m = 0;\n"
-     "void nl_alloc_reset(void) { nl_warm_m = 0; }\n"
+     "void nl_qp_reset(void);\n"
+     "void nl_alloc_reset(void) { nl_warm_m = 0; nl_qp_reset(); }\n"
+     "int nl_qp_solve(int n, int m, const double *h, const double *g, const double *A, const double *b,\n"
+     "                const double *l, const double *u, double *x, double *lam_a, double *lam_x, double *f);\n"
      "#define NL_WARM(j) (nl_warm_m == p_qp->nx + p_qp->na ? (nl_warm_sense[j] & 3) : 0)\n"),
     ("d->daqp.sense[i] = d_qp->lbx[i]==d_qp->ubx[i] ? 5 : 0;",
      "d->daqp.sense[i] = d_qp->lbx[i]==d_qp->ubx[i] ? 5 : NL_WARM(i);"),
@@ -250,6 +279,34 @@ _WARM_EDITS = (
      "    d->work.settings = (DAQPSettings*) (&p->settings);\n"
      "    flag = setup_daqp(&d->daqp,&d->work,&(d->res.setup_time));\n"
      "  }\n"),
+    ("int casadi_daqp_solve(struct casadi_daqp_data* d, const double** arg, double** res, casadi_int* iw, "
+     "double* w) {\n",
+     "/* hil.fmi.native_loop: the QP in its dual first (nl_qp.c), DAQP for what that does not take */\n"
+     "static int nl_qp_casadi(struct casadi_daqp_data* d) {\n"
+     "  const struct casadi_qp_prob* p_qp = d->prob->qp;\n"
+     "  struct casadi_qp_data* d_qp = d->qp;\n"
+     "  const casadi_int *sp = p_qp->sp_h;\n"
+     "  casadi_int nx = p_qp->nx, na = p_qp->na, i;\n"
+     "  double hd[64], ad[8 * 64], x[64], lx[64], la[8];   /* outputs the caller does not ask for: here */\n"
+     "  if (nx > 64 || na > 8 || !d_qp->h || !d_qp->a || !d_qp->g || !d_qp->lbx || !d_qp->ubx || !d_qp->lba ||\n"
+     "      !d_qp->uba || sp[0] != nx || sp[1] != nx) return 0;\n"
+     "  for (i = 0; i < na; ++i) if (d_qp->lba[i] != d_qp->uba[i]) return 0;\n"
+     "  for (i = 0; i < nx; ++i) {          /* a diagonal Hessian, every diagonal entry structurally there */\n"
+     "    if (sp[3 + i] - sp[2 + i] != 1 || sp[3 + nx + sp[2 + i]] != i) return 0;\n"
+     "    hd[i] = d_qp->h[sp[2 + i]];\n"
+     "  }\n"
+     "  casadi_densify(d_qp->a, p_qp->sp_a, ad, 0);\n"
+     "  if (!nl_qp_solve((int)nx, (int)na, hd, d_qp->g, ad, d_qp->lba, d_qp->lbx, d_qp->ubx,\n"
+     "                   d_qp->x ? d_qp->x : x, d_qp->lam_a ? d_qp->lam_a : la, d_qp->lam_x ? d_qp->lam_x : lx,\n"
+     "                   d_qp->f)) return 0;\n"
+     "  nl_warm_m = 0;\n"
+     "  d->return_status = EXIT_OPTIMAL;\n"
+     "  d_qp->success = 1;\n"
+     "  return 1;\n"
+     "}\n"
+     "int casadi_daqp_solve(struct casadi_daqp_data* d, const double** arg, double** res, casadi_int* iw, "
+     "double* w) {\n"
+     "  if (nl_qp_casadi(d)) return 0;\n"),
     ("  d->work.settings = 0;\n  free_daqp_workspace(&d->work);",
      "  nl_warm_m = 0;\n"
      "  if (d->res.exitflag == EXIT_OPTIMAL && d->daqp.m <= NL_WARM_MAX) {\n"
@@ -258,6 +315,20 @@ _WARM_EDITS = (
      "  }\n"
      "  d->work.settings = 0;\n  free_daqp_workspace(&d->work);"),
 )
+
+
+#: CasADi's fmin / fmax helpers call libm; these are the same numbers inline (glibc's x86-64 fmax is
+#: ``x > y ? x : y`` unless one is NaN, fmin ``x < y ? x : y``; a NaN still goes to libm).
+_MINMAX_EDITS = (("  return fmin(x, y);", "  return (x == x && y == y) ? (x < y ? x : y) : fmin(x, y);"),
+                 ("  return fmax(x, y);", "  return (x == x && y == y) ? (x > y ? x : y) : fmax(x, y);"))
+
+
+def inline_minmax(text: str) -> str:
+    """CasADi generated C with its fmin / fmax helpers inline (:data:`_MINMAX_EDITS`); text without them
+    is returned as it is (the same results, a libm call each)."""
+    for old, new in _MINMAX_EDITS:
+        text = text.replace(old, new)
+    return text
 
 
 def warm_start_conic(text: str) -> str:
@@ -318,9 +389,11 @@ def _library(vessel_dir: Path, alloc_dir: Path, control_dir: Path, cc: str) -> P
     daqp, _ = daqp_files()
     with tempfile.TemporaryDirectory(prefix="nl-link-", dir=final.parent) as tmp:
         obj = Path(tmp) / "nl_loop.o"
+        qp_obj = Path(tmp) / "nl_qp.o"
         _run([cc, *_cflags(), "-std=gnu99", "-c", LOOP_SOURCE, "-o", obj])
+        _run([cc, *_cflags(), "-std=gnu99", "-c", QP_SOURCE, "-o", qp_obj])
         part = Path(tmp) / "lib.so"
-        _run([cc, "-shared", "-fPIC", "-O2", obj, vessel_dir / "nl_vessel.o", vessel_dir / "vessel_casadi.o",
+        _run([cc, "-shared", "-fPIC", "-O2", obj, qp_obj, vessel_dir / "nl_vessel.o", vessel_dir / "vessel_casadi.o",
               control_dir / "nl_control.o", alloc_dir / "mc_alloc.o", daqp, "-o", part, "-lm", "-lpthread"])
         os.replace(part, final)
     return final
@@ -486,6 +559,13 @@ class NativeLoop:
         self._vw, self._cw = (arr("unsigned", vw), len(vw)), (arr("unsigned", cw), len(cw))
         self._vguid = ff.new("char[]", self.v_guid.encode())
         self._cguid = ff.new("char[]", GUID.encode())
+
+    def qp_counts(self) -> dict:
+        """The allocation QPs of this library since it was loaded (every run of its process): ``solves`` by
+        the dual Newton solver (nl_qp.c), its ``newton_iterations``, and the QPs ``handed_to_daqp``."""
+        out = self.ffi.new("long[3]")
+        self.lib.nl_qp_counts(out)
+        return {"solves": int(out[0]), "newton_iterations": int(out[1]), "handed_to_daqp": int(out[2])}
 
     def run(self) -> tuple:
         sc = self.scenario

@@ -1,0 +1,194 @@
+/*
+ * The allocation QP of the compiled loop, solved in its dual (hil.fmi.native_loop).
+ *
+ *     min  0.5 z' diag(h) z + g' z    s.t.  A z = b,  l <= z <= u        (h > 0; A: 3 x n)
+ *
+ * is the QP every linearisation of allocation.problem.QPProblem poses: a diagonal Hessian (thrust,
+ * azimuth change and slack weights), the three wrench rows as equalities (m = 3) and box bounds. Its dual
+ * is a concave, piecewise quadratic function of the three equality multipliers alone,
+ *
+ *     phi(lam) = min_{l <= z <= u}  0.5 z' diag(h) z + (g + A' lam)' z - lam' b,
+ *
+ * minimised in z one variable at a time: z_i(lam) = clip(-(g_i + a_i' lam) / h_i, l_i, u_i). Its
+ * gradient is the equality residual A z(lam) - b and, on the set F of variables strictly inside their
+ * bounds, its Hessian is -A_F diag(1/h_F) A_F'. Newton's method on lam (a semismooth Newton method) with
+ * an exact line search (the dual along a direction is a concave piecewise quadratic: its breakpoints are
+ * walked) ends when the equality residual is round-off: on the final set of clipped variables the dual is
+ * quadratic and the last Newton step lands on its maximiser, the KKT point of the QP (the active set of an
+ * exact active-set solver, the same solution to round-off). A strictly
+ * convex QP has one solution: DAQP, which the Python loop's allocator calls, finds the same point.
+ *
+ * Multipliers in CasADi's convention (H z + g + A' lam_a + lam_x = 0; lam_x > 0 on an upper bound).
+ * The start is the multipliers of the previous solve (nl_qp_reset forgets them: a run starts cold, so two
+ * runs of one scenario are identical). A problem outside this form (a Hessian that is not diagonal and
+ * positive, an inequality row) or one the method does not finish in NLQP_MAX_IT steps returns 0, and the
+ * caller solves it with DAQP instead.
+ */
+#include <math.h>
+#include <string.h>
+
+#define NLQP_M 3                        /* the wrench rows: the only row count taken here */
+#define NLQP_MAX_N 64
+#define NLQP_MAX_IT 60
+/* the Newton matrix's shift: 1e-12 of its trace and, when a row has (nearly) no free column, this share of
+ * the curvature each row would have were every variable free (so that row's step is scaled like the
+ * variables it may free, not by the round-off shift) */
+#define NLQP_SHIFT_REL 1e-9
+
+static double nlqp_lam[NLQP_M];
+static int nlqp_have = 0;               /* a stored start (0: none) */
+static long nlqp_solves = 0, nlqp_iters = 0, nlqp_rejected = 0;
+
+void nl_qp_reset(void) { nlqp_have = 0; memset(nlqp_lam, 0, sizeof nlqp_lam); }
+
+/* solves, Newton iterations and problems handed back to DAQP since the library was loaded */
+__attribute__((visibility("default"))) void nl_qp_counts(long *out) {
+    out[0] = nlqp_solves; out[1] = nlqp_iters; out[2] = nlqp_rejected;
+}
+
+/* z(lam) and its clip state (-1 lower, 0 free, +1 upper, 2 fixed); v: the unclipped z; returns the
+ * number of free variables */
+static int nlqp_primal(int n, const double *hinv, const double *g, const double *A, const double *l,
+                       const double *u, const double *lam, double *z, double *v, signed char *st) {
+    int i, nf = 0;
+    for (i = 0; i < n; i++) {
+        const double *a = A + 3 * i;
+        double vi = -(g[i] + a[0] * lam[0] + a[1] * lam[1] + a[2] * lam[2]) * hinv[i];
+        v[i] = vi;
+        if (l[i] == u[i]) { z[i] = l[i]; st[i] = 2; }
+        else if (vi <= l[i]) { z[i] = l[i]; st[i] = -1; }
+        else if (vi >= u[i]) { z[i] = u[i]; st[i] = 1; }
+        else { z[i] = vi; st[i] = 0; nf++; }
+    }
+    return nf;
+}
+
+/* The maximiser along lam + t d (t >= 0) of the dual, exactly: its slope in t is piecewise linear and
+ * falls by a_i^2 / h_i (a = A' d) over the stretch where variable i is free; walk the breakpoints.
+ * v: the unclipped z at t = 0. Returns t, or -1 when the slope never reaches zero (an infeasible QP). */
+static double nlqp_line(int n, const double *hinv, const double *l, const double *u, const double *v,
+                        const double *a, double slope) {
+    double tb[2 * NLQP_MAX_N], dk[2 * NLQP_MAX_N], kappa = 0.0, t = 0.0;
+    int ne = 0, i, j;
+    for (i = 0; i < n; i++) {
+        double w = a[i] * hinv[i], k = a[i] * w, t0, t1;
+        if (l[i] == u[i] || k == 0.0) continue;
+        /* free for t in (t0, t1): l < v - t w < u */
+        if (w > 0.0) { t0 = (v[i] - u[i]) / w; t1 = (v[i] - l[i]) / w; }
+        else { t0 = (v[i] - l[i]) / w; t1 = (v[i] - u[i]) / w; }
+        if (t1 <= 0.0) continue;
+        if (t0 <= 0.0) kappa += k;
+        else { tb[ne] = t0; dk[ne++] = k; }
+        if (isfinite(t1)) { tb[ne] = t1; dk[ne++] = -k; }
+    }
+    for (i = 1; i < ne; i++) {                   /* insertion sort of the breakpoints */
+        double x = tb[i], y = dk[i];
+        for (j = i - 1; j >= 0 && tb[j] > x; j--) { tb[j + 1] = tb[j]; dk[j + 1] = dk[j]; }
+        tb[j + 1] = x; dk[j + 1] = y;
+    }
+    for (i = 0; i <= ne; i++) {
+        double tn = i < ne ? tb[i] : INFINITY;
+        if (kappa > 0.0 && slope - kappa * (tn - t) <= 0.0) return t + slope / kappa;
+        if (i == ne) break;
+        slope -= kappa * (tn - t);
+        t = tn;
+        kappa += dk[i];
+        if (kappa < 0.0) kappa = 0.0;
+    }
+    return -1.0;
+}
+
+/* Solve the QP above: 1 with x, lam_a, lam_x (and *f, the cost, when f is not NULL) set; 0 when it is
+ * not of this form or not solved here (nothing written but the stored start).
+ * A is dense and column-major (m rows): column i at A + i m. */
+int nl_qp_solve(int n, int m, const double *h, const double *g, const double *A, const double *b,
+                const double *l, const double *u, double *x, double *lam_a, double *lam_x, double *f) {
+    double lam[NLQP_M], hinv[NLQP_MAX_N], z[NLQP_MAX_N], v[NLQP_MAX_N], zt[NLQP_MAX_N], vt[NLQP_MAX_N];
+    double a[NLQP_MAX_N];
+    signed char st[NLQP_MAX_N], stt[NLQP_MAX_N];
+    double hmin = INFINITY, tol = 0.0;
+    int i, it, done = 0;
+    if (n > NLQP_MAX_N || m != NLQP_M) { nlqp_rejected++; return 0; }
+    for (i = 0; i < n; i++) {
+        if (!(h[i] > 0.0 && h[i] < INFINITY && l[i] <= u[i] && fabs(g[i]) < INFINITY)) { nlqp_rejected++; return 0; }
+        hinv[i] = 1.0 / h[i];
+        if (h[i] < hmin) hmin = h[i];
+    }
+    for (i = 0; i < NLQP_M; i++) {
+        if (!(fabs(b[i]) < INFINITY)) { nlqp_rejected++; return 0; }
+        if (fabs(b[i]) > tol) tol = fabs(b[i]);
+    }
+    tol = 1e-13 * (1.0 + tol);                  /* the equality residual of a solution */
+    for (i = 0; i < NLQP_M; i++) lam[i] = nlqp_have ? nlqp_lam[i] : 0.0;
+    nlqp_solves++;
+    nlqp_primal(n, hinv, g, A, l, u, lam, z, v, st);
+    for (it = 0; it < NLQP_MAX_IT; it++) {
+        double r0 = -b[0], r1 = -b[1], r2 = -b[2], m00 = 0, m10 = 0, m11 = 0, m20 = 0, m21 = 0, m22 = 0;
+        double q0 = 0, q1 = 0, q2 = 0;          /* the diagonal of the dual Hessian were every variable free */
+        double shift, l00, l10, l20, l11, l21, l22, y0, y1, y2, d[3], slope, t, trial[3];
+        int same = 1;
+        for (i = 0; i < n; i++) {
+            const double *c = A + 3 * i;
+            r0 += c[0] * z[i]; r1 += c[1] * z[i]; r2 += c[2] * z[i];
+            if (st[i] != 2) { q0 += hinv[i] * c[0] * c[0]; q1 += hinv[i] * c[1] * c[1]; q2 += hinv[i] * c[2] * c[2]; }
+            if (st[i] == 0) {
+                double w = hinv[i], w0 = w * c[0], w1 = w * c[1], w2 = w * c[2];
+                m00 += w0 * c[0]; m10 += w1 * c[0]; m11 += w1 * c[1];
+                m20 += w2 * c[0]; m21 += w2 * c[1]; m22 += w2 * c[2];
+            }
+        }
+        if (fabs(r0) <= tol && fabs(r1) <= tol && fabs(r2) <= tol) { done = 1; break; }
+        nlqp_iters++;
+        /* a shift keeps the factor defined when fewer than 3 free columns span the rows (it changes the
+         * path, not the point the iteration ends at; NLQP_SHIFT_REL) */
+        shift = 1e-12 * (m00 + m11 + m22 > 0.0 ? m00 + m11 + m22 : 1.0 / hmin);
+        if (m00 < 1e-6 * q0 || m11 < 1e-6 * q1 || m22 < 1e-6 * q2) {   /* a row nearly without free columns */
+            q0 *= NLQP_SHIFT_REL; q1 *= NLQP_SHIFT_REL; q2 *= NLQP_SHIFT_REL;
+        } else q0 = q1 = q2 = 0.0;
+        m00 += shift + q0; m11 += shift + q1; m22 += shift + q2;
+        /* Cholesky of the 3 x 3 dual Hessian, then the Newton step d = M^-1 r */
+        if (!(m00 > 0.0)) break;
+        l00 = sqrt(m00); l10 = m10 / l00; l20 = m20 / l00;
+        l11 = m11 - l10 * l10;
+        if (!(l11 > 0.0)) break;
+        l11 = sqrt(l11); l21 = (m21 - l20 * l10) / l11;
+        l22 = m22 - l20 * l20 - l21 * l21;
+        if (!(l22 > 0.0)) break;
+        l22 = sqrt(l22);
+        y0 = r0 / l00; y1 = (r1 - l10 * y0) / l11; y2 = (r2 - l20 * y0 - l21 * y1) / l22;
+        d[2] = y2 / l22; d[1] = (y1 - l21 * d[2]) / l11; d[0] = (y0 - l10 * d[1] - l20 * d[2]) / l00;
+        slope = r0 * d[0] + r1 * d[1] + r2 * d[2];
+        if (!(slope > 0.0)) break;
+        /* the full step first: when it keeps every variable's clip state, it is the maximiser on the line */
+        for (i = 0; i < NLQP_M; i++) trial[i] = lam[i] + d[i];
+        nlqp_primal(n, hinv, g, A, l, u, trial, zt, vt, stt);
+        for (i = 0; i < n; i++) if (stt[i] != st[i]) { same = 0; break; }
+        if (same) {
+            memcpy(lam, trial, sizeof lam);
+            memcpy(z, zt, sizeof(double) * (size_t)n);
+            memcpy(v, vt, sizeof(double) * (size_t)n);
+            continue;
+        }
+        for (i = 0; i < n; i++) {
+            const double *c = A + 3 * i;
+            a[i] = c[0] * d[0] + c[1] * d[1] + c[2] * d[2];
+        }
+        t = nlqp_line(n, hinv, l, u, v, a, slope);
+        if (!(t > 0.0)) break;
+        for (i = 0; i < NLQP_M; i++) lam[i] += t * d[i];
+        nlqp_primal(n, hinv, g, A, l, u, lam, z, v, st);
+    }
+    if (!done) { nlqp_rejected++; nlqp_have = 0; return 0; }
+    {
+        double cost = 0.0;
+        for (i = 0; i < n; i++) {
+            x[i] = z[i];
+            lam_x[i] = st[i] == 0 ? 0.0 : (v[i] - z[i]) * h[i];    /* -(h z + g + A' lam) */
+            cost += (0.5 * h[i] * z[i] + g[i]) * z[i];
+        }
+        for (i = 0; i < NLQP_M; i++) lam_a[i] = nlqp_lam[i] = lam[i];
+        nlqp_have = 1;
+        if (f) *f = cost;
+    }
+    return 1;
+}
