@@ -203,7 +203,8 @@ def _prefixed_unit(source_name: str, prefix: str, before=(), after=()) -> str:
 
 
 def _cflags():
-    return ["-O3", "-march=native", "-fno-math-errno", "-fno-trapping-math", "-fPIC", "-fvisibility=hidden", f"-I{fmi2_header_dir()}"]
+    return ["-O3", "-march=native", "-fno-math-errno", "-fno-trapping-math", "-fPIC", "-fvisibility=hidden",
+            f"-I{fmi2_header_dir()}"]
 
 
 # --------------------------------------------------------------------------- the parts
@@ -285,18 +286,24 @@ _WARM_EDITS = (
      "static int nl_qp_casadi(struct casadi_daqp_data* d) {\n"
      "  const struct casadi_qp_prob* p_qp = d->prob->qp;\n"
      "  struct casadi_qp_data* d_qp = d->qp;\n"
-     "  const casadi_int *sp = p_qp->sp_h;\n"
-     "  casadi_int nx = p_qp->nx, na = p_qp->na, i;\n"
-     "  double hd[64], ad[8 * 64], x[64], lx[64], la[8];   /* outputs the caller does not ask for: here */\n"
+     "  static const casadi_int *nl_sp_ok[2];   /* the sparsity pair last found to be diagonal / dense */\n"
+     "  const casadi_int *sh = p_qp->sp_h, *sa = p_qp->sp_a;\n"
+     "  casadi_int nx = p_qp->nx, na = p_qp->na, i, k;\n"
+     "  double x[64], lx[64], la[8];   /* outputs the caller does not ask for: here */\n"
      "  if (nx > 64 || na > 8 || !d_qp->h || !d_qp->a || !d_qp->g || !d_qp->lbx || !d_qp->ubx || !d_qp->lba ||\n"
-     "      !d_qp->uba || sp[0] != nx || sp[1] != nx) return 0;\n"
-     "  for (i = 0; i < na; ++i) if (d_qp->lba[i] != d_qp->uba[i]) return 0;\n"
-     "  for (i = 0; i < nx; ++i) {          /* a diagonal Hessian, every diagonal entry structurally there */\n"
-     "    if (sp[3 + i] - sp[2 + i] != 1 || sp[3 + nx + sp[2 + i]] != i) return 0;\n"
-     "    hd[i] = d_qp->h[sp[2 + i]];\n"
+     "      !d_qp->uba) return 0;\n"
+     "  if (nl_sp_ok[0] != sh || nl_sp_ok[1] != sa) {\n"
+     "    /* a diagonal Hessian (every diagonal entry structurally there) and a dense A: their nonzeros are\n"
+     "       the diagonal and the column-major matrix */\n"
+     "    if (sh[0] != nx || sh[1] != nx || sa[0] != na || sa[1] != nx || sa[2 + nx] != nx * na) return 0;\n"
+     "    for (i = 0; i < nx; ++i) {\n"
+     "      if (sh[3 + i] - sh[2 + i] != 1 || sh[3 + nx + sh[2 + i]] != i || sa[2 + i] != i * na) return 0;\n"
+     "      for (k = 0; k < na; ++k) if (sa[3 + nx + i * na + k] != k) return 0;\n"
+     "    }\n"
+     "    nl_sp_ok[0] = sh; nl_sp_ok[1] = sa;\n"
      "  }\n"
-     "  casadi_densify(d_qp->a, p_qp->sp_a, ad, 0);\n"
-     "  if (!nl_qp_solve((int)nx, (int)na, hd, d_qp->g, ad, d_qp->lba, d_qp->lbx, d_qp->ubx,\n"
+     "  for (i = 0; i < na; ++i) if (d_qp->lba[i] != d_qp->uba[i]) return 0;\n"
+     "  if (!nl_qp_solve((int)nx, (int)na, d_qp->h, d_qp->g, d_qp->a, d_qp->lba, d_qp->lbx, d_qp->ubx,\n"
      "                   d_qp->x ? d_qp->x : x, d_qp->lam_a ? d_qp->lam_a : la, d_qp->lam_x ? d_qp->lam_x : lx,\n"
      "                   d_qp->f)) return 0;\n"
      "  nl_warm_m = 0;\n"

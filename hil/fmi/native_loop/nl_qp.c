@@ -46,21 +46,27 @@ __attribute__((visibility("default"))) void nl_qp_counts(long *out) {
     out[0] = nlqp_solves; out[1] = nlqp_iters; out[2] = nlqp_rejected;
 }
 
-/* z(lam) and its clip state (-1 lower, 0 free, +1 upper, 2 fixed); v: the unclipped z; returns the
- * number of free variables */
-static int nlqp_primal(int n, const double *hinv, const double *g, const double *A, const double *l,
-                       const double *u, const double *lam, double *z, double *v, signed char *st) {
-    int i, nf = 0;
+/* z(lam), its clip state (-1 lower, 0 free, +1 upper, 2 fixed), v (the unclipped z) and the equality
+ * residual r = A z - b; returns 1 when some state differs from prev (0 when prev is NULL) */
+static int nlqp_eval(int n, const double *hinv, const double *g, const double *A, const double *b,
+                     const double *l, const double *u, const double *lam, double *z, double *v,
+                     signed char *st, const signed char *prev, double *r) {
+    double r0 = -b[0], r1 = -b[1], r2 = -b[2];
+    int i, changed = 0;
     for (i = 0; i < n; i++) {
         const double *a = A + 3 * i;
-        double vi = -(g[i] + a[0] * lam[0] + a[1] * lam[1] + a[2] * lam[2]) * hinv[i];
-        v[i] = vi;
-        if (l[i] == u[i]) { z[i] = l[i]; st[i] = 2; }
-        else if (vi <= l[i]) { z[i] = l[i]; st[i] = -1; }
-        else if (vi >= u[i]) { z[i] = u[i]; st[i] = 1; }
-        else { z[i] = vi; st[i] = 0; nf++; }
+        double vi = -(g[i] + a[0] * lam[0] + a[1] * lam[1] + a[2] * lam[2]) * hinv[i], zi;
+        signed char si;
+        if (l[i] == u[i]) { zi = l[i]; si = 2; }
+        else if (vi <= l[i]) { zi = l[i]; si = -1; }
+        else if (vi >= u[i]) { zi = u[i]; si = 1; }
+        else { zi = vi; si = 0; }
+        v[i] = vi; z[i] = zi; st[i] = si;
+        if (prev && prev[i] != si) changed = 1;
+        r0 += a[0] * zi; r1 += a[1] * zi; r2 += a[2] * zi;
     }
-    return nf;
+    r[0] = r0; r[1] = r1; r[2] = r2;
+    return changed;
 }
 
 /* The maximiser along lam + t d (t >= 0) of the dual, exactly: its slope in t is piecewise linear and
@@ -103,9 +109,11 @@ static double nlqp_line(int n, const double *hinv, const double *l, const double
  * A is dense and column-major (m rows): column i at A + i m. */
 int nl_qp_solve(int n, int m, const double *h, const double *g, const double *A, const double *b,
                 const double *l, const double *u, double *x, double *lam_a, double *lam_x, double *f) {
-    double lam[NLQP_M], hinv[NLQP_MAX_N], z[NLQP_MAX_N], v[NLQP_MAX_N], zt[NLQP_MAX_N], vt[NLQP_MAX_N];
-    double a[NLQP_MAX_N];
-    signed char st[NLQP_MAX_N], stt[NLQP_MAX_N];
+    double lam[NLQP_M], hinv[NLQP_MAX_N], za[NLQP_MAX_N], va[NLQP_MAX_N], zb[NLQP_MAX_N], vb[NLQP_MAX_N];
+    double a[NLQP_MAX_N], r[NLQP_M], rt[NLQP_M];
+    signed char sa[NLQP_MAX_N], sb[NLQP_MAX_N];
+    double *z = za, *v = va, *zt = zb, *vt = vb;       /* the iterate and the trial (swapped, not copied) */
+    signed char *st = sa, *stt = sb;
     double hmin = INFINITY, tol = 0.0;
     int i, it, done = 0;
     if (n > NLQP_MAX_N || m != NLQP_M) { nlqp_rejected++; return 0; }
@@ -121,24 +129,24 @@ int nl_qp_solve(int n, int m, const double *h, const double *g, const double *A,
     tol = 1e-13 * (1.0 + tol);                  /* the equality residual of a solution */
     for (i = 0; i < NLQP_M; i++) lam[i] = nlqp_have ? nlqp_lam[i] : 0.0;
     nlqp_solves++;
-    nlqp_primal(n, hinv, g, A, l, u, lam, z, v, st);
+    nlqp_eval(n, hinv, g, A, b, l, u, lam, z, v, st, NULL, r);
     for (it = 0; it < NLQP_MAX_IT; it++) {
-        double r0 = -b[0], r1 = -b[1], r2 = -b[2], m00 = 0, m10 = 0, m11 = 0, m20 = 0, m21 = 0, m22 = 0;
+        double m00 = 0, m10 = 0, m11 = 0, m20 = 0, m21 = 0, m22 = 0;
         double q0 = 0, q1 = 0, q2 = 0;          /* the diagonal of the dual Hessian were every variable free */
         double shift, l00, l10, l20, l11, l21, l22, y0, y1, y2, d[3], slope, t, trial[3];
-        int same = 1;
+        if (fabs(r[0]) <= tol && fabs(r[1]) <= tol && fabs(r[2]) <= tol) { done = 1; break; }
+        nlqp_iters++;
         for (i = 0; i < n; i++) {
             const double *c = A + 3 * i;
-            r0 += c[0] * z[i]; r1 += c[1] * z[i]; r2 += c[2] * z[i];
-            if (st[i] != 2) { q0 += hinv[i] * c[0] * c[0]; q1 += hinv[i] * c[1] * c[1]; q2 += hinv[i] * c[2] * c[2]; }
             if (st[i] == 0) {
                 double w = hinv[i], w0 = w * c[0], w1 = w * c[1], w2 = w * c[2];
                 m00 += w0 * c[0]; m10 += w1 * c[0]; m11 += w1 * c[1];
                 m20 += w2 * c[0]; m21 += w2 * c[1]; m22 += w2 * c[2];
+            } else if (st[i] != 2) {
+                q0 += hinv[i] * c[0] * c[0]; q1 += hinv[i] * c[1] * c[1]; q2 += hinv[i] * c[2] * c[2];
             }
         }
-        if (fabs(r0) <= tol && fabs(r1) <= tol && fabs(r2) <= tol) { done = 1; break; }
-        nlqp_iters++;
+        q0 += m00; q1 += m11; q2 += m22;
         /* a shift keeps the factor defined when fewer than 3 free columns span the rows (it changes the
          * path, not the point the iteration ends at; NLQP_SHIFT_REL) */
         shift = 1e-12 * (m00 + m11 + m22 > 0.0 ? m00 + m11 + m22 : 1.0 / hmin);
@@ -155,18 +163,18 @@ int nl_qp_solve(int n, int m, const double *h, const double *g, const double *A,
         l22 = m22 - l20 * l20 - l21 * l21;
         if (!(l22 > 0.0)) break;
         l22 = sqrt(l22);
-        y0 = r0 / l00; y1 = (r1 - l10 * y0) / l11; y2 = (r2 - l20 * y0 - l21 * y1) / l22;
+        y0 = r[0] / l00; y1 = (r[1] - l10 * y0) / l11; y2 = (r[2] - l20 * y0 - l21 * y1) / l22;
         d[2] = y2 / l22; d[1] = (y1 - l21 * d[2]) / l11; d[0] = (y0 - l10 * d[1] - l20 * d[2]) / l00;
-        slope = r0 * d[0] + r1 * d[1] + r2 * d[2];
+        slope = r[0] * d[0] + r[1] * d[1] + r[2] * d[2];
         if (!(slope > 0.0)) break;
         /* the full step first: when it keeps every variable's clip state, it is the maximiser on the line */
         for (i = 0; i < NLQP_M; i++) trial[i] = lam[i] + d[i];
-        nlqp_primal(n, hinv, g, A, l, u, trial, zt, vt, stt);
-        for (i = 0; i < n; i++) if (stt[i] != st[i]) { same = 0; break; }
-        if (same) {
+        if (!nlqp_eval(n, hinv, g, A, b, l, u, trial, zt, vt, stt, st, rt)) {
+            double *pz = z, *pv = v;
+            signed char *ps = st;
+            z = zt; v = vt; st = stt; zt = pz; vt = pv; stt = ps;
             memcpy(lam, trial, sizeof lam);
-            memcpy(z, zt, sizeof(double) * (size_t)n);
-            memcpy(v, vt, sizeof(double) * (size_t)n);
+            memcpy(r, rt, sizeof r);
             continue;
         }
         for (i = 0; i < n; i++) {
@@ -176,7 +184,7 @@ int nl_qp_solve(int n, int m, const double *h, const double *g, const double *A,
         t = nlqp_line(n, hinv, l, u, v, a, slope);
         if (!(t > 0.0)) break;
         for (i = 0; i < NLQP_M; i++) lam[i] += t * d[i];
-        nlqp_primal(n, hinv, g, A, l, u, lam, z, v, st);
+        nlqp_eval(n, hinv, g, A, b, l, u, lam, z, v, st, NULL, r);
     }
     if (!done) { nlqp_rejected++; nlqp_have = 0; return 0; }
     {
