@@ -110,6 +110,13 @@ class AllocatorOptions:
     trust_region : float
         Linearisation k >= 1 may move each azimuth by at most
         ``trust_region**k * rate * dt`` from the previous iterate (in (0, 1]).
+    converged_tol : float
+        Linearisation k >= 2 is skipped (with every later one) when the last
+        two iterates differ by no more than this in every scaled variable
+        (thrust / f_max, rad) and their equality multipliers (which set the
+        next QP's curvature) by no more than this relative to their size:
+        the iteration has converged and the skipped QPs would move it by
+        round-off. 0 = always run all ``n_iter``.
     feasibility_tol : float
         A wrench counts as met (``feasible``) when the Euclidean norm of
         ``tau_d - B(alpha) f`` is within this [N, N m].
@@ -220,6 +227,7 @@ class AllocatorOptions:
     solver: str = "auto"
     n_iter: int = 4
     trust_region: float = 0.25
+    converged_tol: float = 1e-12
     thrust_weight: float = 1.0
     dp_thrust_weight: float | None = 2.0
     azimuth_weight: float = 3.0
@@ -255,6 +263,8 @@ class AllocatorOptions:
             raise ValueError(f"compiled: expected 'auto', 'on' or 'off', got {self.compiled!r}")
         if int(self.n_iter) != self.n_iter or self.n_iter < 1:
             raise ValueError(f"n_iter: expected an integer >= 1, got {self.n_iter!r}")
+        if not (np.isfinite(self.converged_tol) and self.converged_tol >= 0.0):
+            raise ValueError(f"converged_tol: expected a finite number >= 0, got {self.converged_tol!r}")
         if not (0.0 < self.trust_region <= 1.0):
             raise ValueError(f"trust_region: expected a number in (0, 1], got {self.trust_region!r}")
         if self.dp_thrust_weight is not None and not (np.isfinite(self.dp_thrust_weight)

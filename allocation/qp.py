@@ -199,26 +199,59 @@ class AzimuthAllocator:
             return
         r = ca.MX.sym("r", q.n_raw)
         p, lbz, ubz, memory = q.prep(r)
-        z = lam = z_raw = None
+        z = lam = z_raw = z_before = lam_before = None
+        step = self._relinearise()
         for k in range(self.options.n_iter):
-            h, g, A, b = q.data0(p) if k == 0 else q.data(p, z, lam)
-            lb, ub = lbz, ubz
-            if k > 0:
-                # trust region around the previous iterate, shrinking per linearisation
-                rho = r[self._lay["step"]] * self.options.trust_region ** k
-                n = self.n
-                lb = ca.vertcat(lbz[:n], ca.fmax(lbz[n:2 * n], z[n:2 * n] - rho), lbz[2 * n:])
-                ub = ca.vertcat(ubz[:n], ca.fmin(ubz[n:2 * n], z[n:2 * n] + rho), ubz[2 * n:])
-            sol = self._conic(h=ca.diag(h), g=g, a=A, lba=b, uba=b, lbx=lb, ubx=ub)
-            # the next linearisation starts from the iterate clipped into the bounds, so its
-            # trust region always intersects them; the raw last iterate goes to ``post``,
-            # which reports any bound violation (a failed solve)
-            z_raw, lam = sol["x"], sol["lam_a"]
-            z = ca.fmin(ca.fmax(z_raw, lbz), ubz)
+            if k == 0:
+                h, g, A, b = q.data0(p)
+                sol = self._conic(h=ca.diag(h), g=g, a=A, lba=b, uba=b, lbx=lbz, ubx=ubz)
+                # the next linearisation starts from the iterate clipped into the bounds, so its
+                # trust region always intersects them; the raw last iterate goes to ``post``,
+                # which reports any bound violation (a failed solve)
+                z_raw, lam = sol["x"], sol["lam_a"]
+                z = ca.fmin(ca.fmax(z_raw, lbz), ubz)
+                continue
+            rho = r[self._lay["step"]] * self.options.trust_region ** k
+            if k < 2 or self.options.converged_tol <= 0.0:
+                z_next, lam_next, z_raw_next = step(p, lbz, ubz, z, lam, z_raw, rho)
+            else:
+                # the last two iterates and their multipliers (which set the next QP's curvature) agree: the
+                # iteration has converged, later ones would move it by round-off (short-circuit: the skipped QPs
+                # are not solved)
+                moved = ca.fmax(ca.mmax(ca.fabs(z - z_before)),
+                                ca.mmax(ca.fabs(lam - lam_before)) / (1.0 + ca.mmax(ca.fabs(lam))))
+                done = moved <= self.options.converged_tol
+                z_next, lam_next, z_raw_next = self._hold_or_step(step)(done, p, lbz, ubz, z, lam, z_raw, rho)
+            z_before, lam_before, z, lam, z_raw = z, lam, z_next, lam_next, z_raw_next
         self._solve_fn = ca.Function("azimuth_allocation", [r], [ca.vertcat(q.post(r, z_raw, lbz, ubz), memory)],
                                      ["r"], ["out"])
         self._compile()
         self._attach_buffers()
+
+    def _relinearise(self) -> ca.Function:
+        """One later linearisation as a Function ``(p, lbz, ubz, z, lam, z_raw, rho) -> (z, lam, z_raw)``: the QP
+        around the (clipped) iterate ``z`` with the previous equality multipliers ``lam``, inside the trust
+        region ``|d - d_k| <= rho`` (shrinking per linearisation); ``z_raw`` (the raw previous solution) only
+        so that holding the iterate has the same signature."""
+        q, n = self.problem, self.n
+        p, z, z_raw = ca.MX.sym("p", q.n_p), ca.MX.sym("z", q.nz), ca.MX.sym("z_raw", q.nz)
+        lbz, ubz = ca.MX.sym("lbz", q.nz), ca.MX.sym("ubz", q.nz)
+        lam, rho = ca.MX.sym("lam", 3), ca.MX.sym("rho")
+        h, g, A, b = q.data(p, z, lam)
+        lb = ca.vertcat(lbz[:n], ca.fmax(lbz[n:2 * n], z[n:2 * n] - rho), lbz[2 * n:])
+        ub = ca.vertcat(ubz[:n], ca.fmin(ubz[n:2 * n], z[n:2 * n] + rho), ubz[2 * n:])
+        sol = self._conic(h=ca.diag(h), g=g, a=A, lba=b, uba=b, lbx=lb, ubx=ub)
+        z_new = ca.fmin(ca.fmax(sol["x"], lbz), ubz)
+        return ca.Function("alloc_relinearise", [p, lbz, ubz, z, lam, z_raw, rho], [z_new, sol["lam_a"], sol["x"]],
+                           ["p", "lbz", "ubz", "z", "lam", "z_raw", "rho"], ["z_next", "lam_next", "z_raw_next"])
+
+    @staticmethod
+    def _hold_or_step(step: ca.Function) -> ca.Function:
+        """``(done, *inputs of step) -> step's outputs``: with ``done`` the iterate as it is, else ``step``
+        (a CasADi switch: only the branch taken is evaluated, in the generated C too)."""
+        ins = [ca.MX.sym(step.name_in(i), step.sparsity_in(i)) for i in range(step.n_in())]
+        hold = ca.Function("alloc_hold", ins, [ins[3], ins[4], ins[5]], step.name_in(), step.name_out())
+        return ca.Function.if_else("alloc_hold_or_relinearise", hold, step)   # done ? hold : step
 
     def _compile(self):
         """``_step_fn``: the compiled ``_solve_fn`` (option ``compiled``), else ``_solve_fn`` itself."""

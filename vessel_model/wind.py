@@ -149,20 +149,23 @@ def relative_wind(psi, u, v, speed, from_rad, ops=math):
     return ops.sqrt(urw * urw + vrw * vrw), -_atan2(ops, vrw, urw), urw, vrw
 
 
-def wind_coefficients(gamma, w, ops=math):
+def wind_coefficients(gamma, w, ops=math, cos_sin=None):
     """Blendermann coefficients ``(C_X, C_Y, C_N)`` at relative angle ``gamma`` [rad].
 
-    ``C_X`` refers to A_F, ``C_Y`` to A_L, ``C_N`` to A_L L_oa (module docstring).
+    ``C_X`` refers to A_F, ``C_Y`` to A_L, ``C_N`` to A_L L_oa (module docstring). ``cos_sin``:
+    ``(cos gamma, sin gamma)`` when the caller has them (:func:`wind_wrench` takes them from the relative
+    wind's components, without trigonometric calls); ``sin 2 gamma = 2 sin gamma cos gamma``.
     """
     A_F, A_L, L = w[1], w[2], w[3]
     s_L, cd_t, cd_bow, cd_stern, delta = w[4], w[5], w[6], w[7], w[8]
     ag = _abs(ops, gamma)
     cd_laf = _where_le(ops, ag, math.pi / 2, cd_bow, cd_stern)
     cd_l = cd_laf * A_F / A_L
-    s2 = ops.sin(2.0 * gamma)
+    cg, sg = (ops.cos(gamma), ops.sin(gamma)) if cos_sin is None else cos_sin
+    s2 = 2.0 * sg * cg
     den = 1.0 - 0.5 * delta * (1.0 - cd_l / cd_t) * s2 * s2
-    cx = -cd_laf * ops.cos(gamma) / den
-    cy = cd_t * ops.sin(gamma) / den
+    cx = -cd_laf * cg / den
+    cy = cd_t * sg / den
     cn = (s_L / L - 0.18 * (ag - math.pi / 2)) * cy
     return cx, cy, cn
 
@@ -185,8 +188,11 @@ def wind_wrench(psi, u, v, speed, from_rad, w, ops=math):
     ops : module
         ``math`` (scalars), ``numpy`` (element-wise) or ``casadi``.
     """
-    V, gamma, _, _ = relative_wind(psi, u, v, speed, from_rad, ops)
-    cx, cy, cn = wind_coefficients(gamma, w, ops)
+    V, gamma, urw, vrw = relative_wind(psi, u, v, speed, from_rad, ops)
+    # cos and sin of gamma = -atan2(v_rw, u_rw) from the components (at V = 0: gamma = 0, and q = 0)
+    pos = _where_le(ops, V, 0.0, 0.0, 1.0)
+    inv = pos / _where_le(ops, V, 0.0, 1.0, V)
+    cx, cy, cn = wind_coefficients(gamma, w, ops, (urw * inv + (1.0 - pos), -vrw * inv))
     q = 0.5 * w[0] * V * V
     return q * cx * w[1], q * cy * w[2], q * cn * w[2] * w[3]
 
