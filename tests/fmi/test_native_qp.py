@@ -129,6 +129,7 @@ def test_the_loop_solves_every_allocation_qp_itself():
     log, _, err = nl.run()
     c1 = nl.qp_counts()
     assert err is None
-    assert c1["solves"] - c0["solves"] == 4 * sc.n_steps           # n_iter = 4 linearisations a step
+    # n_iter = 4 linearisations a step; the first two always run, the later ones until the iterate converged
+    assert 2 * sc.n_steps <= c1["solves"] - c0["solves"] < 4 * sc.n_steps
     assert c1["handed_to_daqp"] == c0["handed_to_daqp"]
     assert (c1["newton_iterations"] - c0["newton_iterations"]) / (4 * sc.n_steps) < 3.0

@@ -38,6 +38,7 @@ filter's start).
 """
 from __future__ import annotations
 
+import dataclasses
 import fcntl
 import hashlib
 import os
@@ -495,11 +496,14 @@ class NativeLoop:
         self.params = p = loop.params
         n = loop.n_thr
         ctable = control_table(scenario, n)
-        vdir, self.v_guid = _vessel(p, scenario.plant_substeps, cc)
+        # a scenario without wind runs the plant without its wind load: the Python loop's plant adds a load
+        # of exactly zero there (the same bits; tests/fmi/test_native_loop.py), and the calm plant costs less
+        pv = p if loop.wind_field is not None else dataclasses.replace(p, wind=None)
+        vdir, self.v_guid = _vessel(pv, scenario.plant_substeps, cc)
         adir = _alloc(loop, cc)
         cdir = _control(loop, ctable, adir, cc)
         self.ffi, self.lib = _load(_library(vdir, adir, cdir, cc))
-        vtable = plant_table(p, scenario.plant_substeps)
+        vtable = plant_table(pv, scenario.plant_substeps)
         ff = self.ffi
         # vessel start values: initial state, azimuths, current (the start values of scenario_system)
         x0 = scenario.initial.x

@@ -104,6 +104,23 @@ static double nlqp_line(int n, const double *hinv, const double *l, const double
     return -1.0;
 }
 
+/* d = M^-1 r by the Cholesky factor of M (lower triangle m..); 0 when M is not positive definite */
+static int nlqp_chol3(double m00, double m10, double m11, double m20, double m21, double m22, const double *r,
+                      double *d) {
+    double l00, l10, l20, l11, l21, l22, y0, y1, y2;
+    if (!(m00 > 0.0)) return 0;
+    l00 = sqrt(m00); l10 = m10 / l00; l20 = m20 / l00;
+    l11 = m11 - l10 * l10;
+    if (!(l11 > 0.0)) return 0;
+    l11 = sqrt(l11); l21 = (m21 - l20 * l10) / l11;
+    l22 = m22 - l20 * l20 - l21 * l21;
+    if (!(l22 > 0.0)) return 0;
+    l22 = sqrt(l22);
+    y0 = r[0] / l00; y1 = (r[1] - l10 * y0) / l11; y2 = (r[2] - l20 * y0 - l21 * y1) / l22;
+    d[2] = y2 / l22; d[1] = (y1 - l21 * d[2]) / l11; d[0] = (y0 - l10 * d[1] - l20 * d[2]) / l00;
+    return 1;
+}
+
 /* Solve the QP above: 1 with x, lam_a, lam_x (and *f, the cost, when f is not NULL) set; 0 when it is
  * not of this form or not solved here (nothing written but the stored start).
  * A is dense and column-major (m rows): column i at A + i m. */
@@ -133,7 +150,7 @@ int nl_qp_solve(int n, int m, const double *h, const double *g, const double *A,
     for (it = 0; it < NLQP_MAX_IT; it++) {
         double m00 = 0, m10 = 0, m11 = 0, m20 = 0, m21 = 0, m22 = 0;
         double q0 = 0, q1 = 0, q2 = 0;          /* the diagonal of the dual Hessian were every variable free */
-        double shift, l00, l10, l20, l11, l21, l22, y0, y1, y2, d[3], slope, t, trial[3];
+        double shift, c00, c10, c20, c11, c21, c22, det, idet, d[3], slope, t, trial[3];
         if (fabs(r[0]) <= tol && fabs(r[1]) <= tol && fabs(r[2]) <= tol) { done = 1; break; }
         nlqp_iters++;
         for (i = 0; i < n; i++) {
@@ -154,17 +171,17 @@ int nl_qp_solve(int n, int m, const double *h, const double *g, const double *A,
             q0 *= NLQP_SHIFT_REL; q1 *= NLQP_SHIFT_REL; q2 *= NLQP_SHIFT_REL;
         } else q0 = q1 = q2 = 0.0;
         m00 += shift + q0; m11 += shift + q1; m22 += shift + q2;
-        /* Cholesky of the 3 x 3 dual Hessian, then the Newton step d = M^-1 r */
-        if (!(m00 > 0.0)) break;
-        l00 = sqrt(m00); l10 = m10 / l00; l20 = m20 / l00;
-        l11 = m11 - l10 * l10;
-        if (!(l11 > 0.0)) break;
-        l11 = sqrt(l11); l21 = (m21 - l20 * l10) / l11;
-        l22 = m22 - l20 * l20 - l21 * l21;
-        if (!(l22 > 0.0)) break;
-        l22 = sqrt(l22);
-        y0 = r[0] / l00; y1 = (r[1] - l10 * y0) / l11; y2 = (r[2] - l20 * y0 - l21 * y1) / l22;
-        d[2] = y2 / l22; d[1] = (y1 - l21 * d[2]) / l11; d[0] = (y0 - l10 * d[1] - l20 * d[2]) / l00;
+        /* the Newton step d = M^-1 r of the 3 x 3 dual Hessian: by its adjugate (one division) when M is
+         * well conditioned, else by its Cholesky factor (0 when M is not positive definite) */
+        c00 = m11 * m22 - m21 * m21; c10 = m20 * m21 - m10 * m22; c20 = m10 * m21 - m11 * m20;
+        det = m00 * c00 + m10 * c10 + m20 * c20;
+        if (det > 1e-6 * m00 * m11 * m22) {
+            c11 = m00 * m22 - m20 * m20; c21 = m10 * m20 - m00 * m21; c22 = m00 * m11 - m10 * m10;
+            idet = 1.0 / det;
+            d[0] = (c00 * r[0] + c10 * r[1] + c20 * r[2]) * idet;
+            d[1] = (c10 * r[0] + c11 * r[1] + c21 * r[2]) * idet;
+            d[2] = (c20 * r[0] + c21 * r[1] + c22 * r[2]) * idet;
+        } else if (!nlqp_chol3(m00, m10, m11, m20, m21, m22, r, d)) break;
         slope = r[0] * d[0] + r[1] * d[1] + r[2] * d[2];
         if (!(slope > 0.0)) break;
         /* the full step first: when it keeps every variable's clip state, it is the maximiser on the line */
