@@ -53,16 +53,15 @@ static int nlqp_eval(int n, const double *hinv, const double *g, const double *A
                      signed char *st, const signed char *prev, double *r) {
     double r0 = -b[0], r1 = -b[1], r2 = -b[2];
     int i, changed = 0;
-    for (i = 0; i < n; i++) {
+    for (i = 0; i < n; i++) {               /* without branches: the clip states change unpredictably */
         const double *a = A + 3 * i;
-        double vi = -(g[i] + a[0] * lam[0] + a[1] * lam[1] + a[2] * lam[2]) * hinv[i], zi;
-        signed char si;
-        if (l[i] == u[i]) { zi = l[i]; si = 2; }
-        else if (vi <= l[i]) { zi = l[i]; si = -1; }
-        else if (vi >= u[i]) { zi = u[i]; si = 1; }
-        else { zi = vi; si = 0; }
+        double vi = -(g[i] + a[0] * lam[0] + a[1] * lam[1] + a[2] * lam[2]) * hinv[i];
+        double lo = l[i], hi = u[i], zi = vi > lo ? vi : lo;
+        int below = vi <= lo, above = vi >= hi;
+        signed char si = (signed char)(lo == hi ? 2 : above - below);
+        zi = zi < hi ? zi : hi;
         v[i] = vi; z[i] = zi; st[i] = si;
-        if (prev && prev[i] != si) changed = 1;
+        changed |= prev != NULL && prev[i] != si;
         r0 += a[0] * zi; r1 += a[1] * zi; r2 += a[2] * zi;
     }
     r[0] = r0; r[1] = r1; r[2] = r2;
