@@ -204,8 +204,12 @@ def _prefixed_unit(source_name: str, prefix: str, before=(), after=()) -> str:
 
 
 def _cflags():
-    return ["-O3", "-march=native", "-fno-math-errno", "-fno-trapping-math", "-fPIC", "-fvisibility=hidden",
-            f"-I{fmi2_header_dir()}"]
+    return ["-O3", "-march=native", "-fno-math-errno", "-fno-trapping-math", "-fno-semantic-interposition",
+            "-fno-plt", "-fPIC", "-fvisibility=hidden", f"-I{fmi2_header_dir()}"]
+
+
+def _link_flags():
+    return ["-shared", "-fPIC", "-O3"]
 
 
 # --------------------------------------------------------------------------- the parts
@@ -401,7 +405,7 @@ def _library(vessel_dir: Path, alloc_dir: Path, control_dir: Path, cc: str) -> P
         _run([cc, *_cflags(), "-std=gnu99", "-c", LOOP_SOURCE, "-o", obj])
         _run([cc, *_cflags(), "-std=gnu99", "-c", QP_SOURCE, "-o", qp_obj])
         part = Path(tmp) / "lib.so"
-        _run([cc, "-shared", "-fPIC", "-O2", obj, qp_obj, vessel_dir / "nl_vessel.o", vessel_dir / "vessel_casadi.o",
+        _run([cc, *_link_flags(), obj, qp_obj, vessel_dir / "nl_vessel.o", vessel_dir / "vessel_casadi.o",
               control_dir / "nl_control.o", alloc_dir / "mc_alloc.o", daqp, "-o", part, "-lm", "-lpthread"])
         os.replace(part, final)
     return final
