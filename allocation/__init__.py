@@ -6,6 +6,7 @@ baselines it is compared against (see ``docs/allocation.md``).
 """
 from .baselines import PseudoInverseAllocator, SLSQPAllocator
 from .core import AllocationMode, AllocationResult, ModeLimits, extended_thrust_matrix, mode_limits
+from .lost import LostThrusterAllocator
 from .qp import (MEMORY_START, SOLVER_PREFERENCE, V1_OPTIONS, AllocatorOptions, AzimuthAllocator, Formulation,
                  pick_conic_plugin)
 
@@ -18,6 +19,7 @@ __all__ = [
            "AllocatorOptions",
            "AzimuthAllocator",
            "Formulation",
+           "LostThrusterAllocator",
            "ModeLimits",
            "PseudoInverseAllocator",
            "SLSQPAllocator",

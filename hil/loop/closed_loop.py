@@ -45,7 +45,7 @@ import time
 
 import numpy as np
 
-from allocation import AzimuthAllocator
+from allocation import AzimuthAllocator, LostThrusterAllocator
 from guidance.motion import MotionController, MotionDesign, MotionMode
 from guidance.navigation import NavigationFilter, SensorSuite
 from hil.loop.log import ALLOC_CODES, Log, base_columns, summarize
@@ -53,7 +53,7 @@ from hil.loop.scenario import Scenario
 from vessel_model import Plant, VesselParams
 from vessel_model.interrupt import check as check_interrupt
 
-__all__ = ["ClosedLoop", "ClosedLoopError", "dp_follow"]
+__all__ = ["ClosedLoop", "ClosedLoopError", "dp_follow", "reconfigured_loop"]
 
 _MODE_CODE = {MotionMode.PATH_FOLLOWING: 0.0, MotionMode.STATION_KEEPING: 1.0}
 # per-step fast paths: identity tests instead of Enum hashing, exact-type tests before conversions
@@ -335,3 +335,23 @@ class ClosedLoop:
     def contact_summary(self) -> dict:
         """The contact watch's summary keys (:data:`hil.loop.contacts.CONTACT_KEYS`); {} when not measured."""
         return {} if self.contacts is None else self.contacts.summary()
+
+
+def reconfigured_loop(scenario: Scenario, thruster_lost: int | None = None, allocation: dict | None = None
+                      ) -> ClosedLoop:
+    """The closed loop of ``scenario`` with its allocator reconfigured: ``thruster_lost`` (0-based; the
+    allocator on the other thrusters, :class:`allocation.LostThrusterAllocator`) and ``allocation`` (fields of
+    :class:`allocation.AllocatorOptions`). Neither: the plain :class:`ClosedLoop`. The tuning runner's
+    ``tuning`` section and the compiled loop (:mod:`hil.fmi.native_loop`) build their loops here."""
+    if thruster_lost is None and not allocation:
+        return ClosedLoop(scenario)
+    params = scenario.params()
+    ini = scenario.initial
+    alpha0 = (np.radians(ini.azimuth_deg) if ini.azimuth_deg is not None
+              else np.asarray(params.thrusters.transit_angles_rad, dtype=float))
+    if thruster_lost is not None:
+        alloc = LostThrusterAllocator(params, scenario.dt_s, thruster_lost, alpha0, **(allocation or {}))
+    else:
+        alloc = AzimuthAllocator(params, scenario.dt_s, **allocation)
+        alloc.reset(alpha=alpha0)
+    return ClosedLoop(scenario, params=params, allocator=alloc)

@@ -9,7 +9,7 @@ import pytest
 
 from hil.cli import main
 from hil.fmi.native_loop import NativeLoop, check_native
-from hil.loop.closed_loop import ClosedLoop
+from hil.loop.closed_loop import ClosedLoop, reconfigured_loop
 from hil.loop.scenario import Scenario
 from hil.studies.simulate import Setup, simulate
 from hil.studies.tuning.runner import run_scenario
@@ -126,10 +126,27 @@ def test_tuned_gains_and_allocator_weights_reach_the_compiled_loop():
     assert abs(nat["dp_position_error_rms_m"] - shipped["dp_position_error_rms_m"]) > 1e-4
 
 
-def test_lost_thruster_is_refused_by_name():
-    with pytest.raises(ConfigError) as e:
-        check_native(_scenario("dp_hold", 30.0), Setup(thruster_lost=1))
-    assert e.value.key == "tuning.thruster_lost"
+#: A lost thruster: the allocation on three thrusters is less well conditioned; its QPs agree with DAQP's to
+#: ~1e-11 (scaled), the runs to ~2e-9 m over 120 s.
+LOST_POS_TOL_M = 1e-8
+
+
+@pytest.mark.parametrize("name, lost", [("dp_hold", 1), ("dp_hold_wind", 2)])
+def test_compiled_loop_equals_the_python_loop_with_a_thruster_lost(name, lost):
+    sc = _wind_case(120.0) if name == "dp_hold_wind" else _scenario(name, 120.0)
+    nl = NativeLoop(sc, Setup(thruster_lost=lost))
+    log, _, err = nl.run()
+    ref = reconfigured_loop(sc, lost, None)
+    ref.run(progress=False)
+    assert err is None
+    a, b = log.table, ref.log.table
+    assert np.hypot(a[:, 1] - b[:, 1], a[:, 2] - b[:, 2]).max() <= LOST_POS_TOL_M
+    assert np.all(log[f"f{lost + 1}"] == 0.0) and np.all(log[f"f_cmd{lost + 1}"] == 0.0)   # the lost one
+    assert np.all(log[f"a_cmd{lost + 1}"] == log[f"a_cmd{lost + 1}"][0])                   # keeps its azimuth
+    for c in ("feasible", "alloc_ok"):
+        assert np.array_equal(log[c], ref.log[c]), c
+    if name == "dp_hold":       # the DP of three thrusters still holds station in the calm
+        assert np.hypot(a[-1, 1], a[-1, 2]) < 0.5
 
 
 def test_simulate_engine_native_cli(tmp_path, capsys):
@@ -142,7 +159,12 @@ def test_simulate_engine_native_cli(tmp_path, capsys):
                  "--quiet"]) == 0
     s = json.loads((tmp_path / "o" / "summary.json").read_text())
     assert s["complete"] and s["duration_s"] == 20.0 and (tmp_path / "o" / "log.csv").is_file()
-    data["tuning"] = {"thruster_lost": 2}
+    data["tuning"] = {"thruster_lost": 2}                 # a lost thruster runs natively too
+    f.write_text(yaml.safe_dump(data))
+    assert main(["simulate", str(f), "--engine", "native", "--out", str(tmp_path / "l"), "--no-plots",
+                 "--quiet"]) == 0
+    assert json.loads((tmp_path / "l" / "summary.json").read_text())["complete"]
+    data["tuning"] = {"thruster_lost": 9}                 # no such thruster: one line, nothing written
     f.write_text(yaml.safe_dump(data))
     assert main(["simulate", str(f), "--engine", "native", "--out", str(tmp_path / "w"), "--quiet"]) == 2
     err = capsys.readouterr().err.strip().splitlines()

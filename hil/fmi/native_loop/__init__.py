@@ -31,10 +31,13 @@ plant's wind inputs and, when the native MotionControl has wind inputs
 (``wind_speed``/``wind_from`` in its variable table), to its DP wind
 feed-forward; the log gets the wind columns of the Python loop.
 
+A lost thruster (``tuning.thruster_lost``): the allocation step is the
+allocator on the other thrusters (:class:`allocation.LostThrusterAllocator`,
+what the Python loop runs), the native MotionControl allocating on them.
+
 Limits (:func:`check_native`, a ConfigError naming the key): the DP wind
-feed-forward while the native MotionControl has no wind inputs, a lost
-thruster, the native MotionControl's own build limits (waypoint count, the
-filter's start).
+feed-forward while the native MotionControl has no wind inputs, the native
+MotionControl's own build limits (waypoint count, the filter's start).
 """
 from __future__ import annotations
 
@@ -61,7 +64,6 @@ import vessel_model.angles as _angles
 import vessel_model.dynamics as _dynamics
 import vessel_model.vessel as _vessel_module
 import vessel_model.wind as _wind
-from allocation import AzimuthAllocator
 from hil.fmi.cosim.scenario import LOG_MAP
 from hil.fmi.fmu.control import MAX_STEP_S, VALIDITY, control_table
 from hil.fmi.fmu.native import (
@@ -75,7 +77,7 @@ from hil.fmi.fmu.native import motion as _motion_module
 from hil.fmi.fmu.native.motion import CONTROL_SOURCE, generate_control_code, params_header
 from hil.fmi.fmu.native.rng import C_SOURCE, c_tables, pcg64_state, ziggurat_tables
 from hil.fmi.fmu.variables import plant_table
-from hil.loop.closed_loop import ClosedLoop
+from hil.loop.closed_loop import ClosedLoop, reconfigured_loop
 from hil.loop.log import Log, base_columns, summarize
 from vessel_model.compiled import CompileError, cache_dir, daqp_files
 from vessel_model.config import ConfigError
@@ -242,10 +244,11 @@ def _vessel(params, n_sub: int, cc: str) -> tuple:
 
 def _alloc(loop, cc: str) -> Path:
     """Folder with ``mc_alloc.o`` / ``mc_alloc.h``: the allocator's compiled step (per allocator configuration)."""
-    a = loop.allocator
+    a = getattr(loop.allocator, "inner", loop.allocator)      # a lost thruster: the allocator on the others
     # what the generated code depends on: the allocator, the step, the DP wind feed-forward's parameters (its
     # load function joins the generated file when on) and the generator itself
-    key = _digest("alloc", pickle.dumps((loop.params, a.options, loop.dt, getattr(loop.motion.dp, "_w", None))),
+    key = _digest("alloc", pickle.dumps((loop.params, a.params.thrusters, a.options, loop.dt,
+                                         getattr(loop.motion.dp, "_w", None))),
                   Path(_motion_module.__file__).read_bytes(), _sources_digest())
 
     def build(tmp: Path):
@@ -434,9 +437,6 @@ def _why_not(scenario, setup) -> tuple | None:
         return ("control.wind_feedforward", "the native MotionControl has no wind inputs for the DP wind "
                                             "feed-forward yet; set it false, or use --engine python "
                                             "(engine: python)")
-    if setup is not None and setup.thruster_lost is not None:
-        return ("tuning.thruster_lost", "the native engine allocates on every thruster; use the python engine "
-                                        "for a lost thruster")
     return None
 
 
@@ -471,15 +471,9 @@ def check_native(scenario, setup=None, source: str | None = None) -> None:
 
 
 def _python_loop(scenario, setup):
-    if setup is not None and setup.allocation:
-        p = scenario.params()
-        ini = scenario.initial
-        alpha0 = (np.radians(ini.azimuth_deg) if ini.azimuth_deg is not None
-                  else np.asarray(p.thrusters.transit_angles_rad, dtype=float))
-        alloc = AzimuthAllocator(p, scenario.dt_s, **setup.allocation)
-        alloc.reset(alpha=alpha0)
-        return ClosedLoop(scenario, params=p, allocator=alloc)
-    return ClosedLoop(scenario)
+    if setup is None:
+        return ClosedLoop(scenario)
+    return reconfigured_loop(scenario, setup.thruster_lost, setup.allocation)
 
 
 # --------------------------------------------------------------------------- the run
@@ -577,10 +571,12 @@ class NativeLoop:
 
     def qp_counts(self) -> dict:
         """The allocation QPs of this library since it was loaded (every run of its process): ``solves`` by
-        the dual Newton solver (nl_qp.c), its ``newton_iterations``, and the QPs ``handed_to_daqp``."""
-        out = self.ffi.new("long[3]")
+        the dual Newton solver (nl_qp.c), its ``newton_iterations``, the QPs ``handed_to_daqp`` and, of those,
+        the ones solved but handed on because their multipliers are not unique (``multipliers_not_unique``)."""
+        out = self.ffi.new("long[4]")
         self.lib.nl_qp_counts(out)
-        return {"solves": int(out[0]), "newton_iterations": int(out[1]), "handed_to_daqp": int(out[2])}
+        return {"solves": int(out[0]), "newton_iterations": int(out[1]), "handed_to_daqp": int(out[2]),
+                "multipliers_not_unique": int(out[3])}
 
     def run(self) -> tuple:
         sc = self.scenario

@@ -34,16 +34,19 @@
  * the curvature each row would have were every variable free (so that row's step is scaled like the
  * variables it may free, not by the round-off shift) */
 #define NLQP_SHIFT_REL 1e-9
+/* the free columns span the three rows when det M_F > this times the product of its diagonal */
+#define NLQP_RANK_TOL 1e-9
 
 static double nlqp_lam[NLQP_M];
 static int nlqp_have = 0;               /* a stored start (0: none) */
-static long nlqp_solves = 0, nlqp_iters = 0, nlqp_rejected = 0;
+static long nlqp_solves = 0, nlqp_iters = 0, nlqp_rejected = 0, nlqp_degenerate = 0;
 
 void nl_qp_reset(void) { nlqp_have = 0; memset(nlqp_lam, 0, sizeof nlqp_lam); }
 
-/* solves, Newton iterations and problems handed back to DAQP since the library was loaded */
+/* solves, Newton iterations, problems handed back to DAQP, and of those the ones whose multipliers are
+ * not unique, since the library was loaded */
 __attribute__((visibility("default"))) void nl_qp_counts(long *out) {
-    out[0] = nlqp_solves; out[1] = nlqp_iters; out[2] = nlqp_rejected;
+    out[0] = nlqp_solves; out[1] = nlqp_iters; out[2] = nlqp_rejected + nlqp_degenerate; out[3] = nlqp_degenerate;
 }
 
 /* z(lam), its clip state (-1 lower, 0 free, +1 upper, 2 fixed), v (the unclipped z) and the equality
@@ -203,6 +206,22 @@ int nl_qp_solve(int n, int m, const double *h, const double *g, const double *A,
         nlqp_eval(n, hinv, g, A, b, l, u, lam, z, v, st, NULL, r);
     }
     if (!done) { nlqp_rejected++; nlqp_have = 0; return 0; }
+    {
+        /* the free columns must span the rows: else the equality multipliers are not unique (a face of
+         * them fits), the next linearisation's curvature depends on which one, and DAQP's choice is the one
+         * the Python loop makes: DAQP solves it */
+        double m00 = 0, m10 = 0, m11 = 0, m20 = 0, m21 = 0, m22 = 0, det;
+        for (i = 0; i < n; i++) {
+            const double *c = A + 3 * i;
+            if (st[i] == 0) {
+                double w = hinv[i], w0 = w * c[0], w1 = w * c[1], w2 = w * c[2];
+                m00 += w0 * c[0]; m10 += w1 * c[0]; m11 += w1 * c[1];
+                m20 += w2 * c[0]; m21 += w2 * c[1]; m22 += w2 * c[2];
+            }
+        }
+        det = m00 * (m11 * m22 - m21 * m21) + m10 * (m20 * m21 - m10 * m22) + m20 * (m10 * m21 - m11 * m20);
+        if (!(det > NLQP_RANK_TOL * m00 * m11 * m22)) { nlqp_degenerate++; nlqp_have = 0; return 0; }
+    }
     {
         double cost = 0.0;
         for (i = 0; i < n; i++) {

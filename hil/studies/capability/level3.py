@@ -22,7 +22,7 @@ scaled by its mean speed.
 A lost thruster: its thrust is 0 from the start and the allocator is the
 project's :class:`allocation.AzimuthAllocator` on the remaining thrusters
 (the DP system reconfigured after the failure), through
-:class:`LostThrusterAllocator`.
+:class:`allocation.LostThrusterAllocator`.
 
 Defaults: a radius of 5 m and a heading band of +-3 deg, the acceptance
 limits of the standard's Level 3 practice (change them with the options;
@@ -40,7 +40,7 @@ from pathlib import Path
 
 import numpy as np
 
-from allocation import AllocationResult, AzimuthAllocator
+from allocation import AzimuthAllocator, LostThrusterAllocator
 from allocation.capability import (
     StaticCapability,
     condition_names,
@@ -126,36 +126,6 @@ def base_scenario(settings: Level3Settings, vessel_file=None) -> dict:
     if vessel_file is not None:
         sc["vessel"] = str(Path(vessel_file).resolve())
     return sc
-
-
-class LostThrusterAllocator:
-    """:class:`~allocation.AzimuthAllocator` on every thruster but ``lost`` (0-based), widened back
-    to all thrusters: the lost one gets thrust 0 and keeps its azimuth."""
-
-    def __init__(self, params, dt: float, lost: int, alpha0):
-        tp = params.thrusters
-        self.n = tp.n
-        self.keep = [i for i in range(tp.n) if i != lost]
-        self.lost = int(lost)
-        reduced = dataclasses.replace(
-            tp, positions_m=tuple(tp.positions_m[i] for i in self.keep),
-            transit_angles_rad=tuple(tp.transit_angles_rad[i] for i in self.keep))
-        self.inner = AzimuthAllocator(dataclasses.replace(params, thrusters=reduced), dt)
-        self.reset(alpha0)
-
-    def reset(self, alpha=None, f=None) -> None:
-        alpha = np.zeros(self.n) if alpha is None else np.asarray(alpha, dtype=float)
-        self.alpha_lost = float(alpha[self.lost])
-        self.inner.reset(alpha=alpha[self.keep])
-
-    def allocate(self, tau, mode="dp", dt=None) -> AllocationResult:
-        r = self.inner.allocate(tau, mode, dt)
-        f = np.zeros(self.n)
-        f[self.keep] = r.f
-        alpha = np.full(self.n, self.alpha_lost)
-        alpha[self.keep] = r.alpha
-        return AllocationResult(f=f, alpha=alpha, tau=r.tau, slack=r.slack, feasible=r.feasible, ok=r.ok,
-                                message=r.message)
 
 
 def _split(scenario: dict, source: str = "scenario.yaml"):

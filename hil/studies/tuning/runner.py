@@ -11,13 +11,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import numpy as np
-
-from allocation import AzimuthAllocator
-from hil.loop.closed_loop import ClosedLoop
+from hil.loop.closed_loop import ClosedLoop, reconfigured_loop
 from hil.loop.log import SUMMARY_KEYS
 from hil.loop.scenario import Scenario
-from hil.studies.capability.level3 import LostThrusterAllocator
 from hil.studies.simulate import ENGINES, EXTRA_METRICS, Setup, check_setup, simulate, split_setup
 from vessel_model.config import ConfigError
 
@@ -50,21 +46,7 @@ def _load(scenario: dict, source: str, engine: str, check_engine: bool = True):
 def build_loop(scenario, setup: Setup | None = None) -> ClosedLoop:
     """The Python closed loop of ``scenario`` with the setup's allocator (weights, lost thruster)."""
     setup = setup or Setup()
-    if setup.default:
-        return ClosedLoop(scenario)
-    params = scenario.params()
-    ini = scenario.initial
-    alpha0 = (np.radians(ini.azimuth_deg) if ini.azimuth_deg is not None
-              else np.asarray(params.thrusters.transit_angles_rad, dtype=float))
-    if setup.thruster_lost is not None:
-        alloc = LostThrusterAllocator(params, scenario.dt_s, setup.thruster_lost, alpha0)
-        if setup.allocation:   # the same reconfigured allocator with the setup's weights
-            alloc.inner = AzimuthAllocator(alloc.inner.params, scenario.dt_s, **setup.allocation)
-            alloc.reset(alpha0)
-    else:
-        alloc = AzimuthAllocator(params, scenario.dt_s, **setup.allocation)
-        alloc.reset(alpha=alpha0)
-    return ClosedLoop(scenario, params=params, allocator=alloc)
+    return reconfigured_loop(scenario, setup.thruster_lost, setup.allocation)
 
 
 def run_scenario(sc, setup: Setup, out=None, *, engine: str = "python", plots: bool = False,

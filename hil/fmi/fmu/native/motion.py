@@ -84,7 +84,7 @@ def _mat(m) -> str:
 def _generate_casadi(loop, folder: Path) -> None:
     import casadi as ca
 
-    alloc = loop.allocator
+    alloc = getattr(loop.allocator, "inner", loop.allocator)    # a lost thruster: the allocator on the others
     fn = getattr(alloc, "_solve_fn", None)
     if fn is None or fn.n_in() != 1 or fn.n_out() != 1:
         raise BuildError("allocation.AzimuthAllocator no longer exposes its compiled step as _solve_fn(r) -> out; "
@@ -208,23 +208,28 @@ def params_header(loop, table, guid: str, max_step_s: float) -> str:
         raise BuildError("unexpected reference-model layout of the motion controller")
     # allocator
 
-    a = loop.allocator
+    # a lost thruster (allocation.LostThrusterAllocator): the step allocates on the kept thrusters
+    # (ALLOC_KEEP); the lost one keeps thrust 0 and its first azimuth
+    a = getattr(loop.allocator, "inner", loop.allocator)
+    keep = list(getattr(loop.allocator, "keep", range(loop.n_thr)))
+    follow = getattr(loop.allocator, "follow_aware", False)
     lay = a._lay
     mode = lay["mode"]
-    lines += [f"#define N_RAW {a.problem.n_raw}", f"#define N_OUT {a.problem.n_out}",
+    lines += [f"#define N_ALLOC {len(keep)}", f"#define ALLOC_KEEP {{ {', '.join(map(str, keep))} }}",
+              f"#define N_RAW {a.problem.n_raw}", f"#define N_OUT {a.problem.n_out}",
               f"#define RAW_TAU {lay['tau'].start}", f"#define RAW_ALPHA0 {lay['alpha0'].start}",
               f"#define RAW_F0 {lay['f0'].start}", f"#define RAW_STEP {lay['step']}",
               f"#define RAW_MODE {mode.start}", f"#define N_MODE_BLOCK {mode.stop - mode.start}",
               f"#define MODE_BLOCK_DP_VALUES {_arr(a._mode_block[AllocationMode.DP])}",
               f"#define MODE_BLOCK_TRANSIT_VALUES {_arr(a._mode_block[AllocationMode.TRANSIT])}",
-              f"#define MODE_BLOCK_FOLLOW_VALUES {_arr(a.mode_block(AllocationMode.DP, follow=True))}",
+              f"#define MODE_BLOCK_FOLLOW_VALUES {_arr(a.mode_block(AllocationMode.DP, follow=follow))}",
               f"#define RATE_MAX {_r(a.rate_max)}", f"#define BOUND_TOL {_r(BOUND_TOL)}",
               f"#define FEAS_TOL2 {_r(a._tol2)}",
               f"#define ALPHA0_VALUES {_arr(loop._plant_inputs['alpha_cmd'])}",
               f"#define RAW_MEM {lay['memory'].start}", f"#define OUT_MEM {lay['memory_out'].start}",
               f"#define N_MEM {lay['memory'].stop - lay['memory'].start}",
               f"#define MEM_START_VALUES {_arr(MEMORY_START)}"]
-    if a.problem.n_out != lay["memory_out"].stop or lay["memory_out"].start != 2 * loop.n_thr + 4:
+    if a.problem.n_out != lay["memory_out"].stop or lay["memory_out"].start != 2 * len(keep) + 4:
         raise BuildError("allocator output layout changed: expected [f, alpha, tau, violation, memory]")
     # the start order
     c = loop.scenario.control

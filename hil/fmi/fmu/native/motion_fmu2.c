@@ -593,12 +593,18 @@ static void wrench(Mc *c, const double f[N_THR], const double a[N_THR], double t
     mc_wrench(c->arg, c->res, c->iw, c->w, 0);
 }
 
+/* the thrusters the allocation step allocates on (all but a lost one; it keeps thrust 0 and its azimuth) */
+static const int ALLOC_INDEX[N_ALLOC] = ALLOC_KEEP;
+
 static void allocate(Mc *c, const double tau_d[3], int dp, double dt, double f_out[N_THR], double a_out[N_THR],
                      double tau_out[3], int *feasible, int *ok) {
     double raw[N_RAW], out[N_OUT], sum = 0.0, slack[3];
     int i, mem, flag;
     for (i = 0; i < 3; i++) raw[RAW_TAU + i] = tau_d[i];
-    for (i = 0; i < N_THR; i++) { raw[RAW_ALPHA0 + i] = c->a_alpha[i]; raw[RAW_F0 + i] = c->a_f[i]; }
+    for (i = 0; i < N_ALLOC; i++) {
+        raw[RAW_ALPHA0 + i] = c->a_alpha[ALLOC_INDEX[i]];
+        raw[RAW_F0 + i] = c->a_f[ALLOC_INDEX[i]];
+    }
     raw[RAW_STEP] = RATE_MAX * dt;
     memcpy(&raw[RAW_MODE], dp == 2 ? MODE_BLOCK_FOLLOW : dp ? MODE_BLOCK_DP : MODE_BLOCK_TRANSIT, sizeof MODE_BLOCK_DP);
     memcpy(&raw[RAW_MEM], c->a_mem, sizeof c->a_mem);
@@ -611,10 +617,10 @@ static void allocate(Mc *c, const double tau_d[3], int dp, double dt, double f_o
     pthread_mutex_unlock(&alloc_lock);
     for (i = 0; i < N_OUT; i++) sum += out[i];
     (void)flag;
-    if (isfinite(sum) && out[2 * N_THR + 3] <= BOUND_TOL) {
-        for (i = 0; i < N_THR; i++) { c->a_f[i] = out[i]; c->a_alpha[i] = out[N_THR + i]; }
+    if (isfinite(sum) && out[2 * N_ALLOC + 3] <= BOUND_TOL) {
+        for (i = 0; i < N_ALLOC; i++) { c->a_f[ALLOC_INDEX[i]] = out[i]; c->a_alpha[ALLOC_INDEX[i]] = out[N_ALLOC + i]; }
         memcpy(c->a_mem, &out[OUT_MEM], sizeof c->a_mem);
-        for (i = 0; i < 3; i++) { tau_out[i] = out[2 * N_THR + i]; slack[i] = raw[i] - tau_out[i]; }
+        for (i = 0; i < 3; i++) { tau_out[i] = out[2 * N_ALLOC + i]; slack[i] = raw[i] - tau_out[i]; }
         *feasible = slack[0] * slack[0] + slack[1] * slack[1] + slack[2] * slack[2] <= FEAS_TOL2;
         *ok = 1;
     } else {
