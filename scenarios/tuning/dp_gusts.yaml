@@ -1,21 +1,23 @@
 # DP gains for gusty wind: the three DP loops (bandwidth, damping, integral
-# ratio per axis) tuned against 8 conditions of dp_hold_wind (5 m / 5 m /
+# ratio per axis) tuned against 16 conditions of dp_hold_wind (5 m / 5 m /
 # 20 deg offset, wind feed-forward on): NORSOK gusts with a mean wind of
 # 5-12 m/s from any direction, a 0-0.3 m/s current from any direction, and
 # half of the conditions with thruster 2 (fore-port) lost from the start.
 # Objective: the mean over the conditions of each run's 95th-percentile
 # position error over its last 60 s; constraints: mean power at most 10 %
 # above the shipped gains', no thrust-limit violation, heading within 5 deg.
-# The held-out set (8 other conditions) only serves report.md. Both sets are
+# The held-out set (16 other conditions) only serves report.md. Both sets are
 # screened against the Level 1 capability envelope (within_capability): a
 # condition whose mean wind exceeds the static limit for its direction,
 # current and lost thruster is dropped (listed in report.md and
 # screened.json) and replaced by a further sample.
+# It runs on the compiled loop (engine: native; the lost thruster included),
+# 60 trials in about 80 s on 2 workers.
 #   semantic-lookout tune study dp_gusts --out out/dp_gusts --workers 2
 name: dp_gusts
 description: DP PID gains (per-axis bandwidth, damping, integral ratio) for 5-12 m/s gusting wind with current, intact and with thruster 2 lost
 runner: tuning
-options: {engine: python}
+options: {engine: native}
 sampler: tpe
 seed: 0
 trials: 60
@@ -34,7 +36,7 @@ conditions:
   set:
     duration_s: 300.0
   sampling: lhs
-  n: 8
+  n: 16
   seed: 1
   vary:
     wind.speed_m_s: {uniform: [5.0, 12.0]}
@@ -46,7 +48,7 @@ conditions:
     tuning.thruster_lost: {choice: [0, 2]}
 held_out:
   seed: 2
-  n: 8
+  n: 16
 within_capability: {utilisation: 0.8, refill: true}
 objectives:
   - {metric: dp_position_error_p95_m, aggregate: mean, direction: minimize}
