@@ -21,10 +21,24 @@ ROOT = Path(__file__).resolve().parents[2]
 STUDY = ROOT / "scenarios" / "tuning" / "dp_gusts.yaml"
 
 
-def _study(**over):
+def _study(n=8, **over):
+    """The shipped study, with ``n`` cases in each set: 8 (its earlier size, whose held-out case 3 lies beyond
+    the envelope) unless asked."""
     data = copy.deepcopy(load_yaml(STUDY))
+    data["conditions"]["n"] = n
+    data["held_out"]["n"] = n
     data.update(over)
     return load_study(data=data, base_dir=STUDY.parent)
+
+
+def test_the_shipped_study_screens_its_16_conditions():
+    spec = _study(n=load_yaml(STUDY)["conditions"]["n"])
+    kept, dropped = spec.screened({}, held_out=False)
+    assert len(kept) == 16                                  # refilled to n
+    assert [v.label for v in dropped] == ["dp_hold_wind#2", "dp_hold_wind#4", "dp_hold_wind#10"]
+    assert all(v.condition == "thruster_2_lost" and v.wind_m_s > v.limit_m_s for v in dropped)
+    kept, dropped = spec.screened({}, held_out=True)
+    assert len(kept) == 16 and dropped == []
 
 
 def test_held_out_case_beyond_the_envelope_is_dropped_listed_and_replaced():
