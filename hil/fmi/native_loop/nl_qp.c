@@ -123,55 +123,73 @@ static int nlqp_chol3(double m00, double m10, double m11, double m20, double m21
     return 1;
 }
 
-/* Solve the QP above: 1 with x, lam_a, lam_x (and *f, the cost, when f is not NULL) set; 0 when it is
- * not of this form or not solved here (nothing written but the stored start).
- * A is dense and column-major (m rows): column i at A + i m. */
+/* The dual Hessian's lower triangle on the free columns, M = A_F diag(1/h_F) A_F' (m[0..5]: 00 10 11 20 21 22) */
+static void nlqp_hessian(int n, const double *hinv, const double *A, const signed char *st, double *mm) {
+    double m00 = 0, m10 = 0, m11 = 0, m20 = 0, m21 = 0, m22 = 0;
+    int i;
+    for (i = 0; i < n; i++) {
+        const double *c = A + 3 * i;
+        if (st[i] == 0) {
+            double w = hinv[i], w0 = w * c[0], w1 = w * c[1], w2 = w * c[2];
+            m00 += w0 * c[0]; m10 += w1 * c[0]; m11 += w1 * c[1];
+            m20 += w2 * c[0]; m21 += w2 * c[1]; m22 += w2 * c[2];
+        }
+    }
+    mm[0] = m00; mm[1] = m10; mm[2] = m11; mm[3] = m20; mm[4] = m21; mm[5] = m22;
+}
+
+/* Solve the QP above: 1 with x (and lam_a, lam_x, *f when not NULL) set; 0 when it is not of this form or
+ * not solved here (nothing written but the stored start). A is dense and column-major (3 rows): column i
+ * at A + 3 i. */
 int nl_qp_solve(int n, int m, const double *h, const double *g, const double *A, const double *b,
                 const double *l, const double *u, double *x, double *lam_a, double *lam_x, double *f) {
     double lam[NLQP_M], hinv[NLQP_MAX_N], za[NLQP_MAX_N], va[NLQP_MAX_N], zb[NLQP_MAX_N], vb[NLQP_MAX_N];
-    double a[NLQP_MAX_N], r[NLQP_M], rt[NLQP_M];
+    double a[NLQP_MAX_N], r[NLQP_M], rt[NLQP_M], mm[6];
     signed char sa[NLQP_MAX_N], sb[NLQP_MAX_N];
     double *z = za, *v = va, *zt = zb, *vt = vb;       /* the iterate and the trial (swapped, not copied) */
     signed char *st = sa, *stt = sb;
     double hmin = INFINITY, tol = 0.0;
-    int i, it, done = 0;
+    int i, it, done = 0, bad = 0, have_m = 0;     /* have_m: mm is the Hessian of the current clip state */
     if (n > NLQP_MAX_N || m != NLQP_M) { nlqp_rejected++; return 0; }
-    for (i = 0; i < n; i++) {
-        if (!(h[i] > 0.0 && h[i] < INFINITY && l[i] <= u[i] && fabs(g[i]) < INFINITY)) { nlqp_rejected++; return 0; }
+    for (i = 0; i < n; i++) {                      /* positive finite weights, finite g, ordered bounds */
+        bad |= !(h[i] > 0.0) | !(h[i] < INFINITY) | !(l[i] <= u[i]) | !(fabs(g[i]) < INFINITY);
         hinv[i] = 1.0 / h[i];
-        if (h[i] < hmin) hmin = h[i];
+        hmin = h[i] < hmin ? h[i] : hmin;
     }
     for (i = 0; i < NLQP_M; i++) {
-        if (!(fabs(b[i]) < INFINITY)) { nlqp_rejected++; return 0; }
-        if (fabs(b[i]) > tol) tol = fabs(b[i]);
+        bad |= !(fabs(b[i]) < INFINITY);
+        tol = fabs(b[i]) > tol ? fabs(b[i]) : tol;
     }
+    if (bad) { nlqp_rejected++; return 0; }
     tol = 1e-13 * (1.0 + tol);                  /* the equality residual of a solution */
     for (i = 0; i < NLQP_M; i++) lam[i] = nlqp_have ? nlqp_lam[i] : 0.0;
     nlqp_solves++;
     nlqp_eval(n, hinv, g, A, b, l, u, lam, z, v, st, NULL, r);
     for (it = 0; it < NLQP_MAX_IT; it++) {
-        double m00 = 0, m10 = 0, m11 = 0, m20 = 0, m21 = 0, m22 = 0;
-        double q0 = 0, q1 = 0, q2 = 0;          /* the diagonal of the dual Hessian were every variable free */
+        double m00, m10, m11, m20, m21, m22, q0, q1, q2;
         double shift, c00, c10, c20, c11, c21, c22, det, idet, d[3], slope, t, trial[3];
         if (fabs(r[0]) <= tol && fabs(r[1]) <= tol && fabs(r[2]) <= tol) { done = 1; break; }
         nlqp_iters++;
-        for (i = 0; i < n; i++) {
-            const double *c = A + 3 * i;
-            if (st[i] == 0) {
-                double w = hinv[i], w0 = w * c[0], w1 = w * c[1], w2 = w * c[2];
-                m00 += w0 * c[0]; m10 += w1 * c[0]; m11 += w1 * c[1];
-                m20 += w2 * c[0]; m21 += w2 * c[1]; m22 += w2 * c[2];
-            } else if (st[i] != 2) {
-                q0 += hinv[i] * c[0] * c[0]; q1 += hinv[i] * c[1] * c[1]; q2 += hinv[i] * c[2] * c[2];
-            }
-        }
-        q0 += m00; q1 += m11; q2 += m22;
+        if (!have_m) { nlqp_hessian(n, hinv, A, st, mm); have_m = 1; }
+        m00 = mm[0]; m10 = mm[1]; m11 = mm[2]; m20 = mm[3]; m21 = mm[4]; m22 = mm[5];
         /* a shift keeps the factor defined when fewer than 3 free columns span the rows (it changes the
          * path, not the point the iteration ends at; NLQP_SHIFT_REL) */
         shift = 1e-12 * (m00 + m11 + m22 > 0.0 ? m00 + m11 + m22 : 1.0 / hmin);
-        if (m00 < 1e-6 * q0 || m11 < 1e-6 * q1 || m22 < 1e-6 * q2) {   /* a row nearly without free columns */
-            q0 *= NLQP_SHIFT_REL; q1 *= NLQP_SHIFT_REL; q2 *= NLQP_SHIFT_REL;
-        } else q0 = q1 = q2 = 0.0;
+        q0 = q1 = q2 = 0.0;
+        {
+            double mx = m00 > m11 ? m00 : m11;
+            mx = m22 > mx ? m22 : mx;
+            if (m00 < 1e-6 * mx || m11 < 1e-6 * mx || m22 < 1e-6 * mx) {
+                /* a row nearly without free columns: the curvature each row would have were every
+                 * variable free, scaled down */
+                for (i = 0; i < n; i++) {
+                    const double *c = A + 3 * i;
+                    double w = st[i] == 2 ? 0.0 : hinv[i];
+                    q0 += w * c[0] * c[0]; q1 += w * c[1] * c[1]; q2 += w * c[2] * c[2];
+                }
+                q0 *= NLQP_SHIFT_REL; q1 *= NLQP_SHIFT_REL; q2 *= NLQP_SHIFT_REL;
+            }
+        }
         m00 += shift + q0; m11 += shift + q1; m22 += shift + q2;
         /* the Newton step d = M^-1 r of the 3 x 3 dual Hessian: by its adjugate (one division) when M is
          * well conditioned, else by its Cholesky factor (0 when M is not positive definite) */
@@ -186,7 +204,8 @@ int nl_qp_solve(int n, int m, const double *h, const double *g, const double *A,
         } else if (!nlqp_chol3(m00, m10, m11, m20, m21, m22, r, d)) break;
         slope = r[0] * d[0] + r[1] * d[1] + r[2] * d[2];
         if (!(slope > 0.0)) break;
-        /* the full step first: when it keeps every variable's clip state, it is the maximiser on the line */
+        /* the full step first: when it keeps every variable's clip state, it is the maximiser on the line
+         * (and the Hessian stays that of the state) */
         for (i = 0; i < NLQP_M; i++) trial[i] = lam[i] + d[i];
         if (!nlqp_eval(n, hinv, g, A, b, l, u, trial, zt, vt, stt, st, rt)) {
             double *pz = z, *pv = v;
@@ -204,34 +223,28 @@ int nl_qp_solve(int n, int m, const double *h, const double *g, const double *A,
         if (!(t > 0.0)) break;
         for (i = 0; i < NLQP_M; i++) lam[i] += t * d[i];
         nlqp_eval(n, hinv, g, A, b, l, u, lam, z, v, st, NULL, r);
+        have_m = 0;
     }
     if (!done) { nlqp_rejected++; nlqp_have = 0; return 0; }
+    /* the free columns must span the rows: else the equality multipliers are not unique (a face of them
+     * fits), the next linearisation's curvature depends on which one, and DAQP's choice is the one the
+     * Python loop makes: DAQP solves it */
+    if (!have_m) nlqp_hessian(n, hinv, A, st, mm);
     {
-        /* the free columns must span the rows: else the equality multipliers are not unique (a face of
-         * them fits), the next linearisation's curvature depends on which one, and DAQP's choice is the one
-         * the Python loop makes: DAQP solves it */
-        double m00 = 0, m10 = 0, m11 = 0, m20 = 0, m21 = 0, m22 = 0, det;
-        for (i = 0; i < n; i++) {
-            const double *c = A + 3 * i;
-            if (st[i] == 0) {
-                double w = hinv[i], w0 = w * c[0], w1 = w * c[1], w2 = w * c[2];
-                m00 += w0 * c[0]; m10 += w1 * c[0]; m11 += w1 * c[1];
-                m20 += w2 * c[0]; m21 += w2 * c[1]; m22 += w2 * c[2];
-            }
-        }
-        det = m00 * (m11 * m22 - m21 * m21) + m10 * (m20 * m21 - m10 * m22) + m20 * (m10 * m21 - m11 * m20);
-        if (!(det > NLQP_RANK_TOL * m00 * m11 * m22)) { nlqp_degenerate++; nlqp_have = 0; return 0; }
+        double det = mm[0] * (mm[2] * mm[5] - mm[4] * mm[4]) + mm[1] * (mm[3] * mm[4] - mm[1] * mm[5])
+                     + mm[3] * (mm[1] * mm[4] - mm[2] * mm[3]);
+        if (!(det > NLQP_RANK_TOL * mm[0] * mm[2] * mm[5])) { nlqp_degenerate++; nlqp_have = 0; return 0; }
     }
-    {
+    memcpy(x, z, sizeof(double) * (size_t)n);
+    if (lam_x)
+        for (i = 0; i < n; i++) lam_x[i] = st[i] == 0 ? 0.0 : (v[i] - z[i]) * h[i];    /* -(h z + g + A' lam) */
+    if (f) {
         double cost = 0.0;
-        for (i = 0; i < n; i++) {
-            x[i] = z[i];
-            lam_x[i] = st[i] == 0 ? 0.0 : (v[i] - z[i]) * h[i];    /* -(h z + g + A' lam) */
-            cost += (0.5 * h[i] * z[i] + g[i]) * z[i];
-        }
-        for (i = 0; i < NLQP_M; i++) lam_a[i] = nlqp_lam[i] = lam[i];
-        nlqp_have = 1;
-        if (f) *f = cost;
+        for (i = 0; i < n; i++) cost += (0.5 * h[i] * z[i] + g[i]) * z[i];
+        *f = cost;
     }
+    for (i = 0; i < NLQP_M; i++) nlqp_lam[i] = lam[i];
+    if (lam_a) memcpy(lam_a, lam, sizeof lam);
+    nlqp_have = 1;
     return 1;
 }
