@@ -7,7 +7,10 @@ Run: ``nice .venv/bin/python benchmarks/bench_tuning.py [--trials 200] [--reduce
    ``simulate``) and on the compiled loop (:mod:`hil.fmi.native_loop`, ``simulate --engine native``),
    best of ``--repeats`` runs each, interleaved: ``real_time_factor`` of the loop alone (what
    summary.json reports; ``_cpu``: in CPU time, which a loaded machine distorts less) and ``per_run_s`` of a whole run (set-up from a cached build, the loop, the
-   summary); the largest position difference between the two logs (the same noise).
+   summary); the largest position difference between the two logs (the same noise);
+   ``real_time_factor_at_python_1200x``: the compiled loop's factor at the machine speed the target was
+   set at (the Python loop at about 1,200x: this run's ratio times 1,200), a figure the shared
+   machine's minute-to-minute speed changes (up to 1.5x, both loops alike) leave alone.
 2. ``study``: a DP study over 8 conditions of 300 s (dp_hold in 0-0.3 m/s current from any direction,
    8 sensor-noise seeds; the 9 DP loop specs; TPE; engine native) on a local cluster of ``--workers``;
    ``--reduced N`` runs N trials instead of ``--trials`` and extrapolates the time per trial after the
@@ -88,7 +91,11 @@ def bench_loop(repeats: int) -> dict:
             "speedup_loop_cpu": min(py_cpu) / min(nat_cpu),
             "max_position_difference_m": dpos, "target_real_time_factor": 20000.0,
             "target_met": sc.duration_s / min(nat_loop) >= 20000.0,
-            "target_met_cpu": sc.duration_s / min(nat_cpu) >= 20000.0}
+            "target_met_cpu": sc.duration_s / min(nat_cpu) >= 20000.0,
+            # the target was set when the Python loop ran about 1,200x: the compiled loop at that machine speed
+            # (this run's ratio times 1,200), which the machine's speed changes from minute to minute leave alone
+            "real_time_factor_at_python_1200x": 1200.0 * min(py_loop) / min(nat_loop),
+            "target_met_at_python_1200x": 1200.0 * min(py_loop) / min(nat_loop) >= 20000.0}
 
 
 def bench_study(trials: int, reduced: int | None, workers: int) -> dict:
