@@ -15,7 +15,13 @@ library is compiled from
   the sensor-noise seed is a run-time value;
 - ``nl_loop.c`` (this package): the loop of ClosedLoop's step order over
   both, without an FMI host, the log rows written straight into the
-  :class:`hil.loop.log.Log`.
+  :class:`hil.loop.log.Log`;
+- ``nl_qp.c`` (this package): the allocation QPs solved in their dual, the
+  generated conic's DAQP call rewritten to try it first (:data:`_WARM_EDITS`).
+
+Objects are compiled for this machine (``-O3 -march=native``; the cache key
+names its CPU); a scenario without wind gets the plant without its wind load
+(the Python plant's is exactly zero there).
 
 The run is driven through cffi (ABI mode). The objects are cached on disk
 (:func:`vessel_model.compiled.cache_dir` ``/native-loop``) by what they are
@@ -263,6 +269,8 @@ def _alloc(loop, cc: str) -> Path:
 
 
 #: The DAQP call of CasADi's generated conic (mc_alloc.c), rewritten by :func:`warm_start_conic`: (old, new).
+#: Each QP goes to the dual solver of ``nl_qp.c`` first (``nl_qp_casadi``); what it hands back is solved by
+#: DAQP, warm-started from the constraint states the previous DAQP solve ended with.
 _WARM_EDITS = (
     ("#include <daqp/api.h>\n",
      "#include <daqp/api.h>\n"
@@ -346,8 +354,8 @@ def inline_minmax(text: str) -> str:
 
 
 def warm_start_conic(text: str) -> str:
-    """CasADi's generated DAQP conic with warm starts (see :data:`_WARM_EDITS`); BuildError when CasADi's
-    generated code no longer has the lines it rewrites."""
+    """CasADi's generated DAQP conic with the dual solver first and warm starts (see :data:`_WARM_EDITS`);
+    BuildError when CasADi's generated code no longer has the lines it rewrites."""
     for old, new in _WARM_EDITS:
         if text.count(old) != 1:
             raise BuildError(f"native loop: CasADi's generated DAQP conic changed (expected {old.strip()!r} once); "

@@ -20,9 +20,11 @@
  *
  * Multipliers in CasADi's convention (H z + g + A' lam_a + lam_x = 0; lam_x > 0 on an upper bound).
  * The start is the multipliers of the previous solve (nl_qp_reset forgets them: a run starts cold, so two
- * runs of one scenario are identical). A problem outside this form (a Hessian that is not diagonal and
- * positive, an inequality row) or one the method does not finish in NLQP_MAX_IT steps returns 0, and the
- * caller solves it with DAQP instead.
+ * runs of one scenario are identical). nl_qp_solve returns 0, and the caller solves the QP with DAQP
+ * instead, for a problem outside this form (a Hessian that is not diagonal, positive and finite, an
+ * inequality row, non-finite data), one the method does not finish in NLQP_MAX_IT steps, and one whose
+ * free columns do not span the rows (its multipliers are not unique; which of them DAQP picks decides the
+ * next linearisation's curvature in the Python loop). The state is per process (static): one run at a time.
  */
 #include <math.h>
 #include <string.h>
