@@ -49,6 +49,7 @@ from __future__ import annotations
 
 import dataclasses
 import fcntl
+import functools
 import hashlib
 import os
 import pickle
@@ -140,6 +141,7 @@ _GENERATORS = tuple(Path(m.__file__) for m in (_angles, _dynamics, _vessel_modul
                                                 _alloc_problem, _alloc_qp))
 
 
+@functools.lru_cache(maxsize=1)
 def _host() -> str:
     """The machine the objects are compiled for (``-march=native``): its CPU model and flags."""
     try:
