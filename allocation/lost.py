@@ -14,6 +14,8 @@ import dataclasses
 
 import numpy as np
 
+from vessel_model.angles import wrap_angle
+
 from .core import AllocationResult
 from .qp import AzimuthAllocator
 
@@ -55,7 +57,7 @@ class LostThrusterAllocator:
 
     def reset(self, alpha=None, f=None) -> None:
         alpha = np.zeros(self.n) if alpha is None else np.asarray(alpha, dtype=float)
-        self.alpha_lost = float(alpha[self.lost])
+        self.alpha_lost = float(wrap_angle(float(alpha[self.lost])))    # wrapped as the others are
         self.inner.reset(alpha=alpha[self.keep])
 
     def allocate(self, tau, mode="dp", dt=None) -> AllocationResult:

@@ -54,9 +54,10 @@ def wrap_upper(x, ops=np):
     """Wrap to (-pi, pi], the range of ``atan2(sin x, cos x)``, by the same kind of formula as
     :func:`wrap_angle` (``ops``: ``np`` for floats and arrays, ``casadi`` for symbols).
 
-    The plant's azimuths and heading use this range. It is ``x`` itself, bit for bit, for ``x`` already in
-    (-pi, pi] (``atan2(sin x, cos x)`` is within an ulp of it), and costs no transcendental call (code
-    generation has no modulo: ``ceil``)."""
+    The plant's azimuths and heading use this range. It is ``x`` itself, bit for bit, for ``x`` in
+    (-math.pi, math.pi] (``atan2(sin x, cos x)`` is within an ulp of it); ``-math.pi`` itself, which lies
+    just above the true -pi, maps to ``+math.pi`` (atan2 keeps it), the same angle. It costs no
+    transcendental call (code generation has no modulo: ``ceil``)."""
     if ops is np:
         a = np.asarray(x, dtype=float)
         w = a - _TWO_PI * np.ceil((a - _PI) / _TWO_PI)

@@ -432,3 +432,28 @@ def test_any_state_and_wrench_gives_a_valid_command(alpha0, f0, tau, transit):
 
 
 _PROPERTY_ALLOC = {}
+
+
+def test_converged_linearisations_are_skipped_at_round_off(params):
+    """converged_tol: the later linearisations are held once the iterate and its multipliers agree; the
+    commands equal those of all four linearisations to round-off (the QPs it saves are counted by the
+    compiled loop's test, tests/fmi/test_native_qp.py)."""
+    rng = np.random.default_rng(21)
+    skip, full = AzimuthAllocator(params, 0.05), AzimuthAllocator(params, 0.05, converged_tol=0.0)
+    assert skip.options.converged_tol == 1e-12
+    tau = np.zeros(3)
+    worst_f = worst_a = 0.0
+    for k in range(1500):
+        tau = 0.98 * tau + rng.normal(0.0, [12.0, 8.0, 10.0])     # a DP-like demand
+        if k % 300 == 0:
+            tau = rng.normal(0.0, [250.0, 150.0, 200.0])            # and some steps
+        a, b = skip.allocate(tau), full.allocate(tau)
+        worst_f = max(worst_f, float(np.max(np.abs(a.f - b.f))))
+        worst_a = max(worst_a, float(np.max(np.abs(wrap_angle(a.alpha - b.alpha)))))
+    assert worst_f < 1e-6 and worst_a < 1e-9
+
+
+@pytest.mark.parametrize("value", [-1e-12, float("nan"), float("inf")])
+def test_converged_tol_is_checked(params, value):
+    with pytest.raises(ValueError, match="converged_tol"):
+        AzimuthAllocator(params, 0.05, converged_tol=value)

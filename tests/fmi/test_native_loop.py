@@ -140,10 +140,18 @@ def test_compiled_loop_equals_the_python_loop_with_a_thruster_lost(name, lost):
     ref.run(progress=False)
     assert err is None
     a, b = log.table, ref.log.table
+    assert log.columns == ref.log.columns
+    assert np.array_equal(np.isnan(a), np.isnan(b))
     assert np.hypot(a[:, 1] - b[:, 1], a[:, 2] - b[:, 2]).max() <= LOST_POS_TOL_M
+    assert np.nanmax(np.abs(a[:, 3] - b[:, 3])) <= LOST_POS_TOL_M                          # heading [rad]
+    assert np.nanmax(np.hypot(a[:, 7] - b[:, 7], a[:, 8] - b[:, 8])) <= LOST_POS_TOL_M     # the estimate
     assert np.all(log[f"f{lost + 1}"] == 0.0) and np.all(log[f"f_cmd{lost + 1}"] == 0.0)   # the lost one
-    assert np.all(log[f"a_cmd{lost + 1}"] == log[f"a_cmd{lost + 1}"][0])                   # keeps its azimuth
-    for c in ("feasible", "alloc_ok"):
+    assert np.all(log[f"a_cmd{lost + 1}"] == log[f"a_cmd{lost + 1}"][0])                   # keeps its azimuth,
+    assert np.array_equal(log[f"a_cmd{lost + 1}"], ref.log[f"a_cmd{lost + 1}"])            # the Python loop's
+    for i in range(1, sc.params().thrusters.n + 1):                 # every azimuth command, as an angle
+        d = np.angle(np.exp(1j * (log[f"a_cmd{i}"] - ref.log[f"a_cmd{i}"])))
+        assert np.nanmax(np.abs(d)) <= 1e-6, i
+    for c in ("feasible", "alloc_ok", "mode", "alloc_mode"):
         assert np.array_equal(log[c], ref.log[c]), c
     if name == "dp_hold":       # the DP of three thrusters still holds station in the calm
         assert np.hypot(a[-1, 1], a[-1, 2]) < 0.5

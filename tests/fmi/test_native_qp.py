@@ -119,17 +119,28 @@ def test_what_is_not_this_qp_is_handed_back(qp):
     bad_b = b.copy()
     bad_b[0] = np.nan
     assert solve(h, g, A, bad_b, lb, ub)[0] == 0             # a NaN demand
+    bad_g = g.copy()
+    bad_g[5] = np.inf
+    assert solve(h, bad_g, A, b, lb, ub)[0] == 0             # an infinite gradient
+    crossed = lb.copy()
+    crossed[4] = ub[4] + 0.1
+    assert solve(h, g, A, b, crossed, ub)[0] == 0             # crossed bounds
+    big = 65                                                   # more variables than the solver holds
+    assert solve(np.ones(big), np.zeros(big), np.ones((3, big)), b, -np.ones(big), np.ones(big))[0] == 0
     assert solve(h, g, A, b, lb, ub)[0] == 1
 
 
-def test_the_loop_solves_every_allocation_qp_itself():
-    sc = Scenario.from_yaml(ROOT / "scenarios" / "dp_hold.yaml")
+@pytest.mark.parametrize("name", ["dp_hold", "los_transit"])
+def test_the_loop_solves_every_allocation_qp_itself(name):
+    sc = Scenario.from_yaml(ROOT / "scenarios" / f"{name}.yaml")
     nl = NativeLoop(sc)
     c0 = nl.qp_counts()
     log, _, err = nl.run()
     c1 = nl.qp_counts()
     assert err is None
     # n_iter = 4 linearisations a step; the first two always run, the later ones until the iterate converged
-    assert 2 * sc.n_steps <= c1["solves"] - c0["solves"] < 4 * sc.n_steps
+    assert 2 * sc.n_steps <= c1["solves"] - c0["solves"] <= 4 * sc.n_steps
+    if name == "dp_hold":       # station keeping converges: the skip holds about one QP in seven
+        assert c1["solves"] - c0["solves"] < 3.5 * sc.n_steps
     assert c1["handed_to_daqp"] == c0["handed_to_daqp"]
     assert (c1["newton_iterations"] - c0["newton_iterations"]) / (4 * sc.n_steps) < 3.0

@@ -52,3 +52,26 @@ def test_float_fast_path_same_bits_as_general_formula():
         assert math.copysign(1.0, general) == math.copysign(1.0, ref) and general == ref, a
     assert wrap_angle(7) == wrap_angle(7.0) and wrap_angle(-7) == wrap_angle(-7.0)
     assert math.isnan(wrap_angle(math.nan))
+
+
+def test_wrap_upper_maps_onto_minus_pi_exclusive_to_pi_and_keeps_angles_inside():
+    """wrap_upper: the plant's range (-pi, pi], x itself inside it, the same angle as atan2(sin x, cos x)."""
+    import casadi as ca
+
+    from vessel_model.angles import wrap_upper
+
+    rng = np.random.default_rng(3)
+    arr = np.concatenate([np.array(EDGES, dtype=float), rng.uniform(-40.0, 40.0, 2000)])
+    w = wrap_upper(arr)
+    assert np.all((w > -np.pi) & (w <= np.pi))
+    assert np.allclose(np.cos(w), np.cos(arr), atol=1e-9) and np.allclose(np.sin(w), np.sin(arr), atol=1e-9)
+    inside = arr[(arr > -np.pi) & (arr <= np.pi)]
+    assert np.array_equal(wrap_upper(inside), inside)                     # bit for bit
+    ref = np.arctan2(np.sin(arr), np.cos(arr))
+    # atan2's form lands within an ulp-sized distance, or on the other end of the range for the same angle
+    d, tol = np.abs(w - ref), 1e-14 * (4.0 + np.abs(arr))        # both lose the ulps of |x| in the reduction
+    assert np.all((d < tol) | (np.abs(d - 2.0 * np.pi) < tol))
+    assert wrap_upper(-math.pi) == math.pi and wrap_upper(math.pi) == math.pi
+    x = ca.SX.sym("x")
+    f = ca.Function("w", [x], [wrap_upper(x, ca)])
+    assert np.array_equal(np.array([float(f(a)) for a in arr]), w)        # the generated plant's numbers

@@ -195,3 +195,22 @@ def test_dp_wind_feedforward_reduces_the_position_error(tmp_path):
         assert np.all(d["wind_speed"][d["t"] > 10] > 0) and np.allclose(d["wind_from"], math.radians(60))
         rms[ff] = loop.summary()["dp_position_error_rms_m"]
     assert rms[True] < 0.25 * rms[False]
+
+
+def test_coefficients_from_the_components_equal_the_trigonometric_ones(w):
+    """wind_wrench takes cos and sin of the relative angle from the relative wind's components; the
+    coefficients equal those of cos(gamma), sin(gamma), sin(2 gamma) to round-off, and a vessel at rest in
+    calm air gets no load and no NaN."""
+    from vessel_model.wind import relative_wind
+
+    rng = np.random.default_rng(5)
+    for _ in range(500):
+        psi, u, v = rng.uniform(-4, 4), rng.normal(0, 1.5), rng.normal(0, 0.6)
+        speed, fr = rng.uniform(0, 30), rng.uniform(-7, 7)
+        V, gamma, urw, vrw = relative_wind(psi, u, v, speed, fr)
+        by_trig = wind_coefficients(gamma, tuple(w))
+        by_parts = wind_coefficients(gamma, tuple(w), cos_sin=(urw / V, -vrw / V))
+        np.testing.assert_allclose(by_parts, by_trig, rtol=1e-12, atol=1e-14)
+    assert wind_wrench(0.3, 0.0, 0.0, 0.0, 1.0, tuple(w)) == (0.0, 0.0, 0.0)
+    f = casadi_wind_load()
+    assert np.all(np.isfinite(np.array(f(0.3, 0.0, 0.0, 0.0, 1.0, w))))

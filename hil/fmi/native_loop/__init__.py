@@ -57,16 +57,21 @@ import re
 import shutil
 import subprocess
 import tempfile
+import threading
 import time
 import zipfile
 from pathlib import Path
 
+import casadi
 import cffi
 import numpy as np
 
+import allocation.core as _alloc_core
 import allocation.options as _alloc_options
 import allocation.problem as _alloc_problem
 import allocation.qp as _alloc_qp
+import hil.fmi.fmu.native as _native_module
+import hil.fmi.fmu.variables as _variables_module
 import vessel_model.angles as _angles
 import vessel_model.dynamics as _dynamics
 import vessel_model.vessel as _vessel_module
@@ -75,6 +80,7 @@ from hil.fmi.cosim.scenario import LOG_MAP
 from hil.fmi.fmu.control import MAX_STEP_S, VALIDITY, control_table
 from hil.fmi.fmu.native import (
     COMMON_SOURCE,
+    WRAPPER_SOURCE,
     BuildError,
     build_native_vessel,
     find_compiler,
@@ -121,6 +127,7 @@ _ZERO = {"DP_Z_MAX_VALUES": "{ 0.0, 0.0, 0.0 }"}
 _PCG = re.compile(r"^#define (PCG_STATE_HI|PCG_STATE_LO|PCG_INC_HI|PCG_INC_LO) .*$", re.M)
 _PCG_INDEX = {"PCG_STATE_HI": 0, "PCG_STATE_LO": 1, "PCG_INC_HI": 2, "PCG_INC_LO": 3}
 _LOADED: dict = {}          # library path -> (ffi, lib), per process
+_RUN_LOCKS: dict = {}       # library path -> the lock its runs take (cffi releases the GIL in the call)
 _MAX_LOADED = 16
 
 
@@ -136,9 +143,11 @@ def _digest(*parts) -> str:
     return h.hexdigest()[:16]
 
 
-#: The Python that generates the compiled parts: the plant's equations and the allocation problem.
-_GENERATORS = tuple(Path(m.__file__) for m in (_angles, _dynamics, _vessel_module, _wind, _alloc_options,
-                                                _alloc_problem, _alloc_qp))
+#: The Python that generates the compiled parts: the plant's equations, the allocation problem, the native
+#: Vessel's build and variable table, the native MotionControl's header.
+_GENERATORS = tuple(Path(m.__file__) for m in (_angles, _dynamics, _vessel_module, _wind, _alloc_core,
+                                                _alloc_options, _alloc_problem, _alloc_qp, _native_module,
+                                                _variables_module, _motion_module))
 
 
 @functools.lru_cache(maxsize=1)
@@ -152,10 +161,21 @@ def _host() -> str:
     return _digest(os.uname().machine, *keep)
 
 
-def _sources_digest() -> str:
-    # the C sources, this module (how they are rewritten and compiled), the Python that generates code, the host
-    return _digest(*(f.read_bytes() for f in (LOOP_SOURCE, QP_SOURCE, CONTROL_SOURCE, COMMON_SOURCE,
-                                              Path(__file__), *_GENERATORS)), _host())
+@functools.lru_cache(maxsize=4)
+def _toolchain(cc: str | None) -> str:
+    """CasADi's version (the generated code the edits rewrite) and the compiler's identity."""
+    try:
+        out = subprocess.run([find_compiler(cc), "--version"], capture_output=True, text=True, timeout=30).stdout
+    except (OSError, subprocess.SubprocessError, BuildError):
+        out = ""
+    return _digest(casadi.__version__, out.splitlines()[0] if out else "")
+
+
+def _sources_digest(cc: str | None = None) -> str:
+    # the C sources, this module (how they are rewritten and compiled), the Python that generates code, the
+    # CasADi and compiler versions, the host
+    return _digest(*(f.read_bytes() for f in (LOOP_SOURCE, QP_SOURCE, CONTROL_SOURCE, COMMON_SOURCE, WRAPPER_SOURCE,
+                                              Path(__file__), *_GENERATORS)), _toolchain(cc), _host())
 
 
 def _run(cmd) -> None:
@@ -226,7 +246,7 @@ def _link_flags():
 
 def _vessel(params, n_sub: int, cc: str) -> tuple:
     """``(folder with vessel.o, guid)``: the native Vessel.fmu's sources, compiled with the nlv_ prefix."""
-    key = _digest("vessel", pickle.dumps((params.hull, params.thrusters, params.wind)), n_sub, _sources_digest())
+    key = _digest("vessel", pickle.dumps((params.hull, params.thrusters, params.wind)), n_sub, _sources_digest(cc))
 
     def build(tmp: Path):
         fmu = build_native_vessel(tmp / "fmu", params, n_sub=n_sub, cc=cc)
@@ -257,7 +277,7 @@ def _alloc(loop, cc: str) -> Path:
     # load function joins the generated file when on) and the generator itself
     key = _digest("alloc", pickle.dumps((loop.params, a.params.thrusters, a.options, loop.dt,
                                          getattr(loop.motion.dp, "_w", None))),
-                  Path(_motion_module.__file__).read_bytes(), _sources_digest())
+                  Path(_motion_module.__file__).read_bytes(), _sources_digest(cc))
 
     def build(tmp: Path):
         daqp, inc = daqp_files()
@@ -272,35 +292,20 @@ def _alloc(loop, cc: str) -> Path:
 
 #: The DAQP call of CasADi's generated conic (mc_alloc.c), rewritten by :func:`warm_start_conic`: (old, new).
 #: Each QP goes to the dual solver of ``nl_qp.c`` first (``nl_qp_casadi``); what it hands back is solved by
-#: DAQP, warm-started from the constraint states the previous DAQP solve ended with.
+#: DAQP from a cold start, as the Python loop's allocator solves it (the multipliers DAQP picks where they
+#: are not unique are then the Python loop's).
 _WARM_EDITS = (
     ("#include <daqp/api.h>\n",
      "#include <daqp/api.h>\n"
-     "/* hil.fmi.native_loop: every QP starts from the constraint states the previous QP ended with\n"
-     "   (cleared by nl_alloc_reset at the start of a run; a start DAQP rejects falls back to a cold one) */\n"
-     "#define NL_WARM_MAX 512\n"
-     "static int nl_warm_sense[NL_WARM_MAX];\n"
-     "static int nl_warm_m = 0;\n"
+     "/* hil.fmi.native_loop: each QP goes to the dual solver of nl_qp.c first; what it hands back is solved by\n"
+     "   DAQP from a cold start, as the Python loop's allocator solves every QP (nl_alloc_reset at the start\n"
+     "   of a run forgets the dual solver's warm start) */\n"
      "void nl_qp_reset(void);\n"
-     "void nl_alloc_reset(void) { nl_warm_m = 0; nl_qp_reset(); }\n"
+     "void nl_alloc_reset(void) { nl_qp_reset(); }\n"
      "int nl_qp_solve(int n, int m, const double *h, const double *g, const double *A, const double *b,\n"
-     "                const double *l, const double *u, double *x, double *lam_a, double *lam_x, double *f);\n"
-     "#define NL_WARM(j) (nl_warm_m == p_qp->nx + p_qp->na ? (nl_warm_sense[j] & 3) : 0)\n"),
-    ("d->daqp.sense[i] = d_qp->lbx[i]==d_qp->ubx[i] ? 5 : 0;",
-     "d->daqp.sense[i] = d_qp->lbx[i]==d_qp->ubx[i] ? 5 : NL_WARM(i);"),
-    ("d->daqp.sense[p_qp->nx+i] = d_qp->lba[i]==d_qp->uba[i] ? 5 : 0;",
-     "d->daqp.sense[p_qp->nx+i] = d_qp->lba[i]==d_qp->uba[i] ? 5 : NL_WARM(p_qp->nx+i);"),
-    ("  flag = setup_daqp(&d->daqp,&d->work,&(d->res.setup_time));\n",
-     "  flag = setup_daqp(&d->daqp,&d->work,&(d->res.setup_time));\n"
-     "  if (flag < 0 && nl_warm_m) {   /* setup freed its workspace: the same problem, cold */\n"
-     "    for (i = 0; i < d->daqp.m; ++i) d->daqp.sense[i] &= ~3;\n"
-     "    nl_warm_m = 0;\n"
-     "    d->work.settings = (DAQPSettings*) (&p->settings);\n"
-     "    flag = setup_daqp(&d->daqp,&d->work,&(d->res.setup_time));\n"
-     "  }\n"),
+     "                const double *l, const double *u, double *x, double *lam_a, double *lam_x, double *f);\n"),
     ("int casadi_daqp_solve(struct casadi_daqp_data* d, const double** arg, double** res, casadi_int* iw, "
      "double* w) {\n",
-     "/* hil.fmi.native_loop: the QP in its dual first (nl_qp.c), DAQP for what that does not take */\n"
      "static int nl_qp_casadi(struct casadi_daqp_data* d) {\n"
      "  const struct casadi_qp_prob* p_qp = d->prob->qp;\n"
      "  struct casadi_qp_data* d_qp = d->qp;\n"
@@ -323,7 +328,6 @@ _WARM_EDITS = (
      "  for (i = 0; i < na; ++i) if (d_qp->lba[i] != d_qp->uba[i]) return 0;\n"
      "  if (!nl_qp_solve((int)nx, (int)na, d_qp->h, d_qp->g, d_qp->a, d_qp->lba, d_qp->lbx, d_qp->ubx,\n"
      "                   d_qp->x ? d_qp->x : x, d_qp->lam_a, d_qp->lam_x, d_qp->f)) return 0;\n"
-     "  nl_warm_m = 0;\n"
      "  d->return_status = EXIT_OPTIMAL;\n"
      "  d_qp->success = 1;\n"
      "  return 1;\n"
@@ -331,13 +335,6 @@ _WARM_EDITS = (
      "int casadi_daqp_solve(struct casadi_daqp_data* d, const double** arg, double** res, casadi_int* iw, "
      "double* w) {\n"
      "  if (nl_qp_casadi(d)) return 0;\n"),
-    ("  d->work.settings = 0;\n  free_daqp_workspace(&d->work);",
-     "  nl_warm_m = 0;\n"
-     "  if (d->res.exitflag == EXIT_OPTIMAL && d->daqp.m <= NL_WARM_MAX) {\n"
-     "    for (i = 0; i < d->daqp.m; ++i) nl_warm_sense[i] = d->work.sense[i];\n"
-     "    nl_warm_m = d->daqp.m;\n"
-     "  }\n"
-     "  d->work.settings = 0;\n  free_daqp_workspace(&d->work);"),
 )
 
 
@@ -356,8 +353,8 @@ def inline_minmax(text: str) -> str:
 
 
 def warm_start_conic(text: str) -> str:
-    """CasADi's generated DAQP conic with the dual solver first and warm starts (see :data:`_WARM_EDITS`);
-    BuildError when CasADi's generated code no longer has the lines it rewrites."""
+    """CasADi's generated DAQP conic with the dual solver (warm-started from the previous QP) first (see
+    :data:`_WARM_EDITS`); BuildError when CasADi's generated code no longer has the lines it rewrites."""
     for old, new in _WARM_EDITS:
         if text.count(old) != 1:
             raise BuildError(f"native loop: CasADi's generated DAQP conic changed (expected {old.strip()!r} once); "
@@ -387,7 +384,7 @@ def _runtime_gains_source() -> str:
 
 def _control(loop, table, alloc_dir: Path, cc: str) -> Path:
     header = _control_header(loop, table)
-    key = _digest("control", header, (alloc_dir / "mc_alloc.h").read_bytes(), _sources_digest())
+    key = _digest("control", header, (alloc_dir / "mc_alloc.h").read_bytes(), _sources_digest(cc))
 
     def build(tmp: Path):
         (tmp / "mc_params.h").write_text(header)
@@ -509,7 +506,10 @@ class NativeLoop:
         vdir, self.v_guid = _vessel(pv, scenario.plant_substeps, cc)
         adir = _alloc(loop, cc)
         cdir = _control(loop, ctable, adir, cc)
-        self.ffi, self.lib = _load(_library(vdir, adir, cdir, cc))
+        lib_path = _library(vdir, adir, cdir, cc)
+        self.ffi, self.lib = _load(lib_path)
+        # the library's C state is per process (warm starts, the noise seed, the DP gains): one run at a time
+        self._lock = _RUN_LOCKS.setdefault(str(lib_path), threading.Lock())
         vtable = plant_table(pv, scenario.plant_substeps)
         ff = self.ffi
         # vessel start values: initial state, azimuths, current (the start values of scenario_system)
@@ -596,14 +596,15 @@ class NativeLoop:
         (vo, nvo, vi, vi_src, nvi, ci, ci_src, nci, co, nco, p_src, p_idx, p_flag) = self._args
         vs_vr, vs_val, nvs = self._vs
         err = ff.new("char[]", 600)
-        t0 = time.perf_counter()
-        rows = self.lib.nl_run(sc.n_steps, sc.dt_s, self._seed, self._gains, self._vguid, nvs, vs_vr, vs_val, nvo, vo,
-                               nvi, vi, vi_src, self._cguid, nci, ci, ci_src, nco, co, len(self.columns),
-                               p_src, p_idx, p_flag,
-                               ff.NULL if self._wind is None else ff.from_buffer("double[]", self._wind),
-                               self._vw[1], self._vw[0], self._cw[1], self._cw[0],
-                               ff.from_buffer("double[]", buf), err, 600)
-        wall = time.perf_counter() - t0
+        with self._lock:
+            t0 = time.perf_counter()
+            rows = self.lib.nl_run(sc.n_steps, sc.dt_s, self._seed, self._gains, self._vguid, nvs, vs_vr, vs_val,
+                                   nvo, vo, nvi, vi, vi_src, self._cguid, nci, ci, ci_src, nco, co, len(self.columns),
+                                   p_src, p_idx, p_flag,
+                                   ff.NULL if self._wind is None else ff.from_buffer("double[]", self._wind),
+                                   self._vw[1], self._vw[0], self._cw[1], self._cw[0],
+                                   ff.from_buffer("double[]", buf), err, 600)
+            wall = time.perf_counter() - t0
         message = ff.string(err).decode(errors="replace")
         log.n = max(0, rows)
         if rows < sc.n_steps:

@@ -52,11 +52,12 @@ __attribute__((visibility("default"))) void nl_qp_counts(long *out) {
 }
 
 /* z(lam), its clip state (-1 lower, 0 free, +1 upper, 2 fixed), v (the unclipped z) and the equality
- * residual r = A z - b; returns 1 when some state differs from prev (0 when prev is NULL) */
+ * residual r = A z - b, with r[3] the size of its terms (max over the rows of |b| + sum |a_ji z_i|: what
+ * round-off is relative to); returns 1 when some state differs from prev (0 when prev is NULL) */
 static int nlqp_eval(int n, const double *hinv, const double *g, const double *A, const double *b,
                      const double *l, const double *u, const double *lam, double *z, double *v,
                      signed char *st, const signed char *prev, double *r) {
-    double r0 = -b[0], r1 = -b[1], r2 = -b[2];
+    double r0 = -b[0], r1 = -b[1], r2 = -b[2], s0 = fabs(b[0]), s1 = fabs(b[1]), s2 = fabs(b[2]);
     int i, changed = 0;
     for (i = 0; i < n; i++) {               /* without branches: the clip states change unpredictably */
         const double *a = A + 3 * i;
@@ -68,8 +69,10 @@ static int nlqp_eval(int n, const double *hinv, const double *g, const double *A
         v[i] = vi; z[i] = zi; st[i] = si;
         changed |= prev != NULL && prev[i] != si;
         r0 += a[0] * zi; r1 += a[1] * zi; r2 += a[2] * zi;
+        s0 += fabs(a[0] * zi); s1 += fabs(a[1] * zi); s2 += fabs(a[2] * zi);
     }
     r[0] = r0; r[1] = r1; r[2] = r2;
+    r[3] = s0 > s1 ? (s0 > s2 ? s0 : s2) : (s1 > s2 ? s1 : s2);
     return changed;
 }
 
@@ -146,11 +149,11 @@ static void nlqp_hessian(int n, const double *hinv, const double *A, const signe
 int nl_qp_solve(int n, int m, const double *h, const double *g, const double *A, const double *b,
                 const double *l, const double *u, double *x, double *lam_a, double *lam_x, double *f) {
     double lam[NLQP_M], hinv[NLQP_MAX_N], za[NLQP_MAX_N], va[NLQP_MAX_N], zb[NLQP_MAX_N], vb[NLQP_MAX_N];
-    double a[NLQP_MAX_N], r[NLQP_M], rt[NLQP_M], mm[6];
+    double a[NLQP_MAX_N], r[NLQP_M + 1], rt[NLQP_M + 1], mm[6];
     signed char sa[NLQP_MAX_N], sb[NLQP_MAX_N];
     double *z = za, *v = va, *zt = zb, *vt = vb;       /* the iterate and the trial (swapped, not copied) */
     signed char *st = sa, *stt = sb;
-    double hmin = INFINITY, tol = 0.0;
+    double hmin = INFINITY;
     int i, it, done = 0, bad = 0, have_m = 0;     /* have_m: mm is the Hessian of the current clip state */
     if (n > NLQP_MAX_N || m != NLQP_M) { nlqp_rejected++; return 0; }
     for (i = 0; i < n; i++) {                      /* positive finite weights, finite g, ordered bounds */
@@ -158,18 +161,15 @@ int nl_qp_solve(int n, int m, const double *h, const double *g, const double *A,
         hinv[i] = 1.0 / h[i];
         hmin = h[i] < hmin ? h[i] : hmin;
     }
-    for (i = 0; i < NLQP_M; i++) {
-        bad |= !(fabs(b[i]) < INFINITY);
-        tol = fabs(b[i]) > tol ? fabs(b[i]) : tol;
-    }
+    for (i = 0; i < NLQP_M; i++) bad |= !(fabs(b[i]) < INFINITY);
     if (bad) { nlqp_rejected++; return 0; }
-    tol = 1e-13 * (1.0 + tol);                  /* the equality residual of a solution */
     for (i = 0; i < NLQP_M; i++) lam[i] = nlqp_have ? nlqp_lam[i] : 0.0;
     nlqp_solves++;
     nlqp_eval(n, hinv, g, A, b, l, u, lam, z, v, st, NULL, r);
     for (it = 0; it < NLQP_MAX_IT; it++) {
         double m00, m10, m11, m20, m21, m22, q0, q1, q2;
         double shift, c00, c10, c20, c11, c21, c22, det, idet, d[3], slope, t, trial[3];
+        double tol = 1e-13 * (1.0 + r[3]);      /* the equality residual of a solution: round-off */
         if (fabs(r[0]) <= tol && fabs(r[1]) <= tol && fabs(r[2]) <= tol) { done = 1; break; }
         nlqp_iters++;
         if (!have_m) { nlqp_hessian(n, hinv, A, st, mm); have_m = 1; }
@@ -214,7 +214,7 @@ int nl_qp_solve(int n, int m, const double *h, const double *g, const double *A,
             signed char *ps = st;
             z = zt; v = vt; st = stt; zt = pz; vt = pv; stt = ps;
             memcpy(lam, trial, sizeof lam);
-            memcpy(r, rt, sizeof r);
+            memcpy(r, rt, sizeof r);      /* with its scale, r[3] */
             continue;
         }
         for (i = 0; i < n; i++) {
