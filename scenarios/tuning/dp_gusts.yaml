@@ -11,8 +11,10 @@
 # condition whose mean wind exceeds the static limit for its direction,
 # current and lost thruster is dropped (listed in report.md and
 # screened.json) and replaced by a further sample.
-# It runs on the compiled loop (engine: native; the lost thruster included),
-# 60 trials in about 80 s on 2 workers.
+# The loop bandwidths start at 0.1 rad/s (a period of about a minute): below
+# that the optimiser found soft yaw loops that lose a held-out case near the
+# capability limit (docs/tuning.md). It runs on the compiled loop (engine:
+# native; the lost thruster included), 60 trials in about 45 s on 2 workers.
 #   semantic-lookout tune study dp_gusts --out out/dp_gusts --workers 2
 name: dp_gusts
 description: DP PID gains (per-axis bandwidth, damping, integral ratio) for 5-12 m/s gusting wind with current, intact and with thruster 2 lost
@@ -22,9 +24,9 @@ sampler: tpe
 seed: 0
 trials: 60
 parameters:
-  control.dp_design.surge.bandwidth_rad_s: {low: 0.05, high: 0.33, log: true}
-  control.dp_design.sway.bandwidth_rad_s: {low: 0.05, high: 0.33, log: true}
-  control.dp_design.yaw.bandwidth_rad_s: {low: 0.05, high: 0.33, log: true}
+  control.dp_design.surge.bandwidth_rad_s: {low: 0.1, high: 0.33, log: true}
+  control.dp_design.sway.bandwidth_rad_s: {low: 0.1, high: 0.33, log: true}
+  control.dp_design.yaw.bandwidth_rad_s: {low: 0.1, high: 0.33, log: true}
   control.dp_design.surge.damping: {low: 0.6, high: 1.5}
   control.dp_design.sway.damping: {low: 0.6, high: 1.5}
   control.dp_design.yaw.damping: {low: 0.6, high: 1.5}
