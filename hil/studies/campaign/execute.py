@@ -69,7 +69,7 @@ from vessel_model.files import INCOMPLETE_MARKER, atomic_write_text
 
 __all__ = ["run_campaign", "prepare_cases", "execute_case", "CampaignResult", "CampaignError", "STATUSES",
            "VOLATILE_KEYS", "read_case", "jsonable", "single_threaded_worker", "max_workers", "FAILED_SHARE_LIMIT",
-           "LOCAL_CLUSTER_CONFIG", "CONNECT_TIMEOUT_S", "FINISHED", "FLUSH_INTERVAL_S"]
+           "LOCAL_CLUSTER_CONFIG", "CONNECT_TIMEOUT_S", "FINISHED", "FLUSH_INTERVAL_S", "write_cases_csv"]
 
 #: Case statuses: ``ok``; ``failed`` (the runner raised or reported an incomplete run); ``timeout`` (over the
 #: case time limit); ``environment`` (the worker's fault: runner not importable there, a referenced file
@@ -304,6 +304,9 @@ def _csv_value(v) -> str:
 
 
 def write_cases_csv(path: Path, columns: list, rows: list) -> None:
+    """``columns`` and one line per row (a dict) to ``path``, atomically: None and non-finite numbers empty,
+    booleans true/false, floats by repr, lists and mappings as JSON (cases.csv, the tuning study's
+    trials.csv)."""
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(columns)

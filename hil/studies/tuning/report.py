@@ -19,10 +19,7 @@ trial closest to feasible (smallest total violation).
 """
 from __future__ import annotations
 
-import csv
-import io
 import json
-import math
 import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -30,7 +27,7 @@ from pathlib import Path
 import optuna
 import yaml
 
-from hil.studies.campaign.execute import jsonable
+from hil.studies.campaign.execute import jsonable, write_cases_csv
 from hil.studies.simulate import deep_merge
 from hil.studies.tuning.evaluation import Evaluation, evaluate_many
 from hil.studies.tuning.report_md import report_md
@@ -122,16 +119,6 @@ def closest_trial(study, lost=()):
     return min(done, key=lambda t: (sum(max(0.0, v) for v in t.user_attrs.get("violations", [])), t.number))
 
 
-def _csv_value(v) -> str:
-    if v is None:
-        return ""
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, float):
-        return repr(v) if math.isfinite(v) else ""
-    return str(v)
-
-
 def trial_rows(spec: StudySpec, study, lost=()) -> tuple:
     """``(columns, rows)`` of ``trials.csv``."""
     trials = _trials(study, lost)
@@ -158,15 +145,6 @@ def trial_rows(spec: StudySpec, study, lost=()) -> tuple:
                 row[f"{c['label']}.{m}"] = c["metrics"].get(m)
         rows.append(row)
     return columns, rows
-
-
-def _write_csv(path: Path, columns, rows) -> None:
-    buf = io.StringIO()
-    w = csv.writer(buf, lineterminator="\n")
-    w.writerow(columns)
-    for r in rows:
-        w.writerow([_csv_value(r.get(c)) for c in columns])
-    atomic_write_text(path, buf.getvalue())
 
 
 def _write_json(path: Path, obj) -> None:
@@ -323,7 +301,7 @@ def write_outputs(spec: StudySpec, study, out: Path, executor, shipped: Evaluati
     counts = {"complete": sum(t.state == COMPLETE for t in trials), "failed": sum(t.state == FAIL for t in trials),
               "feasible": sum(_feasible(t) for t in trials)}
     columns, rows = trial_rows(spec, study, lost)
-    _write_csv(out / "trials.csv", columns, rows)
+    write_cases_csv(out / "trials.csv", columns, rows)
     if spec.screen is not None:
         _write_json(out / "screened.json", screen_json(spec))
     best = pick_best(spec, study, lost)
